@@ -1,0 +1,27 @@
+// ------------------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.
+// Generator: gt_generator (generator/main.cpp), from the contact laws in generator/laws.cpp.
+// Regenerate: cmake --build --preset release --target regenerate
+// Registry of the generated law sets, looked up by name at run time.
+// ------------------------------------------------------------------------------------
+#pragma once
+#include "runtime/law_kernels.hpp"
+#include "paper/full.hpp"
+#include "paper/kappa0_chi0.hpp"
+#include "cohesive/full.hpp"
+#include "cohesive/kappa0_chi0.hpp"
+
+namespace gt::generated {
+
+inline constexpr ::gt::LawKernels kLaws[] = {
+    {"paper", "Gardiner & Tordesillas (2004) (3.1)-(3.5): cohesionless contact, Coulomb friction", &paper::full::boundary_functions,
+     {nullptr, &paper::full::region_slide_plus, &paper::full::region_slide_minus, &paper::full::region_stick},
+     {nullptr, &paper::full::integrand_slide_plus, &paper::full::integrand_slide_minus, &paper::full::integrand_stick},
+     {nullptr, &paper::kappa0_chi0::region_slide_plus, &paper::kappa0_chi0::region_slide_minus, &paper::kappa0_chi0::region_stick}},
+    {"cohesive", "cohesive contact: tension up to f_c, Coulomb capacity mu*(f_c - f_n)", &cohesive::full::boundary_functions,
+     {nullptr, &cohesive::full::region_slide_plus, &cohesive::full::region_slide_minus, &cohesive::full::region_stick},
+     {nullptr, &cohesive::full::integrand_slide_plus, &cohesive::full::integrand_slide_minus, &cohesive::full::integrand_stick},
+     {nullptr, &cohesive::kappa0_chi0::region_slide_plus, &cohesive::kappa0_chi0::region_slide_minus, &cohesive::kappa0_chi0::region_stick}},
+};
+
+}  // namespace gt::generated

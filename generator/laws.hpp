@@ -1,0 +1,36 @@
+// What a contact-law set is, for the generator. The sets themselves live in laws.cpp.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "symbols.hpp"
+
+namespace gen {
+
+// The contact mode of a direction. The runtime assigns modes by the fixed rule
+//   contact ⇔ h_c < 0;  in contact: slide+ ⇔ h_plus ≥ 0, slide− ⇔ h_minus ≤ 0, else stick,
+// so a law set states its boundary functions in that form (MODEL.md §6).
+enum Mode { none = 0, slide_plus = 1, slide_minus = 2, stick = 3 };
+inline constexpr int kModes = 4;
+inline const char* const kModeName[kModes] = {"none", "slide_plus", "slide_minus", "stick"};
+
+// Contact force (normal, tangential) and moment of one mode, as functions of (c, s), q and
+// the parameters. Each must be a polynomial in c and s (a trigonometric polynomial in θ).
+struct ContactResponse {
+  GiNaC::ex f_n, f_t, M;
+};
+
+struct LawSet {
+  std::string name;         // selects the law at run time (`--set law=NAME`)
+  std::string description;  // one line, copied into the generated banner
+  GiNaC::ex h_c, h_plus, h_minus;
+  ContactResponse mode[kModes];  // mode[none] is all zero
+};
+
+// The fabric Φ(θ)/(N/2π) = 1 + χ cos 2θ of (2.4).
+GiNaC::ex fabric_shape(const Symbols& S);
+
+// Every law set the project ships, in a fixed order (the order of generation).
+std::vector<LawSet> law_sets(const Symbols& S);
+
+}  // namespace gen

@@ -1,0 +1,354 @@
+// gt_generator: derives, with GiNaC, the region integrals of (3.17)–(3.18) for every contact
+// law set of laws.cpp, and emits them as C++ into generated/.
+//
+//   gt_generator --out DIR [--law NAME]... [--namespace NS]
+//
+// For each law and contact mode the integrands of (2.1)–(2.2) are trigonometric polynomials
+// in θ (harmonics 0..6) whose coefficients are polynomials in the state q and the parameters.
+// Their exact integral over a region [x, y] is a linear combination of the harmonic basis
+//   B[0] = y − x,  B[k] = ∫ cos kθ,  B[6+k] = ∫ sin kθ   (k = 1..6),
+// evaluated in sum-to-product form (generated/basis.hpp), so a region 1e-12 rad wide keeps full
+// relative accuracy. The same coefficients times the point basis (1, cos kθ, sin kθ) give the
+// integrand at one angle, needed for the Leibniz terms of moving boundaries.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "codegen.hpp"
+#include "harmonics.hpp"
+#include "laws.hpp"
+
+using namespace GiNaC;
+namespace fs = std::filesystem;
+
+namespace gen {
+namespace {
+
+constexpr int K = 6;           // highest harmonic of any integrand (degree 2 · 2 · 2)
+constexpr int NB = 2 * K + 1;  // size of the harmonic basis
+
+const char* const kOutputName[6] = {"sigma11", "sigma12", "sigma21", "sigma22", "mu1", "mu2"};
+const char* const kQName[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
+
+struct Context {
+  Symbols S;
+  std::string ns;
+  std::vector<std::pair<std::string, std::string>> inputs;  // symbol → defining line
+  std::ostringstream summary;
+  Context() {
+    const auto q = S.q();
+    for (int i = 0; i < 6; ++i)
+      inputs.emplace_back(kQName[i],
+                          "const double " + std::string(kQName[i]) + " = q[" + std::to_string(i) + "];");
+    for (const auto& p : S.params())
+      inputs.emplace_back(p.get_name(), "const double " + p.get_name() + " = p." + p.get_name() + ";");
+  }
+};
+
+// The integrands of (2.1) and (2.2) for one contact mode, in the order of s.
+std::array<ex, 6> integrands(const Symbols& S, const ContactResponse& r) {
+  const ex n[2] = {S.c, S.s};
+  const ex t[2] = {-S.s, S.c};
+  const ex phi = fabric_shape(S);
+  const ex f[2] = {r.f_n * n[0] + r.f_t * t[0], r.f_n * n[1] + r.f_t * t[1]};  // f_a
+  const int e3[2][2] = {{0, 1}, {-1, 0}};                                     // e_ab3
+  std::array<ex, 6> w;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) w[2 * a + b] = f[a] * n[b] * phi;  // (2.1) f_a n_b Φ
+  for (int a = 0; a < 2; ++a) {
+    ex lever = 0;  // R e_bφ3 f_b n_a n_φ
+    for (int b = 0; b < 2; ++b)
+      for (int p = 0; p < 2; ++p) lever += S.R * e3[b][p] * f[b] * n[a] * n[p];
+    w[4 + a] = (r.M * n[a] + lever) * phi;  // (2.2)
+  }
+  return w;
+}
+
+// Σ_k a_k B[k] + b_k B[K+k] as an output; `even_only` drops odd harmonics (κ = 0 variant,
+// see law_file). Each coefficient is mapped by f and expanded; zero terms are skipped.
+Output contract(const std::string& lhs, const Harmonics& H, bool even_only,
+                const std::function<ex(const ex&)>& f) {
+  Output o{lhs, 0};
+  auto term = [&](const ex& coef, int index) {
+    const ex c = expand(f(coef));
+    if (!c.is_zero()) o.terms.emplace_back(c, "B[" + std::to_string(index) + "]");
+  };
+  term(H.a[0], 0);
+  for (int k = 1; k <= H.degree(); ++k) {
+    if (even_only && k % 2) continue;
+    term(H.a[k], k);
+    term(H.b[k], K + k);
+  }
+  return o;
+}
+ex identity(const ex& e) { return e; }
+
+std::string banner(const std::string& what, const std::string& law_line) {
+  return "// ------------------------------------------------------------------------------------\n"
+         "// GENERATED FILE - DO NOT EDIT.\n"
+         "// Generator: gt_generator (generator/main.cpp), from the contact laws in generator/laws.cpp.\n"
+         "// Regenerate: cmake --build --preset release --target regenerate\n"
+         "// " + what + "\n" + (law_line.empty() ? "" : "// " + law_line + "\n") +
+         "// ------------------------------------------------------------------------------------\n"
+         "#pragma once\n";
+}
+
+std::string function(Context& C, const std::string& doc, const std::string& signature,
+                     const std::string& name, const std::vector<Output>& outs,
+                     const std::vector<std::string>& prologue = {}) {
+  Body body = make_body(outs, C.inputs);
+  body.inputs.insert(body.inputs.end(), prologue.begin(), prologue.end());
+  char line[160];
+  std::snprintf(line, sizeof line, "  %-44s %4zu temporaries %5ld add %5ld mul %3ld div\n",
+                name.c_str(), body.intermediate.size(), body.ops.add, body.ops.mul, body.ops.div);
+  C.summary << line;
+  return doc + "inline void " + signature + " {\n" + render(body) + "}\n\n";
+}
+
+// ---- generated/basis.hpp: the stable harmonic basis, law independent ----------------------
+std::string basis_file(const Context& C) {
+  std::ostringstream o;
+  o << banner("Harmonic basis of the region integrals, sum-to-product form.", "");
+  o << "#include <cmath>\n\nnamespace " << C.ns << " {\n\n";
+  o << "inline constexpr int kHarmonics = " << K << ";\n";
+  o << "inline constexpr int kBasisSize = " << NB << ";\n\n";
+  o << "// B[0] = y - x, B[k] = ∫_x^y cos kθ dθ = (2/k) sin(k h) cos(k m),\n"
+       "// B[" << K << "+k] = ∫_x^y sin kθ dθ = (2/k) sin(k h) sin(k m), h = (y-x)/2, m = (x+y)/2.\n"
+       "// No difference of nearly equal sines is ever formed: relative accuracy is kept for\n"
+       "// regions of any width. sin, cos of h and m are computed once; multiples of the angle by\n"
+       "// the angle-addition recurrence (a rotation, so errors grow only linearly in k).\n";
+  o << "inline void harmonic_basis(double x, double y, double* B) {\n"
+       "  // inputs\n"
+       "  const double h = 0.5 * (y - x);\n"
+       "  const double m = 0.5 * (x + y);\n"
+       "  // intermediate terms\n"
+       "  double sh[" << K + 1 << "], ch[" << K + 1 << "], sm[" << K + 1 << "], cm[" << K + 1 << "];\n"
+       "  sh[1] = std::sin(h); ch[1] = std::cos(h); sm[1] = std::sin(m); cm[1] = std::cos(m);\n"
+       "  for (int k = 1; k < " << K << "; ++k) {\n"
+       "    sh[k + 1] = sh[k] * ch[1] + ch[k] * sh[1];\n"
+       "    ch[k + 1] = ch[k] * ch[1] - sh[k] * sh[1];\n"
+       "    sm[k + 1] = sm[k] * cm[1] + cm[k] * sm[1];\n"
+       "    cm[k + 1] = cm[k] * cm[1] - sm[k] * sm[1];\n"
+       "  }\n"
+       "  // outputs\n"
+       "  B[0] = y - x;\n"
+       "  for (int k = 1; k <= " << K << "; ++k) {\n"
+       "    const double w = (2.0 / k) * sh[k];\n"
+       "    B[k] = w * cm[k];\n"
+       "    B[" << K << " + k] = w * sm[k];\n"
+       "  }\n"
+       "}\n\n";
+  o << "// Point basis: B[0] = 1, B[k] = cos kθ, B[" << K << "+k] = sin kθ; with it a region kernel\n"
+       "// returns the integrand at θ instead of its integral.\n";
+  o << "inline void point_basis(double theta, double* B) {\n"
+       "  // intermediate terms\n"
+       "  const double c1 = std::cos(theta), s1 = std::sin(theta);\n"
+       "  // outputs\n"
+       "  B[0] = 1.0;\n"
+       "  B[1] = c1;\n"
+       "  B[" << K + 1 << "] = s1;\n"
+       "  for (int k = 1; k < " << K << "; ++k) {\n"
+       "    B[k + 1] = B[k] * c1 - B[" << K << " + k] * s1;\n"
+       "    B[" << K + 1 << " + k] = B[" << K << " + k] * c1 + B[k] * s1;\n"
+       "  }\n"
+       "}\n\n}  // namespace " << C.ns << "\n";
+  return o.str();
+}
+
+// ---- generated/psi.hpp: the paper's ψ1..ψ8 (3.22), derived the same way ------------------
+std::string psi_file(Context& C) {
+  const Symbols& S = C.S;
+  const ex w[8] = {pow(S.c, 2),          S.c * S.s,           pow(S.s, 2),
+                   pow(S.c, 4),          pow(S.c, 3) * S.s,   pow(S.c, 2) * pow(S.s, 2),
+                   S.c * pow(S.s, 3),    pow(S.s, 4)};
+  const char* wname[8] = {"cos^2", "cos sin", "sin^2", "cos^4", "cos^3 sin", "cos^2 sin^2",
+                          "cos sin^3", "sin^4"};
+  std::ostringstream o;
+  o << banner("The paper's psi integrals (3.22), psi_k(x, y) = ∫_x^y w_k(θ) dθ, stable form.", "");
+  o << "#include \"basis.hpp\"\n\nnamespace " << C.ns << " {\n\n";
+  for (int k = 0; k < 8; ++k) {
+    const Harmonics H = to_harmonics(w[k], S, K);
+    std::vector<Output> outs{contract("*out", H, false, identity)};
+    o << function(C, "// psi" + std::to_string(k + 1) + ": w = " + wname[k] + "\n",
+                  "psi" + std::to_string(k + 1) + "_from_basis(const double* B, double* out)",
+                  "psi" + std::to_string(k + 1), outs);
+    o << "inline double psi" << k + 1 << "(double x, double y) {\n"
+      << "  double B[kBasisSize];\n  harmonic_basis(x, y, B);\n  double out;\n"
+      << "  psi" << k + 1 << "_from_basis(B, &out);\n  return out;\n}\n\n";
+  }
+  o << "}  // namespace " << C.ns << "\n";
+  return o.str();
+}
+
+// ---- generated/<law>/full.hpp and kappa0_chi0.hpp ---------------------------------------
+std::string law_file(Context& C, const LawSet& L, bool reduced) {
+  const Symbols& S = C.S;
+  const auto q = S.q();
+  const std::string variant = reduced ? "kappa0_chi0" : "full";
+  // The κ = 0, χ = 0 variant (the paper's (3.20)–(3.21)): with κ = 0 the mode pattern repeats
+  // every π, so the runtime integrates over [0, π) and doubles. Odd harmonics then cancel and
+  // are dropped; κ = χ = 0 is substituted after differentiation, so ∂μ/∂κ (F) is kept.
+  auto restrict = [&](const ex& e) {
+    return reduced ? expand(e.subs(lst{S.k1 == 0, S.k2 == 0, S.chi == 0})) : e;
+  };
+  std::ostringstream o;
+  o << banner("Law \"" + L.name + "\", variant \"" + variant + "\": region kernels" +
+                  (reduced ? " for kappa = 0, chi = 0 (integrate over [0, pi) and double)." :
+                             ", integrands and boundary functions."),
+              "Law: " + L.description);
+  o << "#include \"runtime/contact_params.hpp\"\n";
+  if (!reduced) o << "#include \"../basis.hpp\"\n";
+  o << "\nnamespace " << C.ns << "::" << L.name << "::" << variant << " {\n\n";
+
+  if (!reduced) {
+    // Boundary functions h_c, h_+, h_- (MODEL.md §6): harmonics 0..2 and their q-derivatives.
+    std::vector<Output> outs;
+    const ex hs[3] = {L.h_c, L.h_plus, L.h_minus};
+    for (int f = 0; f < 3; ++f) {
+      const Harmonics H = to_harmonics(hs[f], S, 2);
+      const ex coef[5] = {H.a[0], H.a[1], H.b[1], H.a[2], H.b[2]};
+      for (int c = 0; c < 5; ++c) {
+        outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
+        for (int j = 0; j < 6; ++j)
+          outs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
+                          expand(coef[c].diff(ex_to<symbol>(q[j])))});
+      }
+    }
+    o << function(C,
+                  "// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ\n"
+                  "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n",
+                  "boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
+                  L.name + "::boundary_functions", outs);
+  }
+  for (int m = slide_plus; m <= stick; ++m) {
+    const auto w = integrands(S, L.mode[m]);
+    std::vector<Output> outs, point;
+    for (int i = 0; i < 6; ++i) {
+      const Harmonics H = to_harmonics(w[i], S, K);
+      // In the κ = 0 variant μ = 0 by symmetry: its value has only odd harmonics.
+      outs.push_back(contract("s[" + std::to_string(i) + "]", H, reduced, restrict));
+      if (!reduced) point.push_back(contract("w[" + std::to_string(i) + "]", H, false, identity));
+      for (int j = 0; j < 6; ++j) {
+        const symbol& qj = ex_to<symbol>(q[j]);
+        outs.push_back(contract("ds_dq[" + std::to_string(6 * i + j) + "]", H, reduced,
+                                [&](const ex& e) { return restrict(e.diff(qj)); }));
+      }
+    }
+    const std::string mode = kModeName[m];
+    o << function(C,
+                  "// Mode " + mode + ": s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))\n"
+                  "// and ds_dq[6i+j] = ∂s[i]/∂q_j, given B from harmonic_basis(x, y); with\n"
+                  "// point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.\n",
+                  "region_" + mode + "(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq)",
+                  L.name + "::" + variant + "::region_" + mode, outs);
+    if (!reduced) {
+      o << function(C, "// Mode " + mode + ": the integrand w_i(θ) at one angle (Leibniz boundary terms).\n",
+                    "integrand_" + mode + "(const ContactParams& p, const double* q, double theta, double* w)",
+                    L.name + "::integrand_" + mode, point,
+                    {"double B[kBasisSize];", "point_basis(theta, B);"});
+    }
+  }
+  o << "}  // namespace " << C.ns << "::" << L.name << "::" << variant << "\n";
+  return o.str();
+}
+
+std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
+  std::ostringstream o;
+  o << banner("Registry of the generated law sets, looked up by name at run time.", "");
+  o << "#include \"runtime/law_kernels.hpp\"\n";
+  for (const auto& L : laws)
+    o << "#include \"" << L.name << "/full.hpp\"\n#include \"" << L.name << "/kappa0_chi0.hpp\"\n";
+  o << "\nnamespace " << C.ns << " {\n\n";
+  o << "inline constexpr ::gt::LawKernels kLaws[] = {\n";
+  for (const auto& L : laws) {
+    const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
+    o << "    {\"" << L.name << "\", \"" << L.description << "\", &" << f << "boundary_functions,\n"
+      << "     {nullptr, &" << f << "region_slide_plus, &" << f << "region_slide_minus, &" << f << "region_stick},\n"
+      << "     {nullptr, &" << f << "integrand_slide_plus, &" << f << "integrand_slide_minus, &" << f << "integrand_stick},\n"
+      << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick}},\n";
+  }
+  o << "};\n\n}  // namespace " << C.ns << "\n";
+  return o.str();
+}
+
+// Writes only when the content changed, so that regeneration does not force rebuilds.
+void write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      std::ostringstream old;
+      old << in.rdbuf();
+      if (old.str() == text) return;
+    }
+  }
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+int run(int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string out_dir;
+  std::vector<std::string> only;
+  Context C;
+  C.ns = "gt::generated";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--out") out_dir = value();
+    else if (a == "--law") only.push_back(value());
+    else if (a == "--namespace") C.ns = value();
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: gt_generator --out DIR [--law NAME]... [--namespace NS]\n"
+                   "Derives the region kernels of every law set in generator/laws.cpp (or only\n"
+                   "the named ones) and writes them under DIR (the project's generated/).\n";
+      return 0;
+    } else throw std::invalid_argument("unknown argument '" + a + "' (see --help)");
+  }
+  if (out_dir.empty()) throw std::invalid_argument("--out DIR is required (see --help)");
+
+  std::vector<LawSet> laws;
+  for (auto& L : law_sets(C.S))
+    if (only.empty() || std::find(only.begin(), only.end(), L.name) != only.end()) laws.push_back(L);
+  for (const auto& name : only)
+    if (std::none_of(laws.begin(), laws.end(), [&](const LawSet& L) { return L.name == name; }))
+      throw std::invalid_argument("unknown law '" + name + "'");
+
+  const fs::path out(out_dir);
+  write(out / "basis.hpp", basis_file(C));
+  write(out / "psi.hpp", psi_file(C));
+  for (const auto& L : laws) {
+    write(out / L.name / "full.hpp", law_file(C, L, false));
+    write(out / L.name / "kappa0_chi0.hpp", law_file(C, L, true));
+  }
+  write(out / "registry.hpp", registry_file(C, laws));
+
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "gt_generator: operation counts per kernel\n" << C.summary.str();
+  std::printf("gt_generator: %zu law set(s) written to %s in %.2f s\n", laws.size(), out_dir.c_str(), secs);
+  return 0;
+}
+
+}  // namespace
+}  // namespace gen
+
+int main(int argc, char** argv) {
+  try {
+    return gen::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gt_generator: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+// The interface between the runtime and one generated law set (generated/registry.hpp).
+#pragma once
+#include <string_view>
+
+#include "runtime/contact_params.hpp"
+
+namespace gt {
+
+// h: 3 boundary functions × 5 harmonic coefficients; dh_dq: their q-derivatives.
+using BoundaryFn = void (*)(const ContactParams&, const double* q, double* h, double* dh_dq);
+// s[6] and ds_dq[36] of one mode over the region whose harmonic basis is B.
+using RegionFn = void (*)(const ContactParams&, const double* q, const double* B, double* s,
+                          double* ds_dq);
+// The integrand w[6] of one mode at angle θ.
+using IntegrandFn = void (*)(const ContactParams&, const double* q, double theta, double* w);
+
+struct LawKernels {
+  const char* name;
+  const char* description;
+  BoundaryFn boundary;
+  RegionFn region[4];  // indexed by Mode; [0] (no contact) is null
+  IntegrandFn integrand[4];
+  RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
+};
+
+}  // namespace gt

@@ -1,0 +1,49 @@
+// Model parameters (MODEL.md §2) with validation, and the coordination number (3.23).
+#pragma once
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/contact_params.hpp"
+
+namespace gt {
+
+// Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
+double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
+double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.4417 (N = 0)
+
+// N(ν), Hinrichsen et al. (3.23), and dN/dν.
+double coordination_number(double nu);
+double coordination_number_dnu(double nu);
+
+struct ModelParams {
+  double R = 0.005;
+  double k_n = 4e7;
+  double k_t = 4e7;
+  double k_s = 7e2;
+  double k_ns = 7e2;
+  double mu = 0.5;  // not printed in the paper's Fig. 2 list; MODEL.md §7.2
+  double g = 0.05;
+  double nu0 = 0.25;
+  double chi = 0.0;
+  std::optional<double> f_initial;  // unset: (3.2) as printed, −g k_n R / (2π)
+  double f_c = 0.0;                 // law "cohesive" only: tensile strength of a contact
+  std::string law = "paper";        // contact-law set, see generator/laws.cpp
+
+  // f_initial as used: the explicit value, or (3.2) as printed.
+  double f_initial_resolved() const;
+  ContactParams contact() const;
+
+  // Throws std::invalid_argument naming the first offending value and its allowed range.
+  void validate() const;
+
+  // Set one parameter by its code name (MODEL.md §2 plus f_c and law); throws
+  // std::invalid_argument for an unknown name or a value that does not parse.
+  void set(const std::string& name, const std::string& value);
+  // (name, value) pairs of every parameter, for metadata output.
+  std::vector<std::pair<std::string, std::string>> describe() const;
+  static const std::vector<std::string>& names();
+};
+
+}  // namespace gt

@@ -1,0 +1,652 @@
+// Real roots on the circle of h(θ) = c0 + c1 cos θ + c2 sin θ + c3 cos 2θ + c4 sin 2θ.
+//
+// Method (see trig_roots.hpp for the contract):
+//
+//  1. Normalise c by a power of two (exact, so the answer is scale invariant bit for bit).
+//
+//  2. Split points. Between two consecutive local extrema h is monotone, so it has at most one
+//     root there and a sign change brackets it. The extrema are the sign changes of g = h', a
+//     trigonometric polynomial of degree <= 2 with no constant term. Any *superset* of the
+//     extrema works as split points (h is monotone on every sub-arc of a monotone arc), so
+//     extra points are harmless and the method errs on the side of adding them.
+//       - degree 1: the extrema are α and α + π, α = atan2(c2, c1).
+//       - degree 2: g is factored into two degree-1 trigonometric polynomials by the pencil of
+//         conics: on the unit circle (x, y) = (cos θ, sin θ), g equals the quadratic form
+//         Q_λ(x, y, w) = g(x, y, w) − λ(x² + y² − w²) for every λ. For a root λ of the real
+//         cubic det M(λ) = 0, Q_λ is a pair of lines, g = L1·L2 on the circle, and the roots of
+//         g are the intersections of two lines with the circle (closed form). Errors in λ do
+//         not change Q_λ on the circle, only how exactly rank 2 M(λ) is. The isolated λ is
+//         used (a near double λ means a near double root of g). Each candidate is polished by
+//         Newton on g; a nearly tangent line (near double root of g) is resolved by locating
+//         the extremum of g (Newton on g' = h'') and the quadratic model there.
+//       - if anything fails (non finite numbers, no usable λ), dense sampling of g.
+//
+//  3. h at the split points; values too small to trust in double (|h| < 2^20 · error bound)
+//     are re-evaluated in double-double, so a near tangency is decided on the exact
+//     polynomial given by the double coefficients.
+//
+//  4. One root per arc with a strict sign change: safeguarded Halley (double) from a
+//     half-cosine model of the arc; roots with small |h'| are then polished by Newton with h
+//     in double-double. An arc ending at a split point with a tiny |h| (two roots very close
+//     to an extremum, e.g. 1e-12 apart) is solved entirely in double-double, starting from
+//     the quadratic model at the extremum. A split point with |h| ≤ 8 eps·Σ|c| and no sign
+//     change next to it is returned as a tangency (double root), once.
+//
+// Everything except the rare double-double paths costs about 15 evaluations of sin/cos.
+#include "runtime/trig_roots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gt {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();  // 2^-52
+constexpr double kPi = 0x1.921fb54442d18p+1;
+constexpr double kTwoPiHi = 0x1.921fb54442d18p+2;  // fl(2π), 2π − kTwoPiHi = kTwoPiLo
+constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;
+
+// ---------------------------------------------------------------- double-double arithmetic
+struct DD {
+  double hi, lo;
+};
+
+inline DD two_sum(double a, double b) {
+  const double s = a + b;
+  const double bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+inline DD quick_two_sum(double a, double b) {  // |a| >= |b|
+  const double s = a + b;
+  return {s, b - (s - a)};
+}
+// Exact product. With a hardware FMA (compiled with -mfma or -march=...) use it; otherwise
+// Dekker's splitting, which needs no FMA (std::fma would be a library call, and without
+// -mfma the compiler cannot contract the splitting into FMAs).
+inline DD two_prod(double a, double b) {
+  const double p = a * b;
+#if defined(__FMA__) || defined(__aarch64__)
+  return {p, std::fma(a, b, -p)};
+#else
+  constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  const double ta = kSplit * a, tb = kSplit * b;
+  const double ah = ta - (ta - a), al = a - ah;
+  const double bh = tb - (tb - b), bl = b - bh;
+  return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+#endif
+}
+inline DD add(DD a, DD b) {
+  DD s = two_sum(a.hi, b.hi);
+  const DD t = two_sum(a.lo, b.lo);
+  s.lo += t.hi;
+  s = quick_two_sum(s.hi, s.lo);
+  s.lo += t.lo;
+  return quick_two_sum(s.hi, s.lo);
+}
+inline DD add(DD a, double b) {
+  DD s = two_sum(a.hi, b);
+  s.lo += a.lo;
+  return quick_two_sum(s.hi, s.lo);
+}
+inline DD mul(DD a, DD b) {
+  DD p = two_prod(a.hi, b.hi);
+  p.lo += a.hi * b.lo + a.lo * b.hi;
+  return quick_two_sum(p.hi, p.lo);
+}
+inline DD mul(DD a, double b) {
+  DD p = two_prod(a.hi, b);
+  p.lo += a.lo * b;
+  return quick_two_sum(p.hi, p.lo);
+}
+inline DD neg(DD a) { return {-a.hi, -a.lo}; }
+
+// π/32 = hi + lo + lo2 (to ~1e-50) and sin, cos of jπ/32, j = 0..15, in double-double
+// (generated with __float128, 113-bit).
+constexpr double kPi32Hi = 0x1.921fb54442d18p-4;
+constexpr double kPi32Lo = 0x1.1a62633145c07p-58;
+constexpr double kPi32Lo2 = -0x1.f1976b7ed8fbcp-114;
+constexpr double k32OverPi = 0x1.45f306dc9c883p+3;
+constexpr DD kSinCosTable[16][2] = {
+    {{0x0p+0, 0x0p+0}, {0x1p+0, 0x0p+0}},
+    {{0x1.917a6bc29b42cp-4, -0x1.e2718d26ed688p-60}, {0x1.fd88da3d12526p-1, -0x1.87df6378811c7p-55}},
+    {{0x1.8f8b83c69a60bp-3, -0x1.26d19b9ff8d82p-57}, {0x1.f6297cff75cbp-1, 0x1.562172a361fd3p-56}},
+    {{0x1.294062ed59f06p-2, -0x1.5d28da2c4612dp-56}, {0x1.e9f4156c62ddap-1, 0x1.760b1e2e3f81ep-55}},
+    {{0x1.87de2a6aea963p-2, -0x1.72cedd3d5a61p-57}, {0x1.d906bcf328d46p-1, 0x1.457e610231ac2p-56}},
+    {{0x1.e2b5d3806f63bp-2, 0x1.e0d891d3c6841p-58}, {0x1.c38b2f180bdb1p-1, -0x1.6e0b1757c8d07p-56}},
+    {{0x1.1c73b39ae68c8p-1, 0x1.b25dd267f66p-55}, {0x1.a9b66290ea1a3p-1, 0x1.9f630e8b6dac8p-60}},
+    {{0x1.44cf325091dd6p-1, 0x1.8076a2cfdc6b3p-57}, {0x1.8bc806b151741p-1, -0x1.2c5e12ed1336dp-55}},
+    {{0x1.6a09e667f3bcdp-1, -0x1.bdd3413b26456p-55}, {0x1.6a09e667f3bcdp-1, -0x1.bdd3413b26456p-55}},
+    {{0x1.8bc806b151741p-1, -0x1.2c5e12ed1336dp-55}, {0x1.44cf325091dd6p-1, 0x1.8076a2cfdc6b3p-57}},
+    {{0x1.a9b66290ea1a3p-1, 0x1.9f630e8b6dac8p-60}, {0x1.1c73b39ae68c8p-1, 0x1.b25dd267f66p-55}},
+    {{0x1.c38b2f180bdb1p-1, -0x1.6e0b1757c8d07p-56}, {0x1.e2b5d3806f63bp-2, 0x1.e0d891d3c6842p-58}},
+    {{0x1.d906bcf328d46p-1, 0x1.457e610231ac2p-56}, {0x1.87de2a6aea963p-2, -0x1.72cedd3d5a61p-57}},
+    {{0x1.e9f4156c62ddap-1, 0x1.760b1e2e3f81ep-55}, {0x1.294062ed59f06p-2, -0x1.5d28da2c4612dp-56}},
+    {{0x1.f6297cff75cbp-1, 0x1.562172a361fd3p-56}, {0x1.8f8b83c69a60bp-3, -0x1.26d19b9ff8d82p-57}},
+    {{0x1.fd88da3d12526p-1, -0x1.87df6378811c7p-55}, {0x1.917a6bc29b42cp-4, -0x1.e2718d26ed687p-60}},
+};
+// Signed Taylor coefficients (−1)^n/(2n+1)! (sin r / r) and (−1)^n/(2n)! (cos r) in z = r².
+// For |r| <= π/64 the terms n >= 4 (sin) and n >= 5 (cos) are below 1e-16 and need only
+// double precision.
+constexpr DD kSinDD[4] = {{0x1p+0, 0.0},
+                          {-0x1.5555555555555p-3, -0x1.5555555555555p-57},
+                          {0x1.1111111111111p-7, 0x1.1111111111111p-63},
+                          {-0x1.a01a01a01a01ap-13, -0x1.a01a01a01a01ap-73}};
+constexpr double kSinTail[4] = {0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26,  // n = 4 .. 7
+                                0x1.6124613a86d09p-33, -0x1.ae7f3e733b81fp-41};
+constexpr DD kCosDD[5] = {{0x1p+0, 0.0},
+                          {-0x1p-1, 0.0},
+                          {0x1.5555555555555p-5, 0x1.5555555555555p-59},
+                          {-0x1.6c16c16c16c17p-10, 0x1.f49f49f49f49fp-65},
+                          {0x1.a01a01a01a01ap-16, 0x1.a01a01a01a01ap-76}};
+constexpr double kCosTail[3] = {-0x1.27e4fb7789f5cp-22, 0x1.1eed8eff8d898p-29,  // n = 5 .. 7
+                                -0x1.93974a8c07c9dp-37};
+
+// sin x and cos x in double-double for |x| up to ~100, absolute error ~1e-32:
+// x = k π/32 + r, |r| <= π/64; Taylor series for r, table for k mod 16, quadrant k / 16.
+void sincos_dd(double x, DD& s, DD& c) {
+  const double k = std::nearbyint(x * k32OverPi);
+  const DD p = two_prod(k, kPi32Hi);  // exact
+  DD r = two_sum(x, -p.hi);
+  r = add(r, -p.lo);
+  r = add(r, neg(two_prod(k, kPi32Lo)));
+  r = add(r, -k * kPi32Lo2);
+  const DD z = mul(r, r);
+  const double ts = kSinTail[0] + z.hi * (kSinTail[1] + z.hi * (kSinTail[2] + z.hi * kSinTail[3]));
+  DD as = add(kSinDD[3], mul(z, ts));
+  for (int n = 2; n >= 0; --n) as = add(kSinDD[n], mul(z, as));
+  const double tc = kCosTail[0] + z.hi * (kCosTail[1] + z.hi * kCosTail[2]);
+  DD ac = add(kCosDD[4], mul(z, tc));
+  for (int n = 3; n >= 0; --n) ac = add(kCosDD[n], mul(z, ac));
+  const DD sr = mul(r, as);
+  const long kk = static_cast<long>(k) & 63;  // two's complement: k mod 64 in [0, 64)
+  const DD& sa = kSinCosTable[kk & 15][0];
+  const DD& ca = kSinCosTable[kk & 15][1];
+  const DD sv = add(mul(sa, ac), mul(ca, sr));        // sin(jπ/32 + r)
+  const DD cv = add(mul(ca, ac), neg(mul(sa, sr)));   // cos(jπ/32 + r)
+  switch (kk >> 4) {
+    case 0: s = sv, c = cv; break;
+    case 1: s = cv, c = neg(sv); break;
+    case 2: s = neg(sv), c = neg(cv); break;
+    default: s = neg(cv), c = sv; break;
+  }
+}
+
+// h(θ) and h'(θ) in double-double, rounded to double (full relative accuracy down to
+// |h| ~ 1e-31 Σ|c|).
+void eval_dd(const TrigPoly2& c, double x, double& h, double& h1) {
+  DD S, C;
+  sincos_dd(x, S, C);
+  const DD C2 = add(mul(C, C), neg(mul(S, S)));
+  DD S2 = mul(S, C);
+  S2.hi *= 2.0, S2.lo *= 2.0;
+  DD v = mul(C, c[1]);
+  v = add(v, mul(S, c[2]));
+  v = add(v, mul(C2, c[3]));
+  v = add(v, mul(S2, c[4]));
+  v = add(v, c[0]);
+  DD d = mul(C, c[2]);
+  d = add(d, mul(S, -c[1]));
+  d = add(d, mul(C2, 2.0 * c[4]));
+  d = add(d, mul(S2, -2.0 * c[3]));
+  h = v.hi + v.lo;
+  h1 = d.hi + d.lo;
+}
+
+// ---------------------------------------------------------------- double evaluation
+struct Ev {
+  double h, d1, d2, d3;  // h, h', h'', h'''
+};
+
+inline Ev eval(const TrigPoly2& c, double x) {
+  const double S = std::sin(x), C = std::cos(x);
+  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
+  Ev e;
+  e.h = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
+  e.d1 = (c[2] * C - c[1] * S) + 2.0 * (c[4] * C2 - c[3] * S2);
+  e.d2 = -(c[1] * C + c[2] * S) - 4.0 * (c[3] * C2 + c[4] * S2);
+  e.d3 = (c[1] * S - c[2] * C) + 8.0 * (c[3] * S2 - c[4] * C2);
+  return e;
+}
+
+inline double sgn(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+// A split point: x in [0, 2π) (after normalisation), h(x) and h''(x).
+struct Pt {
+  double x, v, h2;
+};
+
+// Small fixed-capacity vector (no allocation on the hot path).
+template <class T, int N>
+struct SmallVec {
+  T a[N];
+  int n = 0;
+  void push(const T& t) {
+    if (n < N) a[n++] = t;
+  }
+};
+
+class Solver {
+ public:
+  explicit Solver(const TrigPoly2& c) : c_(c) {
+    double l1 = 0, lg = 0;
+    for (int k = 0; k < 5; ++k) l1 += std::abs(c_[k]);
+    lg = std::abs(c_[1]) + std::abs(c_[2]) + 2.0 * (std::abs(c_[3]) + std::abs(c_[4]));
+    E_ = 4.0 * kEps * l1;        // bound on the rounding error of h in double
+    Eg_ = 4.0 * kEps * lg;       // same for g = h'
+    Vdd_ = 0x1p20 * E_;          // below: decide in double-double
+    Tt_ = 2.0 * E_;              // tangency tolerance (8 eps Σ|c|)
+    Tdd_ = 0x1p-100 * l1;        // rounding level of the double-double evaluation
+    tau_dd_ = l1 * 0x1p-4;       // |h'(root)| below: polish the root in double-double
+  }
+
+  std::vector<double> run() {
+    const bool deg2 = c_[3] != 0.0 || c_[4] != 0.0;
+    if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return {};  // constant (h ≡ 0 included)
+    if (deg2) {
+      if (!splits_pencil()) {
+        pts_.n = 0;
+        splits_dense();
+      }
+    } else {
+      add_point(std::atan2(c_[2], c_[1]));    // maximum
+      add_point(std::atan2(-c_[2], -c_[1]));  // minimum (not α + π: that rounds once more)
+    }
+    return finish();
+  }
+
+ private:
+  TrigPoly2 c_;
+  double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
+  SmallVec<Pt, 32> pts_;
+
+  void add_point(double x) {
+    const Ev e = eval(c_, x);
+    pts_.push({x, e.h, e.d2});
+  }
+
+  // Newton on g = h' from x0; pushes the result (or x0 itself if Newton is not trustworthy).
+  void polish_g(double x0) {
+    double x = x0;
+    for (int it = 0; it < 8; ++it) {
+      const Ev e = eval(c_, x);
+      const double g = e.d1, g1 = e.d2;
+      if (std::abs(g) <= Eg_) return pts_.push({x, e.h, e.d2});
+      const double step = -g / g1;
+      if (!(std::abs(step) <= 0.05)) return pts_.push({x, e.h, e.d2});
+      // Newton's next error ≈ |g''/(2g')| step²; when negligible, take the step and
+      // Taylor-update h and h'' instead of evaluating again.
+      if (std::abs(e.d3 / (2.0 * g1)) * step * step <= 1e-18) {
+        return pts_.push({x + step, e.h + step * (g + 0.5 * g1 * step), g1 + e.d3 * step});
+      }
+      x += step;
+    }
+    add_point(x);
+  }
+
+  // A near double root of g near psi0: locate the extremum of g (root of g' = h''), then
+  // either two roots from the quadratic model there, or none. All points found are pushed.
+  void cluster_g(double psi0, double maxstep) {
+    double psi = psi0;
+    Ev e = eval(c_, psi);
+    for (int it = 0; it < 12; ++it) {
+      const double step = -e.d2 / e.d3;
+      if (!(std::abs(step) <= maxstep)) break;
+      psi += step;
+      e = eval(c_, psi);
+      if (std::abs(step) <= 1e-15) break;
+    }
+    pts_.push({psi, e.h, e.d2});
+    const double g = e.d1, gpp = e.d3;
+    if (g * gpp < 0) {
+      const double t = std::sqrt(-2.0 * g / gpp);
+      const int before = pts_.n;
+      polish_g(psi - t);
+      if (pts_.n > before && !(pts_.a[pts_.n - 1].x < psi)) add_point(psi - t);
+      const int mid = pts_.n;
+      polish_g(psi + t);
+      if (pts_.n > mid && !(pts_.a[pts_.n - 1].x > psi)) add_point(psi + t);
+    }
+  }
+
+  // Roots of the line a0 x + a1 y + a2 = 0 on the unit circle, as candidates for roots of g.
+  void line_candidates(const double a[3]) {
+    const double s = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(a[2])});
+    if (!(s > 0)) return;
+    const double inv = 1.0 / s, a0 = a[0] * inv, a1 = a[1] * inv, a2 = a[2] * inv;
+    const double rho = std::sqrt(a0 * a0 + a1 * a1);  // no over/underflow after scaling
+    if (!(rho > 0)) return;
+    const double kappa = -a2 / rho;
+    if (!(std::abs(kappa) <= 1.0 + 1e-6)) return;
+    const double phi = std::atan2(a1, a0);
+    const double beta = std::acos(std::min(std::abs(kappa), 1.0));
+    const double psi0 = kappa >= 0 ? phi : phi + kPi;
+    if (beta > 1e-3) {
+      polish_g(psi0 - beta);
+      polish_g(psi0 + beta);
+    } else {
+      cluster_g(psi0, 1e-2);
+    }
+  }
+
+  // Split points from the factorisation g = L1·L2 (pencil of conics). False on failure.
+  bool splits_pencil() {
+    // g = d1 cos + d2 sin + d3 cos2 + d4 sin2 (no constant term); conic matrix
+    // M(λ) = [[d3−λ, d4, e], [d4, −d3−λ, f], [e, f, λ]], e = d1/2, f = d2/2.
+    const double d3 = 2.0 * c_[4], d4 = -2.0 * c_[3];
+    const double e = 0.5 * c_[2], f = -0.5 * c_[1];
+    // det M(λ) = −(λ³ + Pλ + Q).
+    const double P = e * e + f * f - d3 * d3 - d4 * d4;
+    const double Q = d3 * (e * e - f * f) + 2.0 * d4 * e * f;
+    double lam[3];
+    int nl = 0;
+    const double D = 0.25 * Q * Q + (P / 3.0) * (P / 3.0) * (P / 3.0);
+    if (D > 0) {
+      const double A = -0.5 * Q - std::copysign(std::sqrt(D), Q);
+      const double u = std::cbrt(A);
+      lam[nl++] = u != 0 ? u - P / (3.0 * u) : 0.0;
+    } else {
+      const double r = std::sqrt(std::max(-P / 3.0, 0.0));
+      if (r == 0) {
+        lam[nl++] = 0.0;
+      } else {
+        const double ca = std::clamp(-0.5 * Q / (r * r * r), -1.0, 1.0);
+        const double ph = std::acos(ca);
+        const double l0 = 2 * r * std::cos(ph / 3.0);  // the largest root, >= 0
+        // The other two solve λ² + l0 λ + (l0² + P) = 0 (the roots sum to zero).
+        const double sq = std::sqrt(std::max(-3.0 * l0 * l0 - 4.0 * P, 0.0));
+        const double l1 = -0.5 * (l0 + sq);                           // smallest
+        const double l2 = l1 != 0 ? (l0 * l0 + P) / l1 : 0.0;         // middle
+        if (l0 - l2 >= l2 - l1) lam[0] = l0, lam[1] = l1;
+        else lam[0] = l1, lam[1] = l0;
+        lam[2] = l2;
+        nl = 3;
+      }
+    }
+    for (int k = 0; k < nl; ++k) {
+      double L = lam[k];
+      for (int it = 0; it < 2; ++it) {  // Newton polish on the cubic
+        const double fv = (L * L + P) * L + Q, fd = 3.0 * L * L + P;
+        if (fd != 0) L -= fv / fd;
+      }
+      if (!std::isfinite(L)) continue;
+      if (factor_and_split(L, d3, d4, e, f)) return true;
+      pts_.n = 0;
+    }
+    return false;
+  }
+
+  bool factor_and_split(double L, double d3, double d4, double e, double f) {
+    const double M[3][3] = {{d3 - L, d4, e}, {d4, -d3 - L, f}, {e, f, L}};
+    // adj(M) = −(l×m)(l×m)^T / 4 for M = (l m^T + m l^T)/2 (real lines: −B_ii >= 0).
+    double B[3][3];
+    B[0][0] = M[1][1] * M[2][2] - M[1][2] * M[1][2];
+    B[1][1] = M[0][0] * M[2][2] - M[0][2] * M[0][2];
+    B[2][2] = M[0][0] * M[1][1] - M[0][1] * M[0][1];
+    B[0][1] = B[1][0] = M[0][2] * M[1][2] - M[0][1] * M[2][2];
+    B[0][2] = B[2][0] = M[0][1] * M[1][2] - M[0][2] * M[1][1];
+    B[1][2] = B[2][1] = M[0][1] * M[0][2] - M[0][0] * M[1][2];
+    int i = 0;
+    for (int k = 1; k < 3; ++k)
+      if (-B[k][k] > -B[i][i]) i = k;
+    double scale = 0;
+    for (int r = 0; r < 3; ++r)
+      for (int s = 0; s < 3; ++s) scale = std::max(scale, std::abs(M[r][s]));
+    if (!(-B[i][i] > 1e-300 + 1e-30 * scale * scale)) return false;
+    const double beta = std::sqrt(-B[i][i]);
+    const double p[3] = {B[0][i] / beta, B[1][i] / beta, B[2][i] / beta};
+    // C = M + [p]_× = l m^T (rank 1).
+    const double C[3][3] = {{M[0][0], M[0][1] + p[2], M[0][2] - p[1]},
+                            {M[1][0] - p[2], M[1][1], M[1][2] + p[0]},
+                            {M[2][0] + p[1], M[2][1] - p[0], M[2][2]}};
+    int bi = 0, bj = 0;
+    for (int r = 0; r < 3; ++r)
+      for (int s = 0; s < 3; ++s)
+        if (std::abs(C[r][s]) > std::abs(C[bi][bj])) bi = r, bj = s;
+    if (!std::isfinite(C[bi][bj]) || C[bi][bj] == 0) return false;
+    const double l1[3] = {C[0][bj], C[1][bj], C[2][bj]};
+    const double l2[3] = {C[bi][0], C[bi][1], C[bi][2]};
+    line_candidates(l1);
+    line_candidates(l2);
+    // g changes sign at least twice: at least two distinct candidates are required.
+    int distinct = 0;
+    for (int k = 0; k < pts_.n && distinct < 2; ++k) {
+      if (!std::isfinite(pts_.a[k].x) || !std::isfinite(pts_.a[k].v)) return false;
+      if (k == 0 || std::abs(pts_.a[k].x - pts_.a[0].x) > 1e-12) ++distinct;
+    }
+    return distinct >= 2;
+  }
+
+  // Fallback: sign changes and near-zero local minima of |g| from dense sampling.
+  void splits_dense() {
+    constexpr int N = 256;
+    double g[N];
+    const double dx = kTwoPiHi / N;
+    for (int k = 0; k < N; ++k) g[k] = eval(c_, k * dx).d1;
+    for (int k = 0; k < N; ++k) {
+      const int kn = (k + 1) % N, kp = (k + N - 1) % N;
+      if (g[k] == 0) add_point(k * dx);
+      if (g[k] * g[kn] < 0) {
+        double lo = k * dx, hi = (k + 1) * dx;
+        const double slo = sgn(g[k]);
+        for (int it = 0; it < 60 && hi - lo > 1e-16; ++it) {
+          const double m = 0.5 * (lo + hi);
+          const double gm = eval(c_, m).d1;
+          if (gm == 0) lo = hi = m;
+          else if (sgn(gm) == slo) lo = m;
+          else hi = m;
+        }
+        polish_g(0.5 * (lo + hi));
+      } else if (std::abs(g[k]) <= std::abs(g[kp]) && std::abs(g[k]) <= std::abs(g[kn]) &&
+                 g[k] * g[kp] > 0) {
+        cluster_g(k * dx, dx);
+      }
+    }
+    if (pts_.n == 0) add_point(0.0);
+  }
+
+  // Safeguarded Halley in double on [lo, hi] (h(lo), h(hi) of opposite signs), from x0.
+  double halley(double lo, double hi, bool pos_lo, double x0, double& dh) {
+    double x = x0;
+    dh = 0;
+    for (int it = 0; it < 100; ++it) {
+      const Ev e = eval(c_, x);
+      dh = e.d1;
+      if (e.h == 0) return x;
+      if (std::abs(e.h) > E_) {
+        if ((e.h > 0) == pos_lo) lo = x;
+        else hi = x;
+      } else {  // value at the noise level: one last Newton step, then stop
+        const double xn = x - e.h / e.d1;
+        return (xn > lo && xn < hi) ? xn : x;
+      }
+      const double den = 2.0 * e.d1 * e.d1 - e.h * e.d2;
+      const double step = den != 0 ? -2.0 * e.h * e.d1 / den : -e.h / e.d1;
+      const double xn = x + step;
+      const bool inside = xn > lo && xn < hi;
+      // Halley's next error ≈ K |step|³ with K = |3h''² − 2h'h'''| / (12 h'²).
+      const double Kn = std::abs(3.0 * e.d2 * e.d2 - 2.0 * e.d1 * e.d3);
+      if (Kn * std::abs(step) * step * step <= 12e-18 * e.d1 * e.d1 ||
+          std::abs(step) <= kEps * std::abs(x))
+        return inside ? xn : x;
+      if (!inside) {
+        x = 0.5 * (lo + hi);
+        if (hi - lo <= 4 * kEps * std::max(1.0, std::abs(x))) return x;
+        continue;
+      }
+      x = xn;
+    }
+    return x;
+  }
+
+  // Bracketed Newton with h in double-double, from x0 in (lo, hi).
+  double newton_dd(double lo, double hi, bool pos_lo, double x0) {
+    double x = x0;
+    for (int it = 0; it < 120; ++it) {
+      double h, h1;
+      eval_dd(c_, x, h, h1);
+      if (h == 0) return x;
+      if ((h > 0) == pos_lo) lo = x;
+      else hi = x;
+      double xn = x - h / h1;
+      const bool inside = xn > lo && xn < hi;
+      // Quadratic convergence: a step of at most 2 ulp means x is within rounding of the root.
+      if (std::abs(xn - x) <= 2.0 * kEps * std::abs(x)) return inside ? xn : x;
+      if (!inside) xn = lo + 0.5 * (hi - lo);
+      if (hi - lo <= 2.0 * kEps * std::abs(xn)) return xn;
+      x = xn;
+    }
+    return x;
+  }
+
+  // The root of h in the monotone arc (a, b); va = h(a), vb = h(b) of strictly opposite signs.
+  double solve_arc(const Pt& A, double b, const Pt& B) {
+    const double a = A.x, va = A.v, vb = B.v;
+    const bool pos_lo = va > 0;
+    double x0 = std::numeric_limits<double>::quiet_NaN();
+    const double sa = std::abs(va), sb = std::abs(vb);
+    // Initial guess: the quadratic model at an extremum whose value is much smaller than at
+    // the other end (root close to it), otherwise the half-cosine through both ends.
+    if (sa < 0.05 * sb && va * A.h2 < 0) x0 = a + std::sqrt(-2.0 * va / A.h2);
+    else if (sb < 0.05 * sa && vb * B.h2 < 0) x0 = b - std::sqrt(-2.0 * vb / B.h2);
+    if (!(x0 > a && x0 < b)) {
+      const double m = 0.5 * (va + vb), d = 0.5 * (va - vb);
+      const double u = std::acos(std::clamp(-m / d, -1.0, 1.0)) / kPi;
+      x0 = a + u * (b - a);
+      if (!(x0 > a && x0 < b)) x0 = 0.5 * (a + b);
+    }
+    if (sa < Vdd_ || sb < Vdd_) return newton_dd(a, b, pos_lo, x0);
+    double dh;
+    double x = halley(a, b, pos_lo, x0, dh);
+    if (std::abs(dh) < tau_dd_) {
+      // Newton with h in double-double (h' in double-double too).
+      for (int it = 0; it < 3; ++it) {
+        double h, h1;
+        eval_dd(c_, x, h, h1);
+        if (h == 0 || h1 == 0) break;
+        const double xn = x - h / h1;
+        if (!(xn >= a && xn <= b)) break;
+        const double step = xn - x;
+        x = xn;
+        if (std::abs(step) <= 4 * kEps * std::max(1.0, std::abs(x))) break;
+      }
+    }
+    return x;
+  }
+
+  std::vector<double> finish() {
+    // Normalise to [0, 2π), sort, drop duplicates.
+    Pt* p = pts_.a;
+    int m = pts_.n;
+    for (int k = 0; k < m; ++k) {
+      double& x = p[k].x;
+      if (x < 0 || x >= kTwoPiHi) x -= kTwoPiHi * std::floor(x / kTwoPiHi);
+      if (x >= kTwoPiHi || x < 0) x = 0;
+    }
+    std::sort(p, p + m, [](const Pt& a, const Pt& b) { return a.x < b.x; });
+    int w = 0;
+    for (int k = 0; k < m; ++k)
+      if (w == 0 || p[k].x - p[w - 1].x > 1e-14) p[w++] = p[k];
+    m = w;
+    if (m >= 2 && p[0].x + kTwoPiHi - p[m - 1].x <= 1e-14) --m;
+    for (int k = 0; k < m; ++k)
+      if (std::abs(p[k].v) < Vdd_) {
+        double h1;
+        eval_dd(c_, p[k].x, p[k].v, h1);
+        // Below the double-double rounding level the sign is noise: a zero (tangency).
+        if (std::abs(p[k].v) <= Tdd_) p[k].v = 0;
+      }
+
+    std::vector<double> roots;
+    roots.reserve(4);
+    for (int j = 0; j < m; ++j) {
+      const int k = (j + 1) % m;
+      const double vj = p[j].v, vk = p[k].v;
+      if (vj == 0) {
+        roots.push_back(p[j].x);
+        continue;
+      }
+      const double vp = p[(j + m - 1) % m].v;
+      if (std::abs(vj) <= Tt_ && !(vj * vp < 0) && !(vj * vk < 0)) roots.push_back(p[j].x);
+      if (vj * vk < 0) {
+        if (k != 0) {
+          roots.push_back(solve_arc(p[j], p[k].x, p[k]));
+        } else {
+          // The arc through θ = 0 is solved on [x_last − 2π, x_0], so that a root just above 0
+          // keeps its full relative precision. A root below 0 is returned as 2π − |r| (or as 0
+          // when that rounds up to 2π).
+          Pt A = p[j];
+          A.x = (A.x - kTwoPiHi) - kTwoPiLo;  // x − 2π (the first subtraction is exact)
+          double r = solve_arc(A, p[0].x, p[0]);
+          if (r < 0) {
+            const DD s = two_sum(r, kTwoPiHi);  // r + 2π, rounded once
+            r = s.hi + (s.lo + kTwoPiLo);
+            if (!(r < kTwoPiHi)) r = 0;
+          }
+          roots.push_back(r);
+        }
+      }
+    }
+    // A root at exactly 0 = 2π (h(0) = c0 + c1 + c3 = 0, decided exactly in double-double) may
+    // have come out as 2π − 1 ulp or a few ulp above 0: return it as 0, once.
+    const DD h0 = add(two_sum(c_[0], c_[1]), c_[3]);
+    if (h0.hi == 0 && h0.lo == 0) {
+      int zeros = 0;
+      for (double& r : roots)
+        if (r <= 4 * kEps || r >= kTwoPiHi - 8 * kEps) r = 0, ++zeros;
+      if (zeros == 0) roots.push_back(0.0);
+    }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end(), [](double a, double b) { return a == 0 && b == 0; }),
+                roots.end());
+    return roots;
+  }
+};
+
+// Power-of-two normalisation so that max |c_k| is in [1, 2): exact, hence scale invariant.
+bool normalise(const TrigPoly2& c, TrigPoly2& out) {
+  double s = 0;
+  for (double v : c) {
+    if (!std::isfinite(v)) return false;
+    s = std::max(s, std::abs(v));
+  }
+  if (s == 0) return false;
+  const int e = std::ilogb(s);
+  for (int k = 0; k < 5; ++k) out[k] = std::scalbn(c[k], -e);
+  return true;
+}
+
+}  // namespace
+
+double trig_eval(const TrigPoly2& c, double theta) {
+  const double S = std::sin(theta), C = std::cos(theta);
+  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
+  const double v = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
+  const double bound = 4.0 * kEps *
+                       (std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]));
+  if (std::abs(v) > bound || !std::isfinite(v)) return v;
+  double h, h1;  // too close to zero to trust the sign: recompute in double-double
+  eval_dd(c, theta, h, h1);
+  return h;
+}
+
+double trig_deriv(const TrigPoly2& c, double theta) {
+  const double S = std::sin(theta), C = std::cos(theta);
+  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
+  const double d = (c[2] * C - c[1] * S) + 2.0 * (c[4] * C2 - c[3] * S2);
+  const double bound =
+      4.0 * kEps * (std::abs(c[1]) + std::abs(c[2]) + 2.0 * (std::abs(c[3]) + std::abs(c[4])));
+  if (std::abs(d) > bound || !std::isfinite(d)) return d;
+  double h, h1;
+  eval_dd(c, theta, h, h1);
+  return h1;
+}
+
+std::vector<double> trig_roots(const TrigPoly2& c) {
+  TrigPoly2 n;
+  if (!normalise(c, n)) return {};
+  return Solver(n).run();
+}
+
+}  // namespace gt

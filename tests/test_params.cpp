@@ -1,0 +1,67 @@
+// Parameter validation: every violation names the value and the allowed range.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "runtime/model.hpp"
+
+namespace {
+std::string error_of(const std::string& name, const std::string& value) {
+  gt::ModelParams p;
+  p.set(name, value);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("paper defaults are valid and f_initial follows (3.2) as printed", "[params]") {
+  gt::ModelParams p;
+  REQUIRE_NOTHROW(p.validate());
+  CHECK(p.f_initial_resolved() == Approx(-0.05 * 4e7 * 0.005 / (2 * std::numbers::pi)).epsilon(1e-15));
+  p.set("f_initial", "-2000");
+  CHECK(p.f_initial_resolved() == -2000.0);
+}
+
+TEST_CASE("each out-of-range parameter is refused with its name, value and range", "[params]") {
+  struct Case { const char* name; const char* value; const char* range; };
+  const Case cases[] = {{"R", "0", "> 0"},          {"k_n", "-1", "> 0"},      {"k_t", "0", "> 0"},
+                        {"k_s", "-1e-3", ">= 0"},   {"k_ns", "-5", ">= 0"},    {"mu", "-0.1", ">= 0"},
+                        {"g", "-0.01", ">= 0"},     {"chi", "1", "in [0, 1)"}, {"chi", "-0.5", "in [0, 1)"},
+                        {"nu0", "0.05", "in [0.10265"}, {"nu0", "0.45", "in [0.10265"}, {"f_c", "-1", ">= 0"},
+                        {"f_initial", "10", "<= 0"}, {"R", "inf", "finite"}, {"mu", "nan", "finite"}};
+  for (const auto& c : cases) {
+    const std::string msg = error_of(c.name, c.value);
+    INFO(c.name << " = " << c.value << ": '" << msg << "'");
+    CHECK_THAT(msg, Catch::Contains(std::string("parameter ") + c.name + " = "));
+    CHECK_THAT(msg, Catch::Contains(c.range));
+  }
+}
+
+TEST_CASE("unknown parameter names and unparsable values are errors", "[params]") {
+  gt::ModelParams p;
+  CHECK_THROWS_WITH(p.set("kn", "1"), Catch::Contains("unknown parameter 'kn'"));
+  CHECK_THROWS_WITH(p.set("mu", "0.5x"), Catch::Contains("'0.5x' is not a number"));
+  p.set("law", "nonsense");
+  CHECK_THROWS_WITH(gt::Model(p), Catch::Contains("law = 'nonsense' is unknown"));
+}
+
+TEST_CASE("coordination number (3.23) spans 6..0 over the valid void-ratio range", "[params]") {
+  // Closed-form limits; 1e-13 absolute covers the rounding of the π√3 terms.
+  CHECK(std::abs(gt::coordination_number(gt::nu_min()) - 6.0) < 1e-13);
+  CHECK(std::abs(gt::coordination_number(gt::nu_max())) < 1e-13);
+  CHECK(gt::nu_min() == Approx(0.1027).margin(1e-4));
+  // MODEL.md §3 prints ≈ 0.4417; the formula it gives, (36 − 4π√3)/π² − 1, is 0.44225.
+  CHECK(gt::nu_max() == Approx(0.44225).margin(1e-5));
+}
+
+TEST_CASE("a state whose void ratio leaves the range of (3.23) is refused", "[params]") {
+  const gt::Model model(gt::ModelParams{});
+  // ν = ν0 + (1+ν0)(ε11+ε22) = 0.25 + 1.25·0.2 = 0.5 > 0.4417
+  CHECK_THROWS_AS(model.evaluate({0.1, 0, 0, 0.1, 0, 0}), std::domain_error);
+  CHECK_THROWS_WITH(model.evaluate({0.1, 0, 0, 0.1, 0, 0}), Catch::Contains("void ratio nu = 0.5"));
+}

@@ -1,0 +1,48 @@
+// gt_verify_sweep: the long verification sweep (not part of CI). Compares the generated double
+// kernels with the 113-bit reference on N seeded random states (default 10⁶) on all cores and
+// prints the error distribution in ulps of the scale (‖σ‖ for σ, ‖μ‖ + R‖σ‖ for μ).
+//   gt_verify_sweep [N] [seed] [threads]
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "tests/support/compare.hpp"
+#include "tests/support/sampling.hpp"
+
+int main(int argc, char** argv) {
+  const long n = argc > 1 ? std::atol(argv[1]) : 1000000;
+  const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atol(argv[2])) : 2026;
+  const unsigned threads = argc > 3 ? static_cast<unsigned>(std::atol(argv[3])) : std::max(1u, std::thread::hardware_concurrency());
+  if (n <= 0 || threads == 0) {
+    std::fprintf(stderr, "usage: gt_verify_sweep [N > 0] [seed] [threads > 0]\n");
+    return 2;
+  }
+  std::vector<double> es(n), em(n);
+  std::atomic<long> next{0}, failures{0};
+  auto work = [&](unsigned t) {
+    std::mt19937_64 rng(seed + 7919u * t);
+    for (long i; (i = next.fetch_add(1)) < n;) {
+      rng.seed(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<unsigned long long>(i + 1)));
+      const auto s = gt::test::draw(rng, static_cast<int>(i % 6000));
+      const gt::Model model(s.p);
+      const auto e = gt::test::response_error(model.evaluate(s.q, false).s, gt::ref::response(gt::test::to_ref(s.p), s.q), s.p.R);
+      es[i] = e.sigma_rel;
+      em[i] = e.mu_rel;
+      if (e.sigma_rel > 1e-13 || e.mu_rel > 1e-13) {
+        ++failures;
+        std::fprintf(stderr, "state %ld (%s): sigma %.3g mu %.3g\n", i, s.kind, e.sigma_rel, e.mu_rel);
+      }
+      if (i % 100000 == 0) std::fprintf(stderr, "  %ld / %ld\n", i, n);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work, t);
+  for (auto& th : pool) th.join();
+  gt::test::print_distribution("stress ‖Δσ‖/‖σ‖", es);
+  gt::test::print_distribution("couple stress ‖Δμ‖/(‖μ‖+R‖σ‖)", em);
+  std::printf("%ld of %ld states outside 1e-13\n", failures.load(), n);
+  return failures == 0 ? 0 : 1;
+}
