@@ -43,6 +43,12 @@ add_library(gt_runtime STATIC ${GT_RUNTIME_SOURCES})
 target_include_directories(gt_runtime PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gt_runtime PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
 target_compile_definitions(gt_runtime PUBLIC GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The default scene is embedded in the binary from scenes/default.toml (re-read on change).
+file(READ ${CMAKE_SOURCE_DIR}/scenes/default.toml GT_DEFAULT_SCENE)
+configure_file(${CMAKE_SOURCE_DIR}/runtime/default_scene.hpp.in
+               ${CMAKE_BINARY_DIR}/configured/default_scene.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/default.toml)
+target_include_directories(gt_runtime PRIVATE ${CMAKE_BINARY_DIR}/configured)
 
 file(GLOB GT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
 add_executable(shearband ${GT_CLI_SOURCES})

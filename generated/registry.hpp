@@ -17,10 +17,12 @@ inline constexpr ::gt::LawKernels kLaws[] = {
     {"paper", "Gardiner & Tordesillas (2004) (3.1)-(3.5): cohesionless contact, Coulomb friction", &paper::full::boundary_functions,
      {nullptr, &paper::full::region_slide_plus, &paper::full::region_slide_minus, &paper::full::region_stick},
      {nullptr, &paper::full::integrand_slide_plus, &paper::full::integrand_slide_minus, &paper::full::integrand_stick},
+     {nullptr, &paper::full::contact_slide_plus, &paper::full::contact_slide_minus, &paper::full::contact_stick},
      {nullptr, &paper::kappa0_chi0::region_slide_plus, &paper::kappa0_chi0::region_slide_minus, &paper::kappa0_chi0::region_stick}},
     {"cohesive", "cohesive contact: tension up to f_c, Coulomb capacity mu*(f_c - f_n)", &cohesive::full::boundary_functions,
      {nullptr, &cohesive::full::region_slide_plus, &cohesive::full::region_slide_minus, &cohesive::full::region_stick},
      {nullptr, &cohesive::full::integrand_slide_plus, &cohesive::full::integrand_slide_minus, &cohesive::full::integrand_stick},
+     {nullptr, &cohesive::full::contact_slide_plus, &cohesive::full::contact_slide_minus, &cohesive::full::contact_stick},
      {nullptr, &cohesive::kappa0_chi0::region_slide_plus, &cohesive::kappa0_chi0::region_slide_minus, &cohesive::kappa0_chi0::region_stick}},
 };
 

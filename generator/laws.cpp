@@ -52,6 +52,7 @@ LawSet paper(const Symbols& S) {
   const ex f_trial = S.f_initial + S.k_n * K.du_n;  // (3.1), while in contact
   LawSet L;
   L.name = "paper";
+  L.du_n = K.du_n, L.du_t = K.du_t, L.dw = K.dw;
   L.description = "Gardiner & Tordesillas (2004) (3.1)-(3.5): cohesionless contact, Coulomb friction";
   L.h_c = f_trial;                              // contact ⇔ f_initial + k_n Δu_n < 0
   L.h_plus = S.k_t * K.du_t + S.mu * f_trial;   // k_t Δu_t ≥ μ|f_n|  (|f_n| = −f_n)
@@ -74,6 +75,7 @@ LawSet cohesive(const Symbols& S) {
   const ex capacity = S.mu * (S.f_c - f_trial);  // μ (f_c − f_n) ≥ 0 in contact
   LawSet L;
   L.name = "cohesive";
+  L.du_n = K.du_n, L.du_t = K.du_t, L.dw = K.dw;
   L.description = "cohesive contact: tension up to f_c, Coulomb capacity mu*(f_c - f_n)";
   L.h_c = f_trial - S.f_c;
   L.h_plus = S.k_t * K.du_t - capacity;

@@ -23,6 +23,7 @@ struct ContactResponse {
 struct LawSet {
   std::string name;         // selects the law at run time (`--set law=NAME`)
   std::string description;  // one line, copied into the generated banner
+  GiNaC::ex du_n, du_t, dw;  // relative motion at the contact (reported pointwise)
   GiNaC::ex h_c, h_plus, h_minus;
   ContactResponse mode[kModes];  // mode[none] is all zero
 };

@@ -246,6 +246,14 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   "region_" + mode + "(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq)",
                   L.name + "::" + variant + "::region_" + mode, outs);
     if (!reduced) {
+      const ContactResponse& r = L.mode[m];
+      const std::vector<Output> contact = {{"out[0]", expand(L.du_n)}, {"out[1]", expand(L.du_t)},
+                                           {"out[2]", expand(L.dw)},   {"out[3]", expand(r.f_n)},
+                                           {"out[4]", expand(r.f_t)},  {"out[5]", expand(r.M)}};
+      o << function(C, "// Mode " + mode + ": the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).\n",
+                    "contact_" + mode + "(const ContactParams& p, const double* q, double theta, double* out)",
+                    L.name + "::contact_" + mode, contact,
+                    {"const double c = std::cos(theta);", "const double s = std::sin(theta);"});
       o << function(C, "// Mode " + mode + ": the integrand w_i(θ) at one angle (Leibniz boundary terms).\n",
                     "integrand_" + mode + "(const ContactParams& p, const double* q, double theta, double* w)",
                     L.name + "::integrand_" + mode, point,
@@ -269,6 +277,7 @@ std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
     o << "    {\"" << L.name << "\", \"" << L.description << "\", &" << f << "boundary_functions,\n"
       << "     {nullptr, &" << f << "region_slide_plus, &" << f << "region_slide_minus, &" << f << "region_stick},\n"
       << "     {nullptr, &" << f << "integrand_slide_plus, &" << f << "integrand_slide_minus, &" << f << "integrand_stick},\n"
+      << "     {nullptr, &" << f << "contact_slide_plus, &" << f << "contact_slide_minus, &" << f << "contact_stick},\n"
       << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick}},\n";
   }
   o << "};\n\n}  // namespace " << C.ns << "\n";

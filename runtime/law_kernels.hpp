@@ -13,6 +13,8 @@ using RegionFn = void (*)(const ContactParams&, const double* q, const double* B
                           double* ds_dq);
 // The integrand w[6] of one mode at angle θ.
 using IntegrandFn = void (*)(const ContactParams&, const double* q, double theta, double* w);
+// The contact of one mode at angle θ: out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+using ContactFn = void (*)(const ContactParams&, const double* q, double theta, double* out);
 
 struct LawKernels {
   const char* name;
@@ -20,6 +22,7 @@ struct LawKernels {
   BoundaryFn boundary;
   RegionFn region[4];  // indexed by Mode; [0] (no contact) is null
   IntegrandFn integrand[4];
+  ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
 };
 

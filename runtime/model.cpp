@@ -122,6 +122,20 @@ std::vector<Region> find_regions(const BoundaryData& B, double period) {
 
 }  // namespace
 
+Contact Model::contact(const State& q, double theta) const {
+  double h[15], dh_dq[90];
+  law_->boundary(cp_, q.data(), h, dh_dq);
+  Contact c;
+  c.mode = mode_at(BoundaryData{h, dh_dq}, theta);
+  // Δu and Δω do not depend on the mode: take them from any mode's kernel.
+  const Mode m = c.mode == Mode::none ? Mode::stick : c.mode;
+  double out[6];
+  law_->contact[static_cast<int>(m)](cp_, q.data(), theta, out);
+  c.du_n = out[0], c.du_t = out[1], c.dw = out[2];
+  if (c.mode != Mode::none) c.f_n = out[3], c.f_t = out[4], c.M = out[5];
+  return c;
+}
+
 Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced) const {
   Evaluation ev;
   // (3.25) void ratio, (3.23) coordination number, and the prefactor of (3.17)–(3.18):

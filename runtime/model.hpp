@@ -22,6 +22,14 @@ struct Region {
   Mode mode;
 };
 
+// One contact direction: mode by the rule of MODEL.md §6, relative motion (3.14)–(3.16) and
+// forces (3.1)–(3.5), all from the generated law set (the law lives in generator/laws.cpp only).
+struct Contact {
+  Mode mode = Mode::none;
+  double du_n = 0, du_t = 0, dw = 0;  // relative displacements and rotation
+  double f_n = 0, f_t = 0, M = 0;     // normal, tangential force [N] and moment [N m]
+};
+
 struct Evaluation {
   Response s{};
   Tangent J{};
@@ -48,6 +56,8 @@ class Model {
   // Throws std::domain_error when the state's void ratio (3.25) leaves the range of (3.23).
   // allow_reduced = false forces the general kernels even where κ = 0 and χ = 0.
   Evaluation evaluate(const State& q, bool with_tangent = true, bool allow_reduced = true) const;
+  // The contact of direction θ (rad) at state q.
+  Contact contact(const State& q, double theta) const;
 
  private:
   ModelParams p_;

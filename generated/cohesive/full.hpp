@@ -331,6 +331,36 @@ inline void region_slide_plus(const ContactParams& p, const double* q, const dou
   ds_dq[35] = (t111 + t108)*B[0] + ((-R*k_s) + t109)*B[2] + t111*B[4];
 }
 
+// Mode slide_plus: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_slide_plus(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double f_initial = p.f_initial;
+  const double f_c = p.f_c;
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  out[4] = ((-f_initial*mu) - 2.0*R*t0*e11*k_n*mu - 2.0*R*t1*e22*k_n*mu - 2.0*R*c*e12*k_n*mu*s - 2.0*R*c*e21*k_n*mu*s + f_c*mu);
+  out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+}
+
 // Mode slide_plus: the integrand w_i(θ) at one angle (Leibniz boundary terms).
 inline void integrand_slide_plus(const ContactParams& p, const double* q, double theta, double* w) {
   // inputs
@@ -605,6 +635,36 @@ inline void region_slide_minus(const ContactParams& p, const double* q, const do
   ds_dq[33] = (t99 + t85*chi*k_n*mu)*B[7] + (t101 + t104)*B[9] + t106*B[11];
   ds_dq[34] = t108*B[8] + t107*B[10];
   ds_dq[35] = (t111 + t108)*B[0] + ((-R*k_s) + t109)*B[2] + t111*B[4];
+}
+
+// Mode slide_minus: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_slide_minus(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double f_initial = p.f_initial;
+  const double f_c = p.f_c;
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  out[4] = ((-f_c*mu) + 2.0*R*t0*e11*k_n*mu + 2.0*R*t1*e22*k_n*mu + 2.0*R*c*e12*k_n*mu*s + 2.0*R*c*e21*k_n*mu*s + f_initial*mu);
+  out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
 }
 
 // Mode slide_minus: the integrand w_i(θ) at one angle (Leibniz boundary terms).
@@ -901,6 +961,35 @@ inline void region_stick(const ContactParams& p, const double* q, const double* 
   ds_dq[33] = t66*B[1] + t103*B[3] + t64*B[5];
   ds_dq[34] = t128*B[8] + t127*B[10];
   ds_dq[35] = (t131 + t132 + t123 + t124)*B[0] + ((-R*k_ns) - t124 + t125 + t126)*B[2] + (t131 + t132)*B[4];
+}
+
+// Mode stick: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_stick(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_t = p.k_t;
+  const double k_ns = p.k_ns;
+  const double f_initial = p.f_initial;
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  out[4] = ((-2.0*R*t1*e12*k_t) - 2.0*R*c*e11*k_t*s - 2.0*t2*c*k1*k_t - 2.0*t2*k2*k_t*s + 2.0*R*t0*e21*k_t + 2.0*R*c*e22*k_t*s);
+  out[5] = (2.0*R*c*k1*k_ns + 2.0*R*k2*k_ns*s);
 }
 
 // Mode stick: the integrand w_i(θ) at one angle (Leibniz boundary terms).

@@ -1,6 +1,7 @@
 // shearband: the command-line interface.
 //   shearband eval  --strain e11,e12,e21,e22 --curvature k1,k2 [--set name=value]...
 //   shearband path  [--set name=value]... [--gamma-max G] [--steps N]
+//   shearband run   [SCENE] [--out DIR] (runtime/cli/run.cpp)
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "runtime/biaxial.hpp"
+#include "runtime/cli/run.hpp"
 #include "runtime/model.hpp"
 
 namespace {
@@ -86,7 +88,7 @@ int main(int argc, char** argv) {
       "shearband: Gardiner & Tordesillas (2004) micropolar granular model and its shear-band "
       "analysis.\nState q = (e11, e12, e21, e22, k1, k2); tension positive."};
   app.require_subcommand(1);
-  app.footer(kParamHelp);
+  app.footer(std::string(kParamHelp) + gt::cli::scene_format_brief());
 
   auto* eval = app.add_subcommand("eval", "Evaluate stress, couple stress, tangent and contact regions at one state; prints JSON");
   std::string strain = "0,0,0,0", curvature = "0,0";
@@ -105,8 +107,11 @@ int main(int argc, char** argv) {
   path->add_option("--steps", steps, "number of steps")->capture_default_str()->check(CLI::Range(1, 100000));
   path->footer(kParamHelp);
 
+  gt::cli::RunArgs run_args;
+  auto* run = gt::cli::add_run_subcommand(app, run_args);
 
   CLI11_PARSE(app, argc, argv);
+  if (*run) return gt::cli::run_command(run_args);
   try {
     if (*eval) {
       const gt::ModelParams p = parse_params(eval_sets);

@@ -2,6 +2,7 @@
 // kernels with the 113-bit reference on N seeded random states (default 10⁶) on all cores and
 // prints the error distribution in ulps of the scale (‖σ‖ for σ, ‖μ‖ + R‖σ‖ for μ).
 //   gt_verify_sweep [N] [seed] [threads]
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +42,17 @@ int main(int argc, char** argv) {
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work, t);
   for (auto& th : pool) th.join();
+  // the worst state of each measure, reproducible from its index
+  auto worst = [&](const std::vector<double>& v, const char* what) {
+    const long i = std::max_element(v.begin(), v.end()) - v.begin();
+    std::mt19937_64 rng;
+    rng.seed(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<unsigned long long>(i + 1)));
+    const auto s = gt::test::draw(rng, static_cast<int>(i % 6000));
+    std::printf("worst %s: state %ld (%s, law %s, mu %.3g, chi %.3g) q = %.6g %.6g %.6g %.6g %.6g %.6g: %.3g\n", what, i,
+                s.kind, s.p.law.c_str(), s.p.mu, s.p.chi, s.q[0], s.q[1], s.q[2], s.q[3], s.q[4], s.q[5], v[i]);
+  };
+  worst(es, "sigma");
+  worst(em, "mu");
   gt::test::print_distribution("stress ‖Δσ‖/‖σ‖", es);
   gt::test::print_distribution("couple stress ‖Δμ‖/(‖μ‖+R‖σ‖)", em);
   std::printf("%ld of %ld states outside 1e-13\n", failures.load(), n);

@@ -1,0 +1,156 @@
+#include "runtime/cli/run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "runtime/output.hpp"
+#include "runtime/scene.hpp"
+
+namespace gt::cli {
+
+namespace {
+
+const char* kRunFooter =
+    "Scene format (TOML; the documented example is scenes/default.toml, also printed by\n"
+    "--print-default). Every key of [model], [analysis] and [output] must be stated:\n"
+    "  description = \"...\"   optional free text\n"
+    "  [model]    R k_n k_t k_s k_ns mu g nu0 chi f_c (numbers, SI), law = \"paper\"|\"cohesive\",\n"
+    "             f_initial = \"printed\" (-g k_n R/(2 pi), (3.2) as printed) | \"g_kn_R\" (-g k_n R)\n"
+    "             | a number [N] <= 0\n"
+    "  [analysis] spin = \"continuum\"|\"cosserat\", thickness = \"pi_over_beta\"|\"two_pi_over_beta\",\n"
+    "             lateral = \"sigma11_constant\"|\"eps11_constant\", step_control = \"fixed\"|\"adaptive\",\n"
+    "             scan_from_deg scan_to_deg scan_step_deg path_dgamma path_gamma_max onset_tol\n"
+    "             inclination_tol_deg band_dgamma band_gamma_stop profile_extent_diameters (numbers),\n"
+    "             profile_points polar_points (integers), band polar (booleans),\n"
+    "             band_inclination_deg (optional; absent: the band forms at the curve minimum)\n"
+    "  [output]   name (directory name), plots (boolean), series = [\"bifurcation_curve\",\n"
+    "             \"homogeneous_path\", \"band_evolution\", \"profile\", \"polar_onset\", \"polar_band\"]\n"
+    "  [sweep]    optional: parameter = a numeric [model] key, values = [...] (one case each),\n"
+    "             extra = [{ key = number, ... }] (optional further cases, e.g. { k_ns = 0.0 })\n"
+    "Errors name the line, the key, the value and the allowed range; nothing is written then.\n"
+    "\n"
+    "Output directory (each file written to <name>.tmp and renamed; summary.json last):\n"
+    "  bifurcation_curve[_<case>].csv  inclination_deg,gamma,crossing (detM0 | detA | none)\n"
+    "  sweep_minima.csv                per case: the minimum of its curve (sweeps only)\n"
+    "  homogeneous_path[_<case>].csv   gamma,e11,e22,nu,sigma11,sigma22 up to onset\n"
+    "  band_evolution[_<case>].csv     gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma..,mu..,\n"
+    "                                  modes_centre (mode:from-to in degrees)\n"
+    "  profile[_<case>].csv            y,omega,nu,y_diameters,e11,e12,e21,e22,k1,k2 (final profile)\n"
+    "  polar_onset[_<case>].csv, polar_band[_<case>].csv\n"
+    "                                  theta_deg,fn_scaled,ft_scaled,mode,f_n,f_t,M (scaled by the\n"
+    "                                  fabric-weighted mean normal force of contacting directions)\n"
+    "  summary.json                    scene, parameters, options, onset, band, runs, plots, timing_s\n"
+    "  *.png                           by scripts/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
+    "                                  without matplotlib: a warning, CSV/JSON still written, exit 0\n"
+    "<case> is the sweep value (e.g. 0.18) or the extra case (e.g. k_ns_0).\n"
+    "Exit status: 0 done, 2 bad scene or unwritable output, 3 the analysis of some case failed.\n";
+
+class ProgressLine {
+ public:
+  ProgressLine() : tty_(::isatty(STDERR_FILENO) == 1), t0_(std::chrono::steady_clock::now()) {}
+  ~ProgressLine() { finish(); }
+  void operator()(double f, const std::string& what) {
+    if (!tty_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::milliseconds(100) && f < 1.0) return;
+    last_ = now;
+    shown_ = true;
+    const double s = std::chrono::duration<double>(now - t0_).count();
+    std::fprintf(stderr, "\r\033[Kshearband: [%3d%%] %.60s  (%.1f s)", static_cast<int>(100 * f + 0.5),
+                 what.c_str(), s);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (tty_ && shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+  bool enabled() const { return tty_; }
+
+ private:
+  bool tty_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point t0_, last_{};
+};
+
+}  // namespace
+
+const char* scene_format_brief() {
+  return "\nshearband run [SCENE] [--out DIR]: runs a scene (TOML: [model], [analysis], [output],\n"
+         "optional [sweep]); without SCENE the embedded scenes/default.toml (the documented\n"
+         "example). See `shearband run --help` for the format and the files written.\n";
+}
+
+CLI::App* add_run_subcommand(CLI::App& app, RunArgs& args) {
+  auto* run = app.add_subcommand(
+      "run",
+      "Run a scene (TOML) of the shear-band analysis: bifurcation curve, band evolution, polar data; "
+      "writes CSV, summary.json and PNG plots to an output directory");
+  run->add_option("scene", args.scene,
+                  "scene file (TOML); default: the embedded scenes/default.toml (paper's Fig. 2 parameters, "
+                  "nu0 = 0.25)");
+  run->add_option("--out", args.out, "output directory (created if needed); default: out/<[output] name>");
+  run->add_flag("--no-plots", args.no_plots, "do not make PNG plots (CSV and JSON only)");
+  run->add_flag("--check", args.check, "parse and validate the scene, print its cases, write nothing");
+  run->add_flag("--print-default", args.print_default,
+                "print the embedded default scene (scenes/default.toml) to stdout and exit");
+  run->footer(kRunFooter);
+  return run;
+}
+
+int run_command(const RunArgs& args) {
+  if (args.print_default) {
+    std::cout << default_scene_text();
+    return 0;
+  }
+  Scene scene;
+  try {
+    scene = args.scene.empty() ? default_scene() : load_scene(args.scene);
+  } catch (const std::exception& e) {
+    std::cerr << "shearband run: error: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<SceneCase> cases;
+  try {
+    cases = scene_cases(scene);
+  } catch (const std::exception& e) {
+    std::cerr << "shearband run: error: " << scene.source << ": " << e.what() << "\n";
+    return 2;
+  }
+  const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scene.output.name
+                                                     : std::filesystem::path(args.out);
+  if (args.check) {
+    std::cout << "scene " << scene.output.name << " (" << scene.source << "): valid, " << cases.size()
+              << (cases.size() == 1 ? " case" : " cases") << ", output directory " << out.string() << "\n";
+    for (const auto& c : cases)
+      std::cout << "  " << (c.label.empty() ? "(single case)" : c.label)
+                << ": f_initial = " << format_double(c.params.f_initial_resolved()) << " N\n";
+    return 0;
+  }
+  install_interrupt_cleanup();
+  ProgressLine progress;
+  RunSettings settings;
+  settings.plots = !args.no_plots;
+  if (progress.enabled()) settings.progress = [&progress](double f, const std::string& w) { progress(f, w); };
+  RunResult r;
+  try {
+    r = run_scene(scene, out, settings);
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::cerr << "shearband run: error: " << e.what() << "\n";
+    return 2;
+  }
+  progress.finish();
+  std::printf("shearband run: scene %s: wrote %zu files to %s in %.2f s (plots: %s)\n", scene.output.name.c_str(),
+              r.files.size(), out.string().c_str(), r.seconds, r.plots_status.c_str());
+  if (!r.errors.empty()) {
+    std::cerr << "shearband run: " << r.errors.size() << " case(s) failed; see summary.json \"errors\"\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace gt::cli

@@ -1,0 +1,406 @@
+// `shearband run` and runtime/output.hpp: the pointwise contact law of the polar data against
+// the model's stress integrals, atomic file writes, and runs of tiny scenes through the binary
+// (documented files and summary keys, no *.tmp left, bad scenes write nothing).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "runtime/model.hpp"
+#include "runtime/output.hpp"
+#include "runtime/scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+// Runs the shearband binary with `args`; `env` is prepended to the command (NAME=value ...).
+Run shearband(const std::string& args, const std::string& env = "") {
+  static int counter = 0;
+  const auto dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const auto o = dir / ("gt_run_out_" + tag), e = dir / ("gt_run_err_" + tag);
+  const std::string cmd = env + " " + GT_SHEARBAND_EXE + " " + args + " > " + o.string() + " 2> " + e.string();
+  const int rc = std::system(cmd.c_str());
+  Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
+  fs::remove(o);
+  fs::remove(e);
+  return r;
+}
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) {
+    static int counter = 0;
+    path = fs::temp_directory_path() /
+           ("gt_test_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// A tiny scene: the default with a coarse scan and a short band (runs in well under a second).
+gt::Scene tiny_scene(const std::string& name) {
+  gt::Scene s = gt::default_scene();
+  s.output.name = name;
+  s.output.plots = false;
+  s.analysis.scan_from_deg = 50;
+  s.analysis.scan_to_deg = 70;
+  s.analysis.scan_step_deg = 10;
+  s.analysis.path_dgamma = 2e-3;
+  s.analysis.path_gamma_max = 0.5;
+  s.analysis.onset_tol = 1e-6;
+  s.analysis.inclination_tol_deg = 0.1;
+  s.analysis.band_dgamma = 0.02;
+  s.analysis.band_gamma_stop = 0.3;
+  s.analysis.profile_points = 21;
+  s.polar_points = 36;
+  return s;
+}
+
+fs::path write_scene(const fs::path& dir, const gt::Scene& s) {
+  const fs::path p = dir / (s.output.name + ".toml");
+  std::ofstream(p) << gt::to_toml(s);
+  return p;
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> v;
+  if (!fs::exists(dir)) return v;
+  for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+bool any_tmp(const fs::path& dir) {
+  for (const auto& f : listing(dir))
+    if (f.size() >= 4 && f.compare(f.size() - 4, 4, ".tmp") == 0) return true;
+  return false;
+}
+
+std::string first_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string l;
+  std::getline(in, l);
+  return l;
+}
+
+bool have_matplotlib() {
+  return ::access("/usr/bin/python3", X_OK) == 0 &&
+         std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+}
+
+// Stress and couple stress (3.17)–(3.18) by the midpoint rule over the pointwise contact law.
+gt::Response integrate_pointwise(const gt::ModelParams& p, const gt::State& q, int n, double* max_abs_M) {
+  const double pi = std::numbers::pi;
+  const double nu = p.nu0 + (1 + p.nu0) * (q[0] + q[3]);  // (3.25)
+  const double N = gt::coordination_number(nu);
+  const double pref = 1.0 / (pi * p.R * (1 + nu));
+  gt::Response s{};
+  *max_abs_M = 0;
+  const double h = 2 * pi / n;
+  for (int i = 0; i < n; ++i) {
+    const double th = (i + 0.5) * h;
+    const gt::ContactForce c = gt::contact_force(p, q, th);
+    const double nn[2] = {std::cos(th), std::sin(th)}, tt[2] = {-nn[1], nn[0]};
+    const double phi = N / (2 * pi) * (1 + p.chi * std::cos(2 * th));
+    const double f[2] = {c.f_n * nn[0] + c.f_t * tt[0], c.f_n * nn[1] + c.f_t * tt[1]};
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) s[static_cast<size_t>(2 * a + b)] += pref * f[a] * nn[b] * phi * h;
+      s[static_cast<size_t>(4 + a)] += pref * (c.M - p.R * c.f_t) * nn[a] * phi * h;
+    }
+    *max_abs_M = std::max(*max_abs_M, std::abs(c.M));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("pointwise contact law: its integral is the model's stress, its modes the model's regions", "[run]") {
+  struct Case {
+    const char* what;
+    gt::ModelParams p;
+    gt::State q;
+  };
+  std::vector<Case> cases;
+  gt::ModelParams p0;
+  cases.push_back({"isotropic start", p0, {0, 0, 0, 0, 0, 0}});
+  cases.push_back({"kappa = 0, contacts lost", p0, {0.0678, 0, 0, -0.135, 0, 0}});
+  gt::ModelParams p1;
+  p1.mu = 0.4;
+  cases.push_back({"general state with curvature", p1, {0.001, 0.0002, -0.0001, -0.002, 3, 1}});
+  gt::ModelParams p2;
+  p2.chi = 0.3;
+  p2.f_initial = -2000.0;
+  cases.push_back({"anisotropic fabric", p2, {0.004, 0.001, -0.0005, -0.006, -2, 5}});
+  gt::ModelParams p3;
+  p3.law = "cohesive";
+  p3.f_c = 500;
+  cases.push_back({"cohesive law in tension", p3, {0.0025, 0.0004, 0.0001, -0.003, 1, -2}});
+  for (const auto& c : cases) {
+    INFO(c.what);
+    const gt::Model model(c.p);
+    const gt::Evaluation ev = model.evaluate(c.q, false);
+    const int n = 200000;
+    double max_M = 0;
+    const gt::Response s = integrate_pointwise(c.p, c.q, n, &max_M);
+    double sig_scale = 0;
+    for (int i = 0; i < 4; ++i) sig_scale = std::max(sig_scale, std::abs(ev.s[static_cast<size_t>(i)]));
+    // σ: the forces are continuous in θ (MODEL.md §6), only their slope jumps at a boundary, so
+    // the midpoint rule errs by O(h²) ≈ 1e-9 relative; 1e-7 leaves a wide margin.
+    for (int i = 0; i < 4; ++i) CHECK(std::abs(s[static_cast<size_t>(i)] - ev.s[static_cast<size_t>(i)]) <= 1e-7 * sig_scale);
+    // μ: M jumps at slip and contact boundaries (≤ 12 boundaries, each jump ≤ 2 max|M|); the
+    // midpoint rule errs by at most |jump|·h per boundary, times the prefactor and max Φ. The
+    // smooth part errs like σ, relative to R·σ (μ carries one length more than σ).
+    const double pi = std::numbers::pi;
+    const double nu = ev.nu;
+    const double bound = 1.0 / (pi * c.p.R * (1 + nu)) * gt::coordination_number(nu) / (2 * pi) * (1 + c.p.chi) * 12 *
+                             2 * max_M * (2 * pi / n) +
+                         1e-7 * c.p.R * sig_scale;
+    for (int i = 4; i < 6; ++i) CHECK(std::abs(s[static_cast<size_t>(i)] - ev.s[static_cast<size_t>(i)]) <= bound);
+    // Modes: at the middle of every region of the model's partition, the pointwise law agrees.
+    for (const auto& r : ev.regions) {
+      if (r.to - r.from < 1e-6) continue;
+      const double mid = 0.5 * (r.from + r.to);
+      CHECK(gt::mode_name(gt::contact_force(c.p, c.q, mid).mode) == std::string(gt::mode_name(r.mode)));
+    }
+  }
+}
+
+TEST_CASE("polar data: scaled by the fabric-weighted mean normal force of contacting directions", "[run]") {
+  gt::ModelParams p;
+  p.chi = 0.5;
+  const gt::PolarData iso = gt::polar_data(p, {0, 0, 0, 0, 0, 0}, 72);
+  REQUIRE(iso.samples.size() == 72);
+  CHECK(iso.mean_fn == Approx(p.f_initial_resolved()).epsilon(1e-14));
+  CHECK(iso.contact_fraction == Approx(1.0).epsilon(1e-14));
+  for (const auto& s : iso.samples) {
+    CHECK(s.c.mode == gt::Mode::stick);
+    CHECK(s.fn_scaled == Approx(1.0).epsilon(1e-14));
+    CHECK(s.ft_scaled == 0.0);
+  }
+  // A state with lost contacts: <f_n> lies between the extreme normal forces in contact, the
+  // scaled normal force is positive in contact and zero elsewhere.
+  gt::ModelParams p0;
+  const gt::PolarData d = gt::polar_data(p0, {0.0678, 0, 0, -0.135, 0, 0}, 360);
+  double lo = 0, hi = -INFINITY;
+  int lost = 0;
+  for (const auto& s : d.samples) {
+    if (s.c.mode == gt::Mode::none) {
+      ++lost;
+      CHECK(s.fn_scaled == 0.0);
+      continue;
+    }
+    lo = std::min(lo, s.c.f_n);
+    hi = std::max(hi, s.c.f_n);
+    CHECK(s.fn_scaled > 0);
+  }
+  CHECK(lost > 0);
+  CHECK(d.mean_fn >= lo);
+  CHECK(d.mean_fn <= hi);
+  CHECK(d.contact_fraction == Approx(1.0 - lost / 360.0).epsilon(1e-12));  // χ = 0: equal weights
+  // contacts are lost perpendicular to the compression (X2): around θ = 0 and 180°
+  CHECK(d.samples[0].c.mode == gt::Mode::none);
+  CHECK(d.samples[180].c.mode == gt::Mode::none);
+  CHECK(d.samples[90].c.mode != gt::Mode::none);
+  gt::ModelParams bad;
+  bad.law = "unknown-law";
+  CHECK_THROWS_AS(gt::contact_force(bad, {0, 0, 0, 0, 0, 0}, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("write_file_atomic writes through a temporary file and leaves none behind", "[run]") {
+  TempDir d("atomic");
+  const fs::path f = d.path / "a.csv";
+  gt::write_file_atomic(f, "x,y\n1,2\n");
+  CHECK(slurp(f) == "x,y\n1,2\n");
+  gt::write_file_atomic(f, "replaced\n");
+  CHECK(slurp(f) == "replaced\n");
+  CHECK(listing(d.path) == std::vector<std::string>{"a.csv"});
+  CHECK_THROWS_AS(gt::write_file_atomic(d.path / "missing_dir" / "b.csv", "z"), gt::OutputError);
+  CHECK_FALSE(any_tmp(d.path));
+}
+
+TEST_CASE("shearband run on a tiny scene writes the documented files and summary keys", "[run][cli]") {
+  TempDir d("tiny");
+  const fs::path scene = write_scene(d.path, tiny_scene("tiny"));
+  const fs::path out = d.path / "out";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::vector<std::string> expected = {"band_evolution.csv", "bifurcation_curve.csv", "homogeneous_path.csv",
+                                             "polar_band.csv",     "polar_onset.csv",       "profile.csv",
+                                             "summary.json"};
+  CHECK(listing(out) == expected);
+  CHECK_FALSE(any_tmp(out));
+  CHECK(first_line(out / "bifurcation_curve.csv") == "inclination_deg,gamma,crossing");
+  CHECK_THAT(first_line(out / "band_evolution.csv"),
+             Catch::StartsWith("gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma11,"));
+  CHECK_THAT(first_line(out / "profile.csv"), Catch::StartsWith("y,omega,nu,"));
+  CHECK_THAT(first_line(out / "homogeneous_path.csv"), Catch::StartsWith("gamma,e11,e22,nu,"));
+  CHECK_THAT(first_line(out / "polar_onset.csv"), Catch::StartsWith("theta_deg,fn_scaled,ft_scaled,mode,"));
+  CHECK_THAT(first_line(out / "polar_band.csv"), Catch::StartsWith("theta_deg,fn_scaled,ft_scaled,mode,"));
+  const std::string sum = slurp(out / "summary.json");
+  for (const char* key : {"\"scene\": \"tiny\"", "\"parameters\": {", "\"options\": {", "\"onset\": {",
+                          "\"shear_strain\": ", "\"inclination_deg\": ", "\"crossing\": ", "\"band\": {",
+                          "\"status\": ", "\"final_shear_strain\": ", "\"thickness_diameters_final\": ",
+                          "\"timing_s\": ", "\"f_initial_spec\": \"printed\"", "\"spin\": \"continuum\"",
+                          "\"thickness\": \"pi_over_beta\"", "\"mu\": 0.5", "\"plots\": {", "\"status\": \"disabled\""})
+    CHECK_THAT(sum, Catch::Contains(key));
+  // the tiny scene's band forms: an onset was found (the default parameters bifurcate near γ = 0.2)
+  CHECK_THAT(sum, !Catch::Contains("\"shear_strain\": null"));
+  // 36 polar directions and 21 profile points, plus the header line
+  const std::string polar = slurp(out / "polar_onset.csv");
+  CHECK(std::count(polar.begin(), polar.end(), '\n') == 37);
+  const std::string prof = slurp(out / "profile.csv");
+  CHECK(std::count(prof.begin(), prof.end(), '\n') == 22);
+  if (::access("/usr/bin/python3", X_OK) == 0) {  // the summary is valid JSON
+    CHECK(std::system(("/usr/bin/python3 -c 'import json,sys; json.load(open(sys.argv[1]))' " +
+                       (out / "summary.json").string())
+                          .c_str()) == 0);
+  }
+}
+
+TEST_CASE("shearband run of a sweep writes one file per case and the minima", "[run][cli]") {
+  TempDir d("sweep");
+  gt::Scene s = tiny_scene("tinysweep");
+  s.band = false;
+  s.polar = false;
+  s.output.series = {"bifurcation_curve"};
+  s.sweep = gt::Sweep{"nu0", {0.25, 0.33}, {{{"k_ns", 0.0}}}};
+  const fs::path scene = write_scene(d.path, s);
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve_0.25.csv", "bifurcation_curve_0.33.csv",
+                                                  "bifurcation_curve_k_ns_0.csv", "summary.json",
+                                                  "sweep_minima.csv"});
+  const std::string minima = slurp(out / "sweep_minima.csv");
+  CHECK_THAT(minima, Catch::StartsWith("nu0,label,inclination_deg,gamma,crossing\n0.25,nu0 = 0.25,"));
+  CHECK(std::count(minima.begin(), minima.end(), '\n') == 4);
+  const std::string sum = slurp(out / "summary.json");
+  CHECK_THAT(sum, Catch::Contains("\"primary_run\": 0") && Catch::Contains("\"label\": \"k_ns = 0\"") &&
+                      Catch::Contains("\"status\": \"not_run\""));
+}
+
+TEST_CASE("shearband run without matplotlib warns, writes CSV and JSON, exits 0", "[run][cli]") {
+  TempDir d("nompl");
+  gt::Scene s = tiny_scene("nompl");
+  s.output.plots = true;
+  s.band = false;
+  s.output.series = {"bifurcation_curve", "polar_onset"};
+  const fs::path scene = write_scene(d.path, s);
+  // A python whose site packages are hidden (-S) cannot import matplotlib; without
+  // /usr/bin/python3 a python that does not exist tests the same path.
+  std::string python = "/nonexistent/python3";
+  if (::access("/usr/bin/python3", X_OK) == 0) {
+    python = (d.path / "python-no-site").string();
+    std::ofstream(python) << "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n";
+    fs::permissions(python, fs::perms::owner_all);
+  }
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string(), "GT_PYTHON=" + python);
+  INFO(r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("warning") && (Catch::Contains("matplotlib") || Catch::Contains("could not be run")));
+  CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve.csv", "polar_onset.csv", "summary.json"});
+  CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"skipped\""));
+  CHECK_FALSE(any_tmp(out));
+}
+
+TEST_CASE("shearband run makes the PNG plots when matplotlib is there", "[run][cli][plots]") {
+  if (!have_matplotlib()) {
+    WARN("no matplotlib for /usr/bin/python3: plot test skipped");
+    return;
+  }
+  TempDir d("plots");
+  gt::Scene s = tiny_scene("plots");
+  s.output.plots = true;
+  const fs::path scene = write_scene(d.path, s);
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string(), "GT_PYTHON=/usr/bin/python3");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* png : {"bifurcation_curves.png", "band_thickness.png", "void_ratio.png", "polar_onset.png",
+                          "polar_band.png", "rotation_profile.png"}) {
+    INFO(png);
+    CHECK(fs::file_size(out / png) > 1000);
+  }
+  CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"ok\"") && Catch::Contains("rotation_profile.png"));
+  CHECK_FALSE(any_tmp(out));
+}
+
+TEST_CASE("shearband run with a bad scene exits non-zero and writes nothing", "[run][cli]") {
+  TempDir d("bad");
+  const auto [text, line] = [] {
+    std::string t(gt::default_scene_text());
+    const auto at = t.find("\nmu = 0.5");
+    REQUIRE(at != std::string::npos);
+    t.replace(at, 9, "\nmu = -0.5");
+    return std::pair{t, 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(at) + 1, '\n'))};
+  }();
+  const fs::path scene = d.path / "bad.toml";
+  std::ofstream(scene) << text;
+  const fs::path out = d.path / "never";
+  Run r = shearband("run " + scene.string() + " --out " + out.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("line " + std::to_string(line)) && Catch::Contains("mu = -0.5") &&
+                        Catch::Contains(">= 0"));
+  CHECK_FALSE(fs::exists(out));
+  r = shearband("run " + (d.path / "missing.toml").string() + " --out " + out.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("cannot read scene file"));
+  CHECK_FALSE(fs::exists(out));
+  std::ofstream(scene) << std::string(gt::default_scene_text()) << "\n[model2]\n";
+  r = shearband("run " + scene.string() + " --out " + out.string());
+  CHECK(r.status == 2);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(listing(d.path) == std::vector<std::string>{"bad.toml"});
+}
+
+TEST_CASE("shearband run --help, --print-default and --check", "[run][cli]") {
+  const Run top = shearband("--help");
+  CHECK(top.status == 0);
+  CHECK_THAT(top.out, Catch::Contains("run") && Catch::Contains("scenes/default.toml") && Catch::Contains("eval") &&
+                          Catch::Contains("path"));
+  const Run h = shearband("run --help");
+  CHECK(h.status == 0);
+  for (const char* s : {"--out", "--no-plots", "--check", "--print-default", "scenes/default.toml", "[model]",
+                        "[analysis]", "[output]", "[sweep]", "f_initial", "summary.json", "band_inclination_deg"})
+    CHECK_THAT(h.out, Catch::Contains(s));
+  const Run p = shearband("run --print-default");
+  CHECK(p.status == 0);
+  CHECK(p.out == slurp(fs::path(GT_SOURCE_DIR) / "scenes" / "default.toml"));
+  TempDir d("check");
+  const Run c = shearband("run " + (fs::path(GT_SOURCE_DIR) / "scenes" / "fig5.toml").string() + " --check --out " +
+                          (d.path / "o").string());
+  CHECK(c.status == 0);
+  CHECK_THAT(c.out, Catch::Contains("valid, 5 cases") && Catch::Contains("k_ns = 0"));
+  CHECK_FALSE(fs::exists(d.path / "o"));
+}
