@@ -19,36 +19,15 @@
 #include "runtime/model.hpp"
 #include "runtime/output.hpp"
 #include "runtime/scene.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-// Runs the shearband binary with `args`; `env` is prepended to the command (NAME=value ...).
-Run shearband(const std::string& args, const std::string& env = "") {
-  static int counter = 0;
-  const auto dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const auto o = dir / ("gt_run_out_" + tag), e = dir / ("gt_run_err_" + tag);
-  const std::string cmd = env + " " + GT_SHEARBAND_EXE + " " + args + " > " + o.string() + " 2> " + e.string();
-  const int rc = std::system(cmd.c_str());
-  Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
-  fs::remove(o);
-  fs::remove(e);
-  return r;
-}
+using gt::test::Run;
+using gt::test::shearband;
+using gt::test::slurp;
 
 struct TempDir {
   fs::path path;

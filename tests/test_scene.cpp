@@ -12,17 +12,13 @@
 #include <string>
 
 #include "runtime/scene.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using gt::test::slurp;
 
 const fs::path kScenes = fs::path(GT_SOURCE_DIR) / "scenes";
 
