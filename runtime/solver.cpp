@@ -304,7 +304,9 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
       }
       const double tol1 = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b.x()) + 0.5 * tol;
       const double xm = 0.5 * (c.x() - b.x());
-      if (std::abs(xm) <= tol1 || fb == 0.0) break;
+      // No early exit on fb == 0: g = 0 is the no-band side (a band needs β² > 0), so the
+      // bracket is narrowed on until its band end is within tol of the crossing.
+      if (std::abs(xm) <= tol1) break;
       if (std::abs(estep) >= tol1 && std::abs(fa) > std::abs(fb)) {
         double p, q;
         const double s = fb / fa;

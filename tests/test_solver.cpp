@@ -66,6 +66,25 @@ TEST_CASE("solver: the refined onset does not depend on the path step", "[solver
   CHECK(std::abs(ca.minimum.gamma - cb.minimum.gamma) < 1e-8);
 }
 
+TEST_CASE("solver: every point of the default scan is refined, whatever the path step", "[solver]") {
+  // The whole 0.25° scan at the default path step and at half of it. A crossing returned
+  // unrefined (a grid point, up to path_dgamma = 2e-4 off) fails this; refined onsets agree to
+  // 2·onset_tol/2 = 1e-8 (see the test above).
+  const Model& m = default_model();
+  AnalysisOptions b;
+  b.path_dgamma = 0.5 * b.path_dgamma;
+  const BifurcationCurve& ca = default_curve();
+  const BifurcationCurve cb = bifurcation_curve(m, b);
+  REQUIRE(ca.points.size() == cb.points.size());
+  int finite = 0;
+  for (size_t i = 0; i < ca.points.size(); ++i) {
+    INFO("inclination " << ca.points[i].inclination_deg << ": " << ca.points[i].gamma << " vs " << cb.points[i].gamma);
+    CHECK(same_or_both_nan(ca.points[i].gamma, cb.points[i].gamma, 1e-8));
+    finite += std::isfinite(ca.points[i].gamma);
+  }
+  CHECK(finite > 100);
+}
+
 TEST_CASE("solver: the onset is the smallest gamma with a band, to the tolerance", "[solver]") {
   const Model& m = default_model();
   const AnalysisOptions o = single(60.0);
