@@ -171,13 +171,16 @@ TEST_CASE("figure scenes: the sweeps and open choices of SHEARBAND.md section 7"
   REQUIRE(f5.sweep);
   CHECK(f5.sweep->parameter == "R");
   CHECK(std::count(f5.sweep->values.begin(), f5.sweep->values.end(), 0.001) == 1);  // 1 mm
-  REQUIRE(f5.sweep->extra.size() == 1);
+  REQUIRE(f5.sweep->extra.size() == 2);
   CHECK(f5.sweep->extra[0] == gt::ParamSet{{"k_ns", 0.0}});
   const auto c5 = gt::scene_cases(f5);
-  REQUIRE(c5.size() == 5);
-  CHECK(c5.back().suffix == "k_ns_0");
-  CHECK(c5.back().params.k_ns == 0.0);
-  CHECK(c5.back().params.R == f5.model.R);
+  REQUIRE(c5.size() == 6);
+  CHECK(c5[4].suffix == "k_ns_0");
+  CHECK(c5[4].params.k_ns == 0.0);
+  CHECK(c5[4].params.k_s == f5.model.k_s);
+  CHECK(c5[4].params.R == f5.model.R);
+  CHECK(c5[5].params.k_s == 0.0);  // zero rolling resistance altogether
+  CHECK(c5[5].params.k_ns == 0.0);
   CHECK(fig("fig4").band);
   CHECK(fig("fig7").output.wants("polar_onset"));
   CHECK(fig("fig8").output.wants("polar_band"));

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Reproduce the figures of Gardiner & Tordesillas (2004), Section 4, and write the comparison
+# with the paper's statements (MODEL.md section 8) to verification/REPRODUCTION.md.
+#
+# Usage: scripts/reproduce.sh [OUTDIR]          (default OUTDIR: out/reproduction)
+#
+#   1. runs every figure scene scenes/fig2.toml ... scenes/fig9.toml with the built binary
+#      build/release/shearband into OUTDIR/figN (summary.json, CSV, PNG);
+#   2. runs /usr/bin/python3 scripts/reproduction_report.py OUTDIR verification/REPRODUCTION.md,
+#      which computes the project's numbers from those files and a verdict per claim.
+#
+# OUTDIR is not committed (out/ is ignored by git); this command regenerates it and the report.
+# Environment: SHEARBAND (the binary, default build/release/shearband), GT_REPORT_PYTHON (the
+# interpreter of the report script, default /usr/bin/python3; standard library only).
+# Exit status: 0 all scenes ran and the report was written; 1 missing binary or interpreter;
+# 3 some scene failed (the report is still written and says which).
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+outdir="${1:-out/reproduction}"
+bin="${SHEARBAND:-build/release/shearband}"
+py="${GT_REPORT_PYTHON:-/usr/bin/python3}"
+report="verification/REPRODUCTION.md"
+
+if [ ! -x "$bin" ]; then
+  echo "reproduce: the binary $bin is not built." >&2
+  echo "reproduce: build it first (README, Quick start):" >&2
+  echo "    ./scripts/setup.sh && cmake --preset release && cmake --build --preset release" >&2
+  exit 1
+fi
+if [ ! -x "$py" ]; then
+  echo "reproduce: $py not found (the report script needs a Python 3 interpreter; set GT_REPORT_PYTHON)" >&2
+  exit 1
+fi
+
+mkdir -p "$outdir"
+failed=()
+for n in 2 3 4 5 6 7 8 9; do
+  scene="scenes/fig$n.toml"
+  echo "reproduce: $bin run $scene --out $outdir/fig$n"
+  rc=0
+  "$bin" run "$scene" --out "$outdir/fig$n" || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    echo "reproduce: $scene failed with exit status $rc" >&2
+    failed+=("fig$n")
+  fi
+done
+
+echo "reproduce: $py scripts/reproduction_report.py $outdir $report"
+"$py" scripts/reproduction_report.py "$outdir" "$report"
+
+if [ "${#failed[@]}" -ne 0 ]; then
+  echo "reproduce: scenes that failed: ${failed[*]} (see $report)" >&2
+  exit 3
+fi
+echo "reproduce: done; outputs in $outdir, report in $report"
