@@ -380,6 +380,6 @@ TEST_CASE("shearband run --help, --print-default and --check", "[run][cli]") {
   const Run c = shearband("run " + (fs::path(GT_SOURCE_DIR) / "scenes" / "fig5.toml").string() + " --check --out " +
                           (d.path / "o").string());
   CHECK(c.status == 0);
-  CHECK_THAT(c.out, Catch::Contains("valid, 5 cases") && Catch::Contains("k_ns = 0"));
+  CHECK_THAT(c.out, Catch::Contains("valid, 6 cases") && Catch::Contains("k_ns = 0") && Catch::Contains("k_ns = 0, k_s = 0"));
   CHECK_FALSE(fs::exists(d.path / "o"));
 }
