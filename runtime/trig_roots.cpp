@@ -9,7 +9,7 @@
 //     trigonometric polynomial of degree <= 2 with no constant term. Any *superset* of the
 //     extrema works as split points (h is monotone on every sub-arc of a monotone arc), so
 //     extra points are harmless and the method errs on the side of adding them.
-//       - degree 1: the extrema are α and α + π, α = atan2(c2, c1).
+//       - degree 1: the extremum points atan2(c2, c1) and atan2(−c2, −c1).
 //       - degree 2: g is factored into two degree-1 trigonometric polynomials by the pencil of
 //         conics: on the unit circle (x, y) = (cos θ, sin θ), g equals the quadratic form
 //         Q_λ(x, y, w) = g(x, y, w) − λ(x² + y² − w²) for every λ. For a root λ of the real
@@ -19,7 +19,8 @@
 //         used (a near double λ means a near double root of g). Each candidate is polished by
 //         Newton on g; a nearly tangent line (near double root of g) is resolved by locating
 //         the extremum of g (Newton on g' = h'') and the quadratic model there.
-//       - if anything fails (non finite numbers, no usable λ), dense sampling of g.
+//       - if that fails (no usable λ, or Newton does not converge from a well separated
+//         candidate), subdivision of the circle with Taylor exclusion bounds.
 //
 //  3. h at the split points; values too small to trust in double (|h| < 2^20 · error bound)
 //     are re-evaluated in double-double, so a near tangency is decided on the exact
@@ -30,9 +31,13 @@
 //     in double-double. An arc ending at a split point with a tiny |h| (two roots very close
 //     to an extremum, e.g. 1e-12 apart) is solved entirely in double-double, starting from
 //     the quadratic model at the extremum. A split point with |h| ≤ 8 eps·Σ|c| and no sign
-//     change next to it is returned as a tangency (double root), once.
+//     change next to it is returned as a tangency (double root), once. Every other root is
+//     bracketed by a strict sign change, so roots alternate the sign of h by construction.
+//     The arc through θ = 0 is solved on [x_last − 2π, x_0] (roots just above 0 keep their
+//     relative precision); a root at exactly 0 (h(0) = 0 exactly) is returned as 0, once.
 //
-// Everything except the rare double-double paths costs about 15 evaluations of sin/cos.
+// Cost: about 10–15 double evaluations (one sincos each) plus a few closed-form steps,
+// 0.25–1.3 µs; the double-double paths (~0.2 µs per evaluation) only near small |h'|.
 #include "runtime/trig_roots.hpp"
 
 #include <algorithm>
@@ -241,13 +246,15 @@ class Solver {
     tau_dd_ = l1 * 0x1p-4;       // |h'(root)| below: polish the root in double-double
   }
 
-  std::vector<double> run() {
+  std::vector<double> run(bool force_subdivision) {
     const bool deg2 = c_[3] != 0.0 || c_[4] != 0.0;
     if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return {};  // constant (h ≡ 0 included)
-    if (deg2) {
+    if (force_subdivision) {
+      splits_subdivide();
+    } else if (deg2) {
       if (!splits_pencil()) {
         pts_.n = 0;
-        splits_dense();
+        splits_subdivide();
       }
     } else {
       add_point(std::atan2(c_[2], c_[1]));    // maximum
@@ -260,29 +267,39 @@ class Solver {
   TrigPoly2 c_;
   double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
   SmallVec<Pt, 32> pts_;
+  bool pencil_ok_ = true;
 
   void add_point(double x) {
     const Ev e = eval(c_, x);
     pts_.push({x, e.h, e.d2});
   }
 
-  // Newton on g = h' from x0; pushes the result (or x0 itself if Newton is not trustworthy).
-  void polish_g(double x0) {
+  // Newton on g = h' from x0; pushes the result (or the last iterate if Newton does not
+  // converge). Returns whether it converged.
+  bool polish_g(double x0) {
     double x = x0;
     for (int it = 0; it < 8; ++it) {
       const Ev e = eval(c_, x);
       const double g = e.d1, g1 = e.d2;
-      if (std::abs(g) <= Eg_) return pts_.push({x, e.h, e.d2});
+      if (std::abs(g) <= Eg_) {
+        pts_.push({x, e.h, e.d2});
+        return true;
+      }
       const double step = -g / g1;
-      if (!(std::abs(step) <= 0.05)) return pts_.push({x, e.h, e.d2});
+      if (!(std::abs(step) <= 0.05)) {
+        pts_.push({x, e.h, e.d2});
+        return false;
+      }
       // Newton's next error ≈ |g''/(2g')| step²; when negligible, take the step and
       // Taylor-update h and h'' instead of evaluating again.
       if (std::abs(e.d3 / (2.0 * g1)) * step * step <= 1e-18) {
-        return pts_.push({x + step, e.h + step * (g + 0.5 * g1 * step), g1 + e.d3 * step});
+        pts_.push({x + step, e.h + step * (g + 0.5 * g1 * step), g1 + e.d3 * step});
+        return true;
       }
       x += step;
     }
     add_point(x);
+    return false;
   }
 
   // A near double root of g near psi0: locate the extremum of g (root of g' = h''), then
@@ -323,8 +340,9 @@ class Solver {
     const double beta = std::acos(std::min(std::abs(kappa), 1.0));
     const double psi0 = kappa >= 0 ? phi : phi + kPi;
     if (beta > 1e-3) {
-      polish_g(psi0 - beta);
-      polish_g(psi0 + beta);
+      // Well separated simple roots of g: Newton must converge, or the factorisation is off.
+      if (!polish_g(psi0 - beta)) pencil_ok_ = false;
+      if (!polish_g(psi0 + beta)) pencil_ok_ = false;
     } else {
       cluster_g(psi0, 1e-2);
     }
@@ -407,8 +425,10 @@ class Solver {
     if (!std::isfinite(C[bi][bj]) || C[bi][bj] == 0) return false;
     const double l1[3] = {C[0][bj], C[1][bj], C[2][bj]};
     const double l2[3] = {C[bi][0], C[bi][1], C[bi][2]};
+    pencil_ok_ = true;
     line_candidates(l1);
     line_candidates(l2);
+    if (!pencil_ok_) return false;
     // g changes sign at least twice: at least two distinct candidates are required.
     int distinct = 0;
     for (int k = 0; k < pts_.n && distinct < 2; ++k) {
@@ -418,31 +438,63 @@ class Solver {
     return distinct >= 2;
   }
 
-  // Fallback: sign changes and near-zero local minima of |g| from dense sampling.
-  void splits_dense() {
-    constexpr int N = 256;
-    double g[N];
-    const double dx = kTwoPiHi / N;
-    for (int k = 0; k < N; ++k) g[k] = eval(c_, k * dx).d1;
-    for (int k = 0; k < N; ++k) {
-      const int kn = (k + 1) % N, kp = (k + N - 1) % N;
-      if (g[k] == 0) add_point(k * dx);
-      if (g[k] * g[kn] < 0) {
-        double lo = k * dx, hi = (k + 1) * dx;
-        const double slo = sgn(g[k]);
-        for (int it = 0; it < 60 && hi - lo > 1e-16; ++it) {
-          const double m = 0.5 * (lo + hi);
-          const double gm = eval(c_, m).d1;
-          if (gm == 0) lo = hi = m;
-          else if (sgn(gm) == slo) lo = m;
-          else hi = m;
+  // Fallback: the sign changes of g by subdivision with Taylor exclusion bounds. On [m − r,
+  // m + r], |g − g(m) − g'(m)(θ − m)| <= M2 r²/2 and |g' − g'(m)| <= M2 r with M2 >= max|g''|:
+  // an interval is dropped when g cannot vanish on it, or when g is monotone there and has no
+  // sign change at its ends; what survives down to r ~ 1e-9 (a near double root of g) becomes a
+  // split point. Complete up to rounding; costs some 100 evaluations.
+  void splits_subdivide() {
+    const double M2 = std::abs(c_[1]) + std::abs(c_[2]) + 8.0 * (std::abs(c_[3]) + std::abs(c_[4]));
+    const double Eg2 = 2.0 * Eg_;  // rounding bound for g' = h''
+    struct Iv {
+      double a, b;
+    };
+    Iv stack[128];
+    int ns = 0;
+    double run_b = -1.0, run_g = 0;  // the current run of unresolved intervals
+    Pt run_last{};
+    constexpr int kStart = 16;
+    for (int k = kStart - 1; k >= 0; --k) stack[ns++] = {kTwoPiHi * k / kStart, kTwoPiHi * (k + 1) / kStart};
+    while (ns > 0) {
+      const Iv iv = stack[--ns];
+      const double m = 0.5 * (iv.a + iv.b), r = 0.5 * (iv.b - iv.a);
+      const Ev e = eval(c_, m);
+      if (std::abs(e.d1) > std::abs(e.d2) * r + 0.5 * M2 * r * r + Eg_) continue;  // g ≠ 0
+      if (std::abs(e.d2) > M2 * r + Eg2) {  // g monotone on the interval
+        const double ga = eval(c_, iv.a).d1, gb = eval(c_, iv.b).d1;
+        if (ga == 0) add_point(iv.a);
+        if (ga * gb < 0) {
+          double lo = iv.a, hi = iv.b;
+          for (int it = 0; it < 200 && hi - lo > 4 * kEps * std::max(1.0, hi); ++it) {
+            const double x = 0.5 * (lo + hi), gx = eval(c_, x).d1;
+            if (gx == 0) lo = hi = x;
+            else if (sgn(gx) == sgn(ga)) lo = x;
+            else hi = x;
+          }
+          polish_g(0.5 * (lo + hi));
         }
-        polish_g(0.5 * (lo + hi));
-      } else if (std::abs(g[k]) <= std::abs(g[kp]) && std::abs(g[k]) <= std::abs(g[kn]) &&
-                 g[k] * g[kp] > 0) {
-        cluster_g(k * dx, dx);
+        continue;
       }
+      if (r < 1e-9 || ns + 2 > 128) {
+        // Unresolved: g and g' both ~0 (a near multiple root of g, h nearly flat). Intervals are
+        // visited left to right; of a run of them (gaps below 1e-7) keep the first and the last
+        // midpoint and those where the sign of g (above its rounding noise) changes.
+        if (!(iv.a - run_b <= 1e-7)) {  // (small gaps: intervals decided at the noise level)
+          if (run_b >= 0) pts_.push(run_last);
+          pts_.push({m, e.h, e.d2});
+          run_g = 0;
+        } else if (e.d1 * run_g < 0 && std::abs(e.d1) > Eg_) {
+          pts_.push({m, e.h, e.d2});
+        }
+        run_last = {m, e.h, e.d2};
+        if (std::abs(e.d1) > Eg_) run_g = e.d1;  // a sign above the rounding noise
+        run_b = iv.b;
+        continue;
+      }
+      stack[ns++] = {m, iv.b};
+      stack[ns++] = {iv.a, m};
     }
+    if (run_b >= 0) pts_.push(run_last);
     if (pts_.n == 0) add_point(0.0);
   }
 
@@ -546,10 +598,10 @@ class Solver {
     }
     std::sort(p, p + m, [](const Pt& a, const Pt& b) { return a.x < b.x; });
     int w = 0;
-    for (int k = 0; k < m; ++k)
-      if (w == 0 || p[k].x - p[w - 1].x > 1e-14) p[w++] = p[k];
+    for (int k = 0; k < m; ++k)  // the same point reached twice (to rounding)
+      if (w == 0 || p[k].x - p[w - 1].x > 4 * kEps * std::max(1.0, p[k].x)) p[w++] = p[k];
     m = w;
-    if (m >= 2 && p[0].x + kTwoPiHi - p[m - 1].x <= 1e-14) --m;
+    if (m >= 2 && p[0].x + kTwoPiHi - p[m - 1].x <= 32 * kEps) --m;
     for (int k = 0; k < m; ++k)
       if (std::abs(p[k].v) < Vdd_) {
         double h1;
@@ -592,14 +644,16 @@ class Solver {
     // have come out as 2π − 1 ulp or a few ulp above 0: return it as 0, once.
     const DD h0 = add(two_sum(c_[0], c_[1]), c_[3]);
     if (h0.hi == 0 && h0.lo == 0) {
-      int zeros = 0;
-      for (double& r : roots)
-        if (r <= 4 * kEps || r >= kTwoPiHi - 8 * kEps) r = 0, ++zeros;
-      if (zeros == 0) roots.push_back(0.0);
+      double* best = nullptr;
+      double dbest = 8 * kEps;
+      for (double& r : roots) {
+        const double d = std::min(r, kTwoPiHi - r);
+        if (d <= dbest) best = &r, dbest = d;
+      }
+      if (best) *best = 0;
+      else roots.push_back(0.0);
     }
     std::sort(roots.begin(), roots.end());
-    roots.erase(std::unique(roots.begin(), roots.end(), [](double a, double b) { return a == 0 && b == 0; }),
-                roots.end());
     return roots;
   }
 };
@@ -625,7 +679,7 @@ double trig_eval(const TrigPoly2& c, double theta) {
   const double v = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
   const double bound = 4.0 * kEps *
                        (std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]));
-  if (std::abs(v) > bound || !std::isfinite(v)) return v;
+  if (std::abs(v) > bound || !std::isfinite(v) || !(std::abs(theta) <= 1e6)) return v;
   double h, h1;  // too close to zero to trust the sign: recompute in double-double
   eval_dd(c, theta, h, h1);
   return h;
@@ -637,7 +691,7 @@ double trig_deriv(const TrigPoly2& c, double theta) {
   const double d = (c[2] * C - c[1] * S) + 2.0 * (c[4] * C2 - c[3] * S2);
   const double bound =
       4.0 * kEps * (std::abs(c[1]) + std::abs(c[2]) + 2.0 * (std::abs(c[3]) + std::abs(c[4])));
-  if (std::abs(d) > bound || !std::isfinite(d)) return d;
+  if (std::abs(d) > bound || !std::isfinite(d) || !(std::abs(theta) <= 1e6)) return d;
   double h, h1;
   eval_dd(c, theta, h, h1);
   return h1;
@@ -646,7 +700,15 @@ double trig_deriv(const TrigPoly2& c, double theta) {
 std::vector<double> trig_roots(const TrigPoly2& c) {
   TrigPoly2 n;
   if (!normalise(c, n)) return {};
-  return Solver(n).run();
+  return Solver(n).run(false);
 }
+
+namespace detail {
+std::vector<double> trig_roots_subdivision(const TrigPoly2& c) {
+  TrigPoly2 n;
+  if (!normalise(c, n)) return {};
+  return Solver(n).run(true);
+}
+}  // namespace detail
 
 }  // namespace gt

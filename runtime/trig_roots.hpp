@@ -9,7 +9,9 @@ namespace gt {
 
 using TrigPoly2 = std::array<double, 5>;
 
-// Value and θ-derivative of h at θ.
+// Value and θ-derivative of h at θ. Evaluated in double; when the result is below its
+// rounding-error bound (4 eps Σ|c_k|, e.g. at the midpoint of a 1e-12 wide region) it is
+// recomputed in double-double (~1e-31 Σ|c_k|), so its sign is that of the exact h.
 double trig_eval(const TrigPoly2& c, double theta);
 double trig_deriv(const TrigPoly2& c, double theta);
 
@@ -19,6 +21,20 @@ double trig_deriv(const TrigPoly2& c, double theta);
 // leading coefficients that vanish (degree drop) and h ≡ 0 or h without roots (empty).
 // Spurious extra roots are harmless to callers (they classify by evaluating criteria
 // between roots); a missed sign change is not, so the routine errs on the side of returning.
+//
+// Roots are those of the polynomial with exactly the given double coefficients: every sign
+// change is bracketed and solved, with h in double-double wherever |h'| is small, so a simple
+// root is accurate to ~4 eps Σ|c|/|h'(root)| (double path) or a couple of ulp, and the two
+// roots of an exactly representable pair 1e-12 apart are both returned to about an ulp. A
+// tangency (|h| <= 8 eps Σ|c| at an extremum, no sign change) is returned once. A root just
+// below 2π is returned as is (2π − tiny); non-finite coefficients give an empty result.
+// Invariant under scaling c by powers of two (bit for bit).
 std::vector<double> trig_roots(const TrigPoly2& c);
+
+namespace detail {
+// The same, with the split points always found by the subdivision fallback instead of the
+// factorisation of h' (for tests of the fallback).
+std::vector<double> trig_roots_subdivision(const TrigPoly2& c);
+}  // namespace detail
 
 }  // namespace gt

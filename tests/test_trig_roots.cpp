@@ -36,11 +36,14 @@ double l1norm(const TrigPoly2& c) {
   return s;
 }
 
+// h and h' in long double (the double angles from the single ones: a few 2^-64 roundings).
 ld h_ld(const TrigPoly2& c, ld t) {
-  return c[0] + c[1] * std::cos(t) + c[2] * std::sin(t) + c[3] * std::cos(2 * t) + c[4] * std::sin(2 * t);
+  const ld C = std::cos(t), S = std::sin(t);
+  return c[0] + c[1] * C + c[2] * S + c[3] * (C - S) * (C + S) + c[4] * (2 * S * C);
 }
 ld dh_ld(const TrigPoly2& c, ld t) {
-  return -c[1] * std::sin(t) + c[2] * std::cos(t) - 2 * c[3] * std::sin(2 * t) + 2 * c[4] * std::cos(2 * t);
+  const ld C = std::cos(t), S = std::sin(t);
+  return -c[1] * S + c[2] * C - 2 * c[3] * (2 * S * C) + 2 * c[4] * (C - S) * (C + S);
 }
 
 // ------------------------------------------------------------------ __float128 reference
@@ -222,7 +225,7 @@ std::array<ld, 4> random_separated_roots(std::mt19937_64& rng, ld min_sep) {
 
 }  // namespace
 
-TEST_CASE("trig_eval and trig_deriv", "[trig_roots]") {
+TEST_CASE("trig_roots: trig_eval and trig_deriv", "[trig_roots]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int k = 0; k < 1000; ++k) {
@@ -247,7 +250,7 @@ TEST_CASE("trig_eval and trig_deriv", "[trig_roots]") {
   }
 }
 
-TEST_CASE("prescribed-root expansion matches the product of sines", "[trig_roots]") {
+TEST_CASE("trig_roots: prescribed-root expansion matches the product of sines", "[trig_roots]") {
   const std::array<std::array<ld, 4>, 3> sets{{{0.1L, 1.3L, 2.9L, 5.0L}, {1.0L, 1.0L, 3.0L, 6.0L}, {0.0L, 2.0L, 4.0L, 6.2L}}};
   for (const auto& r : sets) {
     const auto e = expand_ld(r);
@@ -261,7 +264,7 @@ TEST_CASE("prescribed-root expansion matches the product of sines", "[trig_roots
   }
 }
 
-TEST_CASE("random well-separated roots", "[trig_roots]") {
+TEST_CASE("trig_roots: random well-separated roots", "[trig_roots]") {
   std::mt19937_64 rng(20240601);
   int reference_checks = 0;
   for (int k = 0; k < 3000; ++k) {
@@ -295,7 +298,7 @@ TEST_CASE("random well-separated roots", "[trig_roots]") {
   CHECK(reference_checks == 600);
 }
 
-TEST_CASE("two roots 1e-12 apart", "[trig_roots]") {
+TEST_CASE("trig_roots: two roots 1e-12 apart", "[trig_roots]") {
   // A pair 1e-12 apart is not representable by rounding Π sin((θ − r_i)/2): h at the extremum
   // between the two roots is ~h''·(5e-13)²/2 ~ 1e-25, far below the (eps/2)·L1 ~ 1e-16 change of
   // h caused by rounding the coefficients, which turns the pair into a tangency-like pair ~1e-8
@@ -366,7 +369,7 @@ TEST_CASE("two roots 1e-12 apart", "[trig_roots]") {
   }
 }
 
-TEST_CASE("exact double root (tangency)", "[trig_roots]") {
+TEST_CASE("trig_roots: exact double root (tangency)", "[trig_roots]") {
   SECTION("rounded coefficients of sin²((θ − r1)/2) sin((θ − r3)/2) sin((θ − r4)/2)") {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -403,20 +406,21 @@ TEST_CASE("exact double root (tangency)", "[trig_roots]") {
     got = gt::trig_roots({1.5, -2.0, 0.0, 0.5, 0.0});
     REQUIRE(got.size() == 1);
     CHECK(got[0] == 0.0);
-    // (1 + cos θ)(1 − sin θ)·(−1): double root at π, simple roots... 1 − sin θ has a double root
-    // at π/2: −(1 + cos θ − sin θ − ½ sin 2θ) touches zero at π/2 and at π.
+    // −(1 + cos θ)(1 − sin θ) = −(1 + cos θ − sin θ − ½ sin 2θ) <= 0 touches zero at π/2 and at
+    // π (two double roots, no sign change). π/2 and π are not doubles: h at the nearest doubles
+    // is ~1e-32, so each tangency comes out once, or as a pair within an ulp or two.
     got = gt::trig_roots({-1.0, -1.0, 1.0, 0.0, 0.5});
     REQUIRE(sorted_in_range(got));
     CHECK(no_missed_sign_change({-1.0, -1.0, 1.0, 0.0, 0.5}, got));
-    // Each double root within ~sqrt(eps) of where it is (the double nearest to π/2 and π are not
-    // the exact roots, so h there is ~1e-32 and either sign may come out).
+    CHECK(got.size() >= 2);
+    CHECK(got.size() <= 4);
     CHECK(nearest(got, std::numbers::pi_v<ld> / 2) <= 1e-15L);
     CHECK(nearest(got, std::numbers::pi_v<ld>) <= 1e-15L);
     for (double g : got) CHECK(std::min(cdist(g, std::numbers::pi_v<ld> / 2), cdist(g, std::numbers::pi_v<ld>)) <= 1e-15L);
   }
 }
 
-TEST_CASE("double root pushed up (no roots) or down (two close roots)", "[trig_roots]") {
+TEST_CASE("trig_roots: double root pushed up (no roots) or down (two close roots)", "[trig_roots]") {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   for (int k = 0; k < 60; ++k) {
@@ -465,7 +469,7 @@ TEST_CASE("double root pushed up (no roots) or down (two close roots)", "[trig_r
   }
 }
 
-TEST_CASE("roots at 0 and near 2π", "[trig_roots]") {
+TEST_CASE("trig_roots: roots at 0 and near 2π", "[trig_roots]") {
   SECTION("exact root at 0 is returned once, as 0") {
     // sin θ (cos θ − ½) = ½ sin 2θ − ½ sin θ: roots 0, π/3, π, 5π/3.
     std::vector<double> got = gt::trig_roots({0.0, 0.0, -0.5, 0.0, 0.5});
@@ -516,7 +520,7 @@ TEST_CASE("roots at 0 and near 2π", "[trig_roots]") {
   }
 }
 
-TEST_CASE("degree drop", "[trig_roots]") {
+TEST_CASE("trig_roots: degree drop", "[trig_roots]") {
   SECTION("first harmonic only: 0 or 2 roots, closed form") {
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -596,7 +600,7 @@ TEST_CASE("degree drop", "[trig_roots]") {
   }
 }
 
-TEST_CASE("h identically zero and h without roots", "[trig_roots]") {
+TEST_CASE("trig_roots: h identically zero and h without roots", "[trig_roots]") {
   CHECK(gt::trig_roots({0.0, 0.0, 0.0, 0.0, 0.0}).empty());
   CHECK(gt::trig_roots({-0.0, 0.0, -0.0, 0.0, -0.0}).empty());
   std::mt19937_64 rng(4);
@@ -612,7 +616,7 @@ TEST_CASE("h identically zero and h without roots", "[trig_roots]") {
   CHECK(gt::trig_roots({2.0 + 1e-12, -2.0, 1.0, 0.0, -0.5}).empty());
 }
 
-TEST_CASE("scale invariance", "[trig_roots]") {
+TEST_CASE("trig_roots: scale invariance", "[trig_roots]") {
   std::mt19937_64 rng(6);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   SECTION("powers of two: bit-identical") {
@@ -650,7 +654,7 @@ TEST_CASE("scale invariance", "[trig_roots]") {
   }
 }
 
-TEST_CASE("random coefficients against dense sampling and bisection in long double", "[trig_roots]") {
+TEST_CASE("trig_roots: random coefficients against dense sampling and bisection in long double", "[trig_roots]") {
   std::mt19937_64 rng(2718);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   constexpr int N = 4096;
@@ -680,7 +684,7 @@ TEST_CASE("random coefficients against dense sampling and bisection in long doub
   }
 }
 
-TEST_CASE("clusters and degenerate families: no missed sign change", "[trig_roots]") {
+TEST_CASE("trig_roots: clusters and degenerate families: no missed sign change", "[trig_roots]") {
   std::mt19937_64 rng(31415);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   auto pm = [&] { return 2 * U(rng) - 1; };
@@ -715,5 +719,30 @@ TEST_CASE("clusters and degenerate families: no missed sign change", "[trig_root
     TrigPoly2 c = from_roots({b, b, b, b});
     c[0] += pm() * std::pow(10.0, -20.0 * U(rng));
     check(c);
+  }
+}
+
+TEST_CASE("trig_roots: subdivision fallback (used if the factorisation of h' fails)", "[trig_roots]") {
+  // The fallback is not reached by any of the inputs above; exercise it directly.
+  std::mt19937_64 rng(1618);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto pm = [&] { return 2 * U(rng) - 1; };
+  for (int k = 0; k < 300; ++k) {  // well separated roots: same roots as the main path
+    const auto r = random_separated_roots(rng, 0.05L);
+    const TrigPoly2 c = from_roots(r);
+    const std::vector<double> got = gt::detail::trig_roots_subdivision(c);
+    REQUIRE(got.size() == 4);
+    for (int i = 0; i < 4; ++i)  // as in "random well-separated roots"
+      CHECK(std::abs(got[i] - r[i]) <= 8 * kEps * l1norm(c) / std::abs(dh_at_root(r, i)) + 2e-15L);
+  }
+  for (int k = 0; k < 300; ++k) {  // degenerate families: no missed sign change
+    const ld b = U(rng) * kTwoPiL;
+    TrigPoly2 c = k % 3 == 0 ? from_roots({b, b, b, b})
+                 : k % 3 == 1 ? from_roots({b, b + pm() * std::pow(10.0, -12.0 * U(rng)), b + 1.0L, b + 3.0L})
+                              : TrigPoly2{pm(), pm(), pm(), pm(), pm()};
+    if (k % 3 == 0) c[0] += pm() * std::pow(10.0, -20.0 * U(rng));
+    const std::vector<double> got = gt::detail::trig_roots_subdivision(c);
+    REQUIRE(sorted_in_range(got));
+    CHECK(no_missed_sign_change(c, got, 128));
   }
 }
