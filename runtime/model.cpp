@@ -138,13 +138,17 @@ Contact Model::contact(const State& q, double theta) const {
 
 Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced) const {
   Evaluation ev;
+  static const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(q[i]))
+      throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
   // (3.25) void ratio, (3.23) coordination number, and the prefactor of (3.17)–(3.18):
   // 1/(πR(1+ν)) · N/(2π).
   const double nu = p_.nu0 + (1.0 + p_.nu0) * (q[0] + q[3]);
   if (!(nu >= nu_min() && nu <= nu_max()))
-    throw std::domain_error("state void ratio nu = " + std::to_string(nu) +
-                            " (3.25) is outside [" + std::to_string(nu_min()) + ", " +
-                            std::to_string(nu_max()) + "], the range of (3.23) where 0 <= N <= 6");
+    throw std::domain_error("state void ratio nu = " + format_double(nu) + " (3.25) is outside [" +
+                            format_double(nu_min()) + ", " + format_double(nu_max()) +
+                            "], the range of (3.23) where 0 <= N <= 6");
   ev.nu = nu;
   const double N = coordination_number(nu);
   const double P = N / (2.0 * pi * pi * p_.R * (1.0 + nu));

@@ -10,15 +10,15 @@ namespace gt {
 
 using std::numbers::pi;
 
-namespace {
-const double kSqrt3 = std::sqrt(3.0);
-
-// Shortest text that reads back as the same double.
-std::string fmt(double v) {
+std::string format_double(double v) {
   char b[40];
   const auto r = std::to_chars(b, b + sizeof b, v);
   return std::string(b, r.ptr);
 }
+
+namespace {
+const double kSqrt3 = std::sqrt(3.0);
+const auto fmt = format_double;
 
 [[noreturn]] void out_of_range(const std::string& name, double v, const std::string& range,
                                const std::string& what) {

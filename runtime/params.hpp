@@ -9,6 +9,9 @@
 
 namespace gt {
 
+// Shortest text that reads back as the same double (std::to_chars); used in every message.
+std::string format_double(double v);
+
 // Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
 double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
 double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.4417 (N = 0)

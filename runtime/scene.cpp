@@ -255,11 +255,6 @@ std::string suffix_of(const ParamSet& set) {
 
 }  // namespace
 
-std::string format_double(double v) {
-  char b[40];
-  const auto r = std::to_chars(b, b + sizeof b, v);
-  return std::string(b, r.ptr);
-}
 
 const char* spin_name(Spin s) { return s == Spin::continuum ? "continuum" : "cosserat"; }
 const char* thickness_name(Thickness t) {

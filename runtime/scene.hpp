@@ -108,8 +108,6 @@ Scene default_scene();
 // A complete scene file that parse_scene reads back to the same scene (round trip).
 std::string to_toml(const Scene& scene);
 
-// Shortest text that reads back as the same double (std::to_chars).
-std::string format_double(double v);
 
 // Names of the analysis options as scenes and summaries spell them.
 const char* spin_name(Spin s);

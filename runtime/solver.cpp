@@ -50,11 +50,7 @@ using std::numbers::pi;
 constexpr double kDeg = pi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
+const auto fmt = format_double;
 
 void check_options(const AnalysisOptions& o) {
   auto need = [](bool ok, const std::string& what) {

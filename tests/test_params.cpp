@@ -64,4 +64,5 @@ TEST_CASE("a state whose void ratio leaves the range of (3.23) is refused", "[pa
   // ν = ν0 + (1+ν0)(ε11+ε22) = 0.25 + 1.25·0.2 = 0.5 > 0.4417
   CHECK_THROWS_AS(model.evaluate({0.1, 0, 0, 0.1, 0, 0}), std::domain_error);
   CHECK_THROWS_WITH(model.evaluate({0.1, 0, 0, 0.1, 0, 0}), Catch::Contains("void ratio nu = 0.5"));
+  CHECK_THROWS_WITH(model.evaluate({0, 0, 0, 0, NAN, 0}), Catch::Contains("state k1 = nan is not finite"));
 }
