@@ -360,7 +360,8 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
   else if (changes(lo.s.detA, hi.s.detA))
     o.crossing = "detA";
   else
-    o.crossing = changes(lo.s.Fyy, hi.s.Fyy) ? "Fyy" : "detM0";
+    // no scalar changed sign: the band appeared through the roots of det M(β) (coupled tangent)
+    o.crossing = changes(lo.s.Fyy, hi.s.Fyy) ? "Fyy" : "polynomial";
   return o;
 }
 
@@ -556,7 +557,7 @@ BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
   const double th_deg = at_minimum ? curve.minimum.inclination_deg : *opt.band_inclination_deg;
   if (!std::isfinite(th_deg))
     throw std::runtime_error("band evolution: the bifurcation curve has no minimum (no onset up to gamma = " +
-                             fmt(opt.path_gamma_max) + ")");
+                             fmt(curve.path_gamma_end) + ", path end: " + curve.path_end + ")");
   ev.inclination_deg = th_deg;
   const double theta = th_deg * kDeg;
 

@@ -40,7 +40,8 @@ struct CurvePoint {
   double inclination_deg;
   double gamma;          // onset shear strain γ = ε11 − ε22; NaN if none up to path_gamma_max
   std::string crossing;  // "detM0" (β → 0), "detA" (β → ∞), "none"; "Fyy" if F'_yy changed
-                         // sign with det A of one sign (β² jumps from −∞ to +∞ through F'_yy)
+                         // sign with det A of one sign (β² jumps from −∞ to +∞ through F'_yy);
+                         // "polynomial" for a coupled tangent (D, E ≠ 0) where none of them did
 };
 
 struct BifurcationCurve {
