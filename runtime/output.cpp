@@ -509,6 +509,12 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   };
   const std::vector<SceneCase> cases = scene_cases(sc);
   std::filesystem::create_directories(out_dir);
+  // A summary left by an earlier run into this directory would describe other data if this run
+  // is interrupted: it goes first (this run's summary is written when its CSV files are).
+  std::filesystem::remove(out_dir / "summary.json");
+  // Unwritable output is found before any work is done.
+  write_file_atomic(out_dir / ".write_probe", "");
+  std::filesystem::remove(out_dir / ".write_probe");
   auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out_dir / name, text);
     if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);

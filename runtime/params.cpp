@@ -45,30 +45,26 @@ ContactParams ModelParams::contact() const {
 }
 
 void ModelParams::validate() const {
-  auto finite = [](const std::string& n, double v) {
-    if (!std::isfinite(v)) out_of_range(n, v, "finite", n);
+  // Each check: the value, its allowed range and what it is; NaN fails every comparison and
+  // ±inf is excluded explicitly, so non-finite values get the same message with the range.
+  auto check = [](const char* name, double v, bool ok, const std::string& range, const char* what) {
+    if (!(ok && std::isfinite(v))) out_of_range(name, v, "finite and " + range, what);
   };
-  for (auto [n, v] : {std::pair<const char*, double>{"R", R}, {"k_n", k_n}, {"k_t", k_t},
-                      {"k_s", k_s}, {"k_ns", k_ns}, {"mu", mu}, {"g", g}, {"nu0", nu0},
-                      {"chi", chi}, {"f_c", f_c}})
-    finite(n, v);
-  if (!(R > 0)) out_of_range("R", R, "> 0", "the particle radius [m]");
-  if (!(k_n > 0)) out_of_range("k_n", k_n, "> 0", "the normal contact stiffness [N/m]");
-  if (!(k_t > 0)) out_of_range("k_t", k_t, "> 0", "the tangential contact stiffness [N/m]");
-  if (!(k_s >= 0)) out_of_range("k_s", k_s, ">= 0", "the rolling stiffness of sliding contacts [N m/rad]");
-  if (!(k_ns >= 0)) out_of_range("k_ns", k_ns, ">= 0", "the rolling stiffness of non-sliding contacts [N m/rad]");
-  if (!(mu >= 0)) out_of_range("mu", mu, ">= 0", "the friction coefficient");
-  if (!(g >= 0)) out_of_range("g", g, ">= 0", "the initial confinement (relative overlap)");
-  if (!(chi >= 0 && chi < 1)) out_of_range("chi", chi, "in [0, 1)", "the degree of contact anisotropy");
-  if (!(nu0 >= nu_min() && nu0 <= nu_max()))
-    out_of_range("nu0", nu0, "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
-                 "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))");
-  if (f_initial) {
-    finite("f_initial", *f_initial);
-    if (!(*f_initial <= 0))
-      out_of_range("f_initial", *f_initial, "<= 0", "the initial normal contact force (compression negative) [N]");
-  }
-  if (!(f_c >= 0)) out_of_range("f_c", f_c, ">= 0", "the tensile strength of a contact [N]");
+  check("R", R, R > 0, "> 0", "the particle radius [m]");
+  check("k_n", k_n, k_n > 0, "> 0", "the normal contact stiffness [N/m]");
+  check("k_t", k_t, k_t > 0, "> 0", "the tangential contact stiffness [N/m]");
+  check("k_s", k_s, k_s >= 0, ">= 0", "the rolling stiffness of sliding contacts [N m/rad]");
+  check("k_ns", k_ns, k_ns >= 0, ">= 0", "the rolling stiffness of non-sliding contacts [N m/rad]");
+  check("mu", mu, mu >= 0, ">= 0", "the friction coefficient");
+  check("g", g, g >= 0, ">= 0", "the initial confinement (relative overlap)");
+  check("chi", chi, chi >= 0 && chi < 1, "in [0, 1)", "the degree of contact anisotropy");
+  check("nu0", nu0, nu0 >= nu_min() && nu0 <= nu_max(), "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
+        "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))");
+  const double f0 = f_initial_resolved();
+  check("f_initial", f0, f0 <= 0, "<= 0",
+        f_initial ? "the initial normal contact force (compression negative) [N]"
+                  : "the initial normal contact force -g k_n R/(2 pi) of (3.2) [N]");
+  check("f_c", f_c, f_c >= 0, ">= 0", "the tensile strength of a contact [N]");
 }
 
 const std::vector<std::string>& ModelParams::names() {

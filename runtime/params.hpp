@@ -14,7 +14,7 @@ std::string format_double(double v);
 
 // Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
 double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
-double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.4417 (N = 0)
+double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.44225 (N = 0; MODEL.md §3 prints ≈ 0.4417)
 
 // N(ν), Hinrichsen et al. (3.23), and dN/dν.
 double coordination_number(double nu);

@@ -397,13 +397,14 @@ Scene parse_scene(std::string_view text, const std::string& source) {
     const double from = a.scan_from_deg;
     a.scan_to_deg = P.number_in(t, S, "scan_to_deg", "in (scan_from_deg = " + format_double(from) + ", 90]",
                                 [&](double v) { return v > from && v <= 90; });
-    a.scan_step_deg = P.number_in(t, S, "scan_step_deg", "in (0, 90]", [](double v) { return v > 0 && v <= 90; });
-    a.path_dgamma = P.number_in(t, S, "path_dgamma", "in (0, 0.1]", [](double v) { return v > 0 && v <= 0.1; });
+    // Lower bounds keep a run finite: at most 9e4 inclinations, 1e5 path states, 1e5 band steps.
+    a.scan_step_deg = P.number_in(t, S, "scan_step_deg", "in [0.001, 90]", [](double v) { return v >= 0.001 && v <= 90; });
+    a.path_dgamma = P.number_in(t, S, "path_dgamma", "in [1e-05, 0.1]", [](double v) { return v >= 1e-5 && v <= 0.1; });
     const double dg = a.path_dgamma;
     a.path_gamma_max = P.number_in(t, S, "path_gamma_max", "in (path_dgamma = " + format_double(dg) + ", 1]",
                                    [&](double v) { return v > dg && v <= 1; });
-    a.onset_tol = P.number_in(t, S, "onset_tol", "in (0, path_dgamma = " + format_double(dg) + ")",
-                              [&](double v) { return v > 0 && v < dg; });
+    a.onset_tol = P.number_in(t, S, "onset_tol", "in [1e-14, path_dgamma = " + format_double(dg) + ")",
+                              [&](double v) { return v >= 1e-14 && v < dg; });
     a.inclination_tol_deg =
         P.number_in(t, S, "inclination_tol_deg", "in (0, 10]", [](double v) { return v > 0 && v <= 10; });
     if (t.get("band_inclination_deg"))
@@ -415,10 +416,10 @@ Scene parse_scene(std::string_view text, const std::string& source) {
     a.band_gamma_stop =
         P.number_in(t, S, "band_gamma_stop", "in (0, 1]", [](double v) { return v > 0 && v <= 1; });
     const double stop = a.band_gamma_stop;
-    a.band_dgamma = P.number_in(t, S, "band_dgamma", "in (0, band_gamma_stop = " + format_double(stop) + ")",
-                                [&](double v) { return v > 0 && v < stop; });
+    a.band_dgamma = P.number_in(t, S, "band_dgamma", "in [1e-05, band_gamma_stop = " + format_double(stop) + ")",
+                                [&](double v) { return v >= 1e-5 && v < stop; });
     a.profile_points = static_cast<int>(
-        P.integer_in(t, S, "profile_points", "an integer in [3, 100001]", [](int64_t v) { return v >= 3 && v <= 100001; }));
+        P.integer_in(t, S, "profile_points", "an integer in [3, 20001]", [](int64_t v) { return v >= 3 && v <= 20001; }));
     a.profile_extent_diameters = P.number_in(t, S, "profile_extent_diameters", "in (0, 10000]",
                                              [](double v) { return v > 0 && v <= 10000; });
     sc.polar = P.boolean(t, S, "polar");

@@ -61,7 +61,11 @@ void check_options(const AnalysisOptions& o) {
        "scan_from_deg <= scan_to_deg required");
   need(o.path_dgamma > 0 && std::isfinite(o.path_dgamma), "path_dgamma must be > 0");
   need(o.path_gamma_max > 0 && std::isfinite(o.path_gamma_max), "path_gamma_max must be > 0");
-  need(o.onset_tol > 0, "onset_tol must be > 0");
+  need(o.onset_tol >= 1e-14, "onset_tol must be >= 1e-14 (below it the crossing is roundoff)");
+  // bounded work: a run must end
+  need((o.scan_to_deg - o.scan_from_deg) / o.scan_step_deg <= 1e6, "scan: at most 1e6 inclinations");
+  need(o.path_gamma_max / o.path_dgamma <= 1e6, "path_gamma_max / path_dgamma must be <= 1e6");
+  need(std::abs(o.band_gamma_stop) / o.band_dgamma <= 1e6, "band_gamma_stop / band_dgamma must be <= 1e6");
   need(o.inclination_tol_deg > 0, "inclination_tol_deg must be > 0");
   need(o.band_dgamma > 0 && std::isfinite(o.band_dgamma), "band_dgamma must be > 0");
   need(std::isfinite(o.band_gamma_stop), "band_gamma_stop must be finite");

@@ -313,6 +313,26 @@ TEST_CASE("shearband run without matplotlib warns, writes CSV and JSON, exits 0"
   CHECK_FALSE(any_tmp(out));
 }
 
+TEST_CASE("shearband run exits 4 when the plot script fails, with CSV and JSON written", "[run][cli]") {
+  TempDir d("badplot");
+  gt::Scene s = tiny_scene("badplot");
+  s.output.plots = true;
+  s.band = false;
+  s.output.series = {"bifurcation_curve"};
+  const fs::path scene = write_scene(d.path, s);
+  // The "python" is /bin/sh and the "plot script" a shell script that fails.
+  const fs::path script = d.path / "fail.sh";
+  std::ofstream(script) << "exit 1\n";
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string(),
+                          "GT_PYTHON=/bin/sh GT_PLOT_SCRIPT=" + script.string());
+  INFO(r.err);
+  CHECK(r.status == 4);
+  CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"failed\""));
+  CHECK(fs::exists(out / "bifurcation_curve.csv"));
+  CHECK_FALSE(any_tmp(out));
+}
+
 TEST_CASE("shearband run makes the PNG plots when matplotlib is there", "[run][cli][plots]") {
   if (!have_matplotlib()) {
     WARN("no matplotlib for /usr/bin/python3: plot test skipped");

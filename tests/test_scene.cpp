@@ -283,7 +283,7 @@ TEST_CASE("scene errors name the key, the value, the allowed range and the line"
     auto [t, line] = with_line("profile_points", "profile_points = 401.5");
     const std::string e = error_of(t);
     CHECK_THAT(e, Catch::Contains("line " + std::to_string(line)) && Catch::Contains("profile_points = 401.5") &&
-                      Catch::Contains("an integer") && Catch::Contains("[3, 100001]"));
+                      Catch::Contains("an integer") && Catch::Contains("[3, 20001]"));
   }
   SECTION("wrong type: a number for a boolean") {
     auto [t, line] = with_line("band", "band = 1");
@@ -320,7 +320,7 @@ TEST_CASE("scene errors name the key, the value, the allowed range and the line"
     auto [t, line] = with_line("scan_step_deg", "scan_step_deg = -0.5");
     CHECK_THAT(error_of(t), Catch::Contains("line " + std::to_string(line)) &&
                                 Catch::Contains("[analysis] scan_step_deg = -0.5") &&
-                                Catch::Contains("out of range: allowed in (0, 90]"));
+                                Catch::Contains("out of range: allowed in [0.001, 90]"));
     auto [t2, line2] = with_line("spin", "spin = \"vortex\"");
     CHECK_THAT(error_of(t2), Catch::Contains("line " + std::to_string(line2)) && Catch::Contains("\"vortex\"") &&
                                  Catch::Contains("\"continuum\", \"cosserat\""));
@@ -363,6 +363,12 @@ TEST_CASE("scene errors name the key, the value, the allowed range and the line"
                Catch::Contains("unknown key 'k_x'") && Catch::Contains("k_ns"));
     CHECK_THAT(error_of(base + "[sweep]\nparameter = \"nu0\"\nvalues = []\n"),
                Catch::Contains("values = []") && Catch::Contains("non-empty"));
+  }
+  {
+    // values that would make a run endless are outside the ranges (review finding)
+    const auto [t2, line2] = with_line("path_dgamma", "path_dgamma = 1e-12");
+    CHECK_THAT(error_of(t2), Catch::Contains("line " + std::to_string(line2)) &&
+                                 Catch::Contains("path_dgamma = 1e-12") && Catch::Contains("[1e-05, 0.1]"));
   }
 }
 

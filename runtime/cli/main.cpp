@@ -4,6 +4,7 @@
 //   shearband run   [SCENE] [--out DIR] (runtime/cli/run.cpp)
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
   double gamma_max = 0.02;
   int steps = 20;
   path->add_option("--set", path_sets, "name=value, repeatable (see below)");
-  path->add_option("--gamma-max", gamma_max, "last shear strain gamma = e11 - e22")->capture_default_str()->check(CLI::PositiveNumber);
+  path->add_option("--gamma-max", gamma_max, "last shear strain gamma = e11 - e22, in (0, 1]")->capture_default_str()->check(CLI::Range(1e-300, 1.0));
   path->add_option("--steps", steps, "number of steps")->capture_default_str()->check(CLI::Range(1, 100000));
   path->footer(kParamHelp);
 
@@ -119,6 +120,15 @@ int main(int argc, char** argv) {
       const auto k = parse_list("--curvature", curvature, 2);
       const gt::Model model(p);
       const gt::Evaluation ev = model.evaluate({e[0], e[1], e[2], e[3], k[0], k[1]});
+      // JSON has no NaN or infinity: an overflowing state is an error, not a malformed file.
+      bool finite = true;
+      for (int i = 0; i < 6; ++i) {
+        finite &= std::isfinite(ev.s[i]);
+        for (int j = 0; j < 6; ++j) finite &= std::isfinite(ev.J[i][j]);
+      }
+      if (!finite)
+        throw std::runtime_error("the response at this state is not finite in double precision "
+                                 "(stress, couple stress or tangent overflow); reduce the strain, curvature or parameters");
       std::string o = "{\n  \"stress\": [[" + num(ev.s[0]) + ", " + num(ev.s[1]) + "], [" + num(ev.s[2]) +
                       ", " + num(ev.s[3]) + "]],\n  \"couple_stress\": [" + num(ev.s[4]) + ", " + num(ev.s[5]) +
                       "],\n  \"tangent\": [";
@@ -138,6 +148,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*path) {
+      if (!(gamma_max > 0 && gamma_max <= 1))  // (NaN passes CLI11's range check)
+        throw std::invalid_argument("--gamma-max = " + gt::format_double(gamma_max) + " must be in (0, 1]");
       const gt::ModelParams p = parse_params(path_sets);
       const gt::Model model(p);
       const gt::BiaxialPath bp(model);

@@ -47,7 +47,8 @@ const char* kRunFooter =
     "  *.png                           by scripts/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
     "                                  without matplotlib: a warning, CSV/JSON still written, exit 0\n"
     "<case> is the sweep value (e.g. 0.18) or the extra case (e.g. k_ns_0).\n"
-    "Exit status: 0 done, 2 bad scene or unwritable output, 3 the analysis of some case failed.\n";
+    "Exit status: 0 done (also when plots were skipped for want of matplotlib), 2 bad scene or\n"
+    "unwritable output, 3 the analysis of some case failed, 4 the plot script failed.\n";
 
 class ProgressLine {
  public:
@@ -122,6 +123,10 @@ int run_command(const RunArgs& args) {
   }
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scene.output.name
                                                      : std::filesystem::path(args.out);
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
+    std::cerr << "shearband run: error: --out " << out.string() << " exists and is not a directory\n";
+    return 2;
+  }
   if (args.check) {
     std::cout << "scene " << scene.output.name << " (" << scene.source << "): valid, " << cases.size()
               << (cases.size() == 1 ? " case" : " cases") << ", output directory " << out.string() << "\n";
@@ -149,6 +154,10 @@ int run_command(const RunArgs& args) {
   if (!r.errors.empty()) {
     std::cerr << "shearband run: " << r.errors.size() << " case(s) failed; see summary.json \"errors\"\n";
     return 3;
+  }
+  if (r.plots_status == "failed") {
+    std::cerr << "shearband run: the plot script failed (CSV and summary.json are written)\n";
+    return 4;
   }
   return 0;
 }
