@@ -316,6 +316,17 @@ std::string profile_csv(const BandEvolution& b, double R) {
   return o.text();
 }
 
+// ω(y) at every record of the band evolution, long format (one row per step and grid point).
+std::string profile_history_csv(const BandEvolution& b, double R) {
+  Csv o("step,gamma,y,y_diameters,omega");
+  for (size_t s = 0; s < b.steps.size(); ++s)
+    for (size_t i = 0; i < b.y.size() && i < b.steps[s].omega.size(); ++i) {
+      o << static_cast<double>(s) << b.steps[s].gamma << b.y[i] << b.y[i] / (2 * R) << b.steps[s].omega[i];
+      o.end_row();
+    }
+  return o.text();
+}
+
 std::string polar_csv(const PolarData& d) {
   Csv o("theta_deg,fn_scaled,ft_scaled,mode,f_n,f_t,M");
   for (const auto& s : d.samples) {
@@ -637,6 +648,11 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           const std::string f = with_suffix("profile", cs.suffix, ".csv");
           write(f, profile_csv(be, cs.params.R));
           files.add("profile", J::str(f));
+        }
+        if (out.wants("profile_history")) {
+          const std::string f = with_suffix("profile_history", cs.suffix, ".csv");
+          write(f, profile_history_csv(be, cs.params.R));
+          files.add("profile_history", J::str(f));
         }
         if (sc.polar && ic < be.q.size()) {
           State qc = be.q[ic];

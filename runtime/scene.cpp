@@ -454,7 +454,8 @@ Scene parse_scene(std::string_view text, const std::string& source) {
         if (std::find(kSeriesNames.begin(), kSeriesNames.end(), s) == kSeriesNames.end())
           P.out_of_range(e, S, key, "one of " + list_of(kSeriesNames, true));
         if (!seen.insert(s).second) P.out_of_range(e, S, key, "each series once (\"" + s + "\" repeats)");
-        const bool needs_band = s == "band_evolution" || s == "profile" || s == "polar_band";
+        const bool needs_band =
+            s == "band_evolution" || s == "profile" || s == "profile_history" || s == "polar_band";
         const bool needs_polar = s == "polar_onset" || s == "polar_band";
         if (needs_band && !sc.band)
           P.out_of_range(e, S, key, "only with [analysis] band = true (it is false)");

@@ -45,11 +45,13 @@ struct SceneError : std::invalid_argument {
 //   homogeneous_path   homogeneous_path[_<case>].csv: the biaxial path from γ = 0 to onset
 //   band_evolution     band_evolution[_<case>].csv (needs band = true)
 //   profile            profile[_<case>].csv: the final profile across the band (band = true)
+//   profile_history    profile_history[_<case>].csv: ω(y) at every band step (band = true)
 //   polar_onset        polar_onset[_<case>].csv (needs polar = true)
 //   polar_band         polar_band[_<case>].csv, band centre at the end (band and polar = true)
 inline const std::vector<std::string> kSeriesNames = {"bifurcation_curve", "homogeneous_path",
                                                       "band_evolution",    "profile",
-                                                      "polar_onset",       "polar_band"};
+                                                      "profile_history",   "polar_onset",
+                                                      "polar_band"};
 
 struct FInitialSpec {
   enum class Kind { printed, g_kn_R, value };

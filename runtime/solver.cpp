@@ -608,7 +608,7 @@ BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
       break;
     }
     const double gamma = qc[0] - qc[3];
-    BandStep rec{gamma, kNaN, kNaN, 0.0, 0.0, e.nu, e.s, e.regions};
+    BandStep rec{gamma, kNaN, kNaN, 0.0, 0.0, e.nu, e.s, e.regions, ev.omega};
     const BandTangent bt = band_tangent(e.s, e.J, theta, opt.spin);
     const Bifurcation bif = analyse(bt);
     const bool band = !bif.real_beta.empty() && std::isfinite(bif.real_beta.front());

@@ -66,6 +66,7 @@ struct BandStep {
   double nu_centre;            // void ratio at the centre
   Response s_centre;           // stress and couple stress at the centre
   std::vector<Region> regions_centre;
+  std::vector<double> omega;   // accumulated rotation profile ω(y) at this record (SHEARBAND.md §5)
 };
 
 struct BandEvolution {

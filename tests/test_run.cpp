@@ -234,13 +234,14 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   REQUIRE(r.status == 0);
   const std::vector<std::string> expected = {"band_evolution.csv", "bifurcation_curve.csv", "homogeneous_path.csv",
                                              "polar_band.csv",     "polar_onset.csv",       "profile.csv",
-                                             "summary.json"};
+                                             "profile_history.csv", "summary.json"};
   CHECK(listing(out) == expected);
   CHECK_FALSE(any_tmp(out));
   CHECK(first_line(out / "bifurcation_curve.csv") == "inclination_deg,gamma,crossing");
   CHECK_THAT(first_line(out / "band_evolution.csv"),
              Catch::StartsWith("gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma11,"));
   CHECK_THAT(first_line(out / "profile.csv"), Catch::StartsWith("y,omega,nu,"));
+  CHECK(first_line(out / "profile_history.csv") == "step,gamma,y,y_diameters,omega");
   CHECK_THAT(first_line(out / "homogeneous_path.csv"), Catch::StartsWith("gamma,e11,e22,nu,"));
   CHECK_THAT(first_line(out / "polar_onset.csv"), Catch::StartsWith("theta_deg,fn_scaled,ft_scaled,mode,"));
   CHECK_THAT(first_line(out / "polar_band.csv"), Catch::StartsWith("theta_deg,fn_scaled,ft_scaled,mode,"));

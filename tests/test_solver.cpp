@@ -256,6 +256,10 @@ TEST_CASE("solver: band evolution of the default scene", "[solver]") {
   CHECK(std::abs(b.omega[0]) >= *std::max_element(b.omega.begin(), b.omega.end(),
                                                   [](double x, double y) { return std::abs(x) < std::abs(y); }) -
                                     1e-15);
+  // ω(y) is recorded per step (§5); the last record holds the final profile, the first zero.
+  REQUIRE(b.steps.back().omega.size() == b.omega.size());
+  CHECK(b.steps.back().omega == b.omega);
+  for (double w : b.steps.front().omega) CHECK(w == 0.0);
 }
 
 TEST_CASE("solver: the thickness convention does not change the centre's evolution", "[solver]") {
