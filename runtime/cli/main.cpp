@@ -17,11 +17,8 @@
 
 namespace {
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+// Shortest text that reads back as the same double (the project's one number formatter).
+std::string num(double v) { return gt::format_double(v); }
 
 std::string json_string(const std::string& s) {
   std::string o = "\"";
@@ -104,7 +101,7 @@ int main(int argc, char** argv) {
   double gamma_max = 0.02;
   int steps = 20;
   path->add_option("--set", path_sets, "name=value, repeatable (see below)");
-  path->add_option("--gamma-max", gamma_max, "last shear strain gamma = e11 - e22, in (0, 1]")->capture_default_str()->check(CLI::Range(1e-300, 1.0));
+  path->add_option("--gamma-max", gamma_max, "last shear strain gamma = e11 - e22, in (0, 1]")->capture_default_str();
   path->add_option("--steps", steps, "number of steps")->capture_default_str()->check(CLI::Range(1, 100000));
   path->footer(kParamHelp);
 
