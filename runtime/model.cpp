@@ -122,6 +122,52 @@ std::vector<Region> find_regions(const BoundaryData& B, double period) {
 
 }  // namespace
 
+double Model::checked_void_ratio(const State& q) const {
+  static const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(q[i]))
+      throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
+  // (3.25) void ratio, valid where (3.23) gives 0 <= N <= 6.
+  const double nu = p_.nu0 + (1.0 + p_.nu0) * (q[0] + q[3]);
+  if (!(nu >= nu_min() && nu <= nu_max()))
+    throw std::domain_error("state void ratio nu = " + format_double(nu) + " (3.25) is outside [" +
+                            format_double(nu_min()) + ", " + format_double(nu_max()) +
+                            "], the range of (3.23) where 0 <= N <= 6");
+  return nu;
+}
+
+std::vector<Region> Model::regions(const State& q) const {
+  checked_void_ratio(q);
+  double h[15], dh_dq[90];
+  law_->boundary(cp_, q.data(), h, dh_dq);
+  return find_regions(BoundaryData{h, dh_dq}, kTwoPi);
+}
+
+Pointwise Model::pointwise(const State& q) const {
+  Pointwise w;
+  w.nu_ = checked_void_ratio(q);
+  w.law_ = law_;
+  w.cp_ = cp_;
+  w.q_ = q;
+  law_->boundary(cp_, q.data(), w.h_, w.dh_dq_);
+  // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
+  w.P_ = coordination_number(w.nu_) / (2.0 * pi * pi * p_.R * (1.0 + w.nu_));
+  return w;
+}
+
+Mode Pointwise::mode(double theta) const { return mode_at(BoundaryData{h_, dh_dq_}, theta); }
+
+void Pointwise::integrand(double theta, Mode m, double* w) const {
+  if (m == Mode::none) {
+    for (int i = 0; i < 6; ++i) w[i] = 0.0;
+    return;
+  }
+  law_->integrand[static_cast<int>(m)](cp_, q_.data(), theta, w);
+  for (int i = 0; i < 6; ++i) w[i] *= P_;
+}
+
+void Pointwise::integrand(double theta, double* w) const { integrand(theta, mode(theta), w); }
+
 Contact Model::contact(const State& q, double theta) const {
   double h[15], dh_dq[90];
   law_->boundary(cp_, q.data(), h, dh_dq);
@@ -138,18 +184,9 @@ Contact Model::contact(const State& q, double theta) const {
 
 Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced) const {
   Evaluation ev;
-  static const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
-  for (int i = 0; i < 6; ++i)
-    if (!std::isfinite(q[i]))
-      throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
-  // (3.25) void ratio, (3.23) coordination number, and the prefactor of (3.17)–(3.18):
-  // 1/(πR(1+ν)) · N/(2π).
-  const double nu = p_.nu0 + (1.0 + p_.nu0) * (q[0] + q[3]);
-  if (!(nu >= nu_min() && nu <= nu_max()))
-    throw std::domain_error("state void ratio nu = " + format_double(nu) + " (3.25) is outside [" +
-                            format_double(nu_min()) + ", " + format_double(nu_max()) +
-                            "], the range of (3.23) where 0 <= N <= 6");
+  const double nu = checked_void_ratio(q);
   ev.nu = nu;
+  // (3.23) coordination number and the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π).
   const double N = coordination_number(nu);
   const double P = N / (2.0 * pi * pi * p_.R * (1.0 + nu));
   const double dP_dnu =

@@ -44,6 +44,27 @@ struct Evaluation {
 double block_scale(const Tangent& J, double R);
 
 struct LawKernels;
+class Model;
+
+// The integrand of (3.17)–(3.18) at one state, evaluated direction by direction: what a
+// quadrature method integrates. w(θ) = P · (integrand of the mode at θ), with the prefactor
+// P = N(ν)/(2π² R (1+ν)) included, so that s = ∫_0^{2π} w dθ. Built by Model::pointwise.
+class Pointwise {
+ public:
+  Mode mode(double theta) const;                       // the mode rule of MODEL.md §6
+  void integrand(double theta, double* w) const;       // w[6] at θ, mode by the rule
+  void integrand(double theta, Mode m, double* w) const;  // w[6] at θ with the mode given
+  double prefactor() const { return P_; }
+  double nu() const { return nu_; }
+
+ private:
+  friend class Model;
+  const LawKernels* law_ = nullptr;
+  ContactParams cp_{};
+  State q_{};
+  double h_[15]{}, dh_dq_[90]{};
+  double P_ = 0, nu_ = 0;
+};
 // The generated law set of that name; throws std::invalid_argument listing the known ones.
 const LawKernels& find_law(const std::string& name);
 
@@ -58,11 +79,18 @@ class Model {
   Evaluation evaluate(const State& q, bool with_tangent = true, bool allow_reduced = true) const;
   // The contact of direction θ (rad) at state q.
   Contact contact(const State& q, double theta) const;
+  // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
+  // what a quadrature over the regions needs. Same checks on q as evaluate().
+  std::vector<Region> regions(const State& q) const;
+  // The pointwise integrand at state q (same checks on q as evaluate()).
+  Pointwise pointwise(const State& q) const;
 
  private:
   ModelParams p_;
   ContactParams cp_;
   const LawKernels* law_;
+  // Checks q and returns ν (3.25); throws as documented at evaluate().
+  double checked_void_ratio(const State& q) const;
 };
 
 }  // namespace gt
