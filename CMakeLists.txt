@@ -41,7 +41,7 @@ add_custom_target(regenerate
 file(GLOB GT_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.cpp)
 add_library(gt_runtime STATIC ${GT_RUNTIME_SOURCES})
 target_include_directories(gt_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(gt_runtime PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(gt_runtime PUBLIC Eigen3::Eigen Boost::boost tomlplusplus::tomlplusplus)
 target_compile_definitions(gt_runtime PUBLIC GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The default scene is embedded in the binary from scenes/default.toml (re-read on change).
 file(READ ${CMAKE_SOURCE_DIR}/scenes/default.toml GT_DEFAULT_SCENE)
@@ -50,10 +50,6 @@ configure_file(${CMAKE_SOURCE_DIR}/runtime/default_scene.hpp.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/default.toml)
 target_include_directories(gt_runtime PRIVATE ${CMAKE_BINARY_DIR}/configured)
 
-file(GLOB GT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
-add_executable(shearband ${GT_CLI_SOURCES})
-target_link_libraries(shearband PRIVATE gt_runtime CLI11::CLI11)
-
 # ---------------------------------------------------------------- verification
 # The reference never includes generated/ and shares no kernel code with runtime/.
 file(GLOB GT_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/reference*.cpp)
@@ -61,11 +57,21 @@ add_library(gt_reference STATIC ${GT_REFERENCE_SOURCES})
 target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 
+# Every evaluation method behind one call, the multiprecision reference included
+# (runtime/methods/: the only runtime code that links the reference).
+file(GLOB GT_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/methods/*.cpp)
+add_library(gt_methods STATIC ${GT_METHODS_SOURCES})
+target_link_libraries(gt_methods PUBLIC gt_runtime gt_reference)
+
+file(GLOB GT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
+add_executable(shearband ${GT_CLI_SOURCES})
+target_link_libraries(shearband PRIVATE gt_methods CLI11::CLI11)
+
 file(GLOB GT_VERIFY_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/tools/*.cpp)
 foreach(src ${GT_VERIFY_TOOLS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gt_runtime gt_reference)
+  target_link_libraries(${name} PRIVATE gt_methods)
 endforeach()
 
 # ---------------------------------------------------------------- benchmarks
@@ -73,7 +79,7 @@ file(GLOB GT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${GT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gt_runtime gt_reference)
+  target_link_libraries(${name} PRIVATE gt_methods)
 endforeach()
 
 # ---------------------------------------------------------------- tests
@@ -83,7 +89,7 @@ if(GT_BUILD_TESTS)
   include(Catch)
   file(GLOB GT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(gt_tests ${GT_TEST_SOURCES})
-  target_link_libraries(gt_tests PRIVATE gt_runtime gt_reference Catch2::Catch2)
+  target_link_libraries(gt_tests PRIVATE gt_methods Catch2::Catch2)
   target_compile_definitions(gt_tests PRIVATE
     GT_GENERATOR_EXE="$<TARGET_FILE:gt_generator>"
     GT_SHEARBAND_EXE="$<TARGET_FILE:shearband>"

@@ -1,11 +1,13 @@
 // shearband: the command-line interface.
 //   shearband eval  --strain e11,e12,e21,e22 --curvature k1,k2 [--set name=value]...
+//                   [--method M] [--batch FILE] [--no-tangent] [--output FILE]
 //   shearband path  [--set name=value]... [--gamma-max G] [--steps N]
 //   shearband run   [SCENE] [--out DIR] (runtime/cli/run.cpp)
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -13,7 +15,9 @@
 
 #include "runtime/biaxial.hpp"
 #include "runtime/cli/run.hpp"
+#include "runtime/methods/evaluate_method.hpp"
 #include "runtime/model.hpp"
+#include "runtime/output.hpp"
 
 namespace {
 
@@ -73,6 +77,100 @@ std::string params_json(const gt::ModelParams& p) {
   return o + "}";
 }
 
+// One state from a --batch line: six numbers separated by blanks and/or commas.
+gt::State parse_batch_line(const std::string& file, int line_no, const std::string& line) {
+  std::string t = line;
+  for (char& c : t)
+    if (c == ',' || c == '\t' || c == '\r') c = ' ';
+  std::stringstream ss(t);
+  std::vector<std::string> fields;
+  for (std::string f; ss >> f;) fields.push_back(f);
+  const std::string where = "--batch " + file + " line " + std::to_string(line_no);
+  if (fields.size() != 6)
+    throw std::invalid_argument(where + ": expected 6 numbers (e11 e12 e21 e22 k1 k2), got " +
+                                std::to_string(fields.size()) + " ('" + line + "')");
+  gt::State q{};
+  for (int i = 0; i < 6; ++i) {
+    size_t used = 0;
+    try {
+      q[i] = std::stod(fields[i], &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != fields[i].size())
+      throw std::invalid_argument(where + ": field " + std::to_string(i + 1) + " '" + fields[i] + "' is not a number");
+  }
+  return q;
+}
+
+struct BatchState {
+  int line;
+  gt::State q;
+};
+
+// Every state of a batch file ("-": standard input), read and checked before any evaluation so
+// that a malformed file produces no output at all. Blank lines and '#' comments are skipped.
+std::vector<BatchState> read_batch(const std::string& file) {
+  std::ifstream in;
+  if (file != "-") {
+    in.open(file);
+    if (!in) throw std::invalid_argument("--batch " + file + ": cannot open the file");
+  }
+  std::istream& src = file == "-" ? std::cin : in;
+  std::vector<BatchState> states;
+  std::string line;
+  for (int n = 1; std::getline(src, line); ++n) {
+    const auto hash = line.find('#');
+    const std::string body = line.substr(0, hash);
+    if (body.find_first_not_of(" \t\r,") == std::string::npos) continue;
+    states.push_back({n, parse_batch_line(file, n, body)});
+  }
+  if (states.empty()) throw std::invalid_argument("--batch " + file + ": no states (one per line: e11 e12 e21 e22 k1 k2)");
+  return states;
+}
+
+bool all_finite(const gt::MethodResult& r, bool with_tangent) {
+  bool finite = true;
+  for (int i = 0; i < 6; ++i) {
+    finite &= std::isfinite(r.s[i]);
+    for (int j = 0; j < 6 && with_tangent; ++j) finite &= std::isfinite(r.J[i][j]);
+  }
+  return finite;
+}
+
+// The result of one state as JSON: pretty (one state) or on one line (--batch).
+std::string result_json(const gt::MethodResult& r, bool with_tangent, bool pretty) {
+  const std::string nl = pretty ? "\n  " : " ", row = pretty ? ",\n              [" : ", [";
+  std::string o = "\"stress\": [[" + num(r.s[0]) + ", " + num(r.s[1]) + "], [" + num(r.s[2]) + ", " + num(r.s[3]) +
+                  "]]," + nl + "\"couple_stress\": [" + num(r.s[4]) + ", " + num(r.s[5]) + "],";
+  if (with_tangent) {
+    o += nl + "\"tangent\": [";
+    for (int i = 0; i < 6; ++i) {
+      o += i ? row : "[";
+      for (int j = 0; j < 6; ++j) o += (j ? ", " : "") + num(r.J[i][j]);
+      o += "]";
+    }
+    o += "],";
+  }
+  o += nl + "\"void_ratio\": " + num(r.nu);
+  if (r.integrand_calls > 0)
+    o += "," + nl + "\"integrand_calls\": " + std::to_string(r.integrand_calls) + ", \"converged\": " +
+         (r.converged ? "true" : "false");
+  return o;
+}
+
+const char* kMethodHelp =
+    "Methods (--method; all integrate the same generated pointwise law):\n"
+    "  closed-form          generated region kernels; the kappa = 0, chi = 0 variant where it applies (default)\n"
+    "  closed-form-general  generated general kernels only\n"
+    "  gauss-kronrod[:TOL]  adaptive Gauss-Kronrod 15 on each contact region, TOL in [1e-16, 0.1] (1e-10)\n"
+    "  tanh-sinh[:TOL]      tanh-sinh on each contact region, TOL in [1e-16, 0.1] (1e-10)\n"
+    "  fixed[:N]            N equally spaced directions over the circle, no region split, N in [4, 1e7] (360)\n"
+    "  multiprecision       the 50-digit reference of verification/ (slow: milliseconds per state)\n"
+    "  J: generated (closed-form), 50-digit differences (multiprecision), else central differences of s.\n"
+    "Batch (--batch FILE, '-' = stdin): one state per line 'e11 e12 e21 e22 k1 k2' (blanks or commas;\n"
+    "  '#' comments); prints one JSON object per line with \"line\", \"state\" and the results, or \"error\".\n";
+
 const char* kParamHelp =
     "Parameters (--set name=value; code names of MODEL.md section 2, paper defaults):\n"
     "  R=0.005 [m]  k_n=4e7 k_t=4e7 [N/m]  k_s=700 k_ns=700 [N m/rad]  mu=0.5  g=0.05\n"
@@ -94,7 +192,13 @@ int main(int argc, char** argv) {
   eval->add_option("--strain", strain, "e11,e12,e21,e22 (micropolar strain, non-symmetric)")->capture_default_str();
   eval->add_option("--curvature", curvature, "k1,k2 (curvature, 1/m)")->capture_default_str();
   eval->add_option("--set", eval_sets, "name=value, repeatable (see below)");
-  eval->footer(kParamHelp);
+  std::string method_text = "closed-form", batch_file, output_file;
+  bool no_tangent = false;
+  eval->add_option("--method", method_text, "evaluation method (see below)")->capture_default_str();
+  eval->add_option("--batch", batch_file, "states from FILE, one per line ('-' = stdin); JSON lines out");
+  eval->add_flag("--no-tangent", no_tangent, "stress and couple stress only (no J)");
+  eval->add_option("--output", output_file, "write to FILE (atomically: all or nothing) instead of stdout");
+  eval->footer(std::string(kMethodHelp) + kParamHelp);
 
   auto* path = app.add_subcommand("path", "Evaluate the model along the homogeneous biaxial path (sigma11 held); prints a table");
   std::vector<std::string> path_sets;
@@ -113,35 +217,57 @@ int main(int argc, char** argv) {
   try {
     if (*eval) {
       const gt::ModelParams p = parse_params(eval_sets);
-      const auto e = parse_list("--strain", strain, 4);
-      const auto k = parse_list("--curvature", curvature, 2);
+      const gt::MethodSpec spec = gt::MethodSpec::parse(method_text);
+      const bool with_tangent = !no_tangent;
       const gt::Model model(p);
-      const gt::Evaluation ev = model.evaluate({e[0], e[1], e[2], e[3], k[0], k[1]});
-      // JSON has no NaN or infinity: an overflowing state is an error, not a malformed file.
-      bool finite = true;
-      for (int i = 0; i < 6; ++i) {
-        finite &= std::isfinite(ev.s[i]);
-        for (int j = 0; j < 6; ++j) finite &= std::isfinite(ev.J[i][j]);
+      if (spec.method == gt::Method::multiprecision) gt::to_reference_params(p);  // law has a reference?
+      std::string o;
+      int failed = 0;
+      if (!batch_file.empty()) {
+        if (app.get_subcommand("eval")->count("--strain") || app.get_subcommand("eval")->count("--curvature"))
+          throw std::invalid_argument("--batch reads the states from FILE: give no --strain or --curvature");
+        for (const auto& [line, q] : read_batch(batch_file)) {
+          std::string head = "{\"line\": " + std::to_string(line) + ", \"state\": [";
+          for (int i = 0; i < 6; ++i) head += (i ? ", " : "") + num(q[i]);
+          head += "], ";
+          try {
+            const gt::MethodResult r = gt::evaluate_method(model, q, spec, with_tangent);
+            if (!all_finite(r, with_tangent)) throw std::runtime_error("the response is not finite in double precision");
+            o += head + result_json(r, with_tangent, false) + "}\n";
+          } catch (const std::exception& ex) {
+            o += head + "\"error\": " + json_string(ex.what()) + "}\n";
+            ++failed;
+          }
+        }
+      } else {
+        const auto e = parse_list("--strain", strain, 4);
+        const auto k = parse_list("--curvature", curvature, 2);
+        const gt::State q{e[0], e[1], e[2], e[3], k[0], k[1]};
+        const gt::MethodResult r = gt::evaluate_method(model, q, spec, with_tangent);
+        // JSON has no NaN or infinity: an overflowing state is an error, not a malformed file.
+        if (!all_finite(r, with_tangent))
+          throw std::runtime_error("the response at this state is not finite in double precision "
+                                   "(stress, couple stress or tangent overflow); reduce the strain, curvature or parameters");
+        o = "{\n  \"method\": " + json_string(spec.name()) + ",\n  " + result_json(r, with_tangent, true);
+        if (with_tangent) o += ",\n  \"tangent_source\": " + json_string(spec.tangent_source());
+        if (spec.method != gt::Method::fixed) {  // the regions the method integrates over
+          const auto regions = model.regions(q);
+          o += ",\n  \"regions\": [";
+          for (size_t i = 0; i < regions.size(); ++i) {
+            const auto& rg = regions[i];
+            o += std::string(i ? ",\n              " : "") + "{\"from\": " + num(rg.from) + ", \"to\": " +
+                 num(rg.to) + ", \"mode\": " + json_string(gt::mode_name(rg.mode)) + "}";
+          }
+          o += "]";
+        }
+        o += ",\n  \"parameters\": " + params_json(p) + "\n}\n";
       }
-      if (!finite)
-        throw std::runtime_error("the response at this state is not finite in double precision "
-                                 "(stress, couple stress or tangent overflow); reduce the strain, curvature or parameters");
-      std::string o = "{\n  \"stress\": [[" + num(ev.s[0]) + ", " + num(ev.s[1]) + "], [" + num(ev.s[2]) +
-                      ", " + num(ev.s[3]) + "]],\n  \"couple_stress\": [" + num(ev.s[4]) + ", " + num(ev.s[5]) +
-                      "],\n  \"tangent\": [";
-      for (int i = 0; i < 6; ++i) {
-        o += i ? ",\n              [" : "[";
-        for (int j = 0; j < 6; ++j) o += (j ? ", " : "") + num(ev.J[i][j]);
-        o += "]";
+      if (output_file.empty()) std::cout << o;
+      else gt::write_file_atomic(output_file, o);
+      if (failed) {
+        std::cerr << "shearband: error: " << failed << " of the batch states failed (see their \"error\" lines)\n";
+        return 3;
       }
-      o += "],\n  \"void_ratio\": " + num(ev.nu) + ",\n  \"regions\": [";
-      for (size_t i = 0; i < ev.regions.size(); ++i) {
-        const auto& r = ev.regions[i];
-        o += std::string(i ? ",\n              " : "") + "{\"from\": " + num(r.from) + ", \"to\": " + num(r.to) +
-             ", \"mode\": " + json_string(gt::mode_name(r.mode)) + "}";
-      }
-      o += "],\n  \"parameters\": " + params_json(p) + "\n}\n";
-      std::cout << o;
       return 0;
     }
     if (*path) {

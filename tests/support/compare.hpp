@@ -9,26 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "runtime/methods/evaluate_method.hpp"
 #include "runtime/model.hpp"
 #include "verification/reference.hpp"
 
 namespace gt::test {
 
-inline ref::Params to_ref(const ModelParams& p) {
-  ref::Params r;
-  r.R = p.R;
-  r.k_n = p.k_n;
-  r.k_t = p.k_t;
-  r.k_s = p.k_s;
-  r.k_ns = p.k_ns;
-  r.mu = p.mu;
-  r.chi = p.chi;
-  r.f_initial = p.f_initial_resolved();
-  r.f_c = p.f_c;
-  r.nu0 = p.nu0;
-  r.law = p.law == "cohesive" ? ref::Law::cohesive : ref::Law::paper;
-  return r;
-}
+inline ref::Params to_ref(const ModelParams& p) { return to_reference_params(p); }
 
 inline double norm(const double* v, int n) {
   double s = 0;
