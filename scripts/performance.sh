@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Regenerates verification/PERFORMANCE.md, its CSV files, logs and plots (verification/performance/):
+#   scripts/performance.sh [--quick]
+# Builds the release preset, then runs, one after the other on an otherwise idle machine:
+#   bench_methods      every evaluation method on one seeded state set (speed against error)
+#   bench_kernels      the closed form's own breakdown
+#   study_hard_cases   every method along the hard-case families
+#   study_solver       onset and inclination against the solver's settings
+# and scripts/performance_report.py (tables, plots, machine, compiler flags).
+# --quick: a small state set (a smoke run; the report says so).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=0
+[ "${1:-}" = "--quick" ] && quick=1
+out=verification/performance
+mkdir -p "$out"
+cmake --preset release >/dev/null
+cmake --build --preset release --target bench_methods bench_kernels study_hard_cases study_solver shearband >/dev/null
+bin=build/release
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+
+if [ $quick = 1 ]; then methods_args=(--quick); kernels_states=200; else methods_args=(); kernels_states=2000; fi
+echo "performance: bench_methods ${methods_args[*]:-}" >&2
+taskset -c 0 "$bin/bench_methods" "${methods_args[@]}" --csv "$out/methods.csv" > "$out/bench_methods.txt"
+echo "performance: bench_kernels $kernels_states" >&2
+taskset -c 0 "$bin/bench_kernels" "$kernels_states" > "$out/bench_kernels.txt"
+echo "performance: study_hard_cases" >&2
+taskset -c 0 "$bin/study_hard_cases" --csv "$out/hard_cases.csv" > "$out/study_hard_cases.txt"
+echo "performance: study_solver" >&2
+taskset -c 0 "$bin/study_solver" --csv "$out/solver.csv" > "$out/study_solver.txt"
+echo "performance: report" >&2
+"$python" scripts/performance_report.py --dir "$out" --build "$bin" --quick "$quick" > verification/PERFORMANCE.md
+echo "performance: wrote verification/PERFORMANCE.md and $out/" >&2
