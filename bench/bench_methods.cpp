@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   for (const char* tol : {"1e-4", "1e-6", "1e-8", "1e-10", "1e-12", "1e-14"})
     run(std::string("tanh-sinh:") + tol, "tanh-sinh", true, reps);
   for (const char* N : {"36", "360", "3600", "36000"})
-    run(std::string("fixed:") + N, "fixed", std::atoi(N) <= 3600, std::atoi(N) >= 36000 ? 1 : reps);
+    run(std::string("fixed:") + N, "fixed", true, std::atoi(N) >= 36000 ? 1 : reps);
   {
     Row r;
     r.method = r.family = "multiprecision";
