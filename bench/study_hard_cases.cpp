@@ -9,6 +9,7 @@
 //   contact   strong extension e11 = 1e-2, e22 = c0 (1 − δ): contact survives only in a sector
 //             of width ~2√δ around θ = π/2, δ = 10^-1 … 10^-15 (total loss of contact at δ = 0);
 //   magnitude q = a·(1, 0.3, −0.2, −1.5, 0.4/R, −0.3/R), a = 1e-14 … 1e-1.
+//   named     the named hard cases of the kernels issue (tests/test_hard_cases.cpp);
 // Writes one CSV row per (family, point, method): parameter, smallest region width, number of
 // regions, σ error ‖Δσ‖/‖σ‖ and μ error ‖Δμ‖/(‖μ‖ + R‖σ‖).
 //   study_hard_cases [--csv FILE]
@@ -34,11 +35,12 @@ double min_width(const std::vector<gt::Region>& rs) {
 
 struct Out {
   std::ofstream csv;
-  void point(const gt::Model& model, const char* family, double param, const gt::State& q) {
+  void point(const gt::Model& model, const char* family, double param, const gt::State& q,
+             const std::string& label = "") {
     const auto regions = model.regions(q);
     const double w = regions.size() > 1 ? min_width(regions) : NAN;
     const auto ref = gt::evaluate_method(model, q, gt::MethodSpec::parse("multiprecision"), false).s;
-    std::printf("%-9s %12.3e  width %10.3e  regions %zu ", family, param, w, regions.size());
+    std::printf("%-9s %12.3e  width %10.3e  regions %2zu ", family, param, w, regions.size());
     for (const char* m : kMethods) {
       double es = NAN, em = NAN;
       std::string status = "ok";
@@ -53,11 +55,11 @@ struct Out {
       }
       std::printf(" %9.1e", es);
       char buf[256];
-      std::snprintf(buf, sizeof buf, "%s,%.17g,%.6g,%zu,%s,%.6g,%.6g,%s\n", family, param, w, regions.size(), m, es, em,
-                    status.c_str());
+      std::snprintf(buf, sizeof buf, "%s,%.17g,%.6g,%zu,%s,%.6g,%.6g,%s,%s\n", family, param, w, regions.size(), m, es,
+                    em, status.c_str(), label.c_str());
       csv << buf;
     }
-    std::printf("\n");
+    std::printf("  %s\n", label.c_str());
     std::fflush(stdout);
   }
 };
@@ -73,13 +75,43 @@ int main(int argc, char** argv) {
   }
   Out out;
   out.csv.open(csv);
-  out.csv << "family,parameter,min_width,regions,method,sigma_err,mu_err,status\n";
+  out.csv << "family,parameter,min_width,regions,method,sigma_err,mu_err,status,label\n";
   const gt::ModelParams p;
   const gt::Model model(p);
   std::printf("%-9s %12s  %16s  %9s ", "family", "parameter", "", "");
   for (const char* m : kMethods) std::printf(" %9.9s", m);
   std::printf("   (sigma error)\n");
 
+  // --- named: the hard cases of the kernels issue (tests/test_hard_cases.cpp).
+  {
+    struct Named {
+      const char* label;
+      gt::ModelParams p;
+      gt::State q;
+    };
+    gt::ModelParams mu0, chi99, ks;
+    mu0.mu = 0;
+    chi99.chi = 0.99;
+    ks.k_s = 100;
+    ks.k_ns = 1500;
+    const double e22_tangent = -p.f_initial_resolved() / (2 * p.R * p.k_n);
+    const Named named[] = {
+        {"zero strain", p, {0, 0, 0, 0, 0, 0}},
+        {"isotropic compression", p, {-2e-3, 0, 0, -2e-3, 0, 0}},
+        {"contact loss exactly tangent", p, {-2e-3, 0, 0, e22_tangent, 0, 0}},
+        {"region straddling 0", p, {6e-3, 4e-4, 1e-4, -6e-3, 0, 0}},
+        {"all contacts lost", p, {1e-2, 0, 0, 1e-2, 0, 0}},
+        {"mu = 0", mu0, {1e-3, 5e-4, -2e-4, -2e-3, 0.1, -0.2}},
+        {"strains of 1e-12", p, {1e-12, -3e-13, 7e-13, -2e-12, 1e-10, -3e-10}},
+        {"strains of 1e-1", p, {1e-1, 5e-2, -3e-2, -1e-1, 0, 0}},
+        {"strains of 1e-1, curvature", p, {-1e-1, 2e-2, 1e-2, 5e-2, 4.0, -6.0}},
+        {"chi = 0.99", chi99, {1e-3, 2e-4, -3e-4, -2.5e-3, 0, 0}},
+        {"chi = 0.99, curvature", chi99, {1e-3, 2e-4, -3e-4, -2.5e-3, 0.3, 0.2}},
+        {"k_s != k_ns, curvature", ks, {1e-3, 2e-4, -3e-4, -2.5e-3, 0.4, -0.3}},
+    };
+    int i = 0;
+    for (const auto& c : named) out.point(gt::Model(c.p), "named", i++, c.q, c.label);
+  }
   // --- width: bisection on t for each target width of the narrowing slide region.
   {
     auto q_of = [](double t) { return gt::State{6e-3, t, -t, -6e-3, 0, 0}; };

@@ -285,12 +285,13 @@ def main():
         rows = [r for r in hard if r["family"] == fam]
         params = list(dict.fromkeys(r["parameter"] for r in rows))
         w(f"**{fam}**\n")
-        w("| parameter | smallest region [rad] | regions | " + " | ".join(meths) + " |")
+        w(("| case" if fam == "named" else "| parameter") + " | smallest region [rad] | regions | " + " | ".join(meths) + " |")
         w("|---" * (3 + len(meths)) + "|")
         for p in params:
             pr = {r["method"]: r for r in rows if r["parameter"] == p}
             first = next(iter(pr.values()))
-            w(f"| {fnum(p)} | {fnum(first['min_width'])} | {first['regions']} | " +
+            name = first.get("label") or fnum(p)
+            w(f"| {name} | {fnum(first['min_width'])} | {first['regions']} | " +
               " | ".join(fnum(pr[m]["sigma_err"]) + ("*" if pr[m]["status"] != "ok" else "") for m in meths) + " |")
         w("")
     w("(* the rule reported no convergence or an error.)\n")
