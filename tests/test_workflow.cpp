@@ -24,7 +24,7 @@ TEST_CASE("regenerate a law set into a temporary directory, build it and verify 
 
   const std::string exe = (tmp / "driver").string();
   const std::string build = std::string(GT_CXX_COMPILER) + " -std=c++20 -O1 -w -I" + (tmp / "generated").string() +
-                            " -I" GT_SOURCE_DIR " " GT_SOURCE_DIR "/tests/workflow/driver.cpp " GT_RUNTIME_LIB " " +
+                            " -I" GT_SOURCE_DIR " " GT_SOURCE_DIR "/tests/workflow/driver.cpp " GT_METHODS_LIB " " GT_RUNTIME_LIB " " +
                             GT_REFERENCE_LIB " -lmpfr -lgmp -lquadmath -o " + exe + " >> " + log + " 2>&1";
   const int built = std::system(build.c_str());
   const int ran = built == 0 ? std::system((exe + " >> " + log + " 2>&1").c_str()) : -1;
