@@ -1,8 +1,12 @@
 #include "runtime/params.hpp"
 
 #include <charconv>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -25,7 +29,56 @@ const auto fmt = format_double;
   throw std::invalid_argument("parameter " + name + " = " + fmt(v) + " is out of range: " +
                               what + " must be " + range);
 }
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
+size_t edit_distance(const std::string& a, const std::string& b) {
+  const size_t n = a.size(), m = b.size();
+  std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1, 0));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (size_t i = 1; i <= n; ++i)
+    for (size_t j = 1; j <= m; ++j) {
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
 }  // namespace
+
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string w = lower(word);
+  const size_t limit = w.size() <= 4 ? 1 : w.size() <= 8 ? 2 : 3;
+  auto common_prefix = [&](const std::string& c) {
+    size_t i = 0;
+    while (i < w.size() && i < c.size() && w[i] == c[i]) ++i;
+    return i;
+  };
+  std::string best;
+  size_t best_d = limit + 1, best_p = 0;
+  for (const auto& c : candidates) {
+    const std::string lc = lower(c);
+    const size_t d = edit_distance(w, lc), p = common_prefix(lc);
+    if (!(d == 0 || d < w.size())) continue;
+    if (d < best_d || (d == best_d && p > best_p)) {
+      best = c;
+      best_d = d;
+      best_p = p;
+    }
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates, char quote) {
+  const std::string c = closest_name(word, candidates);
+  return c.empty() ? "" : "; did you mean " + std::string(1, quote) + c + std::string(1, quote) + "?";
+}
 
 double nu_min() { return 2.0 * kSqrt3 / pi - 1.0; }
 double nu_max() { return (36.0 - 4.0 * pi * kSqrt3) / (pi * pi) - 1.0; }
@@ -44,27 +97,59 @@ ContactParams ModelParams::contact() const {
   return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c};
 }
 
+const std::vector<ParamInfo>& param_info() {
+  static const std::vector<ParamInfo> t = {
+      {"R", "the particle radius [m]", "> 0", [](double v) { return v > 0; }},
+      {"k_n", "the normal contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }},
+      {"k_t", "the tangential contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }},
+      {"k_s", "the rolling stiffness of sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; }},
+      {"k_ns", "the rolling stiffness of non-sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; }},
+      {"mu", "the friction coefficient", ">= 0", [](double v) { return v >= 0; }},
+      {"g", "the initial confinement (relative overlap)", ">= 0", [](double v) { return v >= 0; }},
+      {"nu0", "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))",
+       "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
+       [](double v) { return v >= nu_min() && v <= nu_max(); }},
+      {"chi", "the degree of contact anisotropy", "in [0, 1)", [](double v) { return v >= 0 && v < 1; }},
+      {"f_initial", "the initial normal contact force (compression negative) [N]", "<= 0",
+       [](double v) { return v <= 0; }},
+      {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }},
+  };
+  return t;
+}
+
+const ParamInfo* find_param_info(const std::string& name) {
+  for (const auto& p : param_info())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 void ModelParams::validate() const {
   // Each check: the value, its allowed range and what it is; NaN fails every comparison and
   // ±inf is excluded explicitly, so non-finite values get the same message with the range.
-  auto check = [](const char* name, double v, bool ok, const std::string& range, const char* what) {
-    if (!(ok && std::isfinite(v))) out_of_range(name, v, "finite and " + range, what);
-  };
-  check("R", R, R > 0, "> 0", "the particle radius [m]");
-  check("k_n", k_n, k_n > 0, "> 0", "the normal contact stiffness [N/m]");
-  check("k_t", k_t, k_t > 0, "> 0", "the tangential contact stiffness [N/m]");
-  check("k_s", k_s, k_s >= 0, ">= 0", "the rolling stiffness of sliding contacts [N m/rad]");
-  check("k_ns", k_ns, k_ns >= 0, ">= 0", "the rolling stiffness of non-sliding contacts [N m/rad]");
-  check("mu", mu, mu >= 0, ">= 0", "the friction coefficient");
-  check("g", g, g >= 0, ">= 0", "the initial confinement (relative overlap)");
-  check("chi", chi, chi >= 0 && chi < 1, "in [0, 1)", "the degree of contact anisotropy");
-  check("nu0", nu0, nu0 >= nu_min() && nu0 <= nu_max(), "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
-        "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))");
-  const double f0 = f_initial_resolved();
-  check("f_initial", f0, f0 <= 0, "<= 0",
-        f_initial ? "the initial normal contact force (compression negative) [N]"
-                  : "the initial normal contact force -g k_n R/(2 pi) of (3.2) [N]");
-  check("f_c", f_c, f_c >= 0, ">= 0", "the tensile strength of a contact [N]");
+  for (const ParamInfo& p : param_info()) {
+    const double v = get(p.name);
+    if (p.ok(v) && std::isfinite(v)) continue;
+    // f_initial from (3.2): say that it was computed, so that the message names its inputs.
+    const std::string what = p.name == "f_initial" && !f_initial
+                                 ? "the initial normal contact force -g k_n R/(2 pi) of (3.2) [N]"
+                                 : p.what;
+    out_of_range(p.name, v, "finite and " + p.range, what);
+  }
+}
+
+double ModelParams::get(const std::string& name) const {
+  if (name == "R") return R;
+  if (name == "k_n") return k_n;
+  if (name == "k_t") return k_t;
+  if (name == "k_s") return k_s;
+  if (name == "k_ns") return k_ns;
+  if (name == "mu") return mu;
+  if (name == "g") return g;
+  if (name == "nu0") return nu0;
+  if (name == "chi") return chi;
+  if (name == "f_initial") return f_initial_resolved();
+  if (name == "f_c") return f_c;
+  throw std::invalid_argument("parameter '" + name + "' is not numeric" + did_you_mean(name, names()));
 }
 
 const std::vector<std::string>& ModelParams::names() {
@@ -81,7 +166,20 @@ void ModelParams::set(const std::string& name, const std::string& value) {
   double v = 0;
   const char* b = value.data();
   const char* e = b + value.size();
+  if (name != "law" && !find_param_info(name)) {
+    std::string all;
+    for (const auto& n : names()) all += (all.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")" +
+                                did_you_mean(name, names()));
+  }
   auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range && ptr == e) {
+    const bool overflow = std::abs(std::strtod(value.c_str(), nullptr)) > 1.0;  // else underflow to 0
+    throw std::invalid_argument("parameter " + name + " = " + value + " is out of range: a double must be " +
+                                (overflow ? "at most " + fmt(std::numeric_limits<double>::max())
+                                          : "0 or at least " + fmt(std::numeric_limits<double>::denorm_min())) +
+                                " in magnitude");
+  }
   if (ec != std::errc() || ptr != e)
     throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a number");
   if (name == "R") R = v;
@@ -95,11 +193,6 @@ void ModelParams::set(const std::string& name, const std::string& value) {
   else if (name == "chi") chi = v;
   else if (name == "f_initial") f_initial = v;
   else if (name == "f_c") f_c = v;
-  else {
-    std::string all;
-    for (const auto& n : names()) all += (all.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")");
-  }
 }
 
 std::vector<std::pair<std::string, std::string>> ModelParams::describe() const {

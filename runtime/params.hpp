@@ -12,6 +12,16 @@ namespace gt {
 // Shortest text that reads back as the same double (std::to_chars); used in every message.
 std::string format_double(double v);
 
+// The candidate that `word` most likely misspells, for "did you mean 'x'?" in messages: the
+// closest by edit distance (optimal string alignment: insertions, deletions, substitutions and
+// transpositions of adjacent characters, case-insensitive), if it is at most 1 for words of up
+// to 4 characters, 2 up to 8 characters and 3 beyond, and below the length of `word`; "" when
+// none is that close. Ties: the longest common prefix with `word`, then the first candidate.
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+// "; did you mean 'x'?" with x = closest_name(word, candidates) in `quote`s, or "" when none.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
+                         char quote = '\'');
+
 // Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
 double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
 double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.44225 (N = 0; MODEL.md §3 prints ≈ 0.4417)
@@ -19,6 +29,18 @@ double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.44225 (N = 0; MODEL.md §
 // N(ν), Hinrichsen et al. (3.23), and dN/dν.
 double coordination_number(double nu);
 double coordination_number_dnu(double nu);
+
+// One numeric parameter: its code name, its meaning, its allowed range as messages state it and
+// the check. validate() and the scene parser both read this table (MODEL.md §2–§3, plus f_c).
+struct ParamInfo {
+  std::string name;   // code name (MODEL.md §2)
+  std::string what;   // meaning [unit]
+  std::string range;  // e.g. "> 0", "in [0, 1)"; every value must also be finite
+  bool (*ok)(double);
+};
+// R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c (MODEL.md §2 order, then f_c).
+const std::vector<ParamInfo>& param_info();
+const ParamInfo* find_param_info(const std::string& name);  // nullptr for law or an unknown name
 
 struct ModelParams {
   double R = 0.005;
@@ -42,8 +64,12 @@ struct ModelParams {
   void validate() const;
 
   // Set one parameter by its code name (MODEL.md §2 plus f_c and law); throws
-  // std::invalid_argument for an unknown name or a value that does not parse.
+  // std::invalid_argument for an unknown name (with a "did you mean" suggestion) or a value that
+  // does not parse as a double ("nan", "inf", "-inf" parse; a value beyond the double range
+  // does not). Ranges are checked by validate().
   void set(const std::string& name, const std::string& value);
+  // A numeric parameter by its code name (f_initial: as resolved); throws for law or unknown.
+  double get(const std::string& name) const;
   // (name, value) pairs of every parameter, for metadata output.
   std::vector<std::pair<std::string, std::string>> describe() const;
   static const std::vector<std::string>& names();

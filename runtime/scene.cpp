@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,35 +19,26 @@ namespace gt {
 
 namespace {
 
-// The numeric [model] keys (all but f_initial and law), in MODEL.md §2 order, and their ranges
-// as ModelParams::validate states them (used in wrong-type messages).
-const std::vector<std::pair<std::string, std::string>>& numeric_model_keys() {
-  static const std::vector<std::pair<std::string, std::string>> k = {
-      {"R", "> 0"},     {"k_n", "> 0"},  {"k_t", "> 0"}, {"k_s", ">= 0"},
-      {"k_ns", ">= 0"}, {"mu", ">= 0"},  {"g", ">= 0"},  {"nu0", ""},
-      {"chi", "in [0, 1)"}, {"f_c", ">= 0"}};
+// The numeric [model] keys but f_initial (which may also be a string), in MODEL.md §2 order,
+// from the one parameter table of ModelParams::validate (param_info), and their ranges.
+const std::vector<std::string>& numeric_model_keys() {
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> v;
+    for (const auto& p : param_info())
+      if (p.name != "f_initial") v.push_back(p.name);
+    return v;
+  }();
   return k;
 }
 
-std::string nu0_range() {
-  return "in [" + format_double(nu_min()) + ", " + format_double(nu_max()) + "]";
-}
-
 std::string model_range(const std::string& key) {
-  if (key == "nu0") return nu0_range();
   if (key == "f_initial") return "\"printed\", \"g_kn_R\" or a number <= 0";
   if (key == "law") return "the name of a generated law set (e.g. \"paper\", \"cohesive\")";
-  for (const auto& [k, r] : numeric_model_keys())
-    if (k == key) return r;
+  if (const ParamInfo* p = find_param_info(key)) return p->range;
   return "";
 }
 
-bool is_numeric_model_key(const std::string& key) {
-  if (key == "f_initial") return true;
-  for (const auto& [k, r] : numeric_model_keys())
-    if (k == key) return true;
-  return false;
-}
+bool is_numeric_model_key(const std::string& key) { return find_param_info(key) != nullptr; }
 
 std::string list_of(const std::vector<std::string>& v, bool quote) {
   std::string o;
@@ -123,8 +116,12 @@ class Parser {
  public:
   explicit Parser(std::string source) : src_(std::move(source)) {}
 
+  // One line: control characters of a message (e.g. from the TOML parser) become spaces.
   [[noreturn]] void fail(uint32_t line, const std::string& msg) const {
-    throw SceneError(src_ + ", line " + std::to_string(line) + ": " + msg);
+    std::string m = msg;
+    for (char& c : m)
+      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    throw SceneError(src_ + ", line " + std::to_string(line) + ": " + m);
   }
   static uint32_t line_of(const toml::node& n) { return n.source().begin.line; }
 
@@ -134,8 +131,8 @@ class Parser {
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(k.source().begin.line, "unknown key '" + key + "' in " + section + " (value " +
-                                        value_text(v) + "); allowed keys: " + list_of(allowed, false));
+        fail(k.source().begin.line, "unknown key '" + key + "' in " + section + " (value " + value_text(v) +
+                                        "); allowed keys: " + list_of(allowed, false) + did_you_mean(key, allowed));
     }
   }
 
@@ -201,7 +198,7 @@ class Parser {
     const toml::node& n = need(t, section, key, range);
     const std::string s = string(n, section, key, range);
     const auto it = std::find(allowed.begin(), allowed.end(), s);
-    if (it == allowed.end()) out_of_range(n, section, key, "one of " + range);
+    if (it == allowed.end()) out_of_range(n, section, key, "one of " + range + did_you_mean(s, allowed, '"'));
     return static_cast<size_t>(it - allowed.begin());
   }
 
@@ -303,6 +300,8 @@ std::vector<SceneCase> scene_cases(const Scene& sc) {
 
 Scene parse_scene(std::string_view text, const std::string& source) {
   const Parser P(source);
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    P.fail(1, "the scene is empty: it needs the tables [model], [analysis] and [output] (see scenes/default.toml)");
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -331,7 +330,7 @@ Scene parse_scene(std::string_view text, const std::string& source) {
     const toml::table& t = *table("model", true);
     const std::string S = "[model]";
     P.check_keys(t, S, ModelParams::names());
-    for (const auto& [key, range] : numeric_model_keys()) {
+    for (const auto& key : numeric_model_keys()) {
       const std::string r = model_range(key);
       const toml::node& n = P.need(t, S, key, r);
       const double v = P.number(n, S, key, r);
@@ -452,7 +451,7 @@ Scene parse_scene(std::string_view text, const std::string& source) {
         const std::string key = "series[" + std::to_string(i) + "]";
         const std::string s = P.string(e, S, key, r);
         if (std::find(kSeriesNames.begin(), kSeriesNames.end(), s) == kSeriesNames.end())
-          P.out_of_range(e, S, key, "one of " + list_of(kSeriesNames, true));
+          P.out_of_range(e, S, key, "one of " + list_of(kSeriesNames, true) + did_you_mean(s, kSeriesNames, '"'));
         if (!seen.insert(s).second) P.out_of_range(e, S, key, "each series once (\"" + s + "\" repeats)");
         const bool needs_band =
             s == "band_evolution" || s == "profile" || s == "profile_history" || s == "polar_band";
@@ -473,14 +472,13 @@ Scene parse_scene(std::string_view text, const std::string& source) {
     const std::string S = "[sweep]";
     P.check_keys(t, S, {"parameter", "values", "extra"});
     std::vector<std::string> numeric;
-    for (const auto& [k, r] : numeric_model_keys()) numeric.push_back(k);
-    numeric.push_back("f_initial");
+    for (const auto& p : param_info()) numeric.push_back(p.name);
     Sweep sw;
     {
       const std::string r = "one of the numeric [model] keys " + list_of(numeric, true);
       const toml::node& n = P.need(t, S, "parameter", r);
       sw.parameter = P.string(n, S, "parameter", r);
-      if (!is_numeric_model_key(sw.parameter)) P.out_of_range(n, S, "parameter", r);
+      if (!is_numeric_model_key(sw.parameter)) P.out_of_range(n, S, "parameter", r + did_you_mean(sw.parameter, numeric, '"'));
     }
     auto check_case = [&](const toml::node& n, const std::string& key, const ParamSet& set) {
       try {
@@ -524,7 +522,8 @@ Scene parse_scene(std::string_view text, const std::string& source) {
           const std::string ek = key + "." + pk;
           if (!is_numeric_model_key(pk))
             P.fail(k.source().begin.line, "unknown key '" + pk + "' in " + S + " " + key + " (value " +
-                                              value_text(v) + "); allowed keys: " + list_of(numeric, false));
+                                              value_text(v) + "); allowed keys: " + list_of(numeric, false) +
+                                              did_you_mean(pk, numeric));
           const double x = P.number(v, S, ek, model_range(pk));
           set.emplace_back(pk, x);
         }
@@ -540,10 +539,19 @@ Scene parse_scene(std::string_view text, const std::string& source) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError("cannot read scene file '" + path.string() + "': it is a directory (a scene is a TOML file)");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError("cannot read scene file '" + path.string() + "'");
+  if (!in) {
+    const int err = errno;
+    throw SceneError("cannot read scene file '" + path.string() + "': " +
+                     (err ? std::strerror(err) : "cannot be opened") + " (a scene is a readable TOML file)");
+  }
   std::ostringstream s;
   s << in.rdbuf();
+  if (in.bad()) throw SceneError("cannot read scene file '" + path.string() + "': read error");
   return parse_scene(s.str(), path.string());
 }
 
@@ -556,20 +564,7 @@ std::string to_toml(const Scene& sc) {
   o << "# shearband scene (written by to_toml); format: scenes/default.toml\n";
   if (!sc.description.empty()) o << "description = " << toml_quote(sc.description) << "\n";
   o << "\n[model]\n";
-  for (const auto& [k, r] : numeric_model_keys()) {
-    double v = 0;
-    if (k == "R") v = sc.model.R;
-    else if (k == "k_n") v = sc.model.k_n;
-    else if (k == "k_t") v = sc.model.k_t;
-    else if (k == "k_s") v = sc.model.k_s;
-    else if (k == "k_ns") v = sc.model.k_ns;
-    else if (k == "mu") v = sc.model.mu;
-    else if (k == "g") v = sc.model.g;
-    else if (k == "nu0") v = sc.model.nu0;
-    else if (k == "chi") v = sc.model.chi;
-    else if (k == "f_c") v = sc.model.f_c;
-    o << k << " = " << toml_double(v) << "\n";
-  }
+  for (const auto& k : numeric_model_keys()) o << k << " = " << toml_double(sc.model.get(k)) << "\n";
   o << "f_initial = "
     << (sc.f_initial.kind == FInitialSpec::Kind::value ? toml_double(sc.f_initial.value) : toml_quote(sc.f_initial.text()))
     << "\n";
