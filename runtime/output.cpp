@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <poll.h>
 #include <iostream>
 #include <numbers>
 #include <stdexcept>
@@ -65,60 +66,185 @@ PolarData polar_data(const ModelParams& p, const State& q, int points) {
 // ================================================================ files
 
 namespace {
-char g_pending_tmp[4096];
-volatile std::sig_atomic_t g_has_pending = 0;
+
+// A path a signal handler may have to remove (async-signal-safe: a fixed buffer and a flag).
+struct PendingPath {
+  char path[4096];
+  volatile std::sig_atomic_t set = 0;
+
+  void arm(const std::string& p) {
+    if (p.size() + 1 > sizeof path) throw OutputError("path too long: " + p);
+    set = 0;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    std::memcpy(path, p.c_str(), p.size() + 1);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    set = 1;
+  }
+  void disarm() {
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    set = 0;
+  }
+  void remove_if_armed() const noexcept {
+    if (set) ::unlink(path);
+  }
+};
+
+PendingPath g_tmp;         // the temporary file being written (write_file_atomic, the probe)
+PendingPath g_incomplete;  // summary.json of a run that has not finished (plots "pending")
 std::atomic<pid_t> g_child{0};
+volatile std::sig_atomic_t g_stderr_tty = 0;
+static_assert(std::atomic<pid_t>::is_always_lock_free);
+
+// Testing aid (GT_TEST_WRITE_DELAY_MS): a pause between writing a temporary file and renaming
+// it, so that a test can interrupt a run while a temporary file exists.
+long test_write_delay_ms() {
+  static const long ms = [] {
+    const char* e = std::getenv("GT_TEST_WRITE_DELAY_MS");
+    return e && *e ? std::clamp(std::strtol(e, nullptr, 10), 0L, 60000L) : 0L;
+  }();
+  return ms;
+}
+
+void sleep_ms(long ms) noexcept {
+  timespec ts{ms / 1000, (ms % 1000) * 1000000L};
+  while (::nanosleep(&ts, &ts) != 0 && errno == EINTR) {
+  }
+}
+
+// Signals the child, gives it up to `grace_ms` to exit (it removes its own temporary files),
+// then kills it; reaps it. Async-signal-safe.
+void stop_child(pid_t c, int sig, long grace_ms) noexcept {
+  ::kill(c, sig);
+  for (long waited = 0;; waited += 10) {
+    const pid_t r = ::waitpid(c, nullptr, WNOHANG);
+    if (r == c || (r < 0 && errno != EINTR)) return;
+    if (waited >= grace_ms) break;
+    sleep_ms(10);
+  }
+  ::kill(c, SIGKILL);
+  while (::waitpid(c, nullptr, 0) < 0 && errno == EINTR) {
+  }
+}
 
 void signal_handler(int sig) {
   cleanup_pending_output(sig);
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
+  const char* m = sig == SIGINT    ? "shearband: interrupted (SIGINT): temporary files removed, exit status 130\n"
+                  : sig == SIGTERM ? "shearband: terminated (SIGTERM): temporary files removed, exit status 143\n"
+                                   : "shearband: hung up (SIGHUP): temporary files removed, exit status 129\n";
+  if (g_stderr_tty) {  // clear a progress line first
+    const ssize_t c = ::write(STDERR_FILENO, "\r\033[K", 4);
+    (void)c;
+  }
+  const ssize_t n = ::write(STDERR_FILENO, m, std::strlen(m));
+  (void)n;
+  ::_exit(128 + sig);  // 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP
 }
+
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// Blocks the cleanup signals while in scope (around fork, so that a child is never unknown to
+// the handler).
+class BlockSignals {
+ public:
+  BlockSignals() {
+    sigset_t s;
+    sigemptyset(&s);
+    for (int sig : kCleanupSignals) sigaddset(&s, sig);
+    ::sigprocmask(SIG_BLOCK, &s, &old_);
+  }
+  ~BlockSignals() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
+  const sigset_t& old() const { return old_; }
+
+ private:
+  sigset_t old_;
+};
+
 }  // namespace
 
 void cleanup_pending_output(int sig) noexcept {
-  if (g_has_pending) ::unlink(g_pending_tmp);
+  g_tmp.remove_if_armed();
+  g_incomplete.remove_if_armed();
   const pid_t c = g_child.load();
-  if (c > 0) ::kill(c, sig);
+  if (c > 0) stop_child(c, sig, 5000);
 }
 
 void install_interrupt_cleanup() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, signal_handler);
+  g_stderr_tty = ::isatty(STDERR_FILENO) == 1;
+  struct sigaction sa {};
+  sa.sa_handler = signal_handler;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : kCleanupSignals) sigaddset(&sa.sa_mask, sig);  // one cleanup at a time
+  for (int sig : kCleanupSignals) ::sigaction(sig, &sa, nullptr);
 }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   const std::string final_name = path.string();
   const std::string tmp = final_name + ".tmp";
-  if (tmp.size() + 1 > sizeof g_pending_tmp) throw OutputError("path too long: " + final_name);
   auto fail = [&](const char* what) {
     const std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
-    g_has_pending = 0;
+    g_tmp.disarm();
     throw OutputError(std::string("cannot ") + what + " '" + tmp + "': " + err);
   };
-  std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
-  g_has_pending = 1;
+  g_tmp.arm(tmp);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");
   const char* p = content.data();
   size_t left = content.size();
-  while (left > 0) {
+  while (left > 0) {  // each successful write makes progress; EINTR retries
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int e = errno;
       ::close(fd);
+      errno = e;
       fail("write");
     }
     p += n;
     left -= static_cast<size_t>(n);
   }
   if (::fsync(fd) != 0) {
+    const int e = errno;
     ::close(fd);
+    errno = e;
     fail("sync");
   }
   if (::close(fd) != 0) fail("close");
+  if (const long ms = test_write_delay_ms()) sleep_ms(ms);
   if (std::rename(tmp.c_str(), final_name.c_str()) != 0) fail("rename");
-  g_has_pending = 0;
+  g_tmp.disarm();
+}
+
+void prepare_output_dir(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const std::string d = dir.string();
+  const std::string need = "; --out must name a directory that can be created and written";
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw OutputError("output directory '" + d + "' exists and is not a directory" + need);
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("output directory '" + d + "' cannot be created: " + ec.message() + need);
+  // Unwritable output is found before any work is done: create and remove a probe file.
+  const std::string probe = (dir / ".write_probe.tmp").string();
+  g_tmp.arm(probe);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const std::string err = std::strerror(errno);
+    g_tmp.disarm();
+    throw OutputError("output directory '" + d + "' is not writable: " + err + need);
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  g_tmp.disarm();
+  // Temporary files of an earlier run that was killed (SIGKILL leaves them): <file>.tmp of a
+  // result file. Two runs into one directory at the same time are not supported.
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string f = e.path().filename().string();
+    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp"})
+      if (f.size() > x.size() && f.compare(f.size() - x.size(), x.size(), x) == 0) stale.push_back(e.path());
+  }
+  for (const auto& f : stale) fs::remove(f, ec);
 }
 
 // ================================================================ JSON and CSV text
@@ -392,6 +518,15 @@ std::string find_python(const RunSettings& st) {
   if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
   return "python3";
 }
+double find_plot_timeout(const RunSettings& st) {
+  if (st.plot_timeout_s > 0) return st.plot_timeout_s;
+  if (const char* e = std::getenv("GT_PLOT_TIMEOUT_S"); e && *e) {
+    char* end = nullptr;
+    const double v = std::strtod(e, &end);
+    if (end != e && *end == 0 && v > 0 && std::isfinite(v)) return v;
+  }
+  return 600.0;
+}
 std::string find_plot_script(const RunSettings& st) {
   if (!st.plot_script.empty()) return st.plot_script;
   if (const char* e = std::getenv("GT_PLOT_SCRIPT"); e && *e) return e;
@@ -405,7 +540,8 @@ struct PlotOutcome {
 
 // Runs `python script out_dir`; the script prints "wrote <file>" per PNG on stdout and exits
 // with 3 when matplotlib cannot be imported.
-PlotOutcome run_plot_script(const std::string& python, const std::string& script, const std::filesystem::path& dir) {
+PlotOutcome run_plot_script(const std::string& python, const std::string& script, const std::filesystem::path& dir,
+                            double timeout_s) {
   PlotOutcome r;
   if (::access(script.c_str(), R_OK) != 0) {
     r.status = "failed";
@@ -421,7 +557,24 @@ PlotOutcome run_plot_script(const std::string& python, const std::string& script
   std::fflush(nullptr);
   std::cout.flush();
   std::cerr.flush();
-  const pid_t pid = ::fork();
+  pid_t pid = -1;
+  {
+    // No signal between fork and g_child.store: the handler must know the child to stop it.
+    const BlockSignals block;
+    pid = ::fork();
+    if (pid == 0) {
+      for (int sig : kCleanupSignals) ::signal(sig, SIG_DFL);
+      ::sigprocmask(SIG_SETMASK, &block.old(), nullptr);
+      ::dup2(fds[1], STDOUT_FILENO);
+      ::close(fds[0]);
+      ::close(fds[1]);
+      const std::string d = dir.string();
+      const char* argv[] = {python.c_str(), script.c_str(), d.c_str(), nullptr};
+      ::execvp(python.c_str(), const_cast<char* const*>(argv));
+      ::_exit(127);
+    }
+    if (pid > 0) g_child.store(pid);
+  }
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
@@ -429,30 +582,53 @@ PlotOutcome run_plot_script(const std::string& python, const std::string& script
     r.message = std::string("fork: ") + std::strerror(errno);
     return r;
   }
-  if (pid == 0) {
-    ::dup2(fds[1], STDOUT_FILENO);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    const std::string d = dir.string();
-    const char* argv[] = {python.c_str(), script.c_str(), d.c_str(), nullptr};
-    ::execvp(python.c_str(), const_cast<char* const*>(argv));
-    ::_exit(127);
-  }
-  g_child.store(pid);
   ::close(fds[1]);
+  // Read its output until end of file or the deadline (a script that hangs, or a grandchild
+  // that keeps the pipe open, must not hang the run).
   std::string out;
   char buf[4096];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  bool timed_out = false;
   for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int pr = ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (pr < 0 && errno == EINTR) continue;
+    if (pr < 0) break;
+    if (pr == 0) continue;
     const ssize_t n = ::read(fds[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     out.append(buf, static_cast<size_t>(n));
   }
   ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  int status = -1;  // (not an exit status: a failed waitpid reads as a failure)
+  if (timed_out) {
+    stop_child(pid, SIGTERM, 5000);
+  } else {
+    // End of file: the script has closed its output; it exits now (bounded like the read).
+    for (long waited = 0;; waited += 10) {
+      const pid_t w = ::waitpid(pid, &status, WNOHANG);
+      if (w == pid || (w < 0 && errno != EINTR)) break;
+      if (waited >= 5000) {
+        stop_child(pid, SIGTERM, 5000);
+        timed_out = true;
+        break;
+      }
+      sleep_ms(10);
+    }
   }
   g_child.store(0);
+  if (timed_out) {
+    r.status = "failed";
+    r.message = "plot script " + script + " did not finish within " + format_double(timeout_s) +
+                " s ($GT_PLOT_TIMEOUT_S) and was stopped";
+    return r;
+  }
   size_t pos = 0;
   while (pos < out.size()) {
     const size_t e = out.find('\n', pos);
@@ -519,13 +695,11 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     std::cerr << clear << "shearband: warning: " << w << "\n";
   };
   const std::vector<SceneCase> cases = scene_cases(sc);
-  std::filesystem::create_directories(out_dir);
+  prepare_output_dir(out_dir);
   // A summary left by an earlier run into this directory would describe other data if this run
   // is interrupted: it goes first (this run's summary is written when its CSV files are).
   std::filesystem::remove(out_dir / "summary.json");
-  // Unwritable output is found before any work is done.
-  write_file_atomic(out_dir / ".write_probe", "");
-  std::filesystem::remove(out_dir / ".write_probe");
+  std::filesystem::remove(out_dir / "timing.json");
   auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out_dir / name, text);
     if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);
@@ -534,6 +708,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   const AnalysisOptions& a = sc.analysis;
 
   J runs = J::arr();
+  J timing_runs = J::arr();
   Csv minima_csv((sc.sweep ? sc.sweep->parameter : std::string("case")) + ",label,inclination_deg,gamma,crossing");
   const size_t ncase = cases.size();
   for (size_t ci = 0; ci < ncase; ++ci) {
@@ -704,7 +879,11 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
       onset.add("shear_strain", J::null()).add("inclination_deg", J::null()).add("crossing", J::str("none"));
     }
     run.add("onset", onset).add("band", band).add("files", files);
-    run.add("timing_s", J::num(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_case).count()));
+    // Wall-clock times go to timing.json only, so that summary.json is deterministic.
+    J tr = J::obj();
+    tr.add("label", J::str(cs.label)).add("suffix", J::str(cs.suffix));
+    tr.add("timing_s", J::num(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_case).count()));
+    timing_runs.push(tr);
     runs.push(run);
     if (settings.progress) settings.progress(static_cast<double>(ci + 1) / static_cast<double>(ncase), tag + "done");
   }
@@ -713,11 +892,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   // The primary run: the one at the scene's own [model] value of the swept key, else the first.
   size_t primary = 0;
   if (sc.sweep) {
-    ModelParams base = sc.model;
-    const std::string key = sc.sweep->parameter;
-    double bv = NAN;
-    for (const auto& [k, v] : base.describe())
-      if (k == key) bv = std::strtod(v.c_str(), nullptr);
+    const double bv = sc.model.get(sc.sweep->parameter);
     for (size_t i = 0; i < cases.size(); ++i)
       if (cases[i].value && *cases[i].value == bv) {
         primary = i;
@@ -776,21 +951,38 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     J fl = J::arr();
     for (const auto& f : all) fl.push(J::str(f));
     s.add("files", fl);
-    s.add("timing_s", J::num(elapsed()));
     write_file_atomic(out_dir / "summary.json", s.text());
+  };
+  // timing.json: the wall-clock times (the one output that differs between two runs), written
+  // just before the final summary.json.
+  auto write_timing = [&] {
+    J t = J::obj();
+    t.add("scene", J::str(out.name))
+        .add("note", J::str("wall-clock seconds: the whole run including plots, and each case's analysis and output"))
+        .add("timing_s", J::num(elapsed()))
+        .add("runs", timing_runs);
+    write("timing.json", t.text());
   };
 
   std::vector<std::string> pngs;
   if (!want_plots) {
     res.plots_status = "disabled";
+    write_timing();
     finish_summary("disabled", settings.plots ? "[output] plots = false" : "--no-plots", {});
   } else {
-    finish_summary("pending", "plotting", {});  // the plot script reads summary.json
+    // The plot script reads summary.json; until the final one replaces it, an interrupt removes it.
+    g_incomplete.arm((out_dir / "summary.json").string());
+    struct Disarm {
+      ~Disarm() { g_incomplete.disarm(); }
+    } disarm_on_exit;
+    finish_summary("pending", "plotting", {});
     if (settings.progress) settings.progress(1.0, "plots");
-    const PlotOutcome po = run_plot_script(find_python(settings), find_plot_script(settings), out_dir);
+    const PlotOutcome po =
+        run_plot_script(find_python(settings), find_plot_script(settings), out_dir, find_plot_timeout(settings));
     res.plots_status = po.status;
     pngs = po.files;
     if (!po.message.empty()) warn(po.message);
+    write_timing();
     finish_summary(po.status, po.message, pngs);
   }
   res.files.insert(res.files.end(), pngs.begin(), pngs.end());

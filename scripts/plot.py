@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 scripts/plot.py OUTDIR
 
 Reads OUTDIR/summary.json and the CSV files it lists, writes PNGs next to them (matplotlib, Agg
 backend), each to <name>.png.tmp and renamed, and prints "wrote <name>.png" per file on stdout.
-Exit status: 0 done, 2 bad usage or unreadable output, 3 matplotlib cannot be imported.
+Exit status: 0 done, 2 bad usage or unreadable output, 3 matplotlib cannot be imported,
+128 + signal on SIGINT/SIGTERM/SIGHUP (the temporary PNG being written is removed first).
 
   bifurcation_curves.png         Figs. 2, 3: onset shear strain vs band inclination, per case,
                                  and the line through the minima when there are several cases
@@ -25,8 +26,18 @@ import sys
 _pending = []  # temporary files being written
 
 
-def _on_signal(signum, frame):  # SIGTERM from the parent: clean up, then exit
-    raise SystemExit(128 + signum)
+def _on_signal(signum, frame):
+    """SIGINT or SIGTERM (from `shearband run`, which waits for us, or from the terminal):
+    remove the temporary files being written and exit with 128 + signal at once. Further
+    signals are ignored from here on, so that a second one cannot cut the cleanup short."""
+    for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(s, signal.SIG_IGN)
+    for tmp in list(_pending):
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+    os._exit(128 + signum)
 
 
 def read_csv(path):
@@ -221,8 +232,6 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    signal.signal(signal.SIGTERM, _on_signal)
-    try:
-        sys.exit(main(sys.argv))
-    except KeyboardInterrupt:
-        sys.exit(130)
+    for _s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(_s, _on_signal)
+    sys.exit(main(sys.argv))

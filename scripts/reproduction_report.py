@@ -55,12 +55,13 @@ def col(rows, key):
 
 
 class Scene:
-    """One scene's output directory: summary.json and its files."""
+    """One scene's output directory: summary.json, timing.json and its files."""
 
     def __init__(self, outdir, name):
         self.name = name
         self.dir = os.path.join(outdir, name)
         self.summary = None
+        self.timing = {}  # timing.json: wall-clock times (kept out of summary.json, which is deterministic)
         self.error = None
         path = os.path.join(self.dir, "summary.json")
         try:
@@ -70,6 +71,16 @@ class Scene:
             self.error = "no summary.json in %s (%s): the scene did not run or failed" % (self.dir, e.strerror)
         except ValueError as e:
             self.error = "unreadable %s: %s" % (path, e)
+        try:
+            with open(os.path.join(self.dir, "timing.json")) as f:
+                self.timing = json.load(f)
+        except (OSError, ValueError):
+            self.timing = {}
+
+    def run_timing(self, index):
+        """Seconds of run `index` from timing.json (None when not recorded)."""
+        runs = self.timing.get("runs", [])
+        return runs[index].get("timing_s") if index < len(runs) else None
 
     @property
     def ok(self):
@@ -483,7 +494,7 @@ def header(ctx):
     # run times
     out.append("## Run times, warnings and errors")
     out.append("")
-    out.append("Wall-clock `timing_s` of `summary.json` (whole scene, including plots) and per case:")
+    out.append("Wall-clock `timing_s` of `timing.json` (whole scene, including plots) and per case:")
     out.append("")
     rows = []
     for n in SCENES:
@@ -491,10 +502,11 @@ def header(ctx):
         if not s.ok:
             rows.append((n, "—", "—", s.error, "—"))
             continue
-        per = ", ".join("%s: %s s" % (r.get("label") or "(single)", fmt(fnum(r.get("timing_s")), 3)) for r in s.runs())
+        per = ", ".join("%s: %s s" % (r.get("label") or "(single)", fmt(fnum(s.run_timing(i)), 3))
+                        for i, r in enumerate(s.runs()))
         w = s.summary.get("warnings", []) or []
         e = s.summary.get("errors", []) or []
-        rows.append((n, fmt(fnum(s.summary.get("timing_s")), 3), per,
+        rows.append((n, fmt(fnum(s.timing.get("timing_s")), 3), per,
                      "; ".join(w) if w else "none", "; ".join(str(x) for x in e) if e else "none"))
     out.append(table(["scene", "total (s)", "per case", "warnings", "errors"], rows))
     out.append("")

@@ -19,69 +19,21 @@
 #include "runtime/model.hpp"
 #include "runtime/output.hpp"
 #include "runtime/scene.hpp"
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using gt::test::any_tmp;
+using gt::test::listing;
 using gt::test::Run;
 using gt::test::shearband;
 using gt::test::slurp;
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("gt_test_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-// A tiny scene: the default with a coarse scan and a short band (runs in well under a second).
-gt::Scene tiny_scene(const std::string& name) {
-  gt::Scene s = gt::default_scene();
-  s.output.name = name;
-  s.output.plots = false;
-  s.analysis.scan_from_deg = 50;
-  s.analysis.scan_to_deg = 70;
-  s.analysis.scan_step_deg = 10;
-  s.analysis.path_dgamma = 2e-3;
-  s.analysis.path_gamma_max = 0.5;
-  s.analysis.onset_tol = 1e-6;
-  s.analysis.inclination_tol_deg = 0.1;
-  s.analysis.band_dgamma = 0.02;
-  s.analysis.band_gamma_stop = 0.3;
-  s.analysis.profile_points = 21;
-  s.polar_points = 36;
-  return s;
-}
-
-fs::path write_scene(const fs::path& dir, const gt::Scene& s) {
-  const fs::path p = dir / (s.output.name + ".toml");
-  std::ofstream(p) << gt::to_toml(s);
-  return p;
-}
-
-std::vector<std::string> listing(const fs::path& dir) {
-  std::vector<std::string> v;
-  if (!fs::exists(dir)) return v;
-  for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-bool any_tmp(const fs::path& dir) {
-  for (const auto& f : listing(dir))
-    if (f.size() >= 4 && f.compare(f.size() - 4, 4, ".tmp") == 0) return true;
-  return false;
-}
+using gt::test::TempDir;
+using gt::test::tiny_scene;
+using gt::test::write_scene;
 
 std::string first_line(const fs::path& p) {
   std::ifstream in(p);
@@ -234,7 +186,7 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   REQUIRE(r.status == 0);
   const std::vector<std::string> expected = {"band_evolution.csv", "bifurcation_curve.csv", "homogeneous_path.csv",
                                              "polar_band.csv",     "polar_onset.csv",       "profile.csv",
-                                             "profile_history.csv", "summary.json"};
+                                             "profile_history.csv", "summary.json",   "timing.json"};
   CHECK(listing(out) == expected);
   CHECK_FALSE(any_tmp(out));
   CHECK(first_line(out / "bifurcation_curve.csv") == "inclination_deg,gamma,crossing");
@@ -249,9 +201,13 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   for (const char* key : {"\"scene\": \"tiny\"", "\"parameters\": {", "\"options\": {", "\"onset\": {",
                           "\"shear_strain\": ", "\"inclination_deg\": ", "\"crossing\": ", "\"band\": {",
                           "\"status\": ", "\"final_shear_strain\": ", "\"thickness_diameters_final\": ",
-                          "\"timing_s\": ", "\"f_initial_spec\": \"printed\"", "\"spin\": \"continuum\"",
+                          "\"f_initial_spec\": \"printed\"", "\"spin\": \"continuum\"",
                           "\"thickness\": \"pi_over_beta\"", "\"mu\": 0.5", "\"plots\": {", "\"status\": \"disabled\""})
     CHECK_THAT(sum, Catch::Contains(key));
+  // wall-clock times are in timing.json only (summary.json is deterministic)
+  CHECK_THAT(sum, !Catch::Contains("timing_s"));
+  CHECK_THAT(slurp(out / "timing.json"), Catch::Contains("\"timing_s\": ") && Catch::Contains("\"runs\": ["));
+  CHECK_THAT(sum, Catch::Contains("\"timing.json\""));  // listed among the files
   // the tiny scene's band forms: an onset was found (the default parameters bifurcate near γ = 0.2)
   CHECK_THAT(sum, !Catch::Contains("\"shear_strain\": null"));
   // 36 polar directions and 21 profile points, plus the header line
@@ -280,7 +236,7 @@ TEST_CASE("shearband run of a sweep writes one file per case and the minima", "[
   REQUIRE(r.status == 0);
   CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve_0.25.csv", "bifurcation_curve_0.33.csv",
                                                   "bifurcation_curve_k_ns_0.csv", "summary.json",
-                                                  "sweep_minima.csv"});
+                                                  "sweep_minima.csv", "timing.json"});
   const std::string minima = slurp(out / "sweep_minima.csv");
   CHECK_THAT(minima, Catch::StartsWith("nu0,label,inclination_deg,gamma,crossing\n0.25,nu0 = 0.25,"));
   CHECK(std::count(minima.begin(), minima.end(), '\n') == 4);
@@ -309,7 +265,8 @@ TEST_CASE("shearband run without matplotlib warns, writes CSV and JSON, exits 0"
   INFO(r.err);
   CHECK(r.status == 0);
   CHECK_THAT(r.err, Catch::Contains("warning") && (Catch::Contains("matplotlib") || Catch::Contains("could not be run")));
-  CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve.csv", "polar_onset.csv", "summary.json"});
+  CHECK(listing(out) ==
+        std::vector<std::string>{"bifurcation_curve.csv", "polar_onset.csv", "summary.json", "timing.json"});
   CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"skipped\""));
   CHECK_FALSE(any_tmp(out));
 }

@@ -1,12 +1,17 @@
 // Small helpers of the tests: read a file whole, run the shearband binary and capture it.
 #pragma once
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fcntl.h>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace gt::test {
 
@@ -34,6 +39,52 @@ inline Run shearband(const std::string& args, const std::string& env = "") {
   Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
   fs::remove(o);
   fs::remove(e);
+  return r;
+}
+
+// A shearband process started in the background (for tests that signal it).
+struct Child {
+  pid_t pid = -1;
+  std::filesystem::path out, err;  // its stdout and stderr
+};
+
+// Starts the shearband binary with `args` and extra environment variables `env`; stdout and
+// stderr go to temporary files (read back by finish()).
+inline Child spawn_shearband(const std::vector<std::string>& args,
+                             const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  static int counter = 0;
+  namespace fs = std::filesystem;
+  const std::string tag = std::to_string(::getpid()) + "_bg_" + std::to_string(counter++);
+  Child c;
+  c.out = fs::temp_directory_path() / ("gt_run_out_" + tag);
+  c.err = fs::temp_directory_path() / ("gt_run_err_" + tag);
+  std::vector<std::string> argv_s = {GT_SHEARBAND_EXE};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  c.pid = ::fork();
+  if (c.pid == 0) {
+    for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+    const int o = ::open(c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, STDOUT_FILENO);
+    ::dup2(e, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return c;
+}
+
+// Waits for the child; status is its exit status, or 1000 + the signal that killed it.
+inline Run finish(Child& c) {
+  int st = 0;
+  while (::waitpid(c.pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  Run r{WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 1000 + WTERMSIG(st) : -1, slurp(c.out), slurp(c.err)};
+  std::filesystem::remove(c.out);
+  std::filesystem::remove(c.err);
+  c.pid = -1;
   return r;
 }
 
