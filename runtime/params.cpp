@@ -60,16 +60,25 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
     while (i < w.size() && i < c.size() && w[i] == c[i]) ++i;
     return i;
   };
+  auto subsequence = [&](const std::string& c) {  // every character of w, in order, in c
+    size_t i = 0;
+    for (char ch : c)
+      if (i < w.size() && ch == w[i]) ++i;
+    return i == w.size();
+  };
   std::string best;
   size_t best_d = limit + 1, best_p = 0;
+  bool best_s = false;
   for (const auto& c : candidates) {
     const std::string lc = lower(c);
     const size_t d = edit_distance(w, lc), p = common_prefix(lc);
+    const bool sub = subsequence(lc);
     if (!(d == 0 || d < w.size())) continue;
-    if (d < best_d || (d == best_d && p > best_p)) {
+    if (d < best_d || (d == best_d && (sub > best_s || (sub == best_s && p > best_p)))) {
       best = c;
       best_d = d;
       best_p = p;
+      best_s = sub;
     }
   }
   return best;

@@ -16,7 +16,8 @@ std::string format_double(double v);
 // closest by edit distance (optimal string alignment: insertions, deletions, substitutions and
 // transpositions of adjacent characters, case-insensitive), if it is at most 1 for words of up
 // to 4 characters, 2 up to 8 characters and 3 beyond, and below the length of `word`; "" when
-// none is that close. Ties: the longest common prefix with `word`, then the first candidate.
+// none is that close. Ties: a candidate that contains every character of `word` in order (a
+// missing "_" rather than a wrong letter), then the longest common prefix, then the first.
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
 // "; did you mean 'x'?" with x = closest_name(word, candidates) in `quote`s, or "" when none.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,

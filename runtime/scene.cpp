@@ -105,6 +105,10 @@ std::string value_text(const toml::node& n) {
       first = false;
     }
     s += first ? "}" : " }";
+  } else if (n.is_date() || n.is_time() || n.is_date_time()) {
+    std::ostringstream o;
+    n.visit([&](auto&& v) { o << v; });
+    s = o.str();
   } else {
     s = std::string("(") + type_text(n) + ")";
   }

@@ -128,7 +128,8 @@ int run_command(const RunArgs& args) {
   const std::filesystem::path out = args.out.empty() ? std::filesystem::path("out") / scene.output.name
                                                      : std::filesystem::path(args.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
-    std::cerr << "shearband run: error: --out " << out.string() << " exists and is not a directory\n";
+    std::cerr << "shearband run: error: output directory '" << out.string()
+              << "' exists and is not a directory; --out must name a directory that can be created and written\n";
     return 2;
   }
   if (args.check) {
