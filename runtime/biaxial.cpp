@@ -7,8 +7,8 @@
 
 namespace gt {
 
-BiaxialPath::BiaxialPath(const Model& model, Lateral lateral)
-    : model_(model), lateral_(lateral), sigma11_0_(model.evaluate(State{}, false).s[0]) {}
+BiaxialPath::BiaxialPath(const Model& model, Lateral lateral, const IterationLimits& limits)
+    : model_(model), lateral_(lateral), limits_(limits), sigma11_0_(model.evaluate(State{}, false).s[0]) {}
 
 namespace {
 
@@ -18,22 +18,35 @@ double stress_scale(const Response& s, double sigma11_0) {
   return m > 0 ? m : 1.0;
 }
 
+struct Solve {
+  bool converged = false;
+  double lo = NAN, hi = NAN, x = NAN, r = NAN;  // final bracket (NaN: that side not found), iterate
+  std::string text() const {
+    const bool bracketed = std::isfinite(lo) && std::isfinite(hi);
+    return "last iterate " + format_double(x) + ", residual " + format_double(r) +
+           (bracketed ? ", bracket [" + format_double(std::min(lo, hi)) + ", " + format_double(std::max(lo, hi)) + "]"
+                      : ", no bracket found");
+  }
+};
+
 // Root of an increasing residual r(x) (r as evaluated by `eval`, which also leaves the state,
 // the slope dr/dx and the state's stress scale in place): Newton, safeguarded by a bracket
 // lo < root < hi (bisection whenever Newton leaves it or the slope is not positive), outward
 // steps until bracketed. Converged when |r| ≤ 1e-14 · scale, scale = max(|σ11⁰|, |σ_ab|) of the
 // state (the roundoff of σ11 grows with the largest stress, not with σ11⁰: at γ ≈ 0.3, |σ22| ≈
 // 100 |σ11⁰| and a tolerance relative to σ11⁰ alone is below roundoff), or when the Newton
-// step is below the resolution of x.
+// step is below the resolution of x. At most max_iter steps.
 template <class Eval>
-bool solve_increasing(Eval&& eval, double x) {
+Solve solve_increasing(Eval&& eval, double x, int max_iter) {
   double slope = 0.0, scale = 0.0;
   double r = eval(x, slope, scale);
   double lo = NAN, hi = NAN;  // r(lo) < 0 < r(hi)
   (r < 0 ? lo : hi) = x;
-  for (int it = 0; it < 100; ++it) {
-    if (std::abs(r) <= 1e-14 * scale) return true;
-    if (slope > 0 && std::abs(r) <= 4e-16 * std::max(1.0, std::abs(x)) * slope) return true;
+  auto done = [&](bool ok) { return Solve{ok, lo, hi, x, r}; };
+  for (int it = 0;; ++it) {
+    if (std::abs(r) <= 1e-14 * scale) return done(true);
+    if (slope > 0 && std::abs(r) <= 4e-16 * std::max(1.0, std::abs(x)) * slope) return done(true);
+    if (it >= max_iter) return done(false);
     double next = (slope > 0) ? x - r / slope : NAN;
     const bool bracketed = std::isfinite(lo) && std::isfinite(hi);
     if (!std::isfinite(next) || (bracketed && !(next > std::min(lo, hi) && next < std::max(lo, hi)))) {
@@ -45,12 +58,11 @@ bool solve_increasing(Eval&& eval, double x) {
         next = std::isfinite(lo) ? x + step : x - step;
       }
     }
-    if (bracketed && std::abs(hi - lo) <= 4e-16 * std::max(1.0, std::abs(x))) return true;
+    if (bracketed && std::abs(hi - lo) <= 4e-16 * std::max(1.0, std::abs(x))) return done(true);
     x = next;
     r = eval(x, slope, scale);
     (r < 0 ? lo : hi) = x;
   }
-  return false;
 }
 
 }  // namespace
@@ -71,8 +83,10 @@ PathState BiaxialPath::at_e22(double e22, double e11_guess) const {
     scale = stress_scale(st.ev.s, sigma11_0_);
     return st.ev.s[0] - sigma11_0_;
   };
-  if (solve_increasing(eval, e11_guess)) return st;
-  throw std::runtime_error("biaxial path: sigma11 = const not solved at e22 = " + std::to_string(e22));
+  const Solve r = solve_increasing(eval, e11_guess, limits_.path_newton);
+  if (r.converged) return st;
+  throw IterationLimit({"path_newton", limits_.path_newton,
+                        "biaxial path: sigma11 = sigma11_0 for e11 at e22 = " + format_double(e22) + ": " + r.text()});
 }
 
 PathState BiaxialPath::at_gamma(double gamma, const PathState& near) const {
@@ -94,7 +108,7 @@ PathState BiaxialPath::at_gamma(double gamma, const PathState& near) const {
     scale = stress_scale(st.ev.s, sigma11_0_);
     return st.ev.s[0] - sigma11_0_;
   };
-  if (solve_increasing(eval, e22_pred)) return st;
+  if (solve_increasing(eval, e22_pred, limits_.path_newton).converged) return st;
 
   // Fallback: secant on ε22 over states of the path (γ(ε22) = ε11(ε22) − ε22 is monotone
   // decreasing in ε22 on the path), starting from the predictor.
@@ -102,8 +116,12 @@ PathState BiaxialPath::at_gamma(double gamma, const PathState& near) const {
   double b = e22_pred, gb;
   PathState sb = at_e22(b, near.e11 + de11_de22 * (b - a));
   gb = sb.gamma() - gamma;
-  for (int it = 0; it < 100; ++it) {
+  for (int it = 0;; ++it) {
     if (std::abs(gb) <= 1e-15 * std::max(1.0, std::abs(gamma))) return sb;
+    if (it >= limits_.path_secant)
+      throw IterationLimit({"path_secant", limits_.path_secant,
+                            "biaxial path: gamma = " + format_double(gamma) + " on the path, last e22 = " +
+                                format_double(b) + " at gamma = " + format_double(sb.gamma())});
     const double c = (gb != ga) ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
     a = b, ga = gb;
     const double e11_prev = sb.e11;
@@ -111,7 +129,6 @@ PathState BiaxialPath::at_gamma(double gamma, const PathState& near) const {
     sb = at_e22(b, e11_prev);
     gb = sb.gamma() - gamma;
   }
-  throw std::runtime_error("biaxial path: gamma = " + std::to_string(gamma) + " not reached");
 }
 
 }  // namespace gt

@@ -24,11 +24,13 @@
 //   ṡ_yy = σ°_yy + Ω_yx σ_xy − σ_yx Ω_xy + σ_yy v_y' − σ_yy v_y',  Ω_yx = −Ω_xy,
 // which are the brackets of (E1), (E2).
 #include "runtime/bifurcation.hpp"
+#include "runtime/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace gt {
 
@@ -301,10 +303,14 @@ std::vector<std::complex<double>> polynomial_roots(const std::vector<std::comple
   for (int k = 0; k < n; ++k) Cm(k, n - 1) = -c[k] * std::pow(rho, k - n) / c[n];
   // The companion matrix is already upper Hessenberg: run the complex Schur QR iteration on it
   // directly (its eigenvalues are the diagonal of T).
+  // Eigen bounds the QR iteration by 30 sweeps per row (ComplexSchur::m_maxIterationsPerRow).
   Eigen::ComplexSchur<CompanionMatrix> schur(n);
+  schur.setMaxIterations(30 * n);
   schur.computeFromHessenberg(Cm, CompanionMatrix::Identity(n, n), /*computeU=*/false);
   if (schur.info() != Eigen::Success)
-    throw std::runtime_error("polynomial_roots: companion eigenvalues did not converge");
+    throw IterationLimit({"companion_schur", 30L * n,
+                          "QR iteration for the eigenvalues of the companion matrix of a degree-" +
+                              std::to_string(n) + " polynomial"});
 
   std::vector<cplx> dc(n);  // derivative coefficients
   for (int k = 1; k <= n; ++k) dc[k - 1] = static_cast<double>(k) * c[k];
@@ -391,7 +397,10 @@ Bifurcation analyse(const Response& s, const Tangent& J, double theta_B, Spin sp
 Eigen::Vector3d band_mode(const BandTangent& bt, double beta) {
   if (!bt.decoupled)
     throw std::domain_error("band_mode: coupled tangent (D, E != 0); use band_mode_complex");
+  // (Jacobi sweeps converge for finite input; a non-finite matrix is refused by Eigen.)
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(band_matrix_real(bt, beta), Eigen::ComputeFullV);
+  if (svd.info() != Eigen::Success)
+    throw std::domain_error("band_mode: M(beta) is not finite (beta = " + std::to_string(beta) + ")");
   Eigen::Vector3d v = svd.matrixV().col(2);  // smallest singular value (sorted descending)
   v.normalize();
   double key = v(0) + v(2);  // ε̇_xy = X + W at the centre
@@ -406,6 +415,7 @@ Eigen::Vector3d band_mode(const BandTangent& bt, double beta) {
 
 Eigen::Vector3cd band_mode_complex(const BandTangent& bt, std::complex<double> beta) {
   const Eigen::JacobiSVD<Eigen::Matrix3cd> svd(band_matrix(bt, beta), Eigen::ComputeFullV);
+  if (svd.info() != Eigen::Success) throw std::domain_error("band_mode_complex: M(beta) is not finite");
   Eigen::Vector3cd v = svd.matrixV().col(2);
   v.normalize();
   cplx key = v(0) + v(2);

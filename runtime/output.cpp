@@ -14,6 +14,7 @@
 #include <poll.h>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -496,6 +497,16 @@ J options_json(const Scene& sc) {
       .add("profile_extent_diameters", J::num(a.profile_extent_diameters))
       .add("polar", J::boolean(sc.polar))
       .add("polar_points", J::num(sc.polar_points));
+  const IterationLimits& l = a.limits;
+  J lim = J::obj();
+  lim.add("path_newton", J::num(l.path_newton))
+      .add("path_secant", J::num(l.path_secant))
+      .add("onset_brent", J::num(l.onset_brent))
+      .add("onset_bisection", J::num(l.onset_bisection))
+      .add("onset_band_side", J::num(l.onset_band_side))
+      .add("minimiser", J::num(l.minimiser))
+      .add("band_steps", l.band_steps > 0 ? J::num(static_cast<double>(l.band_steps)) : J::str("auto"));
+  j.add("iteration_limits", lim);
   return j;
 }
 
@@ -658,10 +669,12 @@ std::string with_suffix(const std::string& base, const std::string& suffix, cons
 }
 
 // The homogeneous path from γ = 0 to γ_end in steps of about path_dgamma (at most 2000 steps).
+// A path solve that reaches its bound ends the series early and is reported through `limit`.
 std::vector<PathState> homogeneous_path(const Model& model, const AnalysisOptions& a, double gamma_end,
                                         const std::function<void(const std::string&)>& warn,
-                                        const std::string& label) {
-  const BiaxialPath bp(model, a.lateral);
+                                        const std::string& label,
+                                        const std::function<void(const LimitHit&)>& limit) {
+  const BiaxialPath bp(model, a.lateral, a.limits);
   std::vector<PathState> path;
   PathState st = bp.at_e22(0.0, 0.0);
   path.push_back(st);
@@ -671,6 +684,9 @@ std::vector<PathState> homogeneous_path(const Model& model, const AnalysisOption
     const double g = gamma_end * i / n;
     try {
       st = bp.at_gamma(g, st);
+    } catch (const IterationLimit& e) {
+      limit(e.hit);
+      break;
     } catch (const std::exception& e) {
       warn(label + "homogeneous path stopped at gamma = " + format_double(st.gamma()) + ": " + e.what());
       break;
@@ -729,9 +745,23 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     run.add("parameters", params_json(cs.params, sc));
     J files = J::obj();
     J onset = J::obj(), band = J::obj();
+    // The first iteration bound reached in this case (runtime/limits.hpp): the case fails with
+    // status "iteration_limit"; results computed before it are still written.
+    std::optional<LimitHit> limit;
+    bool failed = false;
+    auto fail_case = [&](const std::string& msg) {
+      failed = true;
+      res.errors.push_back(tag + msg);
+      std::cerr << clear << "shearband: error: " << tag << msg << "\n";
+    };
+    auto note_limit = [&](const LimitHit& h) {
+      if (!limit) limit = h;
+      fail_case(h.message());
+    };
     try {
       const Model model(cs.params);
       const BifurcationCurve curve = bifurcation_curve(model, a, stage(0.0, w_curve));
+      if (curve.limit_hit) note_limit(*curve.limit_hit);
       const bool has_onset = std::isfinite(curve.minimum.gamma);
       onset.add("shear_strain", J::num(curve.minimum.gamma))
           .add("inclination_deg", J::num(curve.minimum.inclination_deg))
@@ -777,10 +807,12 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
         try {
           be = band_evolution(model, a, curve, stage(w_curve, 1.0 - w_curve));
           band_ran = true;
+          if (be.limit_hit) note_limit(*be.limit_hit);
+        } catch (const IterationLimit& e) {
+          note_limit(e.hit);
+          band.add("status", J::str("iteration_limit")).add("message", J::str(e.what()));
         } catch (const std::exception& e) {
-          const std::string msg = tag + "band evolution failed: " + e.what();
-          res.errors.push_back(msg);
-          std::cerr << clear << "shearband: error: " << msg << "\n";
+          fail_case(std::string("band evolution failed: ") + e.what());
           band.add("status", J::str("error")).add("message", J::str(e.what()));
         }
       }
@@ -857,7 +889,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
         double g_end = a.path_gamma_max;
         if (band_ran && !be.steps.empty()) g_end = be.steps.front().gamma;
         else if (has_onset) g_end = curve.minimum.gamma;
-        const auto path = homogeneous_path(model, a, g_end, warn, tag);
+        const auto path = homogeneous_path(model, a, g_end, warn, tag, note_limit);
         const std::string f = with_suffix("homogeneous_path", cs.suffix, ".csv");
         write(f, path_csv(path));
         files.add("homogeneous_path", J::str(f));
@@ -866,12 +898,26 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
       throw;  // a result file cannot be written: stop the run
     } catch (const std::filesystem::filesystem_error&) {
       throw;
+    } catch (const IterationLimit& e) {
+      note_limit(e.hit);
+      run.add("error", J::str(e.what()));
     } catch (const std::exception& e) {
-      const std::string msg = tag + "analysis failed: " + e.what();
-      res.errors.push_back(msg);
-      std::cerr << clear << "shearband: error: " << msg << "\n";
+      fail_case(std::string("analysis failed: ") + e.what());
       run.add("error", J::str(e.what()));
     }
+    // The case status, after label, suffix and value: "ok", "iteration_limit" (with which loop,
+    // its bound and where) or "error".
+    std::vector<std::pair<std::string, J>> head;
+    head.emplace_back("status", J::str(limit ? "iteration_limit" : failed ? "error" : "ok"));
+    if (limit) {
+      J l = J::obj();
+      l.add("loop", J::str(limit->loop))
+          .add("limit", J::num(static_cast<double>(limit->limit)))
+          .add("where", J::str(limit->where))
+          .add("message", J::str(limit->message()));
+      head.emplace_back("iteration_limit", l);
+    }
+    run.o.insert(run.o.begin() + 3, head.begin(), head.end());
     if (!band.find("status")) band.add("status", J::str("not_run"));
     if (!band.find("final_shear_strain")) band.add("final_shear_strain", J::null());
     if (!band.find("thickness_diameters_final")) band.add("thickness_diameters_final", J::null());
@@ -906,7 +952,8 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
       .add("description", J::str(sc.description))
       .add("program", J::str("shearband run"))
       .add("parameters", params_json(sc.model, sc))
-      .add("options", options_json(sc));
+      .add("options", options_json(sc))
+      .add("status", J::str(res.errors.empty() ? "ok" : "failed"));  // per case: runs[i].status
   if (sc.sweep) {
     J sw = J::obj();
     sw.add("parameter", J::str(sc.sweep->parameter));

@@ -71,6 +71,10 @@ void check_options(const AnalysisOptions& o) {
   need(std::isfinite(o.band_gamma_stop), "band_gamma_stop must be finite");
   need(o.profile_points >= 2, "profile_points must be >= 2");
   need(o.profile_extent_diameters > 0, "profile_extent_diameters must be > 0");
+  const IterationLimits& l = o.limits;
+  need(l.path_newton >= 1 && l.path_secant >= 1 && l.onset_brent >= 1 && l.onset_bisection >= 1 &&
+           l.onset_band_side >= 1 && l.minimiser >= 1 && l.band_steps >= 0,
+       "limits: every bound must be >= 1 (band_steps >= 0, 0 = automatic)");
 }
 
 // ------------------------------------------------------------------ band-axis scalars
@@ -174,7 +178,7 @@ struct Onset {
 class OnsetSearch {
  public:
   OnsetSearch(const Model& model, const AnalysisOptions& opt)
-      : opt_(opt), path_(model, opt.lateral) {
+      : opt_(opt), path_(model, opt.lateral, opt.limits) {
     kmax_ = static_cast<long>(std::floor(opt.path_gamma_max / opt.path_dgamma * (1 + 1e-12)));
     grid_.push_back(make_state_data(path_.at_e22(0.0, 0.0), opt.spin));
   }
@@ -190,6 +194,11 @@ class OnsetSearch {
         ended_ = true;
         end_reason_ = std::string("void_ratio_limit: ") + e.what();
         return nullptr;
+      } catch (const IterationLimit& e) {  // a path solve reached its bound: reported
+        ended_ = true;
+        end_reason_ = e.what();
+        limit_hit_ = e.hit;
+        return nullptr;
       } catch (const std::runtime_error& e) {  // σ11 = σ11⁰ not attainable (a limit point)
         ended_ = true;
         end_reason_ = std::string("path_not_solved: ") + e.what();
@@ -201,14 +210,17 @@ class OnsetSearch {
   double last_gamma() const { return grid_.back().st.gamma(); }
   bool ended() const { return ended_; }  // void ratio out of range, or σ11⁰ not attainable
   const std::string& end_reason() const { return end_reason_; }
+  const std::optional<LimitHit>& limit_hit() const { return limit_hit_; }
 
-  // First grid index k ≥ 1 with a band at θ (rad), scanning from k = 1; −1 if none.
+  // First grid index k ≥ 1 with a band at θ (rad), scanning from k = 1; −1 if none (grid(k)
+  // is null past kmax_, so at most kmax_ states).
   long first_band_index(const Inclination& theta) {
-    for (long k = 1;; ++k) {
+    for (long k = 1; k <= kmax_ + 1; ++k) {
       const StateData* d = grid(k);
       if (!d) return -1;
       if (band_scalars(*d, theta, opt_.spin).band) return k;
     }
+    return -1;
   }
 
   // Refined onset at θ (rad) given the grid bracket (k − 1, k): no band at k − 1, band at k.
@@ -226,14 +238,18 @@ class OnsetSearch {
   Onset robust(const Inclination& theta, Onset o) {
     if (!o.found) return o;
     const double g0 = o.gamma;
-    for (int j = 0; j < 40; ++j) {
+    const int limit = opt_.limits.onset_band_side;
+    for (int j = 0;; ++j) {
       if (!analyse(o.state.ev.s, o.state.ev.J, theta.theta, opt_.spin).real_beta.empty()) return o;
+      if (j >= limit)
+        throw IterationLimit({"onset_band_side", limit,
+                              "no state with a band (analyse) found above the onset at theta_B = " +
+                                  fmt(theta.theta / kDeg) + " deg, gamma = " + fmt(g0) + " .. " + fmt(o.gamma)});
       const double d = j < 4 ? 0.25 * (j + 1) * opt_.onset_tol : opt_.onset_tol * std::ldexp(1.0, j - 3);
       const StateData& nd = trial(g0 + d, o.state);
       o.state = nd.st;
       o.gamma = o.state.gamma();
     }
-    throw std::runtime_error("bifurcation: no state with a band found just above the onset at gamma = " + fmt(g0));
   }
 
   long trial_states() const { return static_cast<long>(cache_.size()); }
@@ -252,6 +268,7 @@ class OnsetSearch {
   long kmax_ = 0;
   bool ended_ = false;
   std::string end_reason_;
+  std::optional<LimitHit> limit_hit_;
   std::map<double, StateData> cache_;  // trial states of all refinements, keyed by γ
 };
 
@@ -292,7 +309,8 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
     Pt a = lo, b = hi, c = lo;
     double fa = g(a.s), fb = g(b.s), fc = fa;
     double dstep = b.x() - a.x(), estep = dstep;
-    for (int it = 0; it < 200; ++it) {
+    const int limit = opt_.limits.onset_brent;
+    for (int it = 0;; ++it) {
       if ((fb > 0) == (fc > 0)) {
         c = a, fc = fa;
         dstep = estep = b.x() - a.x();
@@ -307,6 +325,11 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
       // No early exit on fb == 0: g = 0 is the no-band side (a band needs β² > 0), so the
       // bracket is narrowed on until its band end is within tol of the crossing.
       if (std::abs(xm) <= tol1) break;
+      if (it >= limit)
+        throw IterationLimit({"onset_brent", limit,
+                              "crossing at theta_B = " + fmt(theta.theta / kDeg) + " deg, bracket gamma in [" +
+                                  fmt(std::min(b.x(), c.x())) + ", " + fmt(std::max(b.x(), c.x())) + "], width " +
+                                  fmt(std::abs(c.x() - b.x())) + " > onset_tol/2 = " + fmt(tol)});
       if (std::abs(estep) >= tol1 && std::abs(fa) > std::abs(fb)) {
         double p, q;
         const double s = fb / fa;
@@ -349,7 +372,13 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
   }
 
   // Bisection on the predicate (coupled tangent, or both scalars change sign in the bracket).
-  for (int it = 0; it < 200 && hi.x() - lo.x() > tol; ++it) {
+  const int bis_limit = opt_.limits.onset_bisection;
+  for (int it = 0; hi.x() - lo.x() > tol; ++it) {
+    if (it >= bis_limit)
+      throw IterationLimit({"onset_bisection", bis_limit,
+                            "crossing at theta_B = " + fmt(theta.theta / kDeg) + " deg, bracket gamma in [" +
+                                fmt(lo.x()) + ", " + fmt(hi.x()) + "], width " + fmt(hi.x() - lo.x()) +
+                                " > onset_tol/2 = " + fmt(tol)});
     const double xm = 0.5 * (lo.x() + hi.x());
     const StateData& nd = trial(xm, lo.d->st);
     const Pt p{&nd, band_scalars(nd, theta, spin)};
@@ -370,19 +399,29 @@ Onset OnsetSearch::refine(const Inclination& theta, long k) {
 }
 
 // Brent's minimiser (Brent 1973, "localmin") of f on [a, b] starting from x (a ≤ x ≤ b) with
-// known f(x), to absolute tolerance tol; returns (x_min, f(x_min)), the best point evaluated.
+// known f(x), to absolute tolerance tol, in at most max_iter steps; returns (x_min, f(x_min)),
+// the best point evaluated. *hit is set when max_iter was reached before the tolerance (the
+// best point so far is returned), with the final interval [*a_end, *b_end].
 template <class F>
-std::pair<double, double> brent_minimise(F&& f, double a, double b, double x, double fx, double tol) {
+std::pair<double, double> brent_minimise(F&& f, double a, double b, double x, double fx, double tol, int max_iter,
+                                         bool* hit, double* a_end, double* b_end) {
+  *hit = false;
   constexpr double cgold = 0.3819660112501051;
   if (!(x > a && x < b)) {  // the start must be interior: golden point of [a, b]
     x = a + cgold * (b - a);
     fx = f(x);
   }
   double w = x, v = x, fw = fx, fv = fx, d = 0.0, e = 0.0;
-  for (int it = 0; it < 200; ++it) {
+  for (int it = 0;; ++it) {
     const double xm = 0.5 * (a + b);
     const double tol1 = tol + 1e-12 * std::abs(x), tol2 = 2.0 * tol1;
     if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    if (it >= max_iter) {
+      *hit = true;
+      *a_end = a;
+      *b_end = b;
+      break;
+    }
     bool golden = true;
     if (std::abs(e) > tol1) {  // parabola through x, w, v
       double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
@@ -471,6 +510,7 @@ BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& op
   curve.path_end = open.empty() ? "all_crossed"
                    : search.ended() ? search.end_reason()
                                     : "gamma_max";
+  if (!open.empty() && search.limit_hit()) curve.limit_hit = search.limit_hit();
 
   // Refine every crossing, in scan order (each refinement reuses its neighbours' trial states).
   for (size_t i = 0; i < thetas.size(); ++i) {
@@ -506,9 +546,16 @@ BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& op
   const double hi = std::min(opt.scan_to_deg, thetas[best] + opt.scan_step_deg);
   double th_min = thetas[best];
   if (hi > lo) {
+    bool hit = false;
+    double a_end = lo, b_end = hi;
     const auto [x, fx] = brent_minimise(objective, lo, hi, thetas[best], curve.points[best].gamma,
-                                        opt.inclination_tol_deg / 3.0);
+                                        opt.inclination_tol_deg / 3.0, opt.limits.minimiser, &hit, &a_end, &b_end);
     if (fx < curve.points[best].gamma) th_min = x;
+    if (hit && !curve.limit_hit)
+      curve.limit_hit = LimitHit{"minimiser", opt.limits.minimiser,
+                                 "minimum of the onset over the inclination, interval [" + fmt(a_end) + ", " +
+                                     fmt(b_end) + "] deg not narrowed to inclination_tol_deg = " +
+                                     fmt(opt.inclination_tol_deg) + "; best point " + fmt(x) + " deg kept"};
   }
   const Inclination inc_min(th_min * kDeg);
   const Onset o = search.robust(inc_min, th_min == thetas[best] ? search.refine(incs[best], bracket[best])
@@ -596,6 +643,13 @@ BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
   double h = opt.step_control == StepControl::adaptive ? opt.band_dgamma / 16.0 : opt.band_dgamma;
   double beta_prev = kNaN;
   ev.status = "reached_gamma_stop";
+  // The bound of the steps: given, or those needed at the smallest step (Δγ, or Δγ/64 when
+  // adaptive) from the onset to the stop, plus 100 (each step adds h to γ up to rounding).
+  const double h_min = opt.step_control == StepControl::adaptive ? opt.band_dgamma / 64.0 : opt.band_dgamma;
+  const long max_steps =
+      opt.limits.band_steps > 0
+          ? opt.limits.band_steps
+          : static_cast<long>(std::ceil(std::max(0.0, gstop - g0) / h_min)) + 100;
 
   for (long step = 0;; ++step) {
     const State& qc = ev.q[0];  // the centre: accumulated state at y = 0
@@ -626,6 +680,15 @@ BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
         ev.message = "beta^2 = " + fmt(bif.beta2) + " <= 0 at the centre at gamma = " + fmt(gamma) +
                      ": the band is arrested";
       }
+      break;
+    }
+    if (step >= max_steps) {  // the bound: this state is the last record, the run says why
+      ev.steps.push_back(std::move(rec));
+      ev.status = "iteration_limit";
+      ev.limit_hit = LimitHit{"band_steps", max_steps,
+                              "band evolution at theta_B = " + fmt(th_deg) + " deg stopped at gamma = " + fmt(gamma) +
+                                  " before band_gamma_stop = " + fmt(gstop)};
+      ev.message = ev.limit_hit->message();
       break;
     }
     if (!bt.decoupled)

@@ -9,6 +9,7 @@
 
 #include "runtime/biaxial.hpp"
 #include "runtime/bifurcation.hpp"
+#include "runtime/limits.hpp"
 #include "runtime/model.hpp"
 
 namespace gt {
@@ -34,6 +35,7 @@ struct AnalysisOptions {
   double band_gamma_stop = 0.4;   // the paper's limit
   int profile_points = 401;       // grid y ∈ [0, Y] (symmetric about y = 0)
   double profile_extent_diameters = 30.0;  // Y in particle diameters 2R
+  IterationLimits limits;         // bounds of every iteration (runtime/limits.hpp)
 };
 
 struct CurvePoint {
@@ -51,8 +53,11 @@ struct BifurcationCurve {
   double path_gamma_end = 0.0;     // γ of the last homogeneous state marched
   std::string path_end;            // why the march stopped: "gamma_max" (path_gamma_max reached),
                                    // "all_crossed" (every inclination has its onset),
-                                   // "void_ratio_limit: <what>" (Model threw domain_error) or
-                                   // "path_not_solved: <what>" (σ11 = σ11⁰ not attainable)
+                                   // "void_ratio_limit: <what>" (Model threw domain_error),
+                                   // "iteration_limit: <what>" (a path solve reached its bound:
+                                   // limit_hit) or "path_not_solved: <what>" (another failure)
+  std::optional<LimitHit> limit_hit;  // a bound reached with this result kept: the path march
+                                      // ("path_newton", "path_secant") or the minimiser
 };
 
 // One record per centre state (solver.cpp, band_evolution, states the conventions): the state
@@ -75,6 +80,9 @@ struct BandEvolution {
   std::string status;            // "reached_gamma_stop" | "arrested" | "void_ratio_limit"
                                  // (the centre's void ratio left the range of (3.23): Model
                                  // threw std::domain_error; the last step is the last valid state)
+                                 // | "iteration_limit" (limits.band_steps steps done before
+                                 // band_gamma_stop; limit_hit says where)
+  std::optional<LimitHit> limit_hit;
   std::string message;           // why it stopped, in words (empty when the stop was reached)
   std::vector<double> y;         // profile grid (m)
   std::vector<double> omega;     // accumulated rotation ω(y) since onset
@@ -84,6 +92,7 @@ struct BandEvolution {
 
 using Progress = std::function<void(double fraction, const std::string& what)>;
 
+// Both throw IterationLimit when a refinement reaches its bound (runtime/limits.hpp).
 BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& opt,
                                    const Progress& progress = {});
 BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
