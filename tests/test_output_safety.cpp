@@ -238,3 +238,11 @@ TEST_CASE("the JSON checker of the tests accepts JSON and rejects what is not", 
   CHECK_FALSE(csv_complete("a,b\n1,2\n3"));
   CHECK_FALSE(csv_complete("a,b\n1\n"));
 }
+
+TEST_CASE("run --help documents interrupts, timing.json, case statuses and the exit statuses", "[run][cli]") {
+  const Run h = shearband("run --help");
+  CHECK(h.status == 0);
+  for (const char* s : {"timing.json", "iteration_limit", "SIGINT", "130/143/129", "GT_PLOT_TIMEOUT_S",
+                        "did you mean", "summary.json present means the run completed"})
+    CHECK_THAT(h.out, Catch::Contains(s));
+}

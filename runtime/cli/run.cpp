@@ -32,9 +32,11 @@ const char* kRunFooter =
     "             \"polar_onset\", \"polar_band\"]\n"
     "  [sweep]    optional: parameter = a numeric [model] key, values = [...] (one case each),\n"
     "             extra = [{ key = number, ... }] (optional further cases, e.g. { k_ns = 0.0 })\n"
-    "Errors name the line, the key, the value and the allowed range; nothing is written then.\n"
+    "Errors (one line on stderr, exit status 2) name the line, the key, the value and the allowed\n"
+    "range, with \"did you mean 'x'?\" for a misspelt key; nothing is written then.\n"
     "\n"
-    "Output directory (each file written to <name>.tmp and renamed; summary.json last):\n"
+    "Output directory (each file written to <name>.tmp and renamed; summary.json last, so that\n"
+    "summary.json present means the run completed):\n"
     "  bifurcation_curve[_<case>].csv  inclination_deg,gamma,crossing (detM0|detA|Fyy|polynomial|none)\n"
     "  sweep_minima.csv                per case: the minimum of its curve (sweeps only)\n"
     "  homogeneous_path[_<case>].csv   gamma,e11,e22,nu,sigma11,sigma22 up to onset\n"
@@ -51,8 +53,23 @@ const char* kRunFooter =
     "  *.png                           by scripts/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
     "                                  without matplotlib: a warning, CSV/JSON still written, exit 0\n"
     "<case> is the sweep value (e.g. 0.18) or the extra case (e.g. k_ns_0).\n"
+    "Each case has a status in summary.json runs[i].status: \"ok\", \"error\" or \"iteration_limit\"\n"
+    "(a bounded solver loop reached its bound: iteration_limit says which loop, the bound and where;\n"
+    "results computed before it are written). The top-level status is \"ok\" or \"failed\".\n"
+    "\n"
+    "Interrupts: on SIGINT, SIGTERM or SIGHUP the temporary file being written and a summary.json\n"
+    "still pending the plots are removed, the plot script is stopped (and waited for), and the run\n"
+    "exits 130, 143 or 129; CSV files already complete stay. Temporary files (*.csv.tmp,\n"
+    "*.json.tmp, *.png.tmp) left by a killed run are removed by the next run into the directory.\n"
+    "Two runs of a scene give byte-identical CSV and summary.json; wall-clock times are in\n"
+    "timing.json only.\n"
+    "\n"
+    "Environment: GT_PYTHON (the plot interpreter), GT_PLOT_SCRIPT (instead of scripts/plot.py),\n"
+    "GT_PLOT_TIMEOUT_S (default 600: a plot script still running then is stopped, exit status 4).\n"
+    "\n"
     "Exit status: 0 done (also when plots were skipped for want of matplotlib), 2 bad scene or\n"
-    "unwritable output, 3 the analysis of some case failed, 4 the plot script failed.\n";
+    "unwritable output, 3 the analysis of some case failed (an error or an iteration limit),\n"
+    "4 the plot script failed or timed out, 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP.\n";
 
 class ProgressLine {
  public:
