@@ -229,7 +229,7 @@ TEST_CASE("bad input, eval: values that are not numbers, unknown names", "[bad_i
   check_eval("--set mu", "--set expects name=value, got 'mu'");
 }
 
-TEST_CASE("bad input, eval: NaN, +inf, -inf in every state component; the void ratio", "[bad_input][cli]") {
+TEST_CASE("bad input, eval: NaN, +inf, -inf in every state component, and the void ratio", "[bad_input][cli]") {
   const char* strain[] = {"e11", "e12", "e21", "e22"};
   for (int i = 0; i < 4; ++i)
     for (const char* v : {"nan", "inf", "-inf"}) {

@@ -144,7 +144,7 @@ TEST_CASE("split/assemble follow the q and s index order of MODEL.md", "[bifurca
   CHECK(assemble_stress(sp) == s);
 }
 
-TEST_CASE("band rotation: rows x̂, ŷ; isotropic tensors invariant; brute-force agreement",
+TEST_CASE("band rotation: rows x̂, ŷ, isotropic tensors invariant, brute-force agreement",
           "[bifurcation]") {
   const double th = 0.3;
   const T2 Q = band_rotation(th);

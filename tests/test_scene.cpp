@@ -236,7 +236,7 @@ TEST_CASE("scene round trip through to_toml", "[scene]") {
   }
 }
 
-TEST_CASE("f_initial readings: printed, g_kn_R, a number; a sweep of g carries f_initial", "[scene]") {
+TEST_CASE("f_initial readings: printed, g_kn_R, a number, and a sweep of g carries f_initial", "[scene]") {
   const double pi = std::numbers::pi;
   auto [t1, l1] = with_line("f_initial", "f_initial = \"g_kn_R\"");
   const gt::Scene s1 = gt::parse_scene(t1, "t");
