@@ -213,6 +213,15 @@ TEST_CASE("bad input, eval: NaN, +inf and -inf for every parameter", "[bad_input
   check_eval("--set R=infinity", out_of_range("R", "inf"));
 }
 
+TEST_CASE("bad input, eval: command-line syntax errors are one line and exit 2", "[bad_input][cli]") {
+  check_eval("--bogus", "The following argument was not expected: --bogus (see shearband --help)");
+  check_eval("--steps 3", "The following arguments were not expected: 3 --steps (see shearband --help)");
+  check_eval("--method", "--method: 1 required TEXT missing (see shearband --help)");
+  const Run r = shearband("");
+  CHECK(r.status == 2);
+  CHECK(r.err == "shearband: error: A subcommand is required (see shearband --help)\n");
+}
+
 TEST_CASE("bad input, eval: values that are not numbers, unknown names", "[bad_input][cli]") {
   check_eval("--set mu=abc", "parameter mu: 'abc' is not a number");
   check_eval("--set mu=", "parameter mu: '' is not a number");
@@ -249,6 +258,9 @@ TEST_CASE("bad input, eval: NaN, +inf, -inf in every state component, and the vo
              "(3.23) where 0 <= N <= 6");
   check_eval("--strain 1,2,3", "--strain needs 4 comma-separated values, got 3 ('1,2,3')");
   check_eval("--strain a,0,0,0", "--strain: 'a' is not a number");
+  check_eval("--strain 1e999,0,0,0",
+             "--strain: '1e999' is out of range: a double must be at most 1.7976931348623157e+308 in magnitude");
+  check_eval("--curvature 0,-1e-400", "--curvature: '-1e-400' is out of range: a double must be 0 or at least 5e-324 in magnitude");
   check_eval("--curvature 1", "--curvature needs 2 comma-separated values, got 1 ('1')");
 }
 

@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,22 +35,31 @@ std::string json_string(const std::string& s) {
   return o + "\"";
 }
 
+// One number of a list; `what` names where it came from. Throws std::invalid_argument.
+double parse_number(const std::string& what, const std::string& item) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(item, &used);
+  } catch (const std::out_of_range&) {
+    // strtod gives ±HUGE_VAL on overflow and a (sub)normal or 0 on underflow
+    const bool overflow = std::abs(std::strtod(item.c_str(), nullptr)) > 1.0;
+    throw std::invalid_argument(what + " '" + item + "' is out of range: a double must be " +
+                                (overflow ? "at most " + gt::format_double(std::numeric_limits<double>::max())
+                                          : "0 or at least " + gt::format_double(std::numeric_limits<double>::denorm_min())) +
+                                " in magnitude");
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != item.size()) throw std::invalid_argument(what + " '" + item + "' is not a number");
+  return x;
+}
+
 std::vector<double> parse_list(const std::string& what, const std::string& text, size_t n) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
-  while (std::getline(ss, item, ',')) {
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
-      throw std::invalid_argument(what + ": '" + item + "' is not a number");
-    v.push_back(x);
-  }
+  while (std::getline(ss, item, ',')) v.push_back(parse_number(what + ":", item));
   if (v.size() != n)
     throw std::invalid_argument(what + " needs " + std::to_string(n) + " comma-separated values, got " +
                                 std::to_string(v.size()) + " ('" + text + "')");
@@ -90,16 +101,7 @@ gt::State parse_batch_line(const std::string& file, int line_no, const std::stri
     throw std::invalid_argument(where + ": expected 6 numbers (e11 e12 e21 e22 k1 k2), got " +
                                 std::to_string(fields.size()) + " ('" + line + "')");
   gt::State q{};
-  for (int i = 0; i < 6; ++i) {
-    size_t used = 0;
-    try {
-      q[i] = std::stod(fields[i], &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != fields[i].size())
-      throw std::invalid_argument(where + ": field " + std::to_string(i + 1) + " '" + fields[i] + "' is not a number");
-  }
+  for (int i = 0; i < 6; ++i) q[i] = parse_number(where + ": field " + std::to_string(i + 1), fields[i]);
   return q;
 }
 
@@ -212,7 +214,17 @@ int main(int argc, char** argv) {
   gt::cli::RunArgs run_args;
   auto* run = gt::cli::add_run_subcommand(app, run_args);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, exit 2, as for every other bad input (CLI11's own exit codes are its internals).
+    std::cerr << "shearband: error: " << e.what() << " (see shearband --help)\n";
+    return 2;
+  }
   if (*run) return gt::cli::run_command(run_args);
   try {
     if (*eval) {
