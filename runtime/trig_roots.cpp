@@ -41,7 +41,9 @@
 #include "runtime/trig_roots.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace gt {
@@ -246,9 +248,10 @@ class Solver {
     tau_dd_ = l1 * 0x1p-4;       // |h'(root)| below: polish the root in double-double
   }
 
-  std::vector<double> run(bool force_subdivision) {
+  // Writes the roots to out (at most pts_ capacity + 1 <= kMaxTrigRoots), returns how many.
+  int run(bool force_subdivision, double* out) {
     const bool deg2 = c_[3] != 0.0 || c_[4] != 0.0;
-    if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return {};  // constant (h ≡ 0 included)
+    if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return 0;  // constant (h ≡ 0 included)
     if (force_subdivision) {
       splits_subdivide();
     } else if (deg2) {
@@ -260,13 +263,15 @@ class Solver {
       add_point(std::atan2(c_[2], c_[1]));    // maximum
       add_point(std::atan2(-c_[2], -c_[1]));  // minimum (not α + π: that rounds once more)
     }
-    return finish();
+    return finish(out);
   }
 
  private:
   TrigPoly2 c_;
   double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
-  SmallVec<Pt, 32> pts_;
+  static constexpr int kMaxPts = 32;
+  static_assert(kMaxPts + 1 <= kMaxTrigRoots, "finish() returns at most one root per split point, plus 0");
+  SmallVec<Pt, kMaxPts> pts_;
   bool pencil_ok_ = true;
 
   void add_point(double x) {
@@ -587,7 +592,7 @@ class Solver {
     return x;
   }
 
-  std::vector<double> finish() {
+  int finish(double* roots) {
     // Normalise to [0, 2π), sort, drop duplicates.
     Pt* p = pts_.a;
     int m = pts_.n;
@@ -610,20 +615,22 @@ class Solver {
         if (std::abs(p[k].v) <= Tdd_) p[k].v = 0;
       }
 
-    std::vector<double> roots;
-    roots.reserve(4);
+    int nr = 0;  // at most one root per split point (m <= kMaxPts) below, and one at 0
+    auto push = [&](double r) {
+      if (nr < kMaxTrigRoots) roots[nr++] = r;
+    };
     for (int j = 0; j < m; ++j) {
       const int k = (j + 1) % m;
       const double vj = p[j].v, vk = p[k].v;
       if (vj == 0) {
-        roots.push_back(p[j].x);
+        push(p[j].x);
         continue;
       }
       const double vp = p[(j + m - 1) % m].v;
-      if (std::abs(vj) <= Tt_ && !(vj * vp < 0) && !(vj * vk < 0)) roots.push_back(p[j].x);
+      if (std::abs(vj) <= Tt_ && !(vj * vp < 0) && !(vj * vk < 0)) push(p[j].x);
       if (vj * vk < 0) {
         if (k != 0) {
-          roots.push_back(solve_arc(p[j], p[k].x, p[k]));
+          push(solve_arc(p[j], p[k].x, p[k]));
         } else {
           // The arc through θ = 0 is solved on [x_last − 2π, x_0], so that a root just above 0
           // keeps its full relative precision. A root below 0 is returned as 2π − |r| (or as 0
@@ -636,7 +643,7 @@ class Solver {
             r = s.hi + (s.lo + kTwoPiLo);
             if (!(r < kTwoPiHi)) r = 0;
           }
-          roots.push_back(r);
+          push(r);
         }
       }
     }
@@ -646,68 +653,142 @@ class Solver {
     if (h0.hi == 0 && h0.lo == 0) {
       double* best = nullptr;
       double dbest = 8 * kEps;
-      for (double& r : roots) {
-        const double d = std::min(r, kTwoPiHi - r);
-        if (d <= dbest) best = &r, dbest = d;
+      for (int k = 0; k < nr; ++k) {
+        const double d = std::min(roots[k], kTwoPiHi - roots[k]);
+        if (d <= dbest) best = &roots[k], dbest = d;
       }
       if (best) *best = 0;
-      else roots.push_back(0.0);
+      else push(0.0);
     }
-    std::sort(roots.begin(), roots.end());
-    return roots;
+    std::sort(roots, roots + nr);
+    return nr;
   }
 };
 
 // Power-of-two normalisation so that max |c_k| is in [1, 2): exact, hence scale invariant.
+// The scaling is one multiplication by 2^-e (bit pattern), the correctly rounded product, as
+// std::scalbn gives; scalbn only where 2^-e is not a normal double.
 bool normalise(const TrigPoly2& c, TrigPoly2& out) {
-  double s = 0;
-  for (double v : c) {
-    if (!std::isfinite(v)) return false;
-    s = std::max(s, std::abs(v));
+  const double a0 = std::abs(c[0]), a1 = std::abs(c[1]), a2 = std::abs(c[2]), a3 = std::abs(c[3]),
+               a4 = std::abs(c[4]);
+  if (!std::isfinite(a0 + a1 + a2 + a3 + a4)) {  // a NaN or an infinity (or a sum that overflows)
+    for (double v : c)
+      if (!std::isfinite(v)) return false;
   }
+  const double s = std::max(std::max(std::max(a0, a1), std::max(a2, a3)), a4);
   if (s == 0) return false;
-  const int e = std::ilogb(s);
-  for (int k = 0; k < 5; ++k) out[k] = std::scalbn(c[k], -e);
+  const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(s) >> 52) & 0x7ff);
+  const int e = biased - 1023;  // ilogb(s) for normal s
+  if (biased >= 1 && e >= -1022 && e <= 1022) {
+    const double f = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);  // 2^-e
+    for (int k = 0; k < 5; ++k) out[k] = c[k] * f;
+  } else {
+    const int ee = std::ilogb(s);
+    for (int k = 0; k < 5; ++k) out[k] = std::scalbn(c[k], -ee);
+  }
   return true;
+}
+
+// A cheap certificate that a normalised h has no root (and no tangency): |h(θ)| >= |c0| −
+// |(c1, c2)| − |(c3, c4)| for every θ. Accepted only with a margin of 32 eps Σ|c| above the
+// rounding of the bound, so that h in double is everywhere further than the tangency
+// tolerance (8 eps Σ|c|) from 0 and of one sign: the full method would find no root either.
+bool no_roots(const TrigPoly2& c) {
+  const double l1 = std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]);
+  const double r1 = std::sqrt(c[1] * c[1] + c[2] * c[2]), r2 = std::sqrt(c[3] * c[3] + c[4] * c[4]);
+  return std::abs(c[0]) > (r1 + r2) * (1.0 + 16.0 * kEps) + 32.0 * kEps * l1;
+}
+
+constexpr double kPiLo = 0x1.1a62633145c07p-53;  // π − kPi
+
+// Roots in [0, π) of a normalised h with c1 = c2 = 0 and (c3, c4) ≠ 0: h is c0 + c3 cos φ +
+// c4 sin φ in φ = 2θ, a polynomial of degree 1 on the circle of φ, solved by the degree-1
+// path (split points at the two extrema in closed form, no factorisation of h'). θ = φ/2 is
+// exact, and h(φ/2) is the same polynomial, so the contract of trig_roots holds unchanged
+// (the error bound of a simple root in θ is half that in φ, as h'_θ = 2 h'_φ). At most 3
+// roots (two split points and a root at 0).
+int half_period_roots(const TrigPoly2& c, double* out) {
+  const int n = Solver(TrigPoly2{c[0], c[3], c[4], 0.0, 0.0}).run(false, out);
+  for (int k = 0; k < n; ++k) out[k] *= 0.5;
+  return n;
 }
 
 }  // namespace
 
-double trig_eval(const TrigPoly2& c, double theta) {
-  const double S = std::sin(theta), C = std::cos(theta);
-  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
-  const double v = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
+TrigAngle::TrigAngle(double t) : theta(t), S(std::sin(t)), C(std::cos(t)) {
+  S2 = 2.0 * S * C;
+  C2 = (C - S) * (C + S);
+}
+
+double trig_eval(const TrigPoly2& c, const TrigAngle& a) {
+  const double v = c[0] + c[1] * a.C + c[2] * a.S + c[3] * a.C2 + c[4] * a.S2;
   const double bound = 4.0 * kEps *
                        (std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]));
-  if (std::abs(v) > bound || !std::isfinite(v) || !(std::abs(theta) <= 1e6)) return v;
+  if (std::abs(v) > bound || !std::isfinite(v) || !(std::abs(a.theta) <= 1e6)) return v;
+  if (bound == 0) return v;  // h ≡ 0 (and v = 0): double-double gives 0 too
   double h, h1;  // too close to zero to trust the sign: recompute in double-double
-  eval_dd(c, theta, h, h1);
+  eval_dd(c, a.theta, h, h1);
   return h;
 }
 
-double trig_deriv(const TrigPoly2& c, double theta) {
-  const double S = std::sin(theta), C = std::cos(theta);
-  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
-  const double d = (c[2] * C - c[1] * S) + 2.0 * (c[4] * C2 - c[3] * S2);
+double trig_deriv(const TrigPoly2& c, const TrigAngle& a) {
+  const double d = (c[2] * a.C - c[1] * a.S) + 2.0 * (c[4] * a.C2 - c[3] * a.S2);
   const double bound =
       4.0 * kEps * (std::abs(c[1]) + std::abs(c[2]) + 2.0 * (std::abs(c[3]) + std::abs(c[4])));
-  if (std::abs(d) > bound || !std::isfinite(d) || !(std::abs(theta) <= 1e6)) return d;
+  if (std::abs(d) > bound || !std::isfinite(d) || !(std::abs(a.theta) <= 1e6)) return d;
+  if (bound == 0) return d;  // h' ≡ 0
   double h, h1;
-  eval_dd(c, theta, h, h1);
+  eval_dd(c, a.theta, h, h1);
   return h1;
 }
 
-std::vector<double> trig_roots(const TrigPoly2& c) {
+double trig_eval(const TrigPoly2& c, double theta) { return trig_eval(c, TrigAngle(theta)); }
+double trig_deriv(const TrigPoly2& c, double theta) { return trig_deriv(c, TrigAngle(theta)); }
+
+int trig_roots(const TrigPoly2& c, double (&out)[kMaxTrigRoots]) {
   TrigPoly2 n;
-  if (!normalise(c, n)) return {};
-  return Solver(n).run(false);
+  if (!normalise(c, n)) return 0;
+  if (no_roots(n)) return 0;
+  if (n[1] == 0.0 && n[2] == 0.0 && (n[3] != 0.0 || n[4] != 0.0)) {
+    // Period π: the roots in [0, π) and the same plus π (rounded once; one that rounds up
+    // to 2π is returned as 0, as in the general path).
+    double half[kMaxTrigRoots];
+    const int m = half_period_roots(n, half);
+    int k = 0;
+    for (int i = 0; i < m && k < kMaxTrigRoots; ++i) out[k++] = half[i];
+    for (int i = 0; i < m && k < kMaxTrigRoots; ++i) {
+      const DD t = two_sum(half[i], kPi);
+      double r = t.hi + (t.lo + kPiLo);
+      if (!(r < kTwoPiHi)) r = 0;
+      out[k++] = r;
+    }
+    std::sort(out, out + k);
+    return static_cast<int>(std::unique(out, out + k) - out);
+  }
+  return Solver(n).run(false, out);
+}
+
+int trig_roots_half_period(const TrigPoly2& c, double (&out)[kMaxTrigRoots]) {
+  if (c[1] != 0.0 || c[2] != 0.0) return -1;
+  TrigPoly2 n;
+  if (!normalise(c, n)) return 0;
+  if (no_roots(n) || (n[3] == 0.0 && n[4] == 0.0)) return 0;
+  return half_period_roots(n, out);
+}
+
+std::vector<double> trig_roots(const TrigPoly2& c) {
+  double r[kMaxTrigRoots];
+  const int n = trig_roots(c, r);
+  return std::vector<double>(r, r + n);
 }
 
 namespace detail {
 std::vector<double> trig_roots_subdivision(const TrigPoly2& c) {
   TrigPoly2 n;
   if (!normalise(c, n)) return {};
-  return Solver(n).run(true);
+  double r[kMaxTrigRoots];
+  const int m = Solver(n).run(true, r);
+  return std::vector<double>(r, r + m);
 }
 }  // namespace detail
 

@@ -15,6 +15,15 @@ using TrigPoly2 = std::array<double, 5>;
 double trig_eval(const TrigPoly2& c, double theta);
 double trig_deriv(const TrigPoly2& c, double theta);
 
+// An angle with its sine and cosine (and those of 2θ), computed once, for evaluating several
+// polynomials at the same θ. trig_eval(c, TrigAngle(θ)) is bit for bit trig_eval(c, θ).
+struct TrigAngle {
+  explicit TrigAngle(double theta);
+  double theta, S, C, S2, C2;
+};
+double trig_eval(const TrigPoly2& c, const TrigAngle& a);
+double trig_deriv(const TrigPoly2& c, const TrigAngle& a);
+
 // All real roots of h in [0, 2π), ascending, each polished to full double accuracy where it
 // is well conditioned. Robust to: double roots (a tangency is returned once, or as a close
 // pair when h crosses), pairs of roots closer than 1e-12, roots at 0 = 2π (returned as 0),
@@ -30,6 +39,17 @@ double trig_deriv(const TrigPoly2& c, double theta);
 // below 2π is returned as is (2π − tiny); non-finite coefficients give an empty result.
 // Invariant under scaling c by powers of two (bit for bit).
 std::vector<double> trig_roots(const TrigPoly2& c);
+
+// The same roots without allocating: written to out[0, n) ascending, n returned. No input
+// gives more than kMaxTrigRoots roots (at most one per split point, of which there are at
+// most 32, plus a root at 0).
+inline constexpr int kMaxTrigRoots = 40;
+int trig_roots(const TrigPoly2& c, double (&out)[kMaxTrigRoots]);
+
+// For h of period π (c[1] == c[2] == 0): its roots in [0, π), ascending (those in [π, 2π) are
+// these plus π). Solved as a polynomial of degree 1 in φ = 2θ, the same way trig_roots does
+// for such h. Returns -1 (and writes nothing) when c[1] or c[2] is not zero.
+int trig_roots_half_period(const TrigPoly2& c, double (&out)[kMaxTrigRoots]);
 
 namespace detail {
 // The same, with the split points always found by the subdivision fallback instead of the
