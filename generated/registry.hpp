@@ -26,4 +26,17 @@ inline constexpr ::gt::LawKernels kLaws[] = {
      {nullptr, &cohesive::kappa0_chi0::region_slide_plus, &cohesive::kappa0_chi0::region_slide_minus, &cohesive::kappa0_chi0::region_stick}},
 };
 
+// Per law set (same order as kLaws): the kernels for a region covering the whole period
+// (mean_<mode>, only B[0] read), of the general and the kappa = 0, chi = 0 variant.
+struct MeanKernels {
+  ::gt::RegionFn full[4];
+  ::gt::RegionFn kappa0_chi0[4];
+};
+inline constexpr MeanKernels kMeanKernels[] = {
+    {{nullptr, &paper::full::mean_slide_plus, &paper::full::mean_slide_minus, &paper::full::mean_stick},
+     {nullptr, &paper::kappa0_chi0::mean_slide_plus, &paper::kappa0_chi0::mean_slide_minus, &paper::kappa0_chi0::mean_stick}},
+    {{nullptr, &cohesive::full::mean_slide_plus, &cohesive::full::mean_slide_minus, &cohesive::full::mean_stick},
+     {nullptr, &cohesive::kappa0_chi0::mean_slide_plus, &cohesive::kappa0_chi0::mean_slide_minus, &cohesive::kappa0_chi0::mean_stick}},
+};
+
 }  // namespace gt::generated

@@ -170,8 +170,11 @@ void collect_symbols(const ex& e, std::set<std::string>& used) {
 }  // namespace
 
 Body make_body(const std::vector<Output>& outs,
-               const std::vector<std::pair<std::string, std::string>>& inputs) {
+               const std::vector<std::pair<std::string, std::string>>& inputs, size_t split,
+               const std::string& guard) {
   Body body;
+  if (guard.empty() || split > outs.size()) split = outs.size();
+  body.guard = split < outs.size() ? guard : "";
   // Count every non-leaf subexpression; a repeated one is counted once (its children are
   // then reached through the temporary).
   std::map<ex, int, ex_is_less> count;
@@ -192,32 +195,40 @@ Body make_body(const std::vector<Output>& outs,
     if (n > 1) repeated.insert(e);
 
   // Emit temporaries in dependency order: children before parents, first use first.
+  std::vector<std::string>* lines = &body.intermediate;
   std::function<void(const ex&)> emit = [&](const ex& e) {
     if (is_leaf(e) || pr.temps.count(e)) return;
     for (const ex& c : canon.children(e)) emit(c);
     if (repeated.count(e)) {
       const std::string name = "t" + std::to_string(pr.temps.size());
-      body.intermediate.push_back("const double " + name + " = " + pr.print_node(e) + ";");
+      lines->push_back("const double " + name + " = " + pr.print_node(e) + ";");
       pr.temps.emplace(e, name);
     }
   };
-  for (const auto& o : outs) {
-    emit(o.rhs);
-    for (const auto& t : o.terms) emit(t.first);
-  }
-  for (const auto& o : outs) {
-    std::string rhs;
-    if (!o.rhs.is_zero() || o.terms.empty()) rhs = pr.print(o.rhs);
-    for (const auto& [coef, factor] : o.terms) {
-      if (!rhs.empty()) {
-        rhs += " + ";
-        ++pr.ops.add;
-      }
-      rhs += pr.print(coef) + "*" + factor;
-      ++pr.ops.mul;
+  auto part = [&](size_t from, size_t to, std::vector<std::string>& temps, std::vector<std::string>& results) {
+    lines = &temps;
+    for (size_t i = from; i < to; ++i) {
+      emit(outs[i].rhs);
+      for (const auto& t : outs[i].terms) emit(t.first);
     }
-    body.outputs.push_back(o.lhs + " = " + rhs + ";");
-  }
+    for (size_t i = from; i < to; ++i) {
+      const Output& o = outs[i];
+      std::string rhs;
+      if (!o.rhs.is_zero() || o.terms.empty()) rhs = pr.print(o.rhs);
+      for (const auto& [coef, factor] : o.terms) {
+        if (!rhs.empty()) {
+          rhs += " + ";
+          ++pr.ops.add;
+        }
+        rhs += pr.print(coef) + "*" + factor;
+        ++pr.ops.mul;
+      }
+      results.push_back(o.lhs + " = " + rhs + ";");
+    }
+  };
+  part(0, split, body.intermediate, body.outputs);
+  body.ops_first = pr.ops;
+  part(split, outs.size(), body.intermediate2, body.outputs2);
   body.ops = pr.ops;
 
   std::set<std::string> used;
@@ -240,6 +251,11 @@ std::string render(const Body& b, const std::string& indent) {
   section("inputs", b.inputs);
   section("intermediate terms", b.intermediate);
   section("outputs", b.outputs);
+  if (!b.guard.empty()) {
+    out += indent + b.guard + "\n";
+    section("intermediate terms (derivatives)", b.intermediate2);
+    section("outputs (derivatives)", b.outputs2);
+  }
   return out;
 }
 

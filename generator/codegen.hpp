@@ -29,12 +29,20 @@ struct Body {
   std::vector<std::string> intermediate;  // "const double t0 = ...;"
   std::vector<std::string> outputs;       // "s[0] = ...;"
   OpCount ops;
+  // With a split (see make_body): the second part, computed only past the guard line.
+  std::string guard;                       // e.g. "if (!ds_dq) return;" (empty: no split)
+  std::vector<std::string> intermediate2;  // temporaries needed by the second part only
+  std::vector<std::string> outputs2;
+  OpCount ops_first;                       // operations of the first part alone
 };
 
 // inputs: symbol name → the line that defines it (only those used are emitted, in the order
-// of this list).
+// of this list). With a guard, outs[0, split) form the first part and outs[split, end) the
+// second, emitted after the guard: common subexpressions are found over all outputs, the
+// first part computes only the temporaries it needs, the second the remaining ones.
 Body make_body(const std::vector<Output>& outs,
-               const std::vector<std::pair<std::string, std::string>>& inputs);
+               const std::vector<std::pair<std::string, std::string>>& inputs,
+               size_t split = 0, const std::string& guard = "");
 
 // Indented text of a body with its three sections.
 std::string render(const Body& b, const std::string& indent = "  ");

@@ -68,6 +68,18 @@ std::array<ex, 6> integrands(const Symbols& S, const ContactResponse& r) {
   return w;
 }
 
+// Whether every integrand is affine in q (all second q-derivatives vanish): then the values
+// are computed from the first derivatives (region kernels, integrands).
+bool affine_in_q(const std::array<ex, 6>& w, const std::array<ex, 6>& q) {
+  for (const ex& wi : w)
+    for (int j = 0; j < 6; ++j) {
+      const ex d = wi.diff(ex_to<symbol>(q[j]));
+      for (int l = j; l < 6; ++l)
+        if (!expand(d.diff(ex_to<symbol>(q[l]))).is_zero()) return false;
+    }
+  return true;
+}
+
 // Σ_k a_k B[k] + b_k B[K+k] as an output; `even_only` drops odd harmonics (κ = 0 variant,
 // see law_file). Each coefficient is mapped by f and expanded; zero terms are skipped.
 Output contract(const std::string& lhs, const Harmonics& H, bool even_only,
@@ -87,6 +99,70 @@ Output contract(const std::string& lhs, const Harmonics& H, bool even_only,
 }
 ex identity(const ex& e) { return e; }
 
+// The outputs of a kernel contracting the six integrands' harmonics H with a basis B: the
+// values value[i] (value = "s" or "w") and, when with_derivs, ds_dq[6i+j] = ∂value[i]/∂q_j.
+//  * affine in q: the derivatives D[6i+j] first (into ds_dq, or a local array), then
+//    value[i] = value|_{q=0} + Σ_j q_j D[6i+j]: cheaper than the values on their own. In the
+//    κ = 0 variant q_4 = q_5 = 0, so ∂/∂κ is computed past the guard, for the tangent only.
+//  * otherwise: the values, then the derivatives past the guard.
+struct KernelForm {
+  std::vector<Output> outs;
+  std::vector<std::string> prologue;
+  size_t split = 0;
+  std::string guard;
+};
+KernelForm kernel_outputs(const std::array<Harmonics, 6>& H, const std::array<ex, 6>& q, const lst& q_zero,
+                          bool reduced, const std::function<ex(const ex&)>& restrict, bool affine,
+                          const std::string& value, bool with_derivs) {
+  KernelForm k;
+  auto diff = [&](int j) {
+    const symbol& qj = ex_to<symbol>(q[j]);
+    return [&restrict, &qj](const ex& e) { return restrict(e.diff(qj)); };
+  };
+  auto name = [](const std::string& array, int index) { return array + "[" + std::to_string(index) + "]"; };
+  if (affine) {
+    std::vector<Output> first, second;
+    std::array<bool, 36> nonzero{};
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        Output d = contract(name("D", 6 * i + j), H[i], reduced, diff(j));
+        nonzero[6 * i + j] = !d.terms.empty();
+        if (reduced && j >= 4) {
+          if (with_derivs) second.push_back(std::move(d));
+        } else if (with_derivs || nonzero[6 * i + j]) {
+          first.push_back(std::move(d));
+        }
+      }
+    for (int i = 0; i < 6; ++i) {
+      Output v = contract(name(value, i), H[i], reduced, [&](const ex& e) { return restrict(e.subs(q_zero)); });
+      for (int j = 0; j < (reduced ? 4 : 6); ++j)
+        if (nonzero[6 * i + j]) v.terms.emplace_back(q[j], name("D", 6 * i + j));
+      first.push_back(std::move(v));
+    }
+    k.split = first.size();
+    k.outs = std::move(first);
+    k.outs.insert(k.outs.end(), second.begin(), second.end());
+    if (with_derivs) {
+      k.prologue = {"double D_local[36];", "double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j"};
+      k.guard = "if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)";
+    } else {
+      k.prologue = {"double D[36];  // D[6i+j] = ∂" + value + "[i]/∂q_j (" + value + " is affine in q)"};
+    }
+    return k;
+  }
+  std::vector<Output> derivs;
+  for (int i = 0; i < 6; ++i) {
+    // In the κ = 0 variant μ = 0 by symmetry: its value has only odd harmonics.
+    k.outs.push_back(contract(name(value, i), H[i], reduced, restrict));
+    if (with_derivs)
+      for (int j = 0; j < 6; ++j) derivs.push_back(contract(name("ds_dq", 6 * i + j), H[i], reduced, diff(j)));
+  }
+  k.split = k.outs.size();
+  k.outs.insert(k.outs.end(), derivs.begin(), derivs.end());
+  if (with_derivs) k.guard = "if (!ds_dq) return;  // values only";
+  return k;
+}
+
 std::string banner(const std::string& what, const std::string& law_line) {
   return "// ------------------------------------------------------------------------------------\n"
          "// GENERATED FILE - DO NOT EDIT.\n"
@@ -97,15 +173,24 @@ std::string banner(const std::string& what, const std::string& law_line) {
          "#pragma once\n";
 }
 
+// With a guard, outs[0, split) are the values and the rest their derivatives, computed only
+// past the guard (see make_body).
 std::string function(Context& C, const std::string& doc, const std::string& signature,
                      const std::string& name, const std::vector<Output>& outs,
-                     const std::vector<std::string>& prologue = {}) {
-  Body body = make_body(outs, C.inputs);
+                     const std::vector<std::string>& prologue = {}, size_t split = 0,
+                     const std::string& guard = "") {
+  Body body = make_body(outs, C.inputs, split, guard);
   body.inputs.insert(body.inputs.end(), prologue.begin(), prologue.end());
-  char line[160];
-  std::snprintf(line, sizeof line, "  %-44s %4zu temporaries %5ld add %5ld mul %3ld div\n",
-                name.c_str(), body.intermediate.size(), body.ops.add, body.ops.mul, body.ops.div);
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-44s %4zu temporaries %5ld add %5ld mul %3ld div",
+                name.c_str(), body.intermediate.size() + body.intermediate2.size(), body.ops.add,
+                body.ops.mul, body.ops.div);
   C.summary << line;
+  if (!body.guard.empty())
+    std::snprintf(line, sizeof line, "   (values only: %5ld add %5ld mul)", body.ops_first.add, body.ops_first.mul);
+  else
+    line[0] = 0;
+  C.summary << line << "\n";
   return doc + "inline void " + signature + " {\n" + render(body) + "}\n\n";
 }
 
@@ -206,7 +291,8 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
 
   if (!reduced) {
     // Boundary functions h_c, h_+, h_- (MODEL.md §6): harmonics 0..2 and their q-derivatives.
-    std::vector<Output> outs;
+    // Values first, then the derivatives (skipped when dh_dq is null).
+    std::vector<Output> outs, derivs;
     const ex hs[3] = {L.h_c, L.h_plus, L.h_minus};
     for (int f = 0; f < 3; ++f) {
       const Harmonics H = to_harmonics(hs[f], S, 2);
@@ -214,37 +300,56 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
       for (int c = 0; c < 5; ++c) {
         outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
         for (int j = 0; j < 6; ++j)
-          outs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
-                          expand(coef[c].diff(ex_to<symbol>(q[j])))});
+          derivs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
+                            expand(coef[c].diff(ex_to<symbol>(q[j])))});
       }
     }
+    const size_t split = outs.size();
+    outs.insert(outs.end(), derivs.begin(), derivs.end());
     o << function(C,
                   "// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ\n"
-                  "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n",
+                  "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n"
+                  "// dh_dq may be null: then only h is computed.\n",
                   "boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
-                  L.name + "::boundary_functions", outs);
+                  L.name + "::boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only");
   }
+  const lst q_zero{S.e11 == 0, S.e12 == 0, S.e21 == 0, S.e22 == 0, S.k1 == 0, S.k2 == 0};
   for (int m = slide_plus; m <= stick; ++m) {
     const auto w = integrands(S, L.mode[m]);
-    std::vector<Output> outs, point;
+    const bool affine = affine_in_q(w, q);
+    std::array<Harmonics, 6> H, H0;  // H0: harmonic 0 only (a region covering the period)
     for (int i = 0; i < 6; ++i) {
-      const Harmonics H = to_harmonics(w[i], S, K);
-      // In the κ = 0 variant μ = 0 by symmetry: its value has only odd harmonics.
-      outs.push_back(contract("s[" + std::to_string(i) + "]", H, reduced, restrict));
-      if (!reduced) point.push_back(contract("w[" + std::to_string(i) + "]", H, false, identity));
-      for (int j = 0; j < 6; ++j) {
-        const symbol& qj = ex_to<symbol>(q[j]);
-        outs.push_back(contract("ds_dq[" + std::to_string(6 * i + j) + "]", H, reduced,
-                                [&](const ex& e) { return restrict(e.diff(qj)); }));
-      }
+      H[i] = to_harmonics(w[i], S, K);
+      H0[i] = H[i];
+      for (int k = 1; k <= K; ++k) H0[i].a[k] = H0[i].b[k] = 0;
     }
     const std::string mode = kModeName[m];
+    const std::string kernel_args = "(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq)";
+    const std::string affine_doc = affine ? "// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.\n" : "";
+    const KernelForm region = kernel_outputs(H, q, q_zero, reduced, restrict, affine, "s", true);
     o << function(C,
                   "// Mode " + mode + ": s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))\n"
                   "// and ds_dq[6i+j] = ∂s[i]/∂q_j, given B from harmonic_basis(x, y); with\n"
-                  "// point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.\n",
-                  "region_" + mode + "(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq)",
-                  L.name + "::" + variant + "::region_" + mode, outs);
+                  "// point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.\n"
+                  "// Linear in B. ds_dq may be null: then only s is computed.\n" + affine_doc,
+                  "region_" + mode + kernel_args, L.name + "::" + variant + "::region_" + mode, region.outs,
+                  region.prologue, region.split, region.guard);
+    // The same integral over a region covering the whole period: there every B[k], k >= 1, the
+    // variant uses is 0 (over [0, 2π); over [0, π) the odd sines are not, but the κ = 0 variant
+    // has no odd harmonics), so only the mean, harmonic 0, is left.
+    const KernelForm mean = kernel_outputs(H0, q, q_zero, reduced, restrict, affine, "s", true);
+    o << function(C,
+                  "// Mode " + mode + ": region_" + mode + " for a region covering the whole period, where\n"
+                  "// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.\n" + affine_doc,
+                  "mean_" + mode + kernel_args, L.name + "::" + variant + "::mean_" + mode, mean.outs, mean.prologue,
+                  mean.split, mean.guard);
+    std::vector<Output> point;  // the integrand w_i(θ) (general variant only)
+    std::vector<std::string> point_prologue = {"double B[kBasisSize];", "point_basis(theta, B);"};
+    if (!reduced) {
+      const KernelForm f = kernel_outputs(H, q, q_zero, false, identity, affine, "w", false);
+      point = f.outs;
+      point_prologue.insert(point_prologue.end(), f.prologue.begin(), f.prologue.end());
+    }
     if (!reduced) {
       const ContactResponse& r = L.mode[m];
       const std::vector<Output> contact = {{"out[0]", expand(L.du_n)}, {"out[1]", expand(L.du_t)},
@@ -256,8 +361,7 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                     {"const double c = std::cos(theta);", "const double s = std::sin(theta);"});
       o << function(C, "// Mode " + mode + ": the integrand w_i(θ) at one angle (Leibniz boundary terms).\n",
                     "integrand_" + mode + "(const ContactParams& p, const double* q, double theta, double* w)",
-                    L.name + "::integrand_" + mode, point,
-                    {"double B[kBasisSize];", "point_basis(theta, B);"});
+                    L.name + "::integrand_" + mode, point, point_prologue);
     }
   }
   o << "}  // namespace " << C.ns << "::" << L.name << "::" << variant << "\n";
@@ -279,6 +383,19 @@ std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
       << "     {nullptr, &" << f << "integrand_slide_plus, &" << f << "integrand_slide_minus, &" << f << "integrand_stick},\n"
       << "     {nullptr, &" << f << "contact_slide_plus, &" << f << "contact_slide_minus, &" << f << "contact_stick},\n"
       << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick}},\n";
+  }
+  o << "};\n\n";
+  o << "// Per law set (same order as kLaws): the kernels for a region covering the whole period\n"
+       "// (mean_<mode>, only B[0] read), of the general and the kappa = 0, chi = 0 variant.\n"
+       "struct MeanKernels {\n"
+       "  ::gt::RegionFn full[4];\n"
+       "  ::gt::RegionFn kappa0_chi0[4];\n"
+       "};\n";
+  o << "inline constexpr MeanKernels kMeanKernels[] = {\n";
+  for (const auto& L : laws) {
+    const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
+    o << "    {{nullptr, &" << f << "mean_slide_plus, &" << f << "mean_slide_minus, &" << f << "mean_stick},\n"
+      << "     {nullptr, &" << r << "mean_slide_plus, &" << r << "mean_slide_minus, &" << r << "mean_stick}},\n";
   }
   o << "};\n\n}  // namespace " << C.ns << "\n";
   return o.str();

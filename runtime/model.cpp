@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -56,9 +57,14 @@ namespace {
 constexpr double kTwoPi = 2.0 * pi;
 
 struct BoundaryData {
+  BoundaryData(const double* h_, const double* dh_dq_) : h(h_), dh_dq(dh_dq_) {
+    for (int f = 0; f < 3; ++f)
+      for (int c = 0; c < 5; ++c) p[f][c] = h[5 * f + c];
+  }
   const double* h;      // 3 × 5 harmonic coefficients of h_c, h_+, h_-
-  const double* dh_dq;  // their q-derivatives, [(5f + c) * 6 + j]
-  TrigPoly2 poly(int f) const { return {h[5 * f], h[5 * f + 1], h[5 * f + 2], h[5 * f + 3], h[5 * f + 4]}; }
+  const double* dh_dq;  // their q-derivatives, [(5f + c) * 6 + j] (null when not computed)
+  TrigPoly2 p[3];       // h as polynomials
+  const TrigPoly2& poly(int f) const { return p[f]; }
   TrigPoly2 dpoly(int f, int j) const {
     TrigPoly2 d;
     for (int c = 0; c < 5; ++c) d[c] = dh_dq[(5 * f + c) * 6 + j];
@@ -66,11 +72,13 @@ struct BoundaryData {
   }
 };
 
-// The mode rule of MODEL.md §6, evaluated (never inferred from root order).
+// The mode rule of MODEL.md §6, evaluated (never inferred from root order). sin θ, cos θ are
+// computed once for the (up to) three boundary functions.
 Mode mode_at(const BoundaryData& B, double theta) {
-  if (!(trig_eval(B.poly(0), theta) < 0)) return Mode::none;
-  if (trig_eval(B.poly(1), theta) >= 0) return Mode::slide_plus;
-  if (trig_eval(B.poly(2), theta) <= 0) return Mode::slide_minus;
+  const TrigAngle a(theta);
+  if (!(trig_eval(B.poly(0), a) < 0)) return Mode::none;
+  if (trig_eval(B.poly(1), a) >= 0) return Mode::slide_plus;
+  if (trig_eval(B.poly(2), a) <= 0) return Mode::slide_minus;
   return Mode::stick;
 }
 
@@ -81,43 +89,92 @@ int owner(Mode a, Mode b) {
   return 2;
 }
 
+// A fixed-capacity region list (no allocation): at most one region per cut, and the cuts are
+// the roots of three boundary functions.
+constexpr int kMaxCuts = 3 * kMaxTrigRoots;
+struct RegionList {
+  Region r[kMaxCuts];
+  int n = 0;
+};
+
+// Insertion sort of a short array (n <= kMaxCuts; n² / 2 steps at most).
+template <class T, class Less>
+void small_sort(T* a, int n, Less less) {
+  for (int i = 1; i < n; ++i) {
+    const T v = a[i];
+    int j = i;
+    for (; j > 0 && less(v, a[j - 1]); --j) a[j] = a[j - 1];
+    a[j] = v;
+  }
+}
+
 // Regions on [0, period) (period 2π, or π when the pattern repeats every π). Each region
 // is [from, to) with from in [0, period); the last one may wrap past `period`.
-std::vector<Region> find_regions(const BoundaryData& B, double period) {
-  std::vector<double> cuts;
-  for (int f = 0; f < 3; ++f)
-    for (double r : trig_roots(B.poly(f)))
-      cuts.push_back(period < kTwoPi ? std::fmod(r, period) : r);
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  if (cuts.empty()) return {{0.0, period, mode_at(B, 0.5 * period)}};
-
-  std::vector<Region> raw;
-  for (size_t i = 0; i < cuts.size(); ++i) {
+void find_regions(const BoundaryData& B, double period, RegionList& out) {
+  double cuts[kMaxCuts];
+  int nc = 0;
+  const bool half = period < kTwoPi;
+  for (int f = 0; f < 3; ++f) {
+    double r[kMaxTrigRoots];
+    int n = half ? trig_roots_half_period(B.poly(f), r) : -1;  // roots in [0, π) directly
+    if (n < 0) {
+      n = trig_roots(B.poly(f), r);
+      if (half)
+        for (int k = 0; k < n; ++k) r[k] = std::fmod(r[k], period);
+    }
+    for (int k = 0; k < n; ++k) cuts[nc++] = r[k];  // n <= kMaxTrigRoots, 3 functions
+  }
+  small_sort(cuts, nc, [](double x, double y) { return x < y; });
+  nc = static_cast<int>(std::unique(cuts, cuts + nc) - cuts);
+  out.n = 0;
+  if (nc == 0) {  // no sign change anywhere: one mode, taken at θ = 0 (where sin, cos are cheap)
+    out.r[out.n++] = {0.0, period, mode_at(B, 0.0)};
+    return;
+  }
+  // Regions between consecutive cuts, neighbours of the same mode merged as they come.
+  for (int i = 0; i < nc; ++i) {
     const double a = cuts[i];
-    const double b = (i + 1 < cuts.size()) ? cuts[i + 1] : cuts[0] + period;
+    const double b = (i + 1 < nc) ? cuts[i + 1] : cuts[0] + period;
     if (!(b > a)) continue;
-    raw.push_back({a, b, mode_at(B, 0.5 * (a + b))});
+    const Mode m = mode_at(B, 0.5 * (a + b));
+    if (out.n > 0 && out.r[out.n - 1].mode == m) out.r[out.n - 1].to = b;
+    else out.r[out.n++] = {a, b, m};
   }
-  // Merge neighbours of the same mode, circularly.
-  std::vector<Region> out;
-  for (const Region& r : raw) {
-    if (!out.empty() && out.back().mode == r.mode) out.back().to = r.to;
-    else out.push_back(r);
-  }
-  if (out.size() > 1 && out.front().mode == out.back().mode) {
-    out.front().from = out.back().from;
-    out.front().to += period;
-    out.pop_back();
+  // Merge the last region into the first when they have the same mode (circularly).
+  if (out.n > 1 && out.r[0].mode == out.r[out.n - 1].mode) {
+    out.r[0].from = out.r[out.n - 1].from;
+    out.r[0].to += period;
+    --out.n;
     // keep `from` in [0, period)
-    if (out.front().from >= period) {
-      out.front().from -= period;
-      out.front().to -= period;
+    if (out.r[0].from >= period) {
+      out.r[0].from -= period;
+      out.r[0].to -= period;
     }
   }
-  if (out.size() == 1) return {{0.0, period, out.front().mode}};
-  std::sort(out.begin(), out.end(), [](const Region& a, const Region& b) { return a.from < b.from; });
-  return out;
+  if (out.n == 1) {
+    out.r[0] = {0.0, period, out.r[0].mode};
+    return;
+  }
+  small_sort(out.r, out.n, [](const Region& x, const Region& y) { return x.from < y.from; });
+}
+
+// The kernels for a region covering the whole period (only B[0] read) when the law set is one
+// of the registry's; null for kernels given explicitly (then the general kernels are used).
+const generated::MeanKernels* mean_kernels(const LawKernels* law) {
+  for (size_t i = 0; i < std::size(generated::kLaws); ++i)
+    if (law == &generated::kLaws[i]) return &generated::kMeanKernels[i];
+  return nullptr;
+}
+
+// The harmonic basis of a region covering the whole period [0, period), exactly: ∫ cos kθ = 0,
+// and ∫ sin kθ = 0 over [0, 2π), 2/k (k odd) or 0 (k even) over [0, π).
+void full_period_basis(double period, double* Bv) {
+  constexpr int K = generated::kHarmonics;
+  Bv[0] = period;
+  for (int k = 1; k <= K; ++k) {
+    Bv[k] = 0.0;
+    Bv[K + k] = (period < kTwoPi && k % 2 == 1) ? 2.0 / k : 0.0;
+  }
 }
 
 }  // namespace
@@ -138,9 +195,11 @@ double Model::checked_void_ratio(const State& q) const {
 
 std::vector<Region> Model::regions(const State& q) const {
   checked_void_ratio(q);
-  double h[15], dh_dq[90];
-  law_->boundary(cp_, q.data(), h, dh_dq);
-  return find_regions(BoundaryData{h, dh_dq}, kTwoPi);
+  double h[15];
+  law_->boundary(cp_, q.data(), h, nullptr);  // values only
+  RegionList list;
+  find_regions(BoundaryData{h, nullptr}, kTwoPi, list);
+  return std::vector<Region>(list.r, list.r + list.n);
 }
 
 Pointwise Model::pointwise(const State& q) const {
@@ -169,10 +228,10 @@ void Pointwise::integrand(double theta, Mode m, double* w) const {
 void Pointwise::integrand(double theta, double* w) const { integrand(theta, mode(theta), w); }
 
 Contact Model::contact(const State& q, double theta) const {
-  double h[15], dh_dq[90];
-  law_->boundary(cp_, q.data(), h, dh_dq);
+  double h[15];
+  law_->boundary(cp_, q.data(), h, nullptr);  // values only
   Contact c;
-  c.mode = mode_at(BoundaryData{h, dh_dq}, theta);
+  c.mode = mode_at(BoundaryData{h, nullptr}, theta);
   // Δu and Δω do not depend on the mode: take them from any mode's kernel.
   const Mode m = c.mode == Mode::none ? Mode::stick : c.mode;
   double out[6];
@@ -192,60 +251,107 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   const double dP_dnu =
       (coordination_number_dnu(nu) * (1.0 + nu) - N) / (2.0 * pi * pi * p_.R * (1.0 + nu) * (1.0 + nu));
 
+  // The generated boundary functions and region kernels skip the q-derivatives when given a
+  // null output for them: s alone needs none.
   double h[15], dh_dq[90];
-  law_->boundary(cp_, q.data(), h, dh_dq);
-  const BoundaryData B{h, dh_dq};
+  law_->boundary(cp_, q.data(), h, with_tangent ? dh_dq : nullptr);
+  const BoundaryData B{h, with_tangent ? dh_dq : nullptr};
 
   // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
   // κ = 0 kernels (the paper's (3.20)–(3.21)). Otherwise the general kernels on [0, 2π).
   const bool reduced = allow_reduced && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0;
   ev.reduced_kernel = reduced;
   const double period = reduced ? pi : kTwoPi;
-  const std::vector<Region> regions = find_regions(B, period);
+  RegionList regions;
+  find_regions(B, period, regions);
 
-  double raw[6] = {0}, rawJ[36] = {0}, leibniz[36] = {0};
-  double Bv[generated::kBasisSize], s_r[6], ds_r[36];
-  for (const Region& r : regions) {
+  // The region kernels are linear in the basis B: the basis is summed over the regions of
+  // each mode and each mode's kernel called once.
+  constexpr int NB = generated::kBasisSize;
+  double Bsum[4][NB];
+  bool used[4] = {false, false, false, false};
+  for (int i = 0; i < regions.n; ++i) {
+    const Region& r = regions.r[i];
     if (r.mode == Mode::none) continue;
-    generated::harmonic_basis(r.from, r.to, Bv);
-    const RegionFn kernel = (reduced ? law_->region_kappa0_chi0 : law_->region)[static_cast<int>(r.mode)];
-    kernel(cp_, q.data(), Bv, s_r, ds_r);
+    const int m = static_cast<int>(r.mode);
+    double Bv[NB];
+    if (regions.n == 1) full_period_basis(period, Bv);
+    else generated::harmonic_basis(r.from, r.to, Bv);
+    if (!used[m]) std::copy(Bv, Bv + NB, Bsum[m]);
+    else
+      for (int k = 0; k < NB; ++k) Bsum[m][k] += Bv[k];
+    used[m] = true;
+  }
+  double raw[6] = {0}, rawJ[36], leibniz[36];
+  if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0), std::fill(leibniz, leibniz + 36, 0.0);
+  // One region covering the period (all contacts in one mode, the common case): the mean
+  // kernel, which reads B[0] only.
+  const generated::MeanKernels* mean = regions.n == 1 ? mean_kernels(law_) : nullptr;
+  for (int m = 1; m < 4; ++m) {
+    if (!used[m]) continue;
+    double s_r[6], ds_r[36];
+    const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[m]
+                                 : (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
+    kernel(cp_, q.data(), Bsum[m], s_r, with_tangent ? ds_r : nullptr);
     for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
-    for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+    if (with_tangent)
+      for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
   }
   if (reduced) {
     for (double& v : raw) v *= 2.0;
-    for (double& v : rawJ) v *= 2.0;
+    if (with_tangent)
+      for (double& v : rawJ) v *= 2.0;
   }
 
   // The regions over the whole circle (the reduced pattern repeated at θ + π).
-  ev.regions = regions;
-  if (reduced && !(regions.size() == 1 && regions[0].to - regions[0].from >= period)) {
-    for (const Region& r : regions) ev.regions.push_back({r.from + pi, r.to + pi, r.mode});
+  if (reduced && regions.n > 1) {
+    ev.regions.reserve(2 * regions.n);
+    ev.regions.assign(regions.r, regions.r + regions.n);
+    for (int i = 0; i < regions.n; ++i) {
+      const Region& r = regions.r[i];
+      ev.regions.push_back({r.from + pi, r.to + pi, r.mode});
+    }
   } else if (reduced) {
-    ev.regions = {{0.0, kTwoPi, regions[0].mode}};
+    ev.regions.assign(1, Region{0.0, kTwoPi, regions.r[0].mode});
+  } else {
+    ev.regions.assign(regions.r, regions.r + regions.n);
   }
 
   if (with_tangent) {
     // Leibniz terms: a boundary θ_b between modes L (before) and R (after) contributes
     // (w_L − w_R)(θ_b) ⊗ dθ_b/dq, with dθ_b/dq = −(∂h/∂q)/(∂h/∂θ) for the h that changes sign.
-    const size_t n = ev.regions.size();
-    if (n > 1) {
-      for (size_t i = 0; i < n; ++i) {
-        const Region& L = ev.regions[i];
-        const Region& R = ev.regions[(i + 1) % n];
-        const double theta = std::fmod(L.to, kTwoPi);
-        const int f = owner(L.mode, R.mode);
-        const double dh_dtheta = trig_deriv(B.poly(f), theta);
-        double wl[6] = {0}, wr[6] = {0};
-        if (L.mode != Mode::none) law_->integrand[static_cast<int>(L.mode)](cp_, q.data(), theta, wl);
-        if (R.mode != Mode::none) law_->integrand[static_cast<int>(R.mode)](cp_, q.data(), theta, wr);
-        for (int j = 0; j < 6; ++j) {
-          const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
-          if (dtheta == 0.0) continue;
-          for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += (wl[k] - wr[k]) * dtheta;
-        }
+    auto boundary_term = [&](const Region& L, const Region& R) {
+      const TrigAngle theta(std::fmod(L.to, kTwoPi));
+      const int f = owner(L.mode, R.mode);
+      const double dh_dtheta = trig_deriv(B.poly(f), theta);
+      // The integrands w_L, w_R at θ_b: the (general) region kernels with the point basis,
+      // computed once for both, give the integrands (values only).
+      double Bp[NB];
+      generated::point_basis(theta.theta, Bp);
+      double wl[6] = {0}, wr[6] = {0};
+      if (L.mode != Mode::none) law_->region[static_cast<int>(L.mode)](cp_, q.data(), Bp, wl, nullptr);
+      if (R.mode != Mode::none) law_->region[static_cast<int>(R.mode)](cp_, q.data(), Bp, wr, nullptr);
+      for (int j = 0; j < 6; ++j) {
+        const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
+        if (dtheta == 0.0) continue;
+        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += (wl[k] - wr[k]) * dtheta;
       }
+    };
+    if (reduced) {
+      // The boundaries of [0, π) and the same at θ_b + π, where the modes are the same. At
+      // κ = 0, χ = 0 (the symmetry the κ = 0 kernels rest on), under θ → θ + π the σ integrands
+      // and ∂h/∂ε are even, the μ integrands and ∂h/∂κ odd: the second copy doubles the
+      // (σ, ε) and (μ, κ) blocks and cancels the others (which the κ = 0 kernels give as 0 too).
+      const int n = regions.n;
+      if (n > 1) {
+        for (int i = 0; i < n; ++i) boundary_term(regions.r[i], regions.r[(i + 1) % n]);
+        for (int i = 0; i < 6; ++i)
+          for (int j = 0; j < 6; ++j) leibniz[6 * i + j] *= ((i < 4) == (j < 4)) ? 2.0 : 0.0;
+      }
+    } else {
+      const size_t n = ev.regions.size();
+      if (n > 1)
+        for (size_t i = 0; i < n; ++i) boundary_term(ev.regions[i], ev.regions[(i + 1) % n]);
     }
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
@@ -262,7 +368,8 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
       r.to -= kTwoPi;
     }
   }
-  std::sort(ev.regions.begin(), ev.regions.end(), [](const Region& a, const Region& b) { return a.from < b.from; });
+  small_sort(ev.regions.data(), static_cast<int>(ev.regions.size()),
+             [](const Region& a, const Region& b) { return a.from < b.from; });
   return ev;
 }
 

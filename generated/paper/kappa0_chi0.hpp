@@ -13,6 +13,8 @@ namespace gt::generated::paper::kappa0_chi0 {
 // Mode slide_plus: s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))
 // and ds_dq[6i+j] = ∂s[i]/∂q_j, given B from harmonic_basis(x, y); with
 // point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.
+// Linear in B. ds_dq may be null: then only s is computed.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
 inline void region_slide_plus(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
   // inputs
   const double e11 = q[0];
@@ -24,84 +26,146 @@ inline void region_slide_plus(const ContactParams& p, const double* q, const dou
   const double k_s = p.k_s;
   const double mu = p.mu;
   const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
   // intermediate terms
-  const double t0 = (1.0/2.0)*f_initial;
-  const double t1 = (1.0/4.0)*R*e12*k_n*mu;
-  const double t2 = (1.0/4.0)*R*e21*k_n*mu;
-  const double t3 = (1.0/4.0)*R*e22*k_n;
-  const double t4 = (1.0/2.0)*R*e12*k_n;
-  const double t5 = (1.0/2.0)*R*e21*k_n;
-  const double t6 = (1.0/2.0)*f_initial*mu;
-  const double t7 = (-(1.0/4.0)*R*e12*k_n*mu);
-  const double t8 = (-(1.0/4.0)*R*e21*k_n*mu);
-  const double t9 = (1.0/4.0)*R*e11*k_n;
-  const double t10 = (t7 + t8 - t3 + t9);
-  const double t11 = (-(1.0/4.0)*R*e22*k_n*mu);
-  const double t12 = (1.0/4.0)*R*e11*k_n*mu;
-  const double t13 = (1.0/4.0)*R*e12*k_n;
-  const double t14 = (1.0/4.0)*R*e21*k_n;
-  const double t15 = (3.0/4.0)*R*k_n;
-  const double t16 = (1.0/2.0)*R*k_n*mu;
-  const double t17 = (1.0/4.0)*R*k_n;
-  const double t18 = (1.0/4.0)*R*k_n*mu;
-  const double t19 = (1.0/2.0)*R*k_n;
-  const double t20 = (-(1.0/4.0)*R*k_n*mu);
-  const double t21 = (-(1.0/4.0)*R*k_n);
-  const double t22 = (-(1.0/2.0)*f_initial*mu);
-  const double t23 = (1.0/2.0)*R*e11*k_n;
-  const double t24 = (1.0/2.0)*R*e22*k_n;
-  const double t25 = ((-(1.0/4.0)*R*e11*k_n*mu) - t13 - t14 + (1.0/4.0)*R*e22*k_n*mu);
-  const double t26 = (-R*k_n*mu);
-  const double t27 = (-(1.0/2.0)*R*k_n*mu);
-  const double t28 = R*k_s;
+  const double t0 = (3.0/4.0)*R*k_n;
+  const double t1 = (1.0/2.0)*R*k_n*mu;
+  const double t2 = (1.0/4.0)*R*k_n;
+  const double t3 = (1.0/4.0)*R*k_n*mu;
+  const double t4 = (1.0/2.0)*R*k_n;
+  const double t5 = (-(1.0/4.0)*R*k_n*mu);
+  const double t6 = (-(1.0/4.0)*R*k_n);
+  const double t7 = (-R*k_n*mu);
+  const double t8 = (-(1.0/2.0)*R*k_n*mu);
+  const double t9 = (1.0/2.0)*f_initial;
+  const double t10 = (1.0/2.0)*f_initial*mu;
+  const double t11 = (-(1.0/2.0)*f_initial*mu);
   // outputs
-  s[0] = (t0 + t1 + t2 + t3 + (3.0/4.0)*R*e11*k_n)*B[0] + (t0 + R*e11*k_n)*B[2] + ((1.0/2.0)*R*e11*k_n*mu + t4 + t5 + (1.0/2.0)*R*e22*k_n*mu + t6)*B[8] + t10*B[4] + (t11 + t12 + t13 + t14)*B[10];
-  ds_dq[0] = t15*B[0] + R*k_n*B[2] + t16*B[8] + t17*B[4] + t18*B[10];
-  ds_dq[1] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[2] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[3] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[4] = 0.0;
-  ds_dq[5] = 0.0;
-  s[1] = (t6 + t12 + t13 + t14 + (3.0/4.0)*R*e22*k_n*mu)*B[0] + ((-R*e22*k_n*mu) + t22)*B[2] + (t23 + (1.0/2.0)*R*e12*k_n*mu + (1.0/2.0)*R*e21*k_n*mu + t24 + t0)*B[8] + t25*B[4] + t10*B[10];
-  ds_dq[6] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[7] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[8] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[9] = (3.0/4.0)*R*k_n*mu*B[0] + t26*B[2] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[10] = 0.0;
-  ds_dq[11] = 0.0;
-  s[2] = (t22 + t11 - (3.0/4.0)*R*e11*k_n*mu + t13 + t14)*B[0] + ((-R*e11*k_n*mu) + t22)*B[2] + ((-(1.0/2.0)*R*e12*k_n*mu) - (1.0/2.0)*R*e21*k_n*mu + t23 + t24 + t0)*B[8] + t25*B[4] + t10*B[10];
-  ds_dq[12] = (-(3.0/4.0)*R*k_n*mu)*B[0] + t26*B[2] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[13] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[14] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[15] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[16] = 0.0;
-  ds_dq[17] = 0.0;
-  s[3] = (t7 + t8 + t0 + t9 + (3.0/4.0)*R*e22*k_n)*B[0] + ((-R*e22*k_n) - t0)*B[2] + ((-(1.0/2.0)*R*e11*k_n*mu) - (1.0/2.0)*R*e22*k_n*mu + t22 + t4 + t5)*B[8] + ((-(1.0/4.0)*R*e11*k_n) + t1 + t2 + t3)*B[4] + t25*B[10];
-  ds_dq[18] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[19] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[20] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[21] = t15*B[0] + (-R*k_n)*B[2] + t27*B[8] + t17*B[4] + t18*B[10];
-  ds_dq[22] = 0.0;
-  ds_dq[23] = 0.0;
+  D[0] = t0*B[0] + R*k_n*B[2] + t1*B[8] + t2*B[4] + t3*B[10];
+  D[1] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[2] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[3] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[6] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[7] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[8] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[9] = (3.0/4.0)*R*k_n*mu*B[0] + t7*B[2] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[12] = (-(3.0/4.0)*R*k_n*mu)*B[0] + t7*B[2] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[13] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[14] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[15] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[18] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[19] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[20] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[21] = t0*B[0] + (-R*k_n)*B[2] + t8*B[8] + t2*B[4] + t3*B[10];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t9*B[0] + t9*B[2] + t10*B[8] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
+  s[1] = t10*B[0] + t11*B[2] + t9*B[8] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
+  s[2] = t11*B[0] + t11*B[2] + t9*B[8] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
+  s[3] = t9*B[0] + (-(1.0/2.0)*f_initial)*B[2] + t11*B[8] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
   s[4] = 0.0;
-  ds_dq[24] = 0.0;
-  ds_dq[25] = 0.0;
-  ds_dq[26] = 0.0;
-  ds_dq[27] = 0.0;
-  ds_dq[28] = t28*B[0] + t28*B[2];
-  ds_dq[29] = t28*B[8];
   s[5] = 0.0;
-  ds_dq[30] = 0.0;
-  ds_dq[31] = 0.0;
-  ds_dq[32] = 0.0;
-  ds_dq[33] = 0.0;
-  ds_dq[34] = t28*B[8];
-  ds_dq[35] = t28*B[0] + (-R*k_s)*B[2];
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t12 = R*k_s;
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t12*B[0] + t12*B[2];
+  D[29] = t12*B[8];
+  D[34] = t12*B[8];
+  D[35] = t12*B[0] + (-R*k_s)*B[2];
+}
+
+// Mode slide_plus: region_slide_plus for a region covering the whole period, where
+// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
+inline void mean_slide_plus(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
+  // intermediate terms
+  const double t0 = (3.0/4.0)*R*k_n;
+  const double t1 = (1.0/4.0)*R*k_n*mu;
+  const double t2 = (1.0/4.0)*R*k_n;
+  const double t3 = (-(1.0/4.0)*R*k_n*mu);
+  const double t4 = (1.0/2.0)*f_initial;
+  // outputs
+  D[0] = t0*B[0];
+  D[1] = t1*B[0];
+  D[2] = t1*B[0];
+  D[3] = t2*B[0];
+  D[6] = t1*B[0];
+  D[7] = t2*B[0];
+  D[8] = t2*B[0];
+  D[9] = (3.0/4.0)*R*k_n*mu*B[0];
+  D[12] = (-(3.0/4.0)*R*k_n*mu)*B[0];
+  D[13] = t2*B[0];
+  D[14] = t2*B[0];
+  D[15] = t3*B[0];
+  D[18] = t2*B[0];
+  D[19] = t3*B[0];
+  D[20] = t3*B[0];
+  D[21] = t0*B[0];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t4*B[0] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
+  s[1] = (1.0/2.0)*f_initial*mu*B[0] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
+  s[2] = (-(1.0/2.0)*f_initial*mu)*B[0] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
+  s[3] = t4*B[0] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
+  s[4] = 0.0;
+  s[5] = 0.0;
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t5 = R*k_s;
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t5*B[0];
+  D[29] = 0.0;
+  D[34] = 0.0;
+  D[35] = t5*B[0];
 }
 
 // Mode slide_minus: s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))
 // and ds_dq[6i+j] = ∂s[i]/∂q_j, given B from harmonic_basis(x, y); with
 // point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.
+// Linear in B. ds_dq may be null: then only s is computed.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
 inline void region_slide_minus(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
   // inputs
   const double e11 = q[0];
@@ -113,84 +177,146 @@ inline void region_slide_minus(const ContactParams& p, const double* q, const do
   const double k_s = p.k_s;
   const double mu = p.mu;
   const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
   // intermediate terms
-  const double t0 = (-(1.0/4.0)*R*e12*k_n*mu);
-  const double t1 = (-(1.0/4.0)*R*e21*k_n*mu);
-  const double t2 = (1.0/2.0)*f_initial;
-  const double t3 = (1.0/4.0)*R*e22*k_n;
-  const double t4 = (-(1.0/2.0)*f_initial*mu);
-  const double t5 = (1.0/2.0)*R*e12*k_n;
-  const double t6 = (1.0/2.0)*R*e21*k_n;
-  const double t7 = (1.0/4.0)*R*e11*k_n;
-  const double t8 = (1.0/4.0)*R*e12*k_n*mu;
-  const double t9 = (1.0/4.0)*R*e21*k_n*mu;
-  const double t10 = ((-(1.0/4.0)*R*e22*k_n) + t7 + t8 + t9);
-  const double t11 = (-(1.0/4.0)*R*e11*k_n*mu);
-  const double t12 = (1.0/4.0)*R*e12*k_n;
-  const double t13 = (1.0/4.0)*R*e21*k_n;
-  const double t14 = (1.0/4.0)*R*e22*k_n*mu;
-  const double t15 = (3.0/4.0)*R*k_n;
-  const double t16 = (-(1.0/2.0)*R*k_n*mu);
-  const double t17 = (1.0/4.0)*R*k_n;
-  const double t18 = (-(1.0/4.0)*R*k_n*mu);
-  const double t19 = (1.0/2.0)*R*k_n;
-  const double t20 = (1.0/4.0)*R*k_n*mu;
-  const double t21 = (-(1.0/4.0)*R*k_n);
-  const double t22 = (1.0/2.0)*f_initial*mu;
-  const double t23 = (1.0/2.0)*R*e11*k_n;
-  const double t24 = (1.0/2.0)*R*e22*k_n;
-  const double t25 = ((-(1.0/4.0)*R*e12*k_n) - t13 - t14 + (1.0/4.0)*R*e11*k_n*mu);
-  const double t26 = R*k_n*mu;
-  const double t27 = (1.0/2.0)*R*k_n*mu;
-  const double t28 = R*k_s;
+  const double t0 = (3.0/4.0)*R*k_n;
+  const double t1 = (-(1.0/2.0)*R*k_n*mu);
+  const double t2 = (1.0/4.0)*R*k_n;
+  const double t3 = (-(1.0/4.0)*R*k_n*mu);
+  const double t4 = (1.0/2.0)*R*k_n;
+  const double t5 = (1.0/4.0)*R*k_n*mu;
+  const double t6 = (-(1.0/4.0)*R*k_n);
+  const double t7 = R*k_n*mu;
+  const double t8 = (1.0/2.0)*R*k_n*mu;
+  const double t9 = (1.0/2.0)*f_initial;
+  const double t10 = (-(1.0/2.0)*f_initial*mu);
+  const double t11 = (1.0/2.0)*f_initial*mu;
   // outputs
-  s[0] = (t0 + t1 + t2 + t3 + (3.0/4.0)*R*e11*k_n)*B[0] + (t2 + R*e11*k_n)*B[2] + ((-(1.0/2.0)*R*e11*k_n*mu) - (1.0/2.0)*R*e22*k_n*mu + t4 + t5 + t6)*B[8] + t10*B[4] + (t11 + t12 + t13 + t14)*B[10];
-  ds_dq[0] = t15*B[0] + R*k_n*B[2] + t16*B[8] + t17*B[4] + t18*B[10];
-  ds_dq[1] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[2] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[3] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[4] = 0.0;
-  ds_dq[5] = 0.0;
-  s[1] = (t4 + t11 - (3.0/4.0)*R*e22*k_n*mu + t12 + t13)*B[0] + (t22 + R*e22*k_n*mu)*B[2] + ((-(1.0/2.0)*R*e12*k_n*mu) - (1.0/2.0)*R*e21*k_n*mu + t23 + t24 + t2)*B[8] + t25*B[4] + t10*B[10];
-  ds_dq[6] = t18*B[0] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[7] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[8] = t17*B[0] + t16*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[9] = (-(3.0/4.0)*R*k_n*mu)*B[0] + t26*B[2] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[10] = 0.0;
-  ds_dq[11] = 0.0;
-  s[2] = (t22 + t12 + t13 + t14 + (3.0/4.0)*R*e11*k_n*mu)*B[0] + (t22 + R*e11*k_n*mu)*B[2] + (t23 + (1.0/2.0)*R*e12*k_n*mu + (1.0/2.0)*R*e21*k_n*mu + t24 + t2)*B[8] + t25*B[4] + t10*B[10];
-  ds_dq[12] = (3.0/4.0)*R*k_n*mu*B[0] + t26*B[2] + t19*B[8] + t20*B[4] + t17*B[10];
-  ds_dq[13] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[14] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[15] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[16] = 0.0;
-  ds_dq[17] = 0.0;
-  s[3] = (t2 + t7 + t8 + t9 + (3.0/4.0)*R*e22*k_n)*B[0] + ((-R*e22*k_n) - t2)*B[2] + ((1.0/2.0)*R*e11*k_n*mu + t5 + t6 + (1.0/2.0)*R*e22*k_n*mu + t22)*B[8] + ((-(1.0/4.0)*R*e11*k_n) + t0 + t1 + t3)*B[4] + t25*B[10];
-  ds_dq[18] = t17*B[0] + t27*B[8] + t21*B[4] + t20*B[10];
-  ds_dq[19] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[20] = t20*B[0] + t19*B[8] + t18*B[4] + t21*B[10];
-  ds_dq[21] = t15*B[0] + (-R*k_n)*B[2] + t27*B[8] + t17*B[4] + t18*B[10];
-  ds_dq[22] = 0.0;
-  ds_dq[23] = 0.0;
+  D[0] = t0*B[0] + R*k_n*B[2] + t1*B[8] + t2*B[4] + t3*B[10];
+  D[1] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[2] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[3] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[6] = t3*B[0] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[7] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[8] = t2*B[0] + t1*B[8] + t6*B[4] + t5*B[10];
+  D[9] = (-(3.0/4.0)*R*k_n*mu)*B[0] + t7*B[2] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[12] = (3.0/4.0)*R*k_n*mu*B[0] + t7*B[2] + t4*B[8] + t5*B[4] + t2*B[10];
+  D[13] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[14] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[15] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[18] = t2*B[0] + t8*B[8] + t6*B[4] + t5*B[10];
+  D[19] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[20] = t5*B[0] + t4*B[8] + t3*B[4] + t6*B[10];
+  D[21] = t0*B[0] + (-R*k_n)*B[2] + t8*B[8] + t2*B[4] + t3*B[10];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t9*B[0] + t9*B[2] + t10*B[8] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
+  s[1] = t10*B[0] + t11*B[2] + t9*B[8] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
+  s[2] = t11*B[0] + t11*B[2] + t9*B[8] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
+  s[3] = t9*B[0] + (-(1.0/2.0)*f_initial)*B[2] + t11*B[8] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
   s[4] = 0.0;
-  ds_dq[24] = 0.0;
-  ds_dq[25] = 0.0;
-  ds_dq[26] = 0.0;
-  ds_dq[27] = 0.0;
-  ds_dq[28] = t28*B[0] + t28*B[2];
-  ds_dq[29] = t28*B[8];
   s[5] = 0.0;
-  ds_dq[30] = 0.0;
-  ds_dq[31] = 0.0;
-  ds_dq[32] = 0.0;
-  ds_dq[33] = 0.0;
-  ds_dq[34] = t28*B[8];
-  ds_dq[35] = t28*B[0] + (-R*k_s)*B[2];
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t12 = R*k_s;
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t12*B[0] + t12*B[2];
+  D[29] = t12*B[8];
+  D[34] = t12*B[8];
+  D[35] = t12*B[0] + (-R*k_s)*B[2];
+}
+
+// Mode slide_minus: region_slide_minus for a region covering the whole period, where
+// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
+inline void mean_slide_minus(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
+  // intermediate terms
+  const double t0 = (3.0/4.0)*R*k_n;
+  const double t1 = (-(1.0/4.0)*R*k_n*mu);
+  const double t2 = (1.0/4.0)*R*k_n;
+  const double t3 = (1.0/4.0)*R*k_n*mu;
+  const double t4 = (1.0/2.0)*f_initial;
+  // outputs
+  D[0] = t0*B[0];
+  D[1] = t1*B[0];
+  D[2] = t1*B[0];
+  D[3] = t2*B[0];
+  D[6] = t1*B[0];
+  D[7] = t2*B[0];
+  D[8] = t2*B[0];
+  D[9] = (-(3.0/4.0)*R*k_n*mu)*B[0];
+  D[12] = (3.0/4.0)*R*k_n*mu*B[0];
+  D[13] = t2*B[0];
+  D[14] = t2*B[0];
+  D[15] = t3*B[0];
+  D[18] = t2*B[0];
+  D[19] = t3*B[0];
+  D[20] = t3*B[0];
+  D[21] = t0*B[0];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t4*B[0] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
+  s[1] = (-(1.0/2.0)*f_initial*mu)*B[0] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
+  s[2] = (1.0/2.0)*f_initial*mu*B[0] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
+  s[3] = t4*B[0] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
+  s[4] = 0.0;
+  s[5] = 0.0;
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t5 = R*k_s;
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t5*B[0];
+  D[29] = 0.0;
+  D[34] = 0.0;
+  D[35] = t5*B[0];
 }
 
 // Mode stick: s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))
 // and ds_dq[6i+j] = ∂s[i]/∂q_j, given B from harmonic_basis(x, y); with
 // point_basis(θ) instead, the integrand w_i(θ) and its q-derivative.
+// Linear in B. ds_dq may be null: then only s is computed.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
 inline void region_stick(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
   // inputs
   const double e11 = q[0];
@@ -202,78 +328,138 @@ inline void region_stick(const ContactParams& p, const double* q, const double* 
   const double k_t = p.k_t;
   const double k_ns = p.k_ns;
   const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
   // intermediate terms
-  const double t0 = (-(1.0/4.0)*R*e22*k_t);
-  const double t1 = (1.0/2.0)*f_initial;
-  const double t2 = (1.0/4.0)*R*e11*k_t;
-  const double t3 = (1.0/4.0)*R*e22*k_n;
-  const double t4 = (1.0/2.0)*R*e12*k_n;
-  const double t5 = (1.0/2.0)*R*e21*k_n;
-  const double t6 = (-(1.0/4.0)*R*e11*k_t);
-  const double t7 = (1.0/4.0)*R*e11*k_n;
-  const double t8 = (1.0/4.0)*R*e22*k_t;
-  const double t9 = (t6 - t3 + t7 + t8);
-  const double t10 = (-(1.0/4.0)*R*e12*k_t);
-  const double t11 = (-(1.0/4.0)*R*e21*k_t);
-  const double t12 = (1.0/4.0)*R*e12*k_n;
-  const double t13 = (1.0/4.0)*R*e21*k_n;
-  const double t14 = (1.0/4.0)*R*k_t;
-  const double t15 = (t14 + (3.0/4.0)*R*k_n);
-  const double t16 = (1.0/4.0)*R*k_n;
-  const double t17 = ((-(1.0/4.0)*R*k_t) + t16);
-  const double t18 = (1.0/2.0)*R*k_n;
-  const double t19 = (t18 + (1.0/2.0)*R*k_t);
-  const double t20 = ((-(1.0/2.0)*R*k_t) + t18);
-  const double t21 = ((-(1.0/4.0)*R*k_n) + t14);
-  const double t22 = (1.0/2.0)*R*e11*k_n;
-  const double t23 = (1.0/2.0)*R*e22*k_n;
-  const double t24 = ((-(1.0/4.0)*R*e12*k_n) - t13 + (1.0/4.0)*R*e12*k_t + (1.0/4.0)*R*e21*k_t);
-  const double t25 = (t16 + (3.0/4.0)*R*k_t);
-  const double t26 = (R*R*R);
-  const double t27 = (R*k_ns + t26*k_t);
+  const double t0 = (1.0/4.0)*R*k_t;
+  const double t1 = (t0 + (3.0/4.0)*R*k_n);
+  const double t2 = (1.0/4.0)*R*k_n;
+  const double t3 = ((-(1.0/4.0)*R*k_t) + t2);
+  const double t4 = (1.0/2.0)*R*k_n;
+  const double t5 = (t4 + (1.0/2.0)*R*k_t);
+  const double t6 = ((-(1.0/2.0)*R*k_t) + t4);
+  const double t7 = ((-(1.0/4.0)*R*k_n) + t0);
+  const double t8 = (t2 + (3.0/4.0)*R*k_t);
+  const double t9 = (1.0/2.0)*f_initial;
   // outputs
-  s[0] = (t0 + t1 + t2 + t3 + (3.0/4.0)*R*e11*k_n)*B[0] + (t1 + R*e11*k_n)*B[2] + ((-(1.0/2.0)*R*e21*k_t) + t4 + (1.0/2.0)*R*e12*k_t + t5)*B[8] + t9*B[4] + (t10 + t11 + t12 + t13)*B[10];
-  ds_dq[0] = t15*B[0] + R*k_n*B[2] + t17*B[4];
-  ds_dq[1] = t19*B[8] + t17*B[10];
-  ds_dq[2] = t20*B[8] + t17*B[10];
-  ds_dq[3] = t17*B[0] + t21*B[4];
-  ds_dq[4] = 0.0;
-  ds_dq[5] = 0.0;
-  s[1] = (t11 + t12 + t13 + (3.0/4.0)*R*e12*k_t)*B[0] + (-R*e12*k_t)*B[2] + ((-(1.0/2.0)*R*e22*k_t) + t22 + (1.0/2.0)*R*e11*k_t + t23 + t1)*B[8] + t24*B[4] + t9*B[10];
-  ds_dq[6] = t19*B[8] + t17*B[10];
-  ds_dq[7] = t25*B[0] + (-R*k_t)*B[2] + t21*B[4];
-  ds_dq[8] = t17*B[0] + t21*B[4];
-  ds_dq[9] = t20*B[8] + t21*B[10];
-  ds_dq[10] = 0.0;
-  ds_dq[11] = 0.0;
-  s[2] = (t10 + t12 + t13 + (3.0/4.0)*R*e21*k_t)*B[0] + R*e21*k_t*B[2] + ((-(1.0/2.0)*R*e11*k_t) + t22 + t23 + (1.0/2.0)*R*e22*k_t + t1)*B[8] + t24*B[4] + t9*B[10];
-  ds_dq[12] = t20*B[8] + t17*B[10];
-  ds_dq[13] = t17*B[0] + t21*B[4];
-  ds_dq[14] = t25*B[0] + R*k_t*B[2] + t21*B[4];
-  ds_dq[15] = t19*B[8] + t21*B[10];
-  ds_dq[16] = 0.0;
-  ds_dq[17] = 0.0;
-  s[3] = (t6 + t1 + t7 + t8 + (3.0/4.0)*R*e22*k_n)*B[0] + ((-R*e22*k_n) - t1)*B[2] + ((-(1.0/2.0)*R*e12*k_t) + t4 + t5 + (1.0/2.0)*R*e21*k_t)*B[8] + ((-(1.0/4.0)*R*e11*k_n) + t0 + t2 + t3)*B[4] + t24*B[10];
-  ds_dq[18] = t17*B[0] + t21*B[4];
-  ds_dq[19] = t20*B[8] + t21*B[10];
-  ds_dq[20] = t19*B[8] + t21*B[10];
-  ds_dq[21] = t15*B[0] + (-R*k_n)*B[2] + t17*B[4];
-  ds_dq[22] = 0.0;
-  ds_dq[23] = 0.0;
+  D[0] = t1*B[0] + R*k_n*B[2] + t3*B[4];
+  D[1] = t5*B[8] + t3*B[10];
+  D[2] = t6*B[8] + t3*B[10];
+  D[3] = t3*B[0] + t7*B[4];
+  D[6] = t5*B[8] + t3*B[10];
+  D[7] = t8*B[0] + (-R*k_t)*B[2] + t7*B[4];
+  D[8] = t3*B[0] + t7*B[4];
+  D[9] = t6*B[8] + t7*B[10];
+  D[12] = t6*B[8] + t3*B[10];
+  D[13] = t3*B[0] + t7*B[4];
+  D[14] = t8*B[0] + R*k_t*B[2] + t7*B[4];
+  D[15] = t5*B[8] + t7*B[10];
+  D[18] = t3*B[0] + t7*B[4];
+  D[19] = t6*B[8] + t7*B[10];
+  D[20] = t5*B[8] + t7*B[10];
+  D[21] = t1*B[0] + (-R*k_n)*B[2] + t3*B[4];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t9*B[0] + t9*B[2] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
+  s[1] = t9*B[8] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
+  s[2] = t9*B[8] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
+  s[3] = t9*B[0] + (-(1.0/2.0)*f_initial)*B[2] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
   s[4] = 0.0;
-  ds_dq[24] = 0.0;
-  ds_dq[25] = 0.0;
-  ds_dq[26] = 0.0;
-  ds_dq[27] = 0.0;
-  ds_dq[28] = t27*B[0] + t27*B[2];
-  ds_dq[29] = t27*B[8];
   s[5] = 0.0;
-  ds_dq[30] = 0.0;
-  ds_dq[31] = 0.0;
-  ds_dq[32] = 0.0;
-  ds_dq[33] = 0.0;
-  ds_dq[34] = t27*B[8];
-  ds_dq[35] = t27*B[0] + ((-R*k_ns) - t26*k_t)*B[2];
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t10 = (R*R*R);
+  const double t11 = (R*k_ns + t10*k_t);
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t11*B[0] + t11*B[2];
+  D[29] = t11*B[8];
+  D[34] = t11*B[8];
+  D[35] = t11*B[0] + ((-R*k_ns) - t10*k_t)*B[2];
+}
+
+// Mode stick: region_stick for a region covering the whole period, where
+// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.
+// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.
+inline void mean_stick(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double R = p.R;
+  const double k_n = p.k_n;
+  const double k_t = p.k_t;
+  const double k_ns = p.k_ns;
+  const double f_initial = p.f_initial;
+  double D_local[36];
+  double* const D = ds_dq ? ds_dq : D_local;  // D[6i+j] = ∂s[i]/∂q_j
+  // intermediate terms
+  const double t0 = ((1.0/4.0)*R*k_t + (3.0/4.0)*R*k_n);
+  const double t1 = (1.0/4.0)*R*k_n;
+  const double t2 = ((-(1.0/4.0)*R*k_t) + t1);
+  const double t3 = (t1 + (3.0/4.0)*R*k_t);
+  const double t4 = (1.0/2.0)*f_initial;
+  // outputs
+  D[0] = t0*B[0];
+  D[1] = 0.0;
+  D[2] = 0.0;
+  D[3] = t2*B[0];
+  D[6] = 0.0;
+  D[7] = t3*B[0];
+  D[8] = t2*B[0];
+  D[9] = 0.0;
+  D[12] = 0.0;
+  D[13] = t2*B[0];
+  D[14] = t3*B[0];
+  D[15] = 0.0;
+  D[18] = t2*B[0];
+  D[19] = 0.0;
+  D[20] = 0.0;
+  D[21] = t0*B[0];
+  D[24] = 0.0;
+  D[25] = 0.0;
+  D[26] = 0.0;
+  D[27] = 0.0;
+  D[30] = 0.0;
+  D[31] = 0.0;
+  D[32] = 0.0;
+  D[33] = 0.0;
+  s[0] = t4*B[0] + e11*D[0] + e22*D[3];
+  s[1] = e12*D[7] + e21*D[8];
+  s[2] = e12*D[13] + e21*D[14];
+  s[3] = t4*B[0] + e11*D[18] + e22*D[21];
+  s[4] = 0.0;
+  s[5] = 0.0;
+  if (!ds_dq) return;  // values only (they do not need ∂s/∂κ at κ = 0)
+  // intermediate terms (derivatives)
+  const double t5 = (R*k_ns + (R*R*R)*k_t);
+  // outputs (derivatives)
+  D[4] = 0.0;
+  D[5] = 0.0;
+  D[10] = 0.0;
+  D[11] = 0.0;
+  D[16] = 0.0;
+  D[17] = 0.0;
+  D[22] = 0.0;
+  D[23] = 0.0;
+  D[28] = t5*B[0];
+  D[29] = 0.0;
+  D[34] = 0.0;
+  D[35] = t5*B[0];
 }
 
 }  // namespace gt::generated::paper::kappa0_chi0
