@@ -17,13 +17,14 @@ inline constexpr int kBasisSize = 13;
 // No difference of nearly equal sines is ever formed: relative accuracy is kept for
 // regions of any width. sin, cos of h and m are computed once; multiples of the angle by
 // the angle-addition recurrence (a rotation, so errors grow only linearly in k).
-inline void harmonic_basis(double x, double y, double* B) {
+// With sin m and cos m of the midpoint m = (x+y)/2 given (std::sin(m), std::cos(m), e.g.
+// shared with an evaluation at the midpoint).
+inline void harmonic_basis(double x, double y, double sin_m, double cos_m, double* B) {
   // inputs
   const double h = 0.5 * (y - x);
-  const double m = 0.5 * (x + y);
   // intermediate terms
   double sh[7], ch[7], sm[7], cm[7];
-  sh[1] = std::sin(h); ch[1] = std::cos(h); sm[1] = std::sin(m); cm[1] = std::cos(m);
+  sh[1] = std::sin(h); ch[1] = std::cos(h); sm[1] = sin_m; cm[1] = cos_m;
   for (int k = 1; k < 6; ++k) {
     sh[k + 1] = sh[k] * ch[1] + ch[k] * sh[1];
     ch[k + 1] = ch[k] * ch[1] - sh[k] * sh[1];
@@ -39,11 +40,14 @@ inline void harmonic_basis(double x, double y, double* B) {
   }
 }
 
+inline void harmonic_basis(double x, double y, double* B) {
+  const double m = 0.5 * (x + y);
+  harmonic_basis(x, y, std::sin(m), std::cos(m), B);
+}
+
 // Point basis: B[0] = 1, B[k] = cos kθ, B[6+k] = sin kθ; with it a region kernel
 // returns the integrand at θ instead of its integral.
-inline void point_basis(double theta, double* B) {
-  // intermediate terms
-  const double c1 = std::cos(theta), s1 = std::sin(theta);
+inline void point_basis_cs(double c1, double s1, double* B) {  // c1 = cos θ, s1 = sin θ
   // outputs
   B[0] = 1.0;
   B[1] = c1;
@@ -53,5 +57,7 @@ inline void point_basis(double theta, double* B) {
     B[7 + k] = B[6 + k] * c1 + B[k] * s1;
   }
 }
+
+inline void point_basis(double theta, double* B) { point_basis_cs(std::cos(theta), std::sin(theta), B); }
 
 }  // namespace gt::generated

@@ -206,13 +206,14 @@ std::string basis_file(const Context& C) {
        "// No difference of nearly equal sines is ever formed: relative accuracy is kept for\n"
        "// regions of any width. sin, cos of h and m are computed once; multiples of the angle by\n"
        "// the angle-addition recurrence (a rotation, so errors grow only linearly in k).\n";
-  o << "inline void harmonic_basis(double x, double y, double* B) {\n"
+  o << "// With sin m and cos m of the midpoint m = (x+y)/2 given (std::sin(m), std::cos(m), e.g.\n"
+       "// shared with an evaluation at the midpoint).\n"
+       "inline void harmonic_basis(double x, double y, double sin_m, double cos_m, double* B) {\n"
        "  // inputs\n"
        "  const double h = 0.5 * (y - x);\n"
-       "  const double m = 0.5 * (x + y);\n"
        "  // intermediate terms\n"
        "  double sh[" << K + 1 << "], ch[" << K + 1 << "], sm[" << K + 1 << "], cm[" << K + 1 << "];\n"
-       "  sh[1] = std::sin(h); ch[1] = std::cos(h); sm[1] = std::sin(m); cm[1] = std::cos(m);\n"
+       "  sh[1] = std::sin(h); ch[1] = std::cos(h); sm[1] = sin_m; cm[1] = cos_m;\n"
        "  for (int k = 1; k < " << K << "; ++k) {\n"
        "    sh[k + 1] = sh[k] * ch[1] + ch[k] * sh[1];\n"
        "    ch[k + 1] = ch[k] * ch[1] - sh[k] * sh[1];\n"
@@ -227,11 +228,13 @@ std::string basis_file(const Context& C) {
        "    B[" << K << " + k] = w * sm[k];\n"
        "  }\n"
        "}\n\n";
+  o << "inline void harmonic_basis(double x, double y, double* B) {\n"
+       "  const double m = 0.5 * (x + y);\n"
+       "  harmonic_basis(x, y, std::sin(m), std::cos(m), B);\n"
+       "}\n\n";
   o << "// Point basis: B[0] = 1, B[k] = cos kθ, B[" << K << "+k] = sin kθ; with it a region kernel\n"
        "// returns the integrand at θ instead of its integral.\n";
-  o << "inline void point_basis(double theta, double* B) {\n"
-       "  // intermediate terms\n"
-       "  const double c1 = std::cos(theta), s1 = std::sin(theta);\n"
+  o << "inline void point_basis_cs(double c1, double s1, double* B) {  // c1 = cos θ, s1 = sin θ\n"
        "  // outputs\n"
        "  B[0] = 1.0;\n"
        "  B[1] = c1;\n"
@@ -240,7 +243,9 @@ std::string basis_file(const Context& C) {
        "    B[k + 1] = B[k] * c1 - B[" << K << " + k] * s1;\n"
        "    B[" << K + 1 << " + k] = B[" << K << " + k] * c1 + B[k] * s1;\n"
        "  }\n"
-       "}\n\n}  // namespace " << C.ns << "\n";
+       "}\n\n";
+  o << "inline void point_basis(double theta, double* B) { point_basis_cs(std::cos(theta), std::sin(theta), B); }\n\n"
+       "}  // namespace " << C.ns << "\n";
   return o.str();
 }
 

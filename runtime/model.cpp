@@ -74,13 +74,13 @@ struct BoundaryData {
 
 // The mode rule of MODEL.md §6, evaluated (never inferred from root order). sin θ, cos θ are
 // computed once for the (up to) three boundary functions.
-Mode mode_at(const BoundaryData& B, double theta) {
-  const TrigAngle a(theta);
+Mode mode_at(const BoundaryData& B, const TrigAngle& a) {
   if (!(trig_eval(B.poly(0), a) < 0)) return Mode::none;
   if (trig_eval(B.poly(1), a) >= 0) return Mode::slide_plus;
   if (trig_eval(B.poly(2), a) <= 0) return Mode::slide_minus;
   return Mode::stick;
 }
+Mode mode_at(const BoundaryData& B, double theta) { return mode_at(B, TrigAngle(theta)); }
 
 // Which boundary function changes sign between two modes (for dθ_b/dq).
 int owner(Mode a, Mode b) {
@@ -108,9 +108,28 @@ void small_sort(T* a, int n, Less less) {
   }
 }
 
+constexpr int NB = generated::kBasisSize;
+
+// The harmonic basis summed over the regions of each mode (the region kernels are linear in
+// it, so each mode's kernel is called once with the sum).
+struct ModeBasis {
+  double B[4][NB];
+  bool used[4] = {false, false, false, false};
+  void add(Mode mode, const double* Bv) {
+    const int m = static_cast<int>(mode);
+    if (!used[m]) std::copy(Bv, Bv + NB, B[m]);
+    else
+      for (int k = 0; k < NB; ++k) B[m][k] += Bv[k];
+    used[m] = true;
+  }
+};
+
 // Regions on [0, period) (period 2π, or π when the pattern repeats every π). Each region
-// is [from, to) with from in [0, period); the last one may wrap past `period`.
-void find_regions(const BoundaryData& B, double period, RegionList& out) {
+// is [from, to) with from in [0, period); the last one may wrap past `period`. With `basis`,
+// the harmonic basis of every interval between consecutive cuts in contact is added to it
+// (sin, cos of the midpoint shared with the mode evaluation there); it is left empty when
+// there is one region only (the caller then uses the exact basis of the whole period).
+void find_regions(const BoundaryData& B, double period, RegionList& out, ModeBasis* basis = nullptr) {
   double cuts[kMaxCuts];
   int nc = 0;
   const bool half = period < kTwoPi;
@@ -136,7 +155,13 @@ void find_regions(const BoundaryData& B, double period, RegionList& out) {
     const double a = cuts[i];
     const double b = (i + 1 < nc) ? cuts[i + 1] : cuts[0] + period;
     if (!(b > a)) continue;
-    const Mode m = mode_at(B, 0.5 * (a + b));
+    const TrigAngle mid(0.5 * (a + b));
+    const Mode m = mode_at(B, mid);
+    if (basis && m != Mode::none) {
+      double Bv[NB];
+      generated::harmonic_basis(a, b, mid.S, mid.C, Bv);
+      basis->add(m, Bv);
+    }
     if (out.n > 0 && out.r[out.n - 1].mode == m) out.r[out.n - 1].to = b;
     else out.r[out.n++] = {a, b, m};
   }
@@ -263,25 +288,18 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   ev.reduced_kernel = reduced;
   const double period = reduced ? pi : kTwoPi;
   RegionList regions;
-  find_regions(B, period, regions);
-
-  // The region kernels are linear in the basis B: the basis is summed over the regions of
-  // each mode and each mode's kernel called once.
-  constexpr int NB = generated::kBasisSize;
-  double Bsum[4][NB];
-  bool used[4] = {false, false, false, false};
-  for (int i = 0; i < regions.n; ++i) {
-    const Region& r = regions.r[i];
-    if (r.mode == Mode::none) continue;
-    const int m = static_cast<int>(r.mode);
-    double Bv[NB];
-    if (regions.n == 1) full_period_basis(period, Bv);
-    else generated::harmonic_basis(r.from, r.to, Bv);
-    if (!used[m]) std::copy(Bv, Bv + NB, Bsum[m]);
-    else
-      for (int k = 0; k < NB; ++k) Bsum[m][k] += Bv[k];
-    used[m] = true;
+  ModeBasis basis;  // the basis summed per mode (the kernels are linear in it)
+  find_regions(B, period, regions, &basis);
+  if (regions.n == 1) {  // one region covering the period: its exact basis
+    basis = ModeBasis{};
+    if (regions.r[0].mode != Mode::none) {
+      double Bv[NB];
+      full_period_basis(period, Bv);
+      basis.add(regions.r[0].mode, Bv);
+    }
   }
+  const auto& Bsum = basis.B;
+  const auto& used = basis.used;
   double raw[6] = {0}, rawJ[36], leibniz[36];
   if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0), std::fill(leibniz, leibniz + 36, 0.0);
   // One region covering the period (all contacts in one mode, the common case): the mean
@@ -327,7 +345,7 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
       // The integrands w_L, w_R at θ_b: the (general) region kernels with the point basis,
       // computed once for both, give the integrands (values only).
       double Bp[NB];
-      generated::point_basis(theta.theta, Bp);
+      generated::point_basis_cs(theta.C, theta.S, Bp);
       double wl[6] = {0}, wr[6] = {0};
       if (L.mode != Mode::none) law_->region[static_cast<int>(L.mode)](cp_, q.data(), Bp, wl, nullptr);
       if (R.mode != Mode::none) law_->region[static_cast<int>(R.mode)](cp_, q.data(), Bp, wr, nullptr);

@@ -206,8 +206,8 @@ struct Ev {
   double h, d1, d2, d3;  // h, h', h'', h'''
 };
 
-inline Ev eval(const TrigPoly2& c, double x) {
-  const double S = std::sin(x), C = std::cos(x);
+// h and its derivatives from C = cos x, S = sin x.
+inline Ev eval_cs(const TrigPoly2& c, double C, double S) {
   const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
   Ev e;
   e.h = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
@@ -215,6 +215,14 @@ inline Ev eval(const TrigPoly2& c, double x) {
   e.d2 = -(c[1] * C + c[2] * S) - 4.0 * (c[3] * C2 + c[4] * S2);
   e.d3 = (c[1] * S - c[2] * C) + 8.0 * (c[3] * S2 - c[4] * C2);
   return e;
+}
+inline Ev eval(const TrigPoly2& c, double x) { return eval_cs(c, std::cos(x), std::sin(x)); }
+
+// acos(x) / π to ~2e-5, for initial guesses only (Abramowitz & Stegun 4.4.45).
+inline double acos_over_pi_approx(double x) {
+  const double a = std::abs(x);
+  const double r = std::sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return (x >= 0 ? r : kPi - r) * (1.0 / kPi);
 }
 
 inline double sgn(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
@@ -236,7 +244,7 @@ struct SmallVec {
 
 class Solver {
  public:
-  explicit Solver(const TrigPoly2& c) : c_(c) {
+  explicit Solver(const TrigPoly2& c) : c_(c), deg2_(c[3] != 0.0 || c[4] != 0.0) {
     double l1 = 0, lg = 0;
     for (int k = 0; k < 5; ++k) l1 += std::abs(c_[k]);
     lg = std::abs(c_[1]) + std::abs(c_[2]) + 2.0 * (std::abs(c_[3]) + std::abs(c_[4]));
@@ -260,14 +268,19 @@ class Solver {
         splits_subdivide();
       }
     } else {
-      add_point(std::atan2(c_[2], c_[1]));    // maximum
-      add_point(std::atan2(-c_[2], -c_[1]));  // minimum (not α + π: that rounds once more)
+      // The extrema: the maximum at (cos, sin) = (c1, c2)/ρ, the minimum opposite; h and h''
+      // there from that point (no sine or cosine to evaluate), the angle by atan2.
+      const double rho = std::sqrt(c_[1] * c_[1] + c_[2] * c_[2]);  // c normalised: no overflow
+      const double C = c_[1] / rho, S = c_[2] / rho;
+      add_point_cs(std::atan2(c_[2], c_[1]), C, S);    // maximum
+      add_point_cs(std::atan2(-c_[2], -c_[1]), -C, -S);  // minimum (not α + π: that rounds once more)
     }
     return finish(out);
   }
 
  private:
   TrigPoly2 c_;
+  bool deg2_;
   double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
   static constexpr int kMaxPts = 32;
   static_assert(kMaxPts + 1 <= kMaxTrigRoots, "finish() returns at most one root per split point, plus 0");
@@ -278,13 +291,22 @@ class Solver {
     const Ev e = eval(c_, x);
     pts_.push({x, e.h, e.d2});
   }
+  // A split point at angle x given (C, S) ≈ (cos x, sin x) to a few ulp, as an extremum of h
+  // (or a root of g = h') is computed algebraically: h there is flat, so the value differs
+  // from h(x) by far less than its rounding error.
+  void add_point_cs(double x, double C, double S) {
+    const Ev e = eval_cs(c_, C, S);
+    pts_.push({x, e.h, e.d2});
+  }
 
   // Newton on g = h' from x0; pushes the result (or the last iterate if Newton does not
   // converge). Returns whether it converged.
-  bool polish_g(double x0) {
+  bool polish_g(double x0) { return polish_g(x0, std::cos(x0), std::sin(x0)); }
+  // The same, with cos x0, sin x0 given (to a few ulp) for the first evaluation.
+  bool polish_g(double x0, double C0, double S0) {
     double x = x0;
     for (int it = 0; it < 8; ++it) {
-      const Ev e = eval(c_, x);
+      const Ev e = it == 0 ? eval_cs(c_, C0, S0) : eval(c_, x);
       const double g = e.d1, g1 = e.d2;
       if (std::abs(g) <= Eg_) {
         pts_.push({x, e.h, e.d2});
@@ -341,15 +363,21 @@ class Solver {
     if (!(rho > 0)) return;
     const double kappa = -a2 / rho;
     if (!(std::abs(kappa) <= 1.0 + 1e-6)) return;
-    const double phi = std::atan2(a1, a0);
-    const double beta = std::acos(std::min(std::abs(kappa), 1.0));
-    const double psi0 = kappa >= 0 ? phi : phi + kPi;
-    if (beta > 1e-3) {
+    // The line meets the circle at κ u ± sqrt(1 − κ²) u⊥, u = (a0, a1)/ρ, u⊥ = (−u_y, u_x):
+    // at the angles ψ0 ± β, ψ0 = arg u (κ >= 0) or arg u + π, β = acos|κ|.
+    const double ak = std::min(std::abs(kappa), 1.0);
+    const double sb = std::sqrt((1.0 - ak) * (1.0 + ak));  // sin β
+    if (sb > 9.999998333333417e-4) {  // β > 1e-3 (sin β > sin 1e-3)
       // Well separated simple roots of g: Newton must converge, or the factorisation is off.
-      if (!polish_g(psi0 - beta)) pencil_ok_ = false;
-      if (!polish_g(psi0 + beta)) pencil_ok_ = false;
+      // The first evaluation at the intersection points themselves (no sine or cosine).
+      const double ux = a0 / rho, uy = a1 / rho, k = std::copysign(ak, kappa);
+      const double Cm = k * ux + sb * uy, Sm = k * uy - sb * ux;  // ψ0 − β
+      const double Cp = k * ux - sb * uy, Sp = k * uy + sb * ux;  // ψ0 + β
+      if (!polish_g(std::atan2(Sm, Cm), Cm, Sm)) pencil_ok_ = false;
+      if (!polish_g(std::atan2(Sp, Cp), Cp, Sp)) pencil_ok_ = false;
     } else {
-      cluster_g(psi0, 1e-2);
+      const double phi = std::atan2(a1, a0);
+      cluster_g(kappa >= 0 ? phi : phi + kPi, 1e-2);
     }
   }
 
@@ -569,7 +597,10 @@ class Solver {
     else if (sb < 0.05 * sa && vb * B.h2 < 0) x0 = b - std::sqrt(-2.0 * vb / B.h2);
     if (!(x0 > a && x0 < b)) {
       const double m = 0.5 * (va + vb), d = 0.5 * (va - vb);
-      const double u = std::acos(std::clamp(-m / d, -1.0, 1.0)) / kPi;
+      // (Exact for degree 1, where h is such a cosine: then acos itself, and the guess is the
+      // root to rounding; for degree 2 an approximation of acos is as good a guess.)
+      const double t = std::clamp(-m / d, -1.0, 1.0);
+      const double u = deg2_ ? acos_over_pi_approx(t) : std::acos(t) / kPi;
       x0 = a + u * (b - a);
       if (!(x0 > a && x0 < b)) x0 = 0.5 * (a + b);
     }
