@@ -746,3 +746,95 @@ TEST_CASE("trig_roots: subdivision fallback (used if the factorisation of h' fai
     CHECK(no_missed_sign_change(c, got, 128));
   }
 }
+
+TEST_CASE("trig_roots: the fixed-array entry point returns the same roots", "[trig_roots]") {
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int k = 0; k < 2000; ++k) {
+    TrigPoly2 c;
+    for (double& v : c) v = U(rng);
+    if (k % 3 == 0) c[1] = c[2] = 0.0;  // period π
+    if (k % 5 == 0) c[3] = c[4] = 0.0;  // degree 1
+    double r[gt::kMaxTrigRoots];
+    const int n = gt::trig_roots(c, r);
+    REQUIRE(n >= 0);
+    REQUIRE(n <= gt::kMaxTrigRoots);
+    CHECK(std::vector<double>(r, r + n) == gt::trig_roots(c));
+  }
+}
+
+TEST_CASE("trig_roots: no-root certificate at its threshold (exact tangency families)", "[trig_roots]") {
+  // h = c0 − ρ1 cos(θ − θ*) − ρ2 cos 2(θ − θ*) has its minimum c0 − ρ1 − ρ2 at θ*: with
+  // c0 = (ρ1 + ρ2)(1 + δ) there is no root for δ > 0 (a tangency at δ = 0, up to the
+  // rounding of the coefficients) and two roots near θ* for δ < 0 (two pairs when ρ1 = 0,
+  // at θ* and θ* + π). The certificate
+  // |c0| > ρ1 + ρ2 (+ margin) must never hide them, and the result must agree with the
+  // subdivision path, which does not use it.
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int k = 0; k < 400; ++k) {
+    const double ts = U(rng) * kTwoPi;
+    const double r1 = k % 4 == 0 ? 0.0 : 0.1 + U(rng), r2 = k % 4 == 1 ? 0.0 : 0.1 + U(rng);
+    for (double delta : {1e-3, 1e-9, 1e-12, 1e-14, 0.0, -1e-14, -1e-12, -1e-9, -1e-3}) {
+      const double sign = k % 2 ? 1.0 : -1.0;  // and the mirror image −h
+      const TrigPoly2 c{sign * (r1 + r2) * (1 + delta), -sign * r1 * std::cos(ts), -sign * r1 * std::sin(ts),
+                        -sign * r2 * std::cos(2 * ts), -sign * r2 * std::sin(2 * ts)};
+      const std::vector<double> got = gt::trig_roots(c);
+      REQUIRE(sorted_in_range(got));
+      CHECK(no_missed_sign_change(c, got));
+      if (delta >= 1e-12) CHECK(got.empty());
+      if (delta <= -1e-9) {  // a pair at θ* (and at θ* + π when ρ1 = 0: period π)
+        REQUIRE(got.size() == (r1 == 0 ? 4u : 2u));
+        // half width sqrt(2|δ|(ρ1 + ρ2)/h''(θ*)) <= sqrt(2|δ|), h'' = ρ1 + 4ρ2
+        const ld w = 1.5L * std::sqrt(2 * std::abs(delta));
+        for (double g : got) CHECK(std::min(cdist(g, ts), r1 == 0 ? cdist(g, ts + std::numbers::pi) : 1.0L) <= w);
+      }
+      const std::vector<double> sub = gt::detail::trig_roots_subdivision(c);
+      if (delta >= 1e-12 || delta <= -1e-9) CHECK(sub.size() == got.size());
+    }
+  }
+}
+
+TEST_CASE("trig_roots: period π (c1 = c2 = 0), solved in 2θ", "[trig_roots]") {
+  std::mt19937_64 rng(1357);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const ld pi = std::numbers::pi_v<ld>;
+  double half[gt::kMaxTrigRoots];
+  CHECK(gt::trig_roots_half_period({1.0, 1e-300, 0.0, 0.5, 0.5}, half) == -1);
+  CHECK(gt::trig_roots_half_period({1.0, 0.0, -2.0, 0.5, 0.5}, half) == -1);
+  CHECK(gt::trig_roots_half_period({0.0, 0.0, 0.0, 0.0, 0.0}, half) == 0);
+  CHECK(gt::trig_roots_half_period({1.0, 0.0, 0.0, 0.0, 0.0}, half) == 0);
+  for (int k = 0; k < 3000; ++k) {
+    TrigPoly2 c{U(rng), 0.0, 0.0, U(rng), U(rng)};
+    if (k % 4 == 1) c[0] = std::copysign(std::hypot(c[3], c[4]), c[0]);  // tangency (to rounding)
+    if (k % 4 == 2) c[0] = std::copysign(std::hypot(c[3], c[4]) * (1 - 1e-12), c[0]);  // close pairs
+    const double L1 = l1norm(c);
+    const std::vector<double> got = gt::trig_roots(c);
+    REQUIRE(sorted_in_range(got));
+    CHECK(no_missed_sign_change(c, got, 128));
+    const int n = gt::trig_roots_half_period(c, half);
+    REQUIRE(n >= 0);
+    // the roots in [0, π) are those of trig_roots there, the others the same plus π (1 rounding)
+    std::vector<double> lower, upper;
+    for (double g : got) (g < std::numbers::pi ? lower : upper).push_back(g);
+    CHECK(std::vector<double>(half, half + n) == lower);
+    REQUIRE(upper.size() == lower.size());
+    for (size_t i = 0; i < lower.size(); ++i) CHECK(std::abs(upper[i] - (lower[i] + pi)) <= 4.5e-16L);
+    // against the general method (subdivision path, which solves h in θ directly)
+    if (k % 4 == 0) {
+      const std::vector<double> sub = gt::detail::trig_roots_subdivision(c);
+      REQUIRE(sub.size() == got.size());
+      for (double s : sub) CHECK(nearest(got, s) <= 8 * kEps * L1 / std::abs(dh_ld(c, s)) + 2e-15L);
+    }
+  }
+  // roots exactly at 0 and π: −3 sin 2θ, and 1 − cos 2θ (double roots at 0 and π)
+  std::vector<double> got = gt::trig_roots({0.0, 0.0, 0.0, 0.0, -3.0});
+  REQUIRE(got.size() == 4);
+  CHECK(got[0] == 0.0);
+  CHECK(std::abs(got[2] - pi) <= 4.5e-16L);
+  got = gt::trig_roots({1.0, 0.0, 0.0, -1.0, 0.0});
+  CHECK(no_missed_sign_change({1.0, 0.0, 0.0, -1.0, 0.0}, got));
+  REQUIRE(got.size() == 2);
+  CHECK(got[0] == 0.0);
+  CHECK(std::abs(got[1] - pi) <= 4.5e-16L);
+}
