@@ -3,21 +3,28 @@
 // Method (see trig_roots.hpp for the contract):
 //
 //  1. Normalise c by a power of two (exact, so the answer is scale invariant bit for bit).
+//     Two shortcuts, both giving what the general method gives:
+//       - no root: |c0| > |(c1, c2)| + |(c3, c4)| + 32 eps Σ|c| bounds |h| away from 0 by more
+//         than the tangency tolerance and the evaluation error (no_roots below);
+//       - period π (c1 = c2 = 0): h is c0 + c3 cos φ + c4 sin φ in φ = 2θ, degree 1 on the
+//         circle of φ, solved by the same steps; θ = φ/2 (exact) and θ + π.
 //
 //  2. Split points. Between two consecutive local extrema h is monotone, so it has at most one
 //     root there and a sign change brackets it. The extrema are the sign changes of g = h', a
 //     trigonometric polynomial of degree <= 2 with no constant term. Any *superset* of the
 //     extrema works as split points (h is monotone on every sub-arc of a monotone arc), so
 //     extra points are harmless and the method errs on the side of adding them.
-//       - degree 1: the extremum points atan2(c2, c1) and atan2(−c2, −c1).
+//       - degree 1: the extremum points atan2(c2, c1) and atan2(−c2, −c1) (h there from the
+//         point ±(c1, c2)/ρ itself).
 //       - degree 2: g is factored into two degree-1 trigonometric polynomials by the pencil of
 //         conics: on the unit circle (x, y) = (cos θ, sin θ), g equals the quadratic form
 //         Q_λ(x, y, w) = g(x, y, w) − λ(x² + y² − w²) for every λ. For a root λ of the real
 //         cubic det M(λ) = 0, Q_λ is a pair of lines, g = L1·L2 on the circle, and the roots of
 //         g are the intersections of two lines with the circle (closed form). Errors in λ do
 //         not change Q_λ on the circle, only how exactly rank 2 M(λ) is. The isolated λ is
-//         used (a near double λ means a near double root of g). Each candidate is polished by
-//         Newton on g; a nearly tangent line (near double root of g) is resolved by locating
+//         used (a near double λ means a near double root of g). Each candidate, computed as
+//         a point on the circle (its angle by atan2), is polished by Newton on g, the first
+//         evaluation at that point (no sine or cosine); a nearly tangent line (near double root of g) is resolved by locating
 //         the extremum of g (Newton on g' = h'') and the quadratic model there.
 //       - if that fails (no usable λ, or Newton does not converge from a well separated
 //         candidate), subdivision of the circle with Taylor exclusion bounds.
@@ -27,7 +34,7 @@
 //     polynomial given by the double coefficients.
 //
 //  4. One root per arc with a strict sign change: safeguarded Halley (double) from a
-//     half-cosine model of the arc; roots with small |h'| are then polished by Newton with h
+//     half-cosine model of the arc (exact for degree 1); roots with small |h'| are then polished by Newton with h
 //     in double-double. An arc ending at a split point with a tiny |h| (two roots very close
 //     to an extremum, e.g. 1e-12 apart) is solved entirely in double-double, starting from
 //     the quadratic model at the extremum. A split point with |h| ≤ 8 eps·Σ|c| and no sign
@@ -36,8 +43,10 @@
 //     The arc through θ = 0 is solved on [x_last − 2π, x_0] (roots just above 0 keep their
 //     relative precision); a root at exactly 0 (h(0) = 0 exactly) is returned as 0, once.
 //
-// Cost: about 10–15 double evaluations (one sincos each) plus a few closed-form steps,
-// 0.25–1.3 µs; the double-double paths (~0.2 µs per evaluation) only near small |h'|.
+// Cost (bench_kernels' boundary functions, one core): the no-root certificate ~10 ns; period
+// π with roots ~0.25 µs (4 roots); degree 2 with roots ~0.45 µs (about 2 evaluations, i.e.
+// sin/cos, per root, 4 atan2 and a cubic for the split points). The double-double paths
+// (~0.2 µs per evaluation) only near small |h'|. No allocation (fixed arrays).
 #include "runtime/trig_roots.hpp"
 
 #include <algorithm>
