@@ -3,21 +3,28 @@
 // Method (see trig_roots.hpp for the contract):
 //
 //  1. Normalise c by a power of two (exact, so the answer is scale invariant bit for bit).
+//     Two shortcuts, both giving what the general method gives:
+//       - no root: |c0| > |(c1, c2)| + |(c3, c4)| + 32 eps Σ|c| bounds |h| away from 0 by more
+//         than the tangency tolerance and the evaluation error (no_roots below);
+//       - period π (c1 = c2 = 0): h is c0 + c3 cos φ + c4 sin φ in φ = 2θ, degree 1 on the
+//         circle of φ, solved by the same steps; θ = φ/2 (exact) and θ + π.
 //
 //  2. Split points. Between two consecutive local extrema h is monotone, so it has at most one
 //     root there and a sign change brackets it. The extrema are the sign changes of g = h', a
 //     trigonometric polynomial of degree <= 2 with no constant term. Any *superset* of the
 //     extrema works as split points (h is monotone on every sub-arc of a monotone arc), so
 //     extra points are harmless and the method errs on the side of adding them.
-//       - degree 1: the extremum points atan2(c2, c1) and atan2(−c2, −c1).
+//       - degree 1: the extremum points atan2(c2, c1) and atan2(−c2, −c1) (h there from the
+//         point ±(c1, c2)/ρ itself).
 //       - degree 2: g is factored into two degree-1 trigonometric polynomials by the pencil of
 //         conics: on the unit circle (x, y) = (cos θ, sin θ), g equals the quadratic form
 //         Q_λ(x, y, w) = g(x, y, w) − λ(x² + y² − w²) for every λ. For a root λ of the real
 //         cubic det M(λ) = 0, Q_λ is a pair of lines, g = L1·L2 on the circle, and the roots of
 //         g are the intersections of two lines with the circle (closed form). Errors in λ do
 //         not change Q_λ on the circle, only how exactly rank 2 M(λ) is. The isolated λ is
-//         used (a near double λ means a near double root of g). Each candidate is polished by
-//         Newton on g; a nearly tangent line (near double root of g) is resolved by locating
+//         used (a near double λ means a near double root of g). Each candidate, computed as
+//         a point on the circle (its angle by atan2), is polished by Newton on g, the first
+//         evaluation at that point (no sine or cosine); a nearly tangent line (near double root of g) is resolved by locating
 //         the extremum of g (Newton on g' = h'') and the quadratic model there.
 //       - if that fails (no usable λ, or Newton does not converge from a well separated
 //         candidate), subdivision of the circle with Taylor exclusion bounds.
@@ -27,7 +34,7 @@
 //     polynomial given by the double coefficients.
 //
 //  4. One root per arc with a strict sign change: safeguarded Halley (double) from a
-//     half-cosine model of the arc; roots with small |h'| are then polished by Newton with h
+//     half-cosine model of the arc (exact for degree 1); roots with small |h'| are then polished by Newton with h
 //     in double-double. An arc ending at a split point with a tiny |h| (two roots very close
 //     to an extremum, e.g. 1e-12 apart) is solved entirely in double-double, starting from
 //     the quadratic model at the extremum. A split point with |h| ≤ 8 eps·Σ|c| and no sign
@@ -36,12 +43,16 @@
 //     The arc through θ = 0 is solved on [x_last − 2π, x_0] (roots just above 0 keep their
 //     relative precision); a root at exactly 0 (h(0) = 0 exactly) is returned as 0, once.
 //
-// Cost: about 10–15 double evaluations (one sincos each) plus a few closed-form steps,
-// 0.25–1.3 µs; the double-double paths (~0.2 µs per evaluation) only near small |h'|.
+// Cost (bench_kernels' boundary functions, one core): the no-root certificate ~10 ns; period
+// π with roots ~0.25 µs (4 roots); degree 2 with roots ~0.45 µs (about 2 evaluations, i.e.
+// sin/cos, per root, 4 atan2 and a cubic for the split points). The double-double paths
+// (~0.2 µs per evaluation) only near small |h'|. No allocation (fixed arrays).
 #include "runtime/trig_roots.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace gt {
@@ -204,8 +215,8 @@ struct Ev {
   double h, d1, d2, d3;  // h, h', h'', h'''
 };
 
-inline Ev eval(const TrigPoly2& c, double x) {
-  const double S = std::sin(x), C = std::cos(x);
+// h and its derivatives from C = cos x, S = sin x.
+inline Ev eval_cs(const TrigPoly2& c, double C, double S) {
   const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
   Ev e;
   e.h = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
@@ -213,6 +224,14 @@ inline Ev eval(const TrigPoly2& c, double x) {
   e.d2 = -(c[1] * C + c[2] * S) - 4.0 * (c[3] * C2 + c[4] * S2);
   e.d3 = (c[1] * S - c[2] * C) + 8.0 * (c[3] * S2 - c[4] * C2);
   return e;
+}
+inline Ev eval(const TrigPoly2& c, double x) { return eval_cs(c, std::cos(x), std::sin(x)); }
+
+// acos(x) / π to ~2e-5, for initial guesses only (Abramowitz & Stegun 4.4.45).
+inline double acos_over_pi_approx(double x) {
+  const double a = std::abs(x);
+  const double r = std::sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return (x >= 0 ? r : kPi - r) * (1.0 / kPi);
 }
 
 inline double sgn(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
@@ -234,7 +253,7 @@ struct SmallVec {
 
 class Solver {
  public:
-  explicit Solver(const TrigPoly2& c) : c_(c) {
+  explicit Solver(const TrigPoly2& c) : c_(c), deg2_(c[3] != 0.0 || c[4] != 0.0) {
     double l1 = 0, lg = 0;
     for (int k = 0; k < 5; ++k) l1 += std::abs(c_[k]);
     lg = std::abs(c_[1]) + std::abs(c_[2]) + 2.0 * (std::abs(c_[3]) + std::abs(c_[4]));
@@ -246,9 +265,10 @@ class Solver {
     tau_dd_ = l1 * 0x1p-4;       // |h'(root)| below: polish the root in double-double
   }
 
-  std::vector<double> run(bool force_subdivision) {
+  // Writes the roots to out (at most pts_ capacity + 1 <= kMaxTrigRoots), returns how many.
+  int run(bool force_subdivision, double* out) {
     const bool deg2 = c_[3] != 0.0 || c_[4] != 0.0;
-    if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return {};  // constant (h ≡ 0 included)
+    if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return 0;  // constant (h ≡ 0 included)
     if (force_subdivision) {
       splits_subdivide();
     } else if (deg2) {
@@ -257,29 +277,45 @@ class Solver {
         splits_subdivide();
       }
     } else {
-      add_point(std::atan2(c_[2], c_[1]));    // maximum
-      add_point(std::atan2(-c_[2], -c_[1]));  // minimum (not α + π: that rounds once more)
+      // The extrema: the maximum at (cos, sin) = (c1, c2)/ρ, the minimum opposite; h and h''
+      // there from that point (no sine or cosine to evaluate), the angle by atan2.
+      const double rho = std::sqrt(c_[1] * c_[1] + c_[2] * c_[2]);  // c normalised: no overflow
+      const double C = c_[1] / rho, S = c_[2] / rho;
+      add_point_cs(std::atan2(c_[2], c_[1]), C, S);    // maximum
+      add_point_cs(std::atan2(-c_[2], -c_[1]), -C, -S);  // minimum (not α + π: that rounds once more)
     }
-    return finish();
+    return finish(out);
   }
 
  private:
   TrigPoly2 c_;
+  bool deg2_;
   double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
-  SmallVec<Pt, 32> pts_;
+  static constexpr int kMaxPts = 32;
+  static_assert(kMaxPts + 1 <= kMaxTrigRoots, "finish() returns at most one root per split point, plus 0");
+  SmallVec<Pt, kMaxPts> pts_;
   bool pencil_ok_ = true;
 
   void add_point(double x) {
     const Ev e = eval(c_, x);
     pts_.push({x, e.h, e.d2});
   }
+  // A split point at angle x given (C, S) ≈ (cos x, sin x) to a few ulp, as an extremum of h
+  // (or a root of g = h') is computed algebraically: h there is flat, so the value differs
+  // from h(x) by far less than its rounding error.
+  void add_point_cs(double x, double C, double S) {
+    const Ev e = eval_cs(c_, C, S);
+    pts_.push({x, e.h, e.d2});
+  }
 
   // Newton on g = h' from x0; pushes the result (or the last iterate if Newton does not
   // converge). Returns whether it converged.
-  bool polish_g(double x0) {
+  bool polish_g(double x0) { return polish_g(x0, std::cos(x0), std::sin(x0)); }
+  // The same, with cos x0, sin x0 given (to a few ulp) for the first evaluation.
+  bool polish_g(double x0, double C0, double S0) {
     double x = x0;
     for (int it = 0; it < 8; ++it) {
-      const Ev e = eval(c_, x);
+      const Ev e = it == 0 ? eval_cs(c_, C0, S0) : eval(c_, x);
       const double g = e.d1, g1 = e.d2;
       if (std::abs(g) <= Eg_) {
         pts_.push({x, e.h, e.d2});
@@ -336,15 +372,21 @@ class Solver {
     if (!(rho > 0)) return;
     const double kappa = -a2 / rho;
     if (!(std::abs(kappa) <= 1.0 + 1e-6)) return;
-    const double phi = std::atan2(a1, a0);
-    const double beta = std::acos(std::min(std::abs(kappa), 1.0));
-    const double psi0 = kappa >= 0 ? phi : phi + kPi;
-    if (beta > 1e-3) {
+    // The line meets the circle at κ u ± sqrt(1 − κ²) u⊥, u = (a0, a1)/ρ, u⊥ = (−u_y, u_x):
+    // at the angles ψ0 ± β, ψ0 = arg u (κ >= 0) or arg u + π, β = acos|κ|.
+    const double ak = std::min(std::abs(kappa), 1.0);
+    const double sb = std::sqrt((1.0 - ak) * (1.0 + ak));  // sin β
+    if (sb > 9.999998333333417e-4) {  // β > 1e-3 (sin β > sin 1e-3)
       // Well separated simple roots of g: Newton must converge, or the factorisation is off.
-      if (!polish_g(psi0 - beta)) pencil_ok_ = false;
-      if (!polish_g(psi0 + beta)) pencil_ok_ = false;
+      // The first evaluation at the intersection points themselves (no sine or cosine).
+      const double ux = a0 / rho, uy = a1 / rho, k = std::copysign(ak, kappa);
+      const double Cm = k * ux + sb * uy, Sm = k * uy - sb * ux;  // ψ0 − β
+      const double Cp = k * ux - sb * uy, Sp = k * uy + sb * ux;  // ψ0 + β
+      if (!polish_g(std::atan2(Sm, Cm), Cm, Sm)) pencil_ok_ = false;
+      if (!polish_g(std::atan2(Sp, Cp), Cp, Sp)) pencil_ok_ = false;
     } else {
-      cluster_g(psi0, 1e-2);
+      const double phi = std::atan2(a1, a0);
+      cluster_g(kappa >= 0 ? phi : phi + kPi, 1e-2);
     }
   }
 
@@ -564,7 +606,10 @@ class Solver {
     else if (sb < 0.05 * sa && vb * B.h2 < 0) x0 = b - std::sqrt(-2.0 * vb / B.h2);
     if (!(x0 > a && x0 < b)) {
       const double m = 0.5 * (va + vb), d = 0.5 * (va - vb);
-      const double u = std::acos(std::clamp(-m / d, -1.0, 1.0)) / kPi;
+      // (Exact for degree 1, where h is such a cosine: then acos itself, and the guess is the
+      // root to rounding; for degree 2 an approximation of acos is as good a guess.)
+      const double t = std::clamp(-m / d, -1.0, 1.0);
+      const double u = deg2_ ? acos_over_pi_approx(t) : std::acos(t) / kPi;
       x0 = a + u * (b - a);
       if (!(x0 > a && x0 < b)) x0 = 0.5 * (a + b);
     }
@@ -587,7 +632,7 @@ class Solver {
     return x;
   }
 
-  std::vector<double> finish() {
+  int finish(double* roots) {
     // Normalise to [0, 2π), sort, drop duplicates.
     Pt* p = pts_.a;
     int m = pts_.n;
@@ -610,20 +655,22 @@ class Solver {
         if (std::abs(p[k].v) <= Tdd_) p[k].v = 0;
       }
 
-    std::vector<double> roots;
-    roots.reserve(4);
+    int nr = 0;  // at most one root per split point (m <= kMaxPts) below, and one at 0
+    auto push = [&](double r) {
+      if (nr < kMaxTrigRoots) roots[nr++] = r;
+    };
     for (int j = 0; j < m; ++j) {
       const int k = (j + 1) % m;
       const double vj = p[j].v, vk = p[k].v;
       if (vj == 0) {
-        roots.push_back(p[j].x);
+        push(p[j].x);
         continue;
       }
       const double vp = p[(j + m - 1) % m].v;
-      if (std::abs(vj) <= Tt_ && !(vj * vp < 0) && !(vj * vk < 0)) roots.push_back(p[j].x);
+      if (std::abs(vj) <= Tt_ && !(vj * vp < 0) && !(vj * vk < 0)) push(p[j].x);
       if (vj * vk < 0) {
         if (k != 0) {
-          roots.push_back(solve_arc(p[j], p[k].x, p[k]));
+          push(solve_arc(p[j], p[k].x, p[k]));
         } else {
           // The arc through θ = 0 is solved on [x_last − 2π, x_0], so that a root just above 0
           // keeps its full relative precision. A root below 0 is returned as 2π − |r| (or as 0
@@ -636,7 +683,7 @@ class Solver {
             r = s.hi + (s.lo + kTwoPiLo);
             if (!(r < kTwoPiHi)) r = 0;
           }
-          roots.push_back(r);
+          push(r);
         }
       }
     }
@@ -646,68 +693,142 @@ class Solver {
     if (h0.hi == 0 && h0.lo == 0) {
       double* best = nullptr;
       double dbest = 8 * kEps;
-      for (double& r : roots) {
-        const double d = std::min(r, kTwoPiHi - r);
-        if (d <= dbest) best = &r, dbest = d;
+      for (int k = 0; k < nr; ++k) {
+        const double d = std::min(roots[k], kTwoPiHi - roots[k]);
+        if (d <= dbest) best = &roots[k], dbest = d;
       }
       if (best) *best = 0;
-      else roots.push_back(0.0);
+      else push(0.0);
     }
-    std::sort(roots.begin(), roots.end());
-    return roots;
+    std::sort(roots, roots + nr);
+    return nr;
   }
 };
 
 // Power-of-two normalisation so that max |c_k| is in [1, 2): exact, hence scale invariant.
+// The scaling is one multiplication by 2^-e (bit pattern), the correctly rounded product, as
+// std::scalbn gives; scalbn only where 2^-e is not a normal double.
 bool normalise(const TrigPoly2& c, TrigPoly2& out) {
-  double s = 0;
-  for (double v : c) {
-    if (!std::isfinite(v)) return false;
-    s = std::max(s, std::abs(v));
+  const double a0 = std::abs(c[0]), a1 = std::abs(c[1]), a2 = std::abs(c[2]), a3 = std::abs(c[3]),
+               a4 = std::abs(c[4]);
+  if (!std::isfinite(a0 + a1 + a2 + a3 + a4)) {  // a NaN or an infinity (or a sum that overflows)
+    for (double v : c)
+      if (!std::isfinite(v)) return false;
   }
+  const double s = std::max(std::max(std::max(a0, a1), std::max(a2, a3)), a4);
   if (s == 0) return false;
-  const int e = std::ilogb(s);
-  for (int k = 0; k < 5; ++k) out[k] = std::scalbn(c[k], -e);
+  const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(s) >> 52) & 0x7ff);
+  const int e = biased - 1023;  // ilogb(s) for normal s
+  if (biased >= 1 && e >= -1022 && e <= 1022) {
+    const double f = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);  // 2^-e
+    for (int k = 0; k < 5; ++k) out[k] = c[k] * f;
+  } else {
+    const int ee = std::ilogb(s);
+    for (int k = 0; k < 5; ++k) out[k] = std::scalbn(c[k], -ee);
+  }
   return true;
+}
+
+// A cheap certificate that a normalised h has no root (and no tangency): |h(θ)| >= |c0| −
+// |(c1, c2)| − |(c3, c4)| for every θ. Accepted only with a margin of 32 eps Σ|c| above the
+// rounding of the bound, so that h in double is everywhere further than the tangency
+// tolerance (8 eps Σ|c|) from 0 and of one sign: the full method would find no root either.
+bool no_roots(const TrigPoly2& c) {
+  const double l1 = std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]);
+  const double r1 = std::sqrt(c[1] * c[1] + c[2] * c[2]), r2 = std::sqrt(c[3] * c[3] + c[4] * c[4]);
+  return std::abs(c[0]) > (r1 + r2) * (1.0 + 16.0 * kEps) + 32.0 * kEps * l1;
+}
+
+constexpr double kPiLo = 0x1.1a62633145c07p-53;  // π − kPi
+
+// Roots in [0, π) of a normalised h with c1 = c2 = 0 and (c3, c4) ≠ 0: h is c0 + c3 cos φ +
+// c4 sin φ in φ = 2θ, a polynomial of degree 1 on the circle of φ, solved by the degree-1
+// path (split points at the two extrema in closed form, no factorisation of h'). θ = φ/2 is
+// exact, and h(φ/2) is the same polynomial, so the contract of trig_roots holds unchanged
+// (the error bound of a simple root in θ is half that in φ, as h'_θ = 2 h'_φ). At most 3
+// roots (two split points and a root at 0).
+int half_period_roots(const TrigPoly2& c, double* out) {
+  const int n = Solver(TrigPoly2{c[0], c[3], c[4], 0.0, 0.0}).run(false, out);
+  for (int k = 0; k < n; ++k) out[k] *= 0.5;
+  return n;
 }
 
 }  // namespace
 
-double trig_eval(const TrigPoly2& c, double theta) {
-  const double S = std::sin(theta), C = std::cos(theta);
-  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
-  const double v = c[0] + c[1] * C + c[2] * S + c[3] * C2 + c[4] * S2;
+TrigAngle::TrigAngle(double t) : theta(t), S(std::sin(t)), C(std::cos(t)) {
+  S2 = 2.0 * S * C;
+  C2 = (C - S) * (C + S);
+}
+
+double trig_eval(const TrigPoly2& c, const TrigAngle& a) {
+  const double v = c[0] + c[1] * a.C + c[2] * a.S + c[3] * a.C2 + c[4] * a.S2;
   const double bound = 4.0 * kEps *
                        (std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + std::abs(c[4]));
-  if (std::abs(v) > bound || !std::isfinite(v) || !(std::abs(theta) <= 1e6)) return v;
+  if (std::abs(v) > bound || !std::isfinite(v) || !(std::abs(a.theta) <= 1e6)) return v;
+  if (bound == 0) return v;  // h ≡ 0 (and v = 0): double-double gives 0 too
   double h, h1;  // too close to zero to trust the sign: recompute in double-double
-  eval_dd(c, theta, h, h1);
+  eval_dd(c, a.theta, h, h1);
   return h;
 }
 
-double trig_deriv(const TrigPoly2& c, double theta) {
-  const double S = std::sin(theta), C = std::cos(theta);
-  const double S2 = 2.0 * S * C, C2 = (C - S) * (C + S);
-  const double d = (c[2] * C - c[1] * S) + 2.0 * (c[4] * C2 - c[3] * S2);
+double trig_deriv(const TrigPoly2& c, const TrigAngle& a) {
+  const double d = (c[2] * a.C - c[1] * a.S) + 2.0 * (c[4] * a.C2 - c[3] * a.S2);
   const double bound =
       4.0 * kEps * (std::abs(c[1]) + std::abs(c[2]) + 2.0 * (std::abs(c[3]) + std::abs(c[4])));
-  if (std::abs(d) > bound || !std::isfinite(d) || !(std::abs(theta) <= 1e6)) return d;
+  if (std::abs(d) > bound || !std::isfinite(d) || !(std::abs(a.theta) <= 1e6)) return d;
+  if (bound == 0) return d;  // h' ≡ 0
   double h, h1;
-  eval_dd(c, theta, h, h1);
+  eval_dd(c, a.theta, h, h1);
   return h1;
 }
 
-std::vector<double> trig_roots(const TrigPoly2& c) {
+double trig_eval(const TrigPoly2& c, double theta) { return trig_eval(c, TrigAngle(theta)); }
+double trig_deriv(const TrigPoly2& c, double theta) { return trig_deriv(c, TrigAngle(theta)); }
+
+int trig_roots(const TrigPoly2& c, double (&out)[kMaxTrigRoots]) {
   TrigPoly2 n;
-  if (!normalise(c, n)) return {};
-  return Solver(n).run(false);
+  if (!normalise(c, n)) return 0;
+  if (no_roots(n)) return 0;
+  if (n[1] == 0.0 && n[2] == 0.0 && (n[3] != 0.0 || n[4] != 0.0)) {
+    // Period π: the roots in [0, π) and the same plus π (rounded once; one that rounds up
+    // to 2π is returned as 0, as in the general path).
+    double half[kMaxTrigRoots];
+    const int m = half_period_roots(n, half);
+    int k = 0;
+    for (int i = 0; i < m && k < kMaxTrigRoots; ++i) out[k++] = half[i];
+    for (int i = 0; i < m && k < kMaxTrigRoots; ++i) {
+      const DD t = two_sum(half[i], kPi);
+      double r = t.hi + (t.lo + kPiLo);
+      if (!(r < kTwoPiHi)) r = 0;
+      out[k++] = r;
+    }
+    std::sort(out, out + k);
+    return static_cast<int>(std::unique(out, out + k) - out);
+  }
+  return Solver(n).run(false, out);
+}
+
+int trig_roots_half_period(const TrigPoly2& c, double (&out)[kMaxTrigRoots]) {
+  if (c[1] != 0.0 || c[2] != 0.0) return -1;
+  TrigPoly2 n;
+  if (!normalise(c, n)) return 0;
+  if (no_roots(n) || (n[3] == 0.0 && n[4] == 0.0)) return 0;
+  return half_period_roots(n, out);
+}
+
+std::vector<double> trig_roots(const TrigPoly2& c) {
+  double r[kMaxTrigRoots];
+  const int n = trig_roots(c, r);
+  return std::vector<double>(r, r + n);
 }
 
 namespace detail {
 std::vector<double> trig_roots_subdivision(const TrigPoly2& c) {
   TrigPoly2 n;
   if (!normalise(c, n)) return {};
-  return Solver(n).run(true);
+  double r[kMaxTrigRoots];
+  const int m = Solver(n).run(true, r);
+  return std::vector<double>(r, r + m);
 }
 }  // namespace detail
 
