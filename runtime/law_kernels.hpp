@@ -6,9 +6,11 @@
 
 namespace gt {
 
-// h: 3 boundary functions × 5 harmonic coefficients; dh_dq: their q-derivatives.
+// h: 3 boundary functions × 5 harmonic coefficients; dh_dq: their q-derivatives (may be null:
+// values only, cheaper).
 using BoundaryFn = void (*)(const ContactParams&, const double* q, double* h, double* dh_dq);
-// s[6] and ds_dq[36] of one mode over the region whose harmonic basis is B.
+// s[6] and ds_dq[36] of one mode over the region whose harmonic basis is B (ds_dq may be null:
+// s only).
 using RegionFn = void (*)(const ContactParams&, const double* q, const double* B, double* s,
                           double* ds_dq);
 // The integrand w[6] of one mode at angle θ.

@@ -233,13 +233,13 @@ Pointwise Model::pointwise(const State& q) const {
   w.law_ = law_;
   w.cp_ = cp_;
   w.q_ = q;
-  law_->boundary(cp_, q.data(), w.h_, w.dh_dq_);
+  law_->boundary(cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
   // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
   w.P_ = coordination_number(w.nu_) / (2.0 * pi * pi * p_.R * (1.0 + w.nu_));
   return w;
 }
 
-Mode Pointwise::mode(double theta) const { return mode_at(BoundaryData{h_, dh_dq_}, theta); }
+Mode Pointwise::mode(double theta) const { return mode_at(BoundaryData{h_, nullptr}, theta); }
 
 void Pointwise::integrand(double theta, Mode m, double* w) const {
   if (m == Mode::none) {

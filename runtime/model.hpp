@@ -62,7 +62,7 @@ class Pointwise {
   const LawKernels* law_ = nullptr;
   ContactParams cp_{};
   State q_{};
-  double h_[15]{}, dh_dq_[90]{};
+  double h_[15]{};
   double P_ = 0, nu_ = 0;
 };
 // The generated law set of that name; throws std::invalid_argument listing the known ones.

@@ -497,10 +497,18 @@ class Solver {
     Pt run_last{};
     constexpr int kStart = 16;
     for (int k = kStart - 1; k >= 0; --k) stack[ns++] = {kTwoPiHi * k / kStart, kTwoPiHi * (k + 1) / kStart};
-    while (ns > 0) {
+    // An explicit bound on the visits (a bisection tree to r ~ 1e-9 has ~28 levels; the few
+    // near-double roots of g need ~100 visits). Past it every interval left becomes a split
+    // point at its midpoint (up to the capacity of the list): extra split points are harmless.
+    constexpr int kMaxVisits = 20000;
+    for (int visits = 0; ns > 0; ++visits) {
       const Iv iv = stack[--ns];
       const double m = 0.5 * (iv.a + iv.b), r = 0.5 * (iv.b - iv.a);
       const Ev e = eval(c_, m);
+      if (visits >= kMaxVisits) {
+        pts_.push({m, e.h, e.d2});
+        continue;
+      }
       if (std::abs(e.d1) > std::abs(e.d2) * r + 0.5 * M2 * r * r + Eg_) continue;  // g ≠ 0
       if (std::abs(e.d2) > M2 * r + Eg2) {  // g monotone on the interval
         const double ga = eval(c_, iv.a).d1, gb = eval(c_, iv.b).d1;
