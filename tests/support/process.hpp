@@ -1,5 +1,7 @@
 // Small helpers of the tests: read a file whole, run the shearband binary and capture it.
 #pragma once
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +36,13 @@ inline Run shearband(const std::string& args, const std::string& env = "") {
   Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
   fs::remove(o);
   fs::remove(e);
+  // Under the asan preset a sanitizer report in the child fails the test, also where the test
+  // expects a non-zero exit (the report would otherwise hide in the captured stderr).
+  for (const char* report : {"ERROR: AddressSanitizer", "ERROR: LeakSanitizer", ": runtime error: "})
+    if (r.err.find(report) != std::string::npos) {
+      INFO("shearband " << args << "\nstderr:\n" << r.err);
+      FAIL("sanitizer report in the stderr of shearband");
+    }
   return r;
 }
 
