@@ -249,6 +249,10 @@ class Solver {
   std::vector<double> run(bool force_subdivision) {
     const bool deg2 = c_[3] != 0.0 || c_[4] != 0.0;
     if (!deg2 && c_[1] == 0.0 && c_[2] == 0.0) return {};  // constant (h ≡ 0 included)
+    // |c0| > 2 Σ_{k>=1} |c_k|: |h| >= |c0|/2, no root and no tangency. (Also where the other
+    // coefficients are subnormal after the normalisation, e.g. {66, 6e-322, 0, 3e-322, 0}: the
+    // subdivision's rounding bounds underflow there and it would not terminate.)
+    if (std::abs(c_[0]) > 2.0 * (std::abs(c_[1]) + std::abs(c_[2]) + std::abs(c_[3]) + std::abs(c_[4]))) return {};
     if (force_subdivision) {
       splits_subdivide();
     } else if (deg2) {
@@ -463,7 +467,7 @@ class Solver {
       if (std::abs(e.d2) > M2 * r + Eg2) {  // g monotone on the interval
         const double ga = eval(c_, iv.a).d1, gb = eval(c_, iv.b).d1;
         if (ga == 0) add_point(iv.a);
-        if (ga * gb < 0) {
+        if (sgn(ga) * sgn(gb) < 0) {  // (not ga * gb: the product of tiny values underflows to 0)
           double lo = iv.a, hi = iv.b;
           for (int it = 0; it < 200 && hi - lo > 4 * kEps * std::max(1.0, hi); ++it) {
             const double x = 0.5 * (lo + hi), gx = eval(c_, x).d1;
@@ -495,6 +499,10 @@ class Solver {
       stack[ns++] = {iv.a, m};
     }
     if (run_b >= 0) pts_.push(run_last);
+    // The seam: the intervals end at fl(2π), 2.4e-16 below 2π, so a sign change of g on
+    // [fl(2π), 2π) (an extremum just below 0, e.g. c = {−32, −103, 1e-20, 0, 0}) is in none
+    // of them: a split point at 0.
+    if (sgn(eval(c_, kTwoPiHi).d1) * sgn(eval(c_, 0.0).d1) < 0) add_point(0.0);
     if (pts_.n == 0) add_point(0.0);
   }
 
