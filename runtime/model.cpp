@@ -66,11 +66,24 @@ struct BoundaryData {
   }
 };
 
+// h scaled by a power of two (exact) so that max |c_k| is in [1, 2), as trig_roots does: the mode
+// rule needs signs only, and with tiny coefficients (absurd but valid parameters such as
+// k_n = 1e-319) the values of h would underflow to 0 and flip the mode between roots.
+TrigPoly2 unit(const TrigPoly2& c) {
+  double m = 0;
+  for (double v : c) m = std::max(m, std::abs(v));
+  if (!(m > 0) || !std::isfinite(m)) return c;
+  const int e = std::ilogb(m);
+  TrigPoly2 u;
+  for (int k = 0; k < 5; ++k) u[k] = std::scalbn(c[k], -e);
+  return u;
+}
+
 // The mode rule of MODEL.md §6, evaluated (never inferred from root order).
 Mode mode_at(const BoundaryData& B, double theta) {
-  if (!(trig_eval(B.poly(0), theta) < 0)) return Mode::none;
-  if (trig_eval(B.poly(1), theta) >= 0) return Mode::slide_plus;
-  if (trig_eval(B.poly(2), theta) <= 0) return Mode::slide_minus;
+  if (!(trig_eval(unit(B.poly(0)), theta) < 0)) return Mode::none;
+  if (trig_eval(unit(B.poly(1)), theta) >= 0) return Mode::slide_plus;
+  if (trig_eval(unit(B.poly(2)), theta) <= 0) return Mode::slide_minus;
   return Mode::stick;
 }
 
@@ -120,6 +133,20 @@ std::vector<Region> find_regions(const BoundaryData& B, double period) {
   return out;
 }
 
+const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
+
+// Absurd but valid inputs (R = 5e-324, a shear strain of 1e303, ...) overflow
+// double: refuse them by name rather than return inf or NaN, or modes decided on inf.
+[[noreturn]] void overflows(const std::string& what, double v, const State& q, const ModelParams& p) {
+  std::string at;
+  for (int i = 0; i < 6; ++i) at += (i ? ", " : "") + std::string(kQ[i]) + " = " + format_double(q[i]);
+  std::string with;
+  for (const auto& [k, x] : p.describe())
+    if (k != "f_initial_source") with += (with.empty() ? "" : ", ") + k + " = " + x;
+  throw std::invalid_argument(what + " = " + format_double(v) + " is not finite in double: the state (" + at +
+                              ") with the parameters (" + with + ") is out of the range of double arithmetic");
+}
+
 }  // namespace
 
 Contact Model::contact(const State& q, double theta) const {
@@ -138,7 +165,6 @@ Contact Model::contact(const State& q, double theta) const {
 
 Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced) const {
   Evaluation ev;
-  static const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(q[i]))
       throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
@@ -157,6 +183,10 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
 
   double h[15], dh_dq[90];
   law_->boundary(cp_, q.data(), h, dh_dq);
+  static const char* const kH[3] = {"h_c", "h_+", "h_-"};
+  for (int k = 0; k < 15; ++k)
+    if (!std::isfinite(h[k]))
+      overflows(std::string("boundary function ") + kH[k / 5] + " coefficient " + std::to_string(k % 5), h[k], q, p_);
   const BoundaryData B{h, dh_dq};
 
   // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
@@ -219,13 +249,42 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
       }
   }
   for (int i = 0; i < 6; ++i) ev.s[i] = P * raw[i];
+  static const char* const kS[6] = {"s11", "s12", "s21", "s22", "m1", "m2"};
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(ev.s[i])) overflows(std::string("response ") + kS[i], ev.s[i], q, p_);
+    for (int j = 0; j < 6; ++j) {
+      if (!std::isfinite(ev.J[i][j]))
+        overflows("tangent d" + std::string(kS[i]) + "/d" + kQ[j], ev.J[i][j], q, p_);
+      if (!std::isfinite(ev.J_leibniz[i][j]))
+        overflows("Leibniz part of d" + std::string(kS[i]) + "/d" + kQ[j], ev.J_leibniz[i][j], q, p_);
+    }
+  }
   for (Region& r : ev.regions) {
     if (r.from >= kTwoPi) {
       r.from -= kTwoPi;
       r.to -= kTwoPi;
     }
   }
-  std::sort(ev.regions.begin(), ev.regions.end(), [](const Region& a, const Region& b) { return a.from < b.from; });
+  // The θ + π image of a region narrower than ulp(π) (e.g. [0, 1e-21)) rounds to an empty
+  // [π, π); it has its Leibniz terms above, but is no region: drop it and merge neighbours of
+  // the same mode (circularly). Stable sort: the list is in circular order already.
+  const auto empty = [](const Region& r) { return !(r.to > r.from); };
+  const bool collapsed = std::any_of(ev.regions.begin(), ev.regions.end(), empty);
+  std::erase_if(ev.regions, empty);
+  std::stable_sort(ev.regions.begin(), ev.regions.end(), [](const Region& a, const Region& b) { return a.from < b.from; });
+  if (collapsed) {
+    std::vector<Region> merged;
+    for (const Region& r : ev.regions) {
+      if (!merged.empty() && merged.back().mode == r.mode) merged.back().to = r.to;
+      else merged.push_back(r);
+    }
+    if (merged.size() > 1 && merged.front().mode == merged.back().mode) {
+      merged.back().to = merged.front().to + kTwoPi;
+      merged.erase(merged.begin());
+    }
+    if (merged.size() == 1) merged = {{0.0, kTwoPi, merged.front().mode}};
+    ev.regions = std::move(merged);
+  }
   return ev;
 }
 

@@ -6,7 +6,59 @@
 #include <numbers>
 #include <string>
 
+#include "runtime/model.hpp"
 #include "runtime/trig_roots.hpp"
+
+using Catch::Matchers::Contains;
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+}  // namespace
+
+TEST_CASE("fuzz found: a response that overflows double is refused by name", "[fuzz][model]") {
+  gt::ModelParams p;
+  p.R = 5e-324;  // valid (> 0), absurd: the prefactor N/(2π²R(1+ν)) overflows
+  const gt::Model m(p);
+  CHECK_THROWS_MATCHES(m.evaluate({0, 0, 0, 0, 0, 0}), std::invalid_argument,
+                       Catch::Matchers::Predicate<std::invalid_argument>([](const std::invalid_argument& e) {
+                         const std::string s = e.what();
+                         return s.find("response s11 = -inf is not finite") != std::string::npos &&
+                                s.find("R = 5e-324") != std::string::npos && s.find("e11 = 0") != std::string::npos;
+                       }));
+  // A shear strain of 1e303 overflows the boundary functions: no mode decided on inf.
+  CHECK_THROWS_WITH(gt::Model(gt::ModelParams{}).evaluate({0, 1e303, 0, 0, 0, 0}),
+                    Contains("boundary function h_c coefficient") && Contains("e12 = 1e+303"));
+}
+
+TEST_CASE("fuzz found: only the tangent overflows, the response alone is returned", "[fuzz][model]") {
+  gt::ModelParams p;
+  p.R = 9.94112505261573e-310;
+  p.law = "cohesive";
+  p.f_initial = -3.164358384036942e-304;
+  const gt::Model m(p);
+  const gt::State q{0.007598876953125, 0, 0, 0, 3.0517578125e-05, 7.922816251426434e+28};
+  const auto ev = m.evaluate(q, false);
+  for (double v : ev.s) CHECK(std::isfinite(v));
+  CHECK_THROWS_WITH(m.evaluate(q, true), Contains("tangent d") && Contains("is not finite in double"));
+}
+
+TEST_CASE("fuzz found: the mirror of a region narrower than ulp(pi) is no empty region", "[fuzz][regions]") {
+  // κ = 0, χ = 0: the pattern on [0, π) is repeated at θ + π; a region [0, 1.7e-21) maps to the
+  // empty [π, π), which was returned (to == from), between neighbours that sorted at the same from.
+  const auto ev = gt::Model(gt::ModelParams{}).evaluate({0, 2305843009213693952.0, 0, 0, 0, 0}, false);
+  REQUIRE(ev.reduced_kernel);
+  REQUIRE(ev.regions.size() > 1);
+  double width = 0;
+  for (size_t i = 0; i < ev.regions.size(); ++i) {
+    const auto& r = ev.regions[i];
+    const auto& next = ev.regions[(i + 1) % ev.regions.size()];
+    CHECK(r.to > r.from);
+    CHECK(next.mode != r.mode);
+    CHECK(std::abs(std::fmod(r.to, kTwoPi) - next.from) <= 1e-15 * kTwoPi);
+    width += r.to - r.from;
+  }
+  CHECK(std::abs(width - kTwoPi) <= 1e-14);
+}
 
 TEST_CASE("fuzz found: the subdivision fallback sees an extremum just below 2 pi", "[fuzz][trig_roots]") {
   // h' = 103 sin θ + c2 cos θ vanishes at θ = −c2/103, inside [fl(2π), 2π) for 0 < c2 < 2.5e-14:
