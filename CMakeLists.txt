@@ -15,6 +15,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(GT_BUILD_TESTS "Build the Catch2 test suite" ON)
+# The libFuzzer targets of fuzz/ and the library they need (clang only, the fuzz preset).
+option(GT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -75,6 +77,11 @@ foreach(src ${GT_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE gt_runtime gt_reference)
 endforeach()
+
+# ---------------------------------------------------------------- fuzzers
+if(GT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 # ---------------------------------------------------------------- tests
 if(GT_BUILD_TESTS)

@@ -2,8 +2,10 @@
 # Installs the Debian packages this project needs, only those that are missing,
 # and says what it installs. Safe to run repeatedly.
 set -euo pipefail
+# clang and libclang-rt-dev (libFuzzer, the sanitizer runtimes of clang): the fuzz preset only.
 pkgs=(g++ cmake pkg-config libginac-dev libcln-dev libeigen3-dev libboost-dev
-      libmpfr-dev catch2 libtomlplusplus-dev libcli11-dev python3-matplotlib)
+      libmpfr-dev catch2 libtomlplusplus-dev libcli11-dev python3-matplotlib
+      clang libclang-rt-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

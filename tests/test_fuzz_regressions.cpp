@@ -1,19 +1,63 @@
-// The bugs the fuzzers found (fuzz/README.md), as named cases; and (with the fuzzers' checks)
-// their inputs replayed.
+// The fuzzers' inputs without libFuzzer: every file of fuzz/corpus/<target>/ (the seeds) and
+// fuzz/regressions/<target>/ (inputs that once failed) goes through the fuzzer's own check
+// (fuzz/fuzz_checks.hpp). Then the bugs the fuzzers found, as named cases (fuzz/README.md).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
-#include "runtime/model.hpp"
-#include "runtime/trig_roots.hpp"
+#include "fuzz/fuzz_checks.hpp"
+#include "support/process.hpp"
 
+namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
+
+using Check = void (*)(const uint8_t*, size_t);
+
+// Every regular file of both directories of the target, sorted; the seed corpus must be there.
+void replay(const std::string& target, Check check) {
+  const fs::path fuzz = fs::path(GT_SOURCE_DIR) / "fuzz";
+  std::vector<fs::path> files;
+  size_t seeds = 0;
+  for (const char* dir : {"corpus", "regressions"}) {
+    const fs::path d = fuzz / dir / target;
+    if (!fs::is_directory(d)) continue;
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.is_regular_file()) {
+        files.push_back(e.path());
+        if (std::string(dir) == "corpus") ++seeds;
+      }
+  }
+  std::sort(files.begin(), files.end());
+  REQUIRE(seeds >= 5);
+  for (const auto& f : files) {
+    const std::string bytes = gt::test::slurp(f);
+    INFO(fs::relative(f, fuzz).string() << " (" << bytes.size() << " bytes)");
+    CHECK_NOTHROW(check(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+  }
+}
+
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
 }  // namespace
+
+TEST_CASE("fuzz_scene: corpus and regressions pass the fuzzer's check", "[fuzz]") {
+  replay("fuzz_scene", gt::fuzz::check_scene);
+}
+
+TEST_CASE("fuzz_evaluate: corpus and regressions pass the fuzzer's check", "[fuzz]") {
+  replay("fuzz_evaluate", gt::fuzz::check_evaluate);
+}
+
+TEST_CASE("fuzz_regions: corpus and regressions pass the fuzzer's check", "[fuzz]") {
+  replay("fuzz_regions", gt::fuzz::check_regions);
+}
 
 TEST_CASE("fuzz found: a response that overflows double is refused by name", "[fuzz][model]") {
   gt::ModelParams p;
