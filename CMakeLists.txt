@@ -15,6 +15,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(GT_BUILD_TESTS "Build the Catch2 test suite" ON)
+# The libFuzzer targets of fuzz/ and the library they need (clang only, the fuzz preset).
+option(GT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -82,6 +84,11 @@ foreach(src ${GT_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE gt_methods)
 endforeach()
 
+# ---------------------------------------------------------------- fuzzers
+if(GT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
 # ---------------------------------------------------------------- tests
 if(GT_BUILD_TESTS)
   enable_testing()
@@ -95,6 +102,7 @@ if(GT_BUILD_TESTS)
     GT_SHEARBAND_EXE="$<TARGET_FILE:shearband>"
     GT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
     GT_METHODS_LIB="$<TARGET_FILE:gt_methods>"
+    GT_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
     GT_RUNTIME_LIB="$<TARGET_FILE:gt_runtime>"
     GT_REFERENCE_LIB="$<TARGET_FILE:gt_reference>"
     GT_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -58,13 +58,25 @@ constexpr double kTwoPi = 2.0 * pi;
 
 struct BoundaryData {
   BoundaryData(const double* h_, const double* dh_dq_) : h(h_), dh_dq(dh_dq_) {
-    for (int f = 0; f < 3; ++f)
-      for (int c = 0; c < 5; ++c) p[f][c] = h[5 * f + c];
+    for (int f = 0; f < 3; ++f) {
+      double m = 0;
+      for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(p[f][c] = h[5 * f + c]));
+      // The mode rule needs signs only: with tiny or huge coefficients (absurd but valid
+      // parameters such as k_n = 1e-319) h would underflow to 0 or overflow between roots, so
+      // decide on h scaled by a power of two (exact) to max |c_k| in [1, 2), as trig_roots does.
+      u[f] = p[f];
+      if (m > 0 && std::isfinite(m) && !(m > 1e-250 && m < 1e250)) {
+        const int e = std::ilogb(m);
+        for (int c = 0; c < 5; ++c) u[f][c] = std::scalbn(p[f][c], -e);
+      }
+    }
   }
   const double* h;      // 3 × 5 harmonic coefficients of h_c, h_+, h_-
   const double* dh_dq;  // their q-derivatives, [(5f + c) * 6 + j] (null when not computed)
   TrigPoly2 p[3];       // h as polynomials
+  TrigPoly2 u[3];       // the same scaled by powers of two (exact), for the signs of the mode rule
   const TrigPoly2& poly(int f) const { return p[f]; }
+  const TrigPoly2& sign_poly(int f) const { return u[f]; }
   TrigPoly2 dpoly(int f, int j) const {
     TrigPoly2 d;
     for (int c = 0; c < 5; ++c) d[c] = dh_dq[(5 * f + c) * 6 + j];
@@ -73,11 +85,11 @@ struct BoundaryData {
 };
 
 // The mode rule of MODEL.md §6, evaluated (never inferred from root order). sin θ, cos θ are
-// computed once for the (up to) three boundary functions.
+// computed once for the (up to) three boundary functions; signs from the scaled copies.
 Mode mode_at(const BoundaryData& B, const TrigAngle& a) {
-  if (!(trig_eval(B.poly(0), a) < 0)) return Mode::none;
-  if (trig_eval(B.poly(1), a) >= 0) return Mode::slide_plus;
-  if (trig_eval(B.poly(2), a) <= 0) return Mode::slide_minus;
+  if (!(trig_eval(B.sign_poly(0), a) < 0)) return Mode::none;
+  if (trig_eval(B.sign_poly(1), a) >= 0) return Mode::slide_plus;
+  if (trig_eval(B.sign_poly(2), a) <= 0) return Mode::slide_minus;
   return Mode::stick;
 }
 Mode mode_at(const BoundaryData& B, double theta) { return mode_at(B, TrigAngle(theta)); }
@@ -202,10 +214,31 @@ void full_period_basis(double period, double* Bv) {
   }
 }
 
+const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
+
+// Absurd but valid inputs (R = 5e-324, a shear strain of 1e303, ...) overflow
+// double: refuse them by name rather than return inf or NaN, or modes decided on inf.
+[[noreturn]] void overflows(const std::string& what, double v, const State& q, const ModelParams& p) {
+  std::string at;
+  for (int i = 0; i < 6; ++i) at += (i ? ", " : "") + std::string(kQ[i]) + " = " + format_double(q[i]);
+  std::string with;
+  for (const auto& [k, x] : p.describe())
+    if (k != "f_initial_source") with += (with.empty() ? "" : ", ") + k + " = " + x;
+  throw std::invalid_argument(what + " = " + format_double(v) + " is not finite in double: the state (" + at +
+                              ") with the parameters (" + with + ") is out of the range of double arithmetic");
+}
+
+// The boundary functions' coefficients must be finite for the root finder and the mode rule.
+void check_boundary(const double* h, const State& q, const ModelParams& p) {
+  static const char* const kH[3] = {"h_c", "h_+", "h_-"};
+  for (int k = 0; k < 15; ++k)
+    if (!std::isfinite(h[k]))
+      overflows(std::string("boundary function ") + kH[k / 5] + " coefficient " + std::to_string(k % 5), h[k], q, p);
+}
+
 }  // namespace
 
 double Model::checked_void_ratio(const State& q) const {
-  static const char* const kQ[6] = {"e11", "e12", "e21", "e22", "k1", "k2"};
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(q[i]))
       throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
@@ -222,6 +255,7 @@ std::vector<Region> Model::regions(const State& q) const {
   checked_void_ratio(q);
   double h[15];
   law_->boundary(cp_, q.data(), h, nullptr);  // values only
+  check_boundary(h, q, p_);
   RegionList list;
   find_regions(BoundaryData{h, nullptr}, kTwoPi, list);
   return std::vector<Region>(list.r, list.r + list.n);
@@ -234,6 +268,7 @@ Pointwise Model::pointwise(const State& q) const {
   w.cp_ = cp_;
   w.q_ = q;
   law_->boundary(cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
+  check_boundary(w.h_, q, p_);
   // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
   w.P_ = coordination_number(w.nu_) / (2.0 * pi * pi * p_.R * (1.0 + w.nu_));
   return w;
@@ -255,6 +290,7 @@ void Pointwise::integrand(double theta, double* w) const { integrand(theta, mode
 Contact Model::contact(const State& q, double theta) const {
   double h[15];
   law_->boundary(cp_, q.data(), h, nullptr);  // values only
+  check_boundary(h, q, p_);
   Contact c;
   c.mode = mode_at(BoundaryData{h, nullptr}, theta);
   // Δu and Δω do not depend on the mode: take them from any mode's kernel.
@@ -280,6 +316,7 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   // null output for them: s alone needs none.
   double h[15], dh_dq[90];
   law_->boundary(cp_, q.data(), h, with_tangent ? dh_dq : nullptr);
+  check_boundary(h, q, p_);
   const BoundaryData B{h, with_tangent ? dh_dq : nullptr};
 
   // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
@@ -380,14 +417,43 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
       }
   }
   for (int i = 0; i < 6; ++i) ev.s[i] = P * raw[i];
+  static const char* const kS[6] = {"s11", "s12", "s21", "s22", "m1", "m2"};
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(ev.s[i])) overflows(std::string("response ") + kS[i], ev.s[i], q, p_);
+    for (int j = 0; j < 6; ++j) {
+      if (!std::isfinite(ev.J[i][j]))
+        overflows("tangent d" + std::string(kS[i]) + "/d" + kQ[j], ev.J[i][j], q, p_);
+      if (!std::isfinite(ev.J_leibniz[i][j]))
+        overflows("Leibniz part of d" + std::string(kS[i]) + "/d" + kQ[j], ev.J_leibniz[i][j], q, p_);
+    }
+  }
   for (Region& r : ev.regions) {
     if (r.from >= kTwoPi) {
       r.from -= kTwoPi;
       r.to -= kTwoPi;
     }
   }
+  // The θ + π image of a region narrower than ulp(π) (e.g. [0, 1e-21)) rounds to an empty
+  // [π, π); it has its Leibniz terms above, but is no region: drop it and merge neighbours of
+  // the same mode (circularly). small_sort is stable: the list is in circular order already.
+  const auto empty = [](const Region& r) { return !(r.to > r.from); };
+  const bool collapsed = std::any_of(ev.regions.begin(), ev.regions.end(), empty);
+  std::erase_if(ev.regions, empty);
   small_sort(ev.regions.data(), static_cast<int>(ev.regions.size()),
              [](const Region& a, const Region& b) { return a.from < b.from; });
+  if (collapsed) {
+    std::vector<Region> merged;
+    for (const Region& r : ev.regions) {
+      if (!merged.empty() && merged.back().mode == r.mode) merged.back().to = r.to;
+      else merged.push_back(r);
+    }
+    if (merged.size() > 1 && merged.front().mode == merged.back().mode) {
+      merged.back().to = merged.front().to + kTwoPi;
+      merged.erase(merged.begin());
+    }
+    if (merged.size() == 1) merged = {{0.0, kTwoPi, merged.front().mode}};
+    ev.regions = std::move(merged);
+  }
   return ev;
 }
 
