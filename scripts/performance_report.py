@@ -125,18 +125,24 @@ FINDINGS = """### What the numbers say
   integrand is a trigonometric polynomial of degree <= 6 (MODEL.md §5), i.e. entire: once the regions are
   known, one Gauss–Kronrod 15 panel per region (plus a few bisections on wide regions) reaches rounding
   level, whatever tolerance is asked above ~1e-12. Its cost is the same region finding as the closed form
-  plus ~45–200 integrand calls; the closed form replaces those calls by one kernel per region. So for s
-  alone the closed form wins by a small factor, not by 50x: the 50x target presumed a quadrature that
-  needs many panels, which this smooth integrand does not. For s + J the quadratures must difference their
-  s (12 more evaluations), and the ratio is large — and their J stays at ~1e-8, where the closed form's
-  Leibniz-term J is at rounding level.
+  plus ~45–200 integrand calls; the closed form replaces those calls by one kernel call per mode. So for
+  s alone the closed form wins by about an order of magnitude, not by 50x: the 50x target presumed a
+  quadrature that needs many panels, which this smooth integrand does not. For s + J the quadratures
+  must difference their s (12 more evaluations), and the ratio passes 50x — while their J stays at
+  ~1e-8, where the closed form's Leibniz-term J is at rounding level.
+- **Why s alone misses 0.3 µs** (profile: `bench_kernels`' stage breakdown and callgrind): states with
+  one region cost ~0.2 µs, but the ~20% with sliding regions cost ~1.3 µs, almost all of it the roots
+  of h_+ and h_- (~0.1 µs each on average, ~0.45 µs where they have roots: a few sin/cos and atan2
+  calls per root, 20–30 ns of latency each, in sequence). What would reach it: warm-starting the roots
+  from the previous state on a loading path (a stateful API), or vectorised sin/cos (libmvec, needs
+  -mavx2: not portable). `-march=native` alone gains 2–4%.
 - **Fixed direction sums (no region splitting) converge slowly**: the integrand has kinks (and jumps when
   k_s != k_ns or with the cohesive law) at the region boundaries, which the rule does not see, so the error
   falls like 1/N to 1/N² (N = 36000 still leaves ~1e-9 … 1e-6), and a contact sector narrower than
   2π/N is missed entirely (error 1 in the `contact` family).
 - **Gauss–Kronrod at tolerance 1e-14 breaks**: its error estimate |K15 − G7| has a rounding floor near
   1e-15 of the L1 norm, so a tolerance below it is never met and the rule bisects to its depth limit
-  (2^15 panels), 3–4 orders of magnitude slower, and reports no convergence for some states. Tanh–sinh
+  (2^15 panels), 2–3 orders of magnitude slower, and reports no convergence for some states. Tanh–sinh
   stops at its own refinement limit instead and is merely slower.
 - **Narrow regions are not hard** (`width`, `tangency±`): a region of width w contributes O(w) to the
   integral with a bounded integrand, and the root finder's double-double evaluation places its ends to
@@ -149,8 +155,8 @@ FINDINGS = """### What the numbers say
   (verification/README.md).
 - **Strain magnitude** (`magnitude`) is harmless from 1e-14 to 1e-1: the law is linear per mode, so the
   relative error does not depend on the scale until the mode pattern changes (a = 1e-2, contacts open).
-- **Solver level**: the onset γ error is set by `onset_tol` (about a tenth of it, from Brent on a bracket)
-  and hardly by the path step, so γ to 1e-8 costs one bifurcation curve at the coarsest path step tried.
+- **Solver level**: the onset γ error is set by `onset_tol` (a tenth of it or less: Brent on a bracket)
+  and much less by the path step, so γ to 1e-8 costs one bifurcation curve at the coarsest path step tried.
   The inclination of the minimum is ill-conditioned: γ(θ_B) is flat there (γ'' ≈ 2e-3 per deg²), so a γ
   error δγ moves θ_B by ~√(2δγ/γ''); 1e-4° needs γ to ~1e-11, and no setting gives θ_B better than ~1e-4°
   against a referee that is itself only good to ~1e-5°.
