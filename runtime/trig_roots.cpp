@@ -295,7 +295,9 @@ class Solver {
   TrigPoly2 c_;
   bool deg2_;
   double E_, Eg_, Vdd_, Tt_, Tdd_, tau_dd_;
-  static constexpr int kMaxPts = 32;
+  // A near-triple zero of h' leaves ~2 split points per dyadic level of the subdivision (some 60;
+  // fuzz_regions found one with more than 32): room for all of them, with margin.
+  static constexpr int kMaxPts = 160;
   static_assert(kMaxPts + 1 <= kMaxTrigRoots, "finish() returns at most one root per split point, plus 0");
   SmallVec<Pt, kMaxPts> pts_;
   bool pencil_ok_ = true;

@@ -42,8 +42,8 @@ std::vector<double> trig_roots(const TrigPoly2& c);
 
 // The same roots without allocating: written to out[0, n) ascending, n returned. No input
 // gives more than kMaxTrigRoots roots (at most one per split point, of which there are at
-// most 32, plus a root at 0).
-inline constexpr int kMaxTrigRoots = 40;
+// most 160, plus a root at 0).
+inline constexpr int kMaxTrigRoots = 168;
 int trig_roots(const TrigPoly2& c, double (&out)[kMaxTrigRoots]);
 
 // For h of period π (c[1] == c[2] == 0): its roots in [0, π), ascending (those in [π, 2π) are

@@ -127,3 +127,16 @@ TEST_CASE("fuzz found: no hang when the non-constant coefficients are subnormal"
   CHECK(gt::detail::trig_roots_subdivision({66, 6e-322, 0, 3e-322, 0}).empty());
   CHECK(gt::trig_roots({-1.5, 0, 1e-310, 1e-310, 0}).empty());
 }
+
+TEST_CASE("fuzz found: the subdivision keeps every split point near a triple zero of h'", "[fuzz][trig_roots]") {
+  // c1 = 4 c3 exactly: h' = −c1 sin θ (1 + cos θ) + 2 c4 cos 2θ has a (near) triple zero at π,
+  // which leaves ~2 split points per dyadic level of the subdivision: more than the 32 the list
+  // held, so the split point at θ = 0 was dropped and both roots of h were missed.
+  const gt::TrigPoly2 c{0, 5794984624128, 0, 1448746156032, -0.000396728515625};
+  const auto main = gt::trig_roots(c);
+  const auto sub = gt::detail::trig_roots_subdivision(c);
+  REQUIRE(main.size() == 2);  // cos θ = (√6 − 2)/2 (c4 ≈ 0): θ ≈ 1.3441, 4.9391
+  REQUIRE(sub.size() == 2);
+  for (size_t k = 0; k < 2; ++k) CHECK(std::abs(sub[k] - main[k]) <= 1e-15);
+  CHECK(std::abs(main[0] - std::acos((std::sqrt(6.0) - 2) / 2)) <= 1e-15);
+}
