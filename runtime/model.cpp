@@ -420,7 +420,7 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   static const char* const kS[6] = {"s11", "s12", "s21", "s22", "m1", "m2"};
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(ev.s[i])) overflows(std::string("response ") + kS[i], ev.s[i], q, p_);
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < 6 && with_tangent; ++j) {  // (J is zero without the tangent)
       if (!std::isfinite(ev.J[i][j]))
         overflows("tangent d" + std::string(kS[i]) + "/d" + kQ[j], ev.J[i][j], q, p_);
       if (!std::isfinite(ev.J_leibniz[i][j]))
