@@ -167,30 +167,42 @@ const std::vector<std::string>& ModelParams::names() {
   return n;
 }
 
+ParseStatus parse_double(const std::string& text, double& v) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (e - b > 1 && *b == '+' && b[1] != '-' && b[1] != '+') ++b;  // "+1e-3" (from_chars takes no '+')
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range && ptr == e) return ParseStatus::out_of_range;
+  return ec == std::errc() && ptr == e && b != e ? ParseStatus::ok : ParseStatus::not_a_number;
+}
+
+std::string double_range_rule(const std::string& text) {
+  const bool overflow = std::abs(std::strtod(text.c_str(), nullptr)) > 1.0;  // else underflow to 0
+  return "a double must be " +
+         (overflow ? "at most " + format_double(std::numeric_limits<double>::max())
+                   : "0 or at least " + format_double(std::numeric_limits<double>::denorm_min())) +
+         " in magnitude";
+}
+
 void ModelParams::set(const std::string& name, const std::string& value) {
   if (name == "law") {
     law = value;
     return;
   }
   double v = 0;
-  const char* b = value.data();
-  const char* e = b + value.size();
   if (name != "law" && !find_param_info(name)) {
     std::string all;
     for (const auto& n : names()) all += (all.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")" +
                                 did_you_mean(name, names()));
   }
-  auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec == std::errc::result_out_of_range && ptr == e) {
-    const bool overflow = std::abs(std::strtod(value.c_str(), nullptr)) > 1.0;  // else underflow to 0
-    throw std::invalid_argument("parameter " + name + " = " + value + " is out of range: a double must be " +
-                                (overflow ? "at most " + fmt(std::numeric_limits<double>::max())
-                                          : "0 or at least " + fmt(std::numeric_limits<double>::denorm_min())) +
-                                " in magnitude");
+  switch (parse_double(value, v)) {
+    case ParseStatus::ok: break;
+    case ParseStatus::out_of_range:
+      throw std::invalid_argument("parameter " + name + " = " + value + " is out of range: " + double_range_rule(value));
+    case ParseStatus::not_a_number:
+      throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a number");
   }
-  if (ec != std::errc() || ptr != e)
-    throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a number");
   if (name == "R") R = v;
   else if (name == "k_n") k_n = v;
   else if (name == "k_t") k_t = v;

@@ -12,6 +12,13 @@ namespace gt {
 // Shortest text that reads back as the same double (std::to_chars); used in every message.
 std::string format_double(double v);
 
+// Reads all of `text` as a double (std::from_chars). out_of_range: a number beyond double's
+// range; double_range_rule(text) then says which bound ("a double must be at most ... in
+// magnitude" or "... 0 or at least ... in magnitude"), for the caller's message.
+enum class ParseStatus { ok, not_a_number, out_of_range };
+ParseStatus parse_double(const std::string& text, double& v);
+std::string double_range_rule(const std::string& text);
+
 // The candidate that `word` most likely misspells, for "did you mean 'x'?" in messages: the
 // closest by edit distance (optimal string alignment: insertions, deletions, substitutions and
 // transpositions of adjacent characters, case-insensitive), if it is at most 1 for words of up

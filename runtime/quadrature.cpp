@@ -115,14 +115,8 @@ MethodSpec MethodSpec::parse(const std::string& text) {
   const std::string forms =
       "closed-form | closed-form-general | gauss-kronrod[:TOL] | tanh-sinh[:TOL] | fixed[:N] | multiprecision";
   auto number = [&](double lo, double hi) {
-    size_t used = 0;
     double v = NAN;
-    try {
-      v = std::stod(arg, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != arg.size() || !(v >= lo && v <= hi))
+    if (parse_double(arg, v) != ParseStatus::ok || !(v >= lo && v <= hi))
       throw std::invalid_argument("--method " + text + ": '" + arg + "' must be a number in [" + format_double(lo) +
                                   ", " + format_double(hi) + "]");
     return v;

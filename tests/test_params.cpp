@@ -66,3 +66,22 @@ TEST_CASE("a state whose void ratio leaves the range of (3.23) is refused", "[pa
   CHECK_THROWS_WITH(model.evaluate({0.1, 0, 0, 0.1, 0, 0}), Catch::Contains("void ratio nu = 0.5"));
   CHECK_THROWS_WITH(model.evaluate({0, 0, 0, 0, NAN, 0}), Catch::Contains("state k1 = nan is not finite"));
 }
+
+TEST_CASE("parse_double: all of the text, an optional leading '+', range errors told apart", "[params]") {
+  double v = 0;
+  CHECK(gt::parse_double("+0.4", v) == gt::ParseStatus::ok);
+  CHECK(v == 0.4);
+  CHECK(gt::parse_double("-2.5e-3", v) == gt::ParseStatus::ok);
+  CHECK(v == -2.5e-3);
+  for (const char* bad : {"", "+", "++1", "+-1", " 1", "1 ", "0.5x", "abc"}) {
+    INFO("'" << bad << "'");
+    CHECK(gt::parse_double(bad, v) == gt::ParseStatus::not_a_number);
+  }
+  CHECK(gt::parse_double("1e999", v) == gt::ParseStatus::out_of_range);
+  CHECK(gt::double_range_rule("1e999") == "a double must be at most 1.7976931348623157e+308 in magnitude");
+  CHECK(gt::parse_double("-1e-400", v) == gt::ParseStatus::out_of_range);
+  CHECK(gt::double_range_rule("-1e-400") == "a double must be 0 or at least 5e-324 in magnitude");
+  gt::ModelParams p;
+  p.set("mu", "+0.4");
+  CHECK(p.mu == 0.4);
+}

@@ -7,10 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,22 +35,14 @@ std::string json_string(const std::string& s) {
 
 // One number of a list; `what` names where it came from. Throws std::invalid_argument.
 double parse_number(const std::string& what, const std::string& item) {
-  size_t used = 0;
   double x = 0;
-  try {
-    x = std::stod(item, &used);
-  } catch (const std::out_of_range&) {
-    // strtod gives ±HUGE_VAL on overflow and a (sub)normal or 0 on underflow
-    const bool overflow = std::abs(std::strtod(item.c_str(), nullptr)) > 1.0;
-    throw std::invalid_argument(what + " '" + item + "' is out of range: a double must be " +
-                                (overflow ? "at most " + gt::format_double(std::numeric_limits<double>::max())
-                                          : "0 or at least " + gt::format_double(std::numeric_limits<double>::denorm_min())) +
-                                " in magnitude");
-  } catch (...) {
-    used = 0;
+  switch (gt::parse_double(item, x)) {
+    case gt::ParseStatus::ok: return x;
+    case gt::ParseStatus::out_of_range:
+      throw std::invalid_argument(what + " '" + item + "' is out of range: " + gt::double_range_rule(item));
+    case gt::ParseStatus::not_a_number: break;
   }
-  if (used == 0 || used != item.size()) throw std::invalid_argument(what + " '" + item + "' is not a number");
-  return x;
+  throw std::invalid_argument(what + " '" + item + "' is not a number");
 }
 
 std::vector<double> parse_list(const std::string& what, const std::string& text, size_t n) {
