@@ -7,13 +7,15 @@
 // σ error max and p99 (‖Δσ‖/‖σ‖), the μ error max (‖Δμ‖/(‖μ‖ + R‖σ‖)), and for s + J the
 // worst tangent block error (tests/support/compare.hpp) on the first --j-states states.
 // Writes a CSV (--csv) and prints the ratios of the issue, measured in this run.
-//   bench_methods [--states N] [--reps R] [--j-states M] [--csv FILE] [--quick]
+// --png FILE draws the log–log plot of that CSV (one curve per method; scripts/performance_report.py).
+//   bench_methods [--states N] [--reps R] [--j-states M] [--csv FILE [--png FILE]] [--quick]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -118,7 +120,7 @@ const Row* fastest_reaching(const std::vector<Row>& rows, double target, bool ta
 
 int main(int argc, char** argv) {
   int n = 400, reps = 5, j_states = 40;
-  std::string csv;
+  std::string csv, png;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* what) {
@@ -132,15 +134,20 @@ int main(int argc, char** argv) {
     else if (a == "--reps") reps = std::atoi(value("--reps").c_str());
     else if (a == "--j-states") j_states = std::atoi(value("--j-states").c_str());
     else if (a == "--csv") csv = value("--csv");
+    else if (a == "--png") png = value("--png");
     else if (a == "--quick") n = 60, reps = 3, j_states = 10;
     else {
-      std::fprintf(stderr, "usage: bench_methods [--states N>0] [--reps R>0] [--j-states M>=0] [--csv FILE] [--quick]\n");
+      std::fprintf(stderr, "usage: bench_methods [--states N>0] [--reps R>0] [--j-states M>=0] [--csv FILE [--png FILE]] [--quick]\n");
       return 2;
     }
   }
   if (n <= 0 || reps <= 0 || j_states < 0) {
     std::fprintf(stderr, "bench_methods: --states = %d and --reps = %d must be > 0, --j-states = %d >= 0\n", n, reps,
                  j_states);
+    return 2;
+  }
+  if (!png.empty() && csv.empty()) {
+    std::fprintf(stderr, "bench_methods: --png needs --csv (the plot is drawn from the CSV)\n");
     return 2;
   }
   j_states = std::min(j_states, n);
@@ -286,6 +293,16 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::printf("wrote %s\n", csv.c_str());
+  }
+  if (!png.empty()) {
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string cmd = python + " '" GT_SOURCE_DIR "/scripts/performance_report.py' --methods-plot '" + csv +
+                            "' '" + png + "'";
+    if (std::system(cmd.c_str()) != 0) {
+      std::fprintf(stderr, "bench_methods: the plot was not made (%s)\n", cmd.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", png.c_str());
   }
   return 0;
 }

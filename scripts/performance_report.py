@@ -3,6 +3,7 @@
 scripts/performance.sh: methods.csv, hard_cases.csv, solver.csv and the programs' logs.
 
   performance_report.py --dir verification/performance --build build/release [--quick 0|1]
+  performance_report.py --methods-plot methods.csv speed_vs_error.png
 """
 import argparse
 import csv
@@ -44,13 +45,8 @@ def cache_value(build, key):
     return "?"
 
 
-def plots(d, methods, hard, solver):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return "matplotlib is not available: no plots were made."
+def plot_methods(methods, png, plt):
+    """The speed-against-error plot of bench_methods' CSV rows: one curve per method."""
     colours = {"closed-form": "k", "closed-form-general": "0.5", "gauss-kronrod": "tab:blue",
                "tanh-sinh": "tab:orange", "fixed": "tab:green", "multiprecision": "tab:red"}
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
@@ -74,8 +70,18 @@ def plots(d, methods, hard, solver):
     axes[0].set_ylabel("σ error, max over the state set")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(d, "speed_vs_error.png"), dpi=120)
+    fig.savefig(png, dpi=120)
     plt.close(fig)
+
+
+def plots(d, methods, hard, solver):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return "matplotlib is not available: no plots were made."
+    plot_methods(methods, os.path.join(d, "speed_vs_error.png"), plt)
 
     fams = ["width", "tangency+", "tangency-", "contact", "magnitude"]
     xlabel = {"width": "target width of the narrowing region [rad]", "tangency+": "δ (loss side)",
@@ -165,10 +171,23 @@ FINDINGS = """### What the numbers say
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dir", required=True)
-    ap.add_argument("--build", required=True)
+    ap.add_argument("--dir")
+    ap.add_argument("--build")
     ap.add_argument("--quick", default="0")
+    ap.add_argument("--methods-plot", nargs=2, metavar=("CSV", "PNG"),
+                    help="only the speed-against-error plot of one bench_methods CSV (bench_methods --png)")
     a = ap.parse_args()
+    if a.methods_plot:
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            sys.exit("performance_report.py: matplotlib is not available: no plot made")
+        plot_methods(read_csv(a.methods_plot[0]), a.methods_plot[1], plt)
+        return
+    if not a.dir or not a.build:
+        ap.error("--dir and --build are required (or --methods-plot CSV PNG)")
     d = a.dir
     methods = read_csv(os.path.join(d, "methods.csv"))
     hard = read_csv(os.path.join(d, "hard_cases.csv"))
