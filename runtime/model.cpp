@@ -141,6 +141,33 @@ struct ModeBasis {
 // the harmonic basis of every interval between consecutive cuts in contact is added to it
 // (sin, cos of the midpoint shared with the mode evaluation there); it is left empty when
 // there is one region only (the caller then uses the exact basis of the whole period).
+// Regions r[0, n) in circular order over one period: neighbours of the same mode merged, the last
+// into the first across θ = 0 (keeping `from` in [0, period)), a single region made the whole
+// period, and the list sorted by `from` (small_sort is stable). Returns the new count.
+int merge_regions(Region* r, int n, double period) {
+  int w = 0;
+  for (int i = 0; i < n; ++i) {
+    if (w > 0 && r[w - 1].mode == r[i].mode) r[w - 1].to = r[i].to;
+    else r[w++] = r[i];
+  }
+  n = w;
+  if (n > 1 && r[0].mode == r[n - 1].mode) {
+    r[0].from = r[n - 1].from;
+    r[0].to += period;
+    --n;
+    if (r[0].from >= period) {
+      r[0].from -= period;
+      r[0].to -= period;
+    }
+  }
+  if (n == 1) {
+    r[0] = {0.0, period, r[0].mode};
+    return 1;
+  }
+  small_sort(r, n, [](const Region& x, const Region& y) { return x.from < y.from; });
+  return n;
+}
+
 void find_regions(const BoundaryData& B, double period, RegionList& out, ModeBasis* basis = nullptr) {
   double cuts[kMaxCuts];
   int nc = 0;
@@ -177,22 +204,7 @@ void find_regions(const BoundaryData& B, double period, RegionList& out, ModeBas
     if (out.n > 0 && out.r[out.n - 1].mode == m) out.r[out.n - 1].to = b;
     else out.r[out.n++] = {a, b, m};
   }
-  // Merge the last region into the first when they have the same mode (circularly).
-  if (out.n > 1 && out.r[0].mode == out.r[out.n - 1].mode) {
-    out.r[0].from = out.r[out.n - 1].from;
-    out.r[0].to += period;
-    --out.n;
-    // keep `from` in [0, period)
-    if (out.r[0].from >= period) {
-      out.r[0].from -= period;
-      out.r[0].to -= period;
-    }
-  }
-  if (out.n == 1) {
-    out.r[0] = {0.0, period, out.r[0].mode};
-    return;
-  }
-  small_sort(out.r, out.n, [](const Region& x, const Region& y) { return x.from < y.from; });
+  out.n = merge_regions(out.r, out.n, period);
 }
 
 // The kernels for a region covering the whole period (only B[0] read) when the law set is one
@@ -441,19 +453,8 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   std::erase_if(ev.regions, empty);
   small_sort(ev.regions.data(), static_cast<int>(ev.regions.size()),
              [](const Region& a, const Region& b) { return a.from < b.from; });
-  if (collapsed) {
-    std::vector<Region> merged;
-    for (const Region& r : ev.regions) {
-      if (!merged.empty() && merged.back().mode == r.mode) merged.back().to = r.to;
-      else merged.push_back(r);
-    }
-    if (merged.size() > 1 && merged.front().mode == merged.back().mode) {
-      merged.back().to = merged.front().to + kTwoPi;
-      merged.erase(merged.begin());
-    }
-    if (merged.size() == 1) merged = {{0.0, kTwoPi, merged.front().mode}};
-    ev.regions = std::move(merged);
-  }
+  if (collapsed)
+    ev.regions.resize(merge_regions(ev.regions.data(), static_cast<int>(ev.regions.size()), kTwoPi));
   return ev;
 }
 
