@@ -360,6 +360,16 @@ struct J {
   }
 };
 
+}  // namespace
+
+std::string json_quote(const std::string& v) {
+  std::string out;
+  J::quote(out, v);
+  return out;
+}
+
+namespace {
+
 // CSV text, one row at a time (numbers in the shortest form that reads back exactly).
 class Csv {
  public:

@@ -57,6 +57,9 @@ PolarData polar_data(const ModelParams& p, const State& q, int points);
 struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// `v` as a JSON string literal, with quotes, backslashes and control characters escaped (the
+// escaping of summary.json; shearband eval uses it too).
+std::string json_quote(const std::string& v);
 // Writes `content` to path.tmp (same directory), fsyncs and renames it to path.
 // (Testing aid: $GT_TEST_WRITE_DELAY_MS pauses that long between writing and renaming.)
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);

@@ -24,15 +24,6 @@ namespace {
 // Shortest text that reads back as the same double (the project's one number formatter).
 std::string num(double v) { return gt::format_double(v); }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-
 // One number of a list; `what` names where it came from. Throws std::invalid_argument.
 double parse_number(const std::string& what, const std::string& item) {
   double x = 0;
@@ -72,7 +63,7 @@ std::string params_json(const gt::ModelParams& p) {
   bool first = true;
   for (const auto& [k, v] : p.describe()) {
     const bool is_text = (k == "law" || k == "f_initial_source");
-    o += (first ? "" : ", ") + json_string(k) + ": " + (is_text ? json_string(v) : v);
+    o += (first ? "" : ", ") + gt::json_quote(k) + ": " + (is_text ? gt::json_quote(v) : v);
     first = false;
   }
   return o + "}";
@@ -237,7 +228,7 @@ int main(int argc, char** argv) {
             if (!all_finite(r, with_tangent)) throw std::runtime_error("the response is not finite in double precision");
             o += head + result_json(r, with_tangent, false) + "}\n";
           } catch (const std::exception& ex) {
-            o += head + "\"error\": " + json_string(ex.what()) + "}\n";
+            o += head + "\"error\": " + gt::json_quote(ex.what()) + "}\n";
             ++failed;
           }
         }
@@ -250,15 +241,15 @@ int main(int argc, char** argv) {
         if (!all_finite(r, with_tangent))
           throw std::runtime_error("the response at this state is not finite in double precision "
                                    "(stress, couple stress or tangent overflow); reduce the strain, curvature or parameters");
-        o = "{\n  \"method\": " + json_string(spec.name()) + ",\n  " + result_json(r, with_tangent, true);
-        if (with_tangent) o += ",\n  \"tangent_source\": " + json_string(spec.tangent_source());
+        o = "{\n  \"method\": " + gt::json_quote(spec.name()) + ",\n  " + result_json(r, with_tangent, true);
+        if (with_tangent) o += ",\n  \"tangent_source\": " + gt::json_quote(spec.tangent_source());
         if (spec.method != gt::Method::fixed) {  // the regions the method integrates over
           const auto regions = model.regions(q);
           o += ",\n  \"regions\": [";
           for (size_t i = 0; i < regions.size(); ++i) {
             const auto& rg = regions[i];
             o += std::string(i ? ",\n              " : "") + "{\"from\": " + num(rg.from) + ", \"to\": " +
-                 num(rg.to) + ", \"mode\": " + json_string(gt::mode_name(rg.mode)) + "}";
+                 num(rg.to) + ", \"mode\": " + gt::json_quote(gt::mode_name(rg.mode)) + "}";
           }
           o += "]";
         }
