@@ -18,8 +18,14 @@ option(GT_BUILD_TESTS "Build the Catch2 test suite" ON)
 # The libFuzzer targets of fuzz/ and the library they need (clang only, the fuzz preset).
 option(GT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
+# GiNaC (and CLN) only build the generator; without it the checked-in generated/ is used and
+# the freshness test (test_generated) and the regenerate-and-build test (test_workflow) are off.
+option(GT_BUILD_GENERATOR "Build the GiNaC generator and the tests that need it" ON)
+
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+if(GT_BUILD_GENERATOR)
+  pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+endif()
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -27,30 +33,51 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # ---------------------------------------------------------------- generator
-file(GLOB GT_GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/*.cpp)
-add_executable(gt_generator ${GT_GENERATOR_SOURCES})
-target_link_libraries(gt_generator PRIVATE PkgConfig::GINAC)
+if(GT_BUILD_GENERATOR)
+  file(GLOB GT_GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/*.cpp)
+  add_executable(gt_generator ${GT_GENERATOR_SOURCES})
+  target_link_libraries(gt_generator PRIVATE PkgConfig::GINAC)
 
-# `cmake --build --preset release --target regenerate` rewrites generated/ in the source tree.
-add_custom_target(regenerate
-  COMMAND gt_generator --out ${CMAKE_SOURCE_DIR}/generated
-  DEPENDS gt_generator
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  COMMENT "Regenerating generated/ from generator/laws.cpp"
-  VERBATIM)
+  # `cmake --build --preset release --target regenerate` rewrites generated/ in the source tree.
+  add_custom_target(regenerate
+    COMMAND gt_generator --out ${CMAKE_SOURCE_DIR}/generated
+    DEPENDS gt_generator
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    COMMENT "Regenerating generated/ from generator/laws.cpp"
+    VERBATIM)
+endif()
 
-# ---------------------------------------------------------------- runtime
-file(GLOB GT_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/*.cpp)
-add_library(gt_runtime STATIC ${GT_RUNTIME_SOURCES})
-target_include_directories(gt_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(gt_runtime PUBLIC Eigen3::Eigen Boost::boost tomlplusplus::tomlplusplus)
-target_compile_definitions(gt_runtime PUBLIC GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# ---------------------------------------------------------------- runtime, by layer
+# core (runtime/core, public headers runtime/include/gt): parameters, roots on the circle, the
+# model; the standard library and generated/ only. The installed C++ library.
+file(GLOB GT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/core/*.cpp)
+add_library(gt_core STATIC ${GT_CORE_SOURCES})
+add_library(gtshearband::model ALIAS gt_core)
+set_target_properties(gt_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME model)
+target_include_directories(gt_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(gt_core PUBLIC cxx_std_20)
+
+# analysis (runtime/analysis): biaxial path, bifurcation, the solver; Eigen.
+file(GLOB GT_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/analysis/*.cpp)
+add_library(gt_analysis STATIC ${GT_ANALYSIS_SOURCES})
+add_library(gtshearband::analysis ALIAS gt_analysis)
+target_link_libraries(gt_analysis PUBLIC gt_core Eigen3::Eigen)  # Eigen: bifurcation.hpp
+
+# io (runtime/io): scenes, JSON, CSV, atomic files, interrupts, the plot runner; toml++.
+file(GLOB GT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/io/*.cpp)
+add_library(gt_io STATIC ${GT_IO_SOURCES})
+add_library(gtshearband::io ALIAS gt_io)
+target_link_libraries(gt_io PUBLIC gt_analysis PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(gt_io PRIVATE GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The default scene is embedded in the binary from scenes/default.toml (re-read on change).
 file(READ ${CMAKE_SOURCE_DIR}/scenes/default.toml GT_DEFAULT_SCENE)
-configure_file(${CMAKE_SOURCE_DIR}/runtime/default_scene.hpp.in
+configure_file(${CMAKE_SOURCE_DIR}/runtime/io/default_scene.hpp.in
                ${CMAKE_BINARY_DIR}/configured/default_scene.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/default.toml)
-target_include_directories(gt_runtime PRIVATE ${CMAKE_BINARY_DIR}/configured)
+target_include_directories(gt_io PRIVATE ${CMAKE_BINARY_DIR}/configured)
 
 # ---------------------------------------------------------------- verification
 # The reference never includes generated/ and shares no kernel code with runtime/.
@@ -59,15 +86,17 @@ add_library(gt_reference STATIC ${GT_REFERENCE_SOURCES})
 target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 
-# Every evaluation method behind one call, the multiprecision reference included
-# (runtime/methods/: the only runtime code that links the reference).
+# methods (runtime/methods): the quadrature alternatives and every evaluation method behind one
+# call, the multiprecision reference included (the only runtime code that links the reference).
 file(GLOB GT_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/methods/*.cpp)
 add_library(gt_methods STATIC ${GT_METHODS_SOURCES})
-target_link_libraries(gt_methods PUBLIC gt_runtime gt_reference)
+add_library(gtshearband::methods ALIAS gt_methods)
+target_link_libraries(gt_methods PUBLIC gt_core gt_reference PRIVATE Boost::boost)
 
+# the CLI app (runtime/cli): the shearband program.
 file(GLOB GT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
 add_executable(shearband ${GT_CLI_SOURCES})
-target_link_libraries(shearband PRIVATE gt_methods CLI11::CLI11)
+target_link_libraries(shearband PRIVATE gt_io gt_methods CLI11::CLI11)
 
 file(GLOB GT_VERIFY_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/tools/*.cpp)
 foreach(src ${GT_VERIFY_TOOLS})
@@ -81,7 +110,8 @@ file(GLOB GT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${GT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gt_methods)
+  target_link_libraries(${name} PRIVATE gt_io gt_methods)
+  target_compile_definitions(${name} PRIVATE GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
 
 # ---------------------------------------------------------------- fuzzers
@@ -95,17 +125,25 @@ if(GT_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   include(Catch)
   file(GLOB GT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  if(NOT GT_BUILD_GENERATOR)
+    list(REMOVE_ITEM GT_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/test_generated.cpp
+                                     ${CMAKE_SOURCE_DIR}/tests/test_workflow.cpp)
+  endif()
   add_executable(gt_tests ${GT_TEST_SOURCES})
-  target_link_libraries(gt_tests PRIVATE gt_methods Catch2::Catch2)
+  target_link_libraries(gt_tests PRIVATE gt_io gt_methods Catch2::Catch2)
   target_compile_definitions(gt_tests PRIVATE
-    GT_GENERATOR_EXE="$<TARGET_FILE:gt_generator>"
     GT_SHEARBAND_EXE="$<TARGET_FILE:shearband>"
     GT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
     GT_METHODS_LIB="$<TARGET_FILE:gt_methods>"
     GT_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
-    GT_RUNTIME_LIB="$<TARGET_FILE:gt_runtime>"
+    GT_CORE_LIB="$<TARGET_FILE:gt_core>"
     GT_REFERENCE_LIB="$<TARGET_FILE:gt_reference>"
+    GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  add_dependencies(gt_tests gt_generator shearband)
+  if(GT_BUILD_GENERATOR)
+    target_compile_definitions(gt_tests PRIVATE GT_GENERATOR_EXE="$<TARGET_FILE:gt_generator>")
+    add_dependencies(gt_tests gt_generator)
+  endif()
+  add_dependencies(gt_tests shearband)
   catch_discover_tests(gt_tests)
 endif()

@@ -27,8 +27,8 @@
 #include <boost/math/quadrature/gauss.hpp>
 
 #include "generated/registry.hpp"
-#include "runtime/law_kernels.hpp"
-#include "runtime/trig_roots.hpp"
+#include "runtime/core/law_kernels.hpp"
+#include "runtime/core/trig_roots.hpp"
 #include "tests/support/compare.hpp"
 #include "tests/support/sampling.hpp"
 

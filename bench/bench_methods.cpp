@@ -1,4 +1,4 @@
-// Speed against error of every evaluation method (runtime/quadrature.hpp), side by side in one
+// Speed against error of every evaluation method (runtime/methods/quadrature.hpp), side by side in one
 // run on one fixed, seeded state set, against the 50-digit referee of verification/:
 //   closed form (automatic variant and general only), adaptive Gauss–Kronrod and tanh–sinh on
 //   the contact regions at tolerances 1e-4 … 1e-14, fixed direction sums N = 36 … 36,000, and

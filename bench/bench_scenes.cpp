@@ -8,8 +8,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "runtime/output.hpp"
-#include "runtime/scene.hpp"
+#include "runtime/io/output.hpp"
+#include "runtime/io/scene.hpp"
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;

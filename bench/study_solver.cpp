@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "runtime/solver.hpp"
+#include "runtime/analysis/solver.hpp"
 
 namespace {
 

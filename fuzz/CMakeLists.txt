@@ -8,13 +8,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "${CMAKE_CXX_COMPILER} (${CMAKE_CXX_COMPILER_ID}). Use the fuzz preset.")
 endif()
 
-add_library(gt_fuzz_runtime STATIC
-  ${CMAKE_SOURCE_DIR}/runtime/params.cpp
-  ${CMAKE_SOURCE_DIR}/runtime/model.cpp
-  ${CMAKE_SOURCE_DIR}/runtime/trig_roots.cpp
-  ${CMAKE_SOURCE_DIR}/runtime/scene.cpp)
+file(GLOB GT_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/core/*.cpp)
+add_library(gt_fuzz_runtime STATIC ${GT_FUZZ_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/runtime/io/scene.cpp)
 get_target_property(GT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(gt_fuzz_runtime PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/configured)
+target_include_directories(gt_fuzz_runtime PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/runtime/include PRIVATE ${CMAKE_BINARY_DIR}/configured)
 target_include_directories(gt_fuzz_runtime SYSTEM PRIVATE ${GT_TOML_INCLUDE})
 target_compile_definitions(gt_fuzz_runtime PRIVATE TOML_HEADER_ONLY=1)
 # toml++'s assertions on, but one known toml++ 3.3.0 bug tolerated (see the header).

@@ -31,11 +31,11 @@
 #include <typeinfo>
 #include <vector>
 
-#include "runtime/law_kernels.hpp"
-#include "runtime/model.hpp"
-#include "runtime/params.hpp"
-#include "runtime/scene.hpp"
-#include "runtime/trig_roots.hpp"
+#include "runtime/core/law_kernels.hpp"
+#include "gt/model.hpp"
+#include "gt/params.hpp"
+#include "runtime/io/scene.hpp"
+#include "runtime/core/trig_roots.hpp"
 
 namespace gt::fuzz {
 
@@ -313,7 +313,7 @@ inline void check_evaluate(const uint8_t* data, size_t size) {
 
 // ---------------------------------------------------------------- fuzz_regions
 // Tolerances of the root checks, relative to S = Σ|c_k| (h evaluated in long double, ~1e-19 S,
-// independently of runtime/trig_roots.cpp):
+// independently of runtime/core/trig_roots.cpp):
 constexpr double kZeroTol = 64.0 * DBL_EPSILON;  // |h(r)| <= kZeroTol·S: r is a near-zero of h
 constexpr double kSignUlps = 16.0;               // or h changes sign within ±16 ulp of r
 constexpr double kMissMargin = 1e-6;             // a sign change between samples has a root within

@@ -5,7 +5,7 @@
 // Registry of the generated law sets, looked up by name at run time.
 // ------------------------------------------------------------------------------------
 #pragma once
-#include "runtime/law_kernels.hpp"
+#include "runtime/core/law_kernels.hpp"
 #include "paper/full.hpp"
 #include "paper/kappa0_chi0.hpp"
 #include "cohesive/full.hpp"

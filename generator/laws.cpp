@@ -12,7 +12,7 @@
 //    slide− ⇔ h_minus ≤ 0; otherwise stick — write h_c, h_plus, h_minus accordingly;
 //  * for the κ = 0 kernel variant the law must be symmetric under θ → θ + π at κ = 0
 //    (true for any law built on the kinematics below); a test compares the variants.
-// A new parameter is a new field of runtime/contact_params.hpp and a new symbol in
+// A new parameter is a new field of gt/contact_params.hpp and a new symbol in
 // symbols.hpp.
 // =============================================================================================
 #include "laws.hpp"

@@ -290,7 +290,7 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   (reduced ? " for kappa = 0, chi = 0 (integrate over [0, pi) and double)." :
                              ", integrands and boundary functions."),
               "Law: " + L.description);
-  o << "#include \"runtime/contact_params.hpp\"\n";
+  o << "#include \"gt/contact_params.hpp\"\n";
   if (!reduced) o << "#include \"../basis.hpp\"\n";
   o << "\nnamespace " << C.ns << "::" << L.name << "::" << variant << " {\n\n";
 
@@ -376,7 +376,7 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
 std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
   std::ostringstream o;
   o << banner("Registry of the generated law sets, looked up by name at run time.", "");
-  o << "#include \"runtime/law_kernels.hpp\"\n";
+  o << "#include \"runtime/core/law_kernels.hpp\"\n";
   for (const auto& L : laws)
     o << "#include \"" << L.name << "/full.hpp\"\n#include \"" << L.name << "/kappa0_chi0.hpp\"\n";
   o << "\nnamespace " << C.ns << " {\n\n";

@@ -14,7 +14,7 @@ struct Symbols {
   GiNaC::realsymbol c{"c"}, s{"s"};  // cos θ, sin θ of the contact direction n
   // q = (ε11, ε12, ε21, ε22, κ1, κ2)
   GiNaC::realsymbol e11{"e11"}, e12{"e12"}, e21{"e21"}, e22{"e22"}, k1{"k1"}, k2{"k2"};
-  // contact parameters (runtime/contact_params.hpp)
+  // contact parameters (gt/contact_params.hpp)
   GiNaC::realsymbol R{"R"}, k_n{"k_n"}, k_t{"k_t"}, k_s{"k_s"}, k_ns{"k_ns"}, mu{"mu"},
       chi{"chi"}, f_initial{"f_initial"}, f_c{"f_c"};
 

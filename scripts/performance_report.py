@@ -253,7 +253,7 @@ def main():
 
     w("## The methods\n")
     w("All methods integrate the same pointwise law (the generated integrands of `generator/laws.cpp`); only the "
-      "integration differs (`runtime/quadrature.hpp`, `shearband eval --method`).\n")
+      "integration differs (`runtime/methods/quadrature.hpp`, `shearband eval --method`).\n")
     w("| method | what it does | its J |\n|---|---|---|")
     w("| closed-form | generated region kernels (κ = 0, χ = 0 variant where it applies) | generated, with Leibniz terms |")
     w("| closed-form-general | the general kernels only | generated |")

@@ -24,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/scene.hpp"
+#include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

@@ -1,4 +1,4 @@
-// Tests of the bifurcation analysis (runtime/bifurcation.hpp, SHEARBAND.md §2–§4).
+// Tests of the bifurcation analysis (runtime/analysis/bifurcation.hpp, SHEARBAND.md §2–§4).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "runtime/bifurcation.hpp"
+#include "runtime/analysis/bifurcation.hpp"
 
 using namespace gt;
 using cplx = std::complex<double>;

@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "generated/psi.hpp"
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 #include "support/process.hpp"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// The solver never hangs and never stops silently (runtime/limits.hpp): every convergence loop
+// The solver never hangs and never stops silently (runtime/analysis/limits.hpp): every convergence loop
 // has a bound; a small bound passed in AnalysisOptions::limits forces it, and the result says
 // which loop reached it and where — by IterationLimit, by BifurcationCurve/BandEvolution's
 // limit_hit, and in summary.json as the case status "iteration_limit".
@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
-#include "runtime/biaxial.hpp"
-#include "runtime/output.hpp"
-#include "runtime/scene.hpp"
-#include "runtime/solver.hpp"
+#include "runtime/analysis/biaxial.hpp"
+#include "runtime/io/output.hpp"
+#include "runtime/io/scene.hpp"
+#include "runtime/analysis/solver.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

@@ -1,4 +1,4 @@
-// The evaluation methods of runtime/quadrature.hpp and `shearband eval --method/--batch`:
+// The evaluation methods of runtime/methods/quadrature.hpp and `shearband eval --method/--batch`:
 // each quadrature against the 50-digit referee, the fixed sums' exactness and convergence, the
 // central-difference J, and the batch interface's output and errors.
 #include <catch2/catch.hpp>

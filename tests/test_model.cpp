@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 
 using std::numbers::pi;
 

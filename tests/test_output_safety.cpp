@@ -1,4 +1,4 @@
-// Output safety and determinism of `shearband run` (runtime/output.hpp): a run interrupted by
+// Output safety and determinism of `shearband run` (runtime/io/output.hpp): a run interrupted by
 // SIGINT or SIGTERM — while a temporary file exists, while computing, while the plot script
 // runs — removes its temporaries, leaves only complete files (no summary.json), exits 130/143,
 // and a rerun into the same directory completes; a killed run's temporaries are removed by the
@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/scene.hpp"
+#include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 
 namespace {
 std::string error_of(const std::string& name, const std::string& value) {

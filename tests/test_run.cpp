@@ -1,4 +1,4 @@
-// `shearband run` and runtime/output.hpp: the pointwise contact law of the polar data against
+// `shearband run` and runtime/io/output.hpp: the pointwise contact law of the polar data against
 // the model's stress integrals, atomic file writes, and runs of tiny scenes through the binary
 // (documented files and summary keys, no *.tmp left, bad scenes write nothing).
 #include <catch2/catch.hpp>
@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "runtime/model.hpp"
-#include "runtime/output.hpp"
-#include "runtime/scene.hpp"
+#include "gt/model.hpp"
+#include "runtime/io/output.hpp"
+#include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

@@ -1,4 +1,4 @@
-// Scenes (runtime/scene.hpp): parsing, validation errors (key, value, range, line), the round
+// Scenes (runtime/io/scene.hpp): parsing, validation errors (key, value, range, line), the round
 // trip through to_toml, the shipped scenes/*.toml and the embedded default.
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/scene.hpp"
+#include "runtime/io/scene.hpp"
 #include "support/process.hpp"
 
 namespace fs = std::filesystem;

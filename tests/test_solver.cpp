@@ -1,4 +1,4 @@
-// Tests of the shear-band solver (runtime/solver.hpp, SHEARBAND.md §1–§6).
+// Tests of the shear-band solver (runtime/analysis/solver.hpp, SHEARBAND.md §1–§6).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "runtime/solver.hpp"
+#include "runtime/analysis/solver.hpp"
 
 using namespace gt;
 

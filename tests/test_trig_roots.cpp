@@ -18,7 +18,7 @@
 #include <random>
 #include <vector>
 
-#include "runtime/trig_roots.hpp"
+#include "runtime/core/trig_roots.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 // Law: cohesive contact: tension up to f_c, Coulomb capacity mu*(f_c - f_n)
 // ------------------------------------------------------------------------------------
 #pragma once
-#include "runtime/contact_params.hpp"
+#include "gt/contact_params.hpp"
 #include "../basis.hpp"
 
 namespace gt::generated::cohesive::full {

@@ -6,7 +6,7 @@
 // Law: Gardiner & Tordesillas (2004) (3.1)-(3.5): cohesionless contact, Coulomb friction
 // ------------------------------------------------------------------------------------
 #pragma once
-#include "runtime/contact_params.hpp"
+#include "gt/contact_params.hpp"
 
 namespace gt::generated::paper::kappa0_chi0 {
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/biaxial.hpp"
+#include "runtime/analysis/biaxial.hpp"
 #include "runtime/cli/run.hpp"
 #include "runtime/methods/evaluate_method.hpp"
-#include "runtime/model.hpp"
-#include "runtime/output.hpp"
+#include "gt/model.hpp"
+#include "runtime/io/output.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "runtime/output.hpp"
-#include "runtime/scene.hpp"
+#include "runtime/io/output.hpp"
+#include "runtime/io/scene.hpp"
 
 namespace gt::cli {
 

@@ -1,8 +1,8 @@
-// Every evaluation method of runtime/quadrature.hpp behind one call, including the 50-digit
+// Every evaluation method of runtime/methods/quadrature.hpp behind one call, including the 50-digit
 // multiprecision reference of verification/ (this small library is the only runtime code that
 // links the reference; the reference itself includes nothing of runtime/ or generated/).
 #pragma once
-#include "runtime/quadrature.hpp"
+#include "runtime/methods/quadrature.hpp"
 #include "verification/reference.hpp"
 
 namespace gt {

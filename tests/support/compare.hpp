@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "runtime/methods/evaluate_method.hpp"
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 #include "verification/reference.hpp"
 
 namespace gt::test {

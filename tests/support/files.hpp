@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "runtime/scene.hpp"
+#include "runtime/io/scene.hpp"
 
 namespace gt::test {
 

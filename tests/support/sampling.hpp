@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 
 namespace gt::test {
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "registry.hpp"  // the temporary generated/ (first on the include path)
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 #include "tests/support/compare.hpp"
 
 int main() {

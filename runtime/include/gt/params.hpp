@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/contact_params.hpp"
+#include "gt/contact_params.hpp"
 
 namespace gt {
 
@@ -33,6 +33,10 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 // Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
 double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
 double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.44225 (N = 0; MODEL.md §3 prints ≈ 0.4417)
+
+// The void ratio (3.25) at strain (ε11, ε22) from ν0: ν0 + (1 + ν0)(ε11 + ε22). The one place
+// the formula is written; dν/dε11 = dν/dε22 = 1 + ν0.
+inline double void_ratio(double nu0, double eps11, double eps22) { return nu0 + (1.0 + nu0) * (eps11 + eps22); }
 
 // N(ν), Hinrichsen et al. (3.23), and dN/dν.
 double coordination_number(double nu);

@@ -1,5 +1,5 @@
 // The quadrature methods of quadrature.hpp: the same pointwise law, integrated numerically.
-#include "runtime/quadrature.hpp"
+#include "runtime/methods/quadrature.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "runtime/output.hpp"
+#include "runtime/io/output.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -21,7 +21,7 @@
 #include <unistd.h>
 #include <utility>
 
-#include "runtime/biaxial.hpp"
+#include "runtime/analysis/biaxial.hpp"
 
 #ifndef GT_SOURCE_DIR
 #define GT_SOURCE_DIR "."
@@ -755,7 +755,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     run.add("parameters", params_json(cs.params, sc));
     J files = J::obj();
     J onset = J::obj(), band = J::obj();
-    // The first iteration bound reached in this case (runtime/limits.hpp): the case fails with
+    // The first iteration bound reached in this case (runtime/analysis/limits.hpp): the case fails with
     // status "iteration_limit"; results computed before it are still written.
     std::optional<LimitHit> limit;
     bool failed = false;
@@ -876,7 +876,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           // BandEvolution::q is the accumulated state; should a solver report increments since
           // onset instead, the void ratio (3.25) of the centre tells, and the onset state is added.
           const double nu0 = cs.params.nu0;
-          auto nu_of = [&](const State& q) { return nu0 + (1 + nu0) * (q[0] + q[3]); };
+          auto nu_of = [&](const State& q) { return void_ratio(nu0, q[0], q[3]); };
           if (ic < be.nu.size() && std::abs(nu_of(qc) - be.nu[ic]) > 1e-9) {
             State q2 = qc;
             const State q0 = curve.onset.q();

@@ -1,4 +1,4 @@
-// The shear-band solver (SHEARBAND.md §1–§6), see runtime/solver.hpp.
+// The shear-band solver (SHEARBAND.md §1–§6), see runtime/analysis/solver.hpp.
 //
 // Bifurcation curve (§4). The homogeneous path (§1) does not depend on θ_B, so it is marched
 // once, on the grid γ_k = k·path_dgamma (until path_gamma_max, the void-ratio limit of (3.23)
@@ -29,7 +29,7 @@
 // that analyse(band_tangent) disagrees in the sign of β² (roundoff).
 //
 // Band evolution (§5): see band_evolution() below for the exact conventions.
-#include "runtime/solver.hpp"
+#include "runtime/analysis/solver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -730,7 +730,7 @@ BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
         q[4 + a] += Q[0][a] * kb[0] + Q[1][a] * kb[1];
       }
       ev.omega[k] += W * cy;
-      ev.nu[k] = nu0 + (1.0 + nu0) * (q[0] + q[3]);  // (3.25)
+      ev.nu[k] = void_ratio(nu0, q[0], q[3]);  // (3.25)
     }
     if (progress && step % 20 == 0)
       progress(std::clamp((gamma - g0) / (gstop - g0), 0.0, 1.0),

@@ -1,4 +1,4 @@
-#include "runtime/biaxial.hpp"
+#include "runtime/analysis/biaxial.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/biaxial.hpp"
-#include "runtime/bifurcation.hpp"
-#include "runtime/limits.hpp"
-#include "runtime/model.hpp"
+#include "runtime/analysis/biaxial.hpp"
+#include "runtime/analysis/bifurcation.hpp"
+#include "runtime/analysis/limits.hpp"
+#include "gt/model.hpp"
 
 namespace gt {
 
@@ -35,7 +35,7 @@ struct AnalysisOptions {
   double band_gamma_stop = 0.4;   // the paper's limit
   int profile_points = 401;       // grid y ∈ [0, Y] (symmetric about y = 0)
   double profile_extent_diameters = 30.0;  // Y in particle diameters 2R
-  IterationLimits limits;         // bounds of every iteration (runtime/limits.hpp)
+  IterationLimits limits;         // bounds of every iteration (runtime/analysis/limits.hpp)
 };
 
 struct CurvePoint {
@@ -92,7 +92,7 @@ struct BandEvolution {
 
 using Progress = std::function<void(double fraction, const std::string& what)>;
 
-// Both throw IterationLimit when a refinement reaches its bound (runtime/limits.hpp).
+// Both throw IterationLimit when a refinement reaches its bound (runtime/analysis/limits.hpp).
 BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& opt,
                                    const Progress& progress = {});
 BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,

@@ -2,7 +2,7 @@
 #pragma once
 #include <string_view>
 
-#include "runtime/contact_params.hpp"
+#include "gt/contact_params.hpp"
 
 namespace gt {
 

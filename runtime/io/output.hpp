@@ -23,9 +23,9 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/model.hpp"
-#include "runtime/scene.hpp"
-#include "runtime/solver.hpp"
+#include "gt/model.hpp"
+#include "runtime/io/scene.hpp"
+#include "runtime/analysis/solver.hpp"
 
 namespace gt {
 

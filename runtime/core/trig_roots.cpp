@@ -47,7 +47,7 @@
 // π with roots ~0.25 µs (4 roots); degree 2 with roots ~0.45 µs (about 2 evaluations, i.e.
 // sin/cos, per root, 4 atan2 and a cubic for the split points). The double-double paths
 // (~0.2 µs per evaluation) only near small |h'|. No allocation (fixed arrays).
-#include "runtime/trig_roots.hpp"
+#include "runtime/core/trig_roots.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -1,4 +1,4 @@
-#include "runtime/params.hpp"
+#include "gt/params.hpp"
 
 #include <charconv>
 #include <algorithm>

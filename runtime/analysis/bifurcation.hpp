@@ -35,7 +35,7 @@
 
 namespace gt {
 
-// Same types as runtime/model.hpp (a typedef-name may be redeclared to the same type), so this
+// Same types as gt/model.hpp (a typedef-name may be redeclared to the same type), so this
 // header does not depend on the model.
 using Response = std::array<double, 6>;                // s = (σ11, σ12, σ21, σ22, μ1, μ2)
 using Tangent = std::array<std::array<double, 6>, 6>;  // J[i][j] = ∂s_i/∂q_j

@@ -2,8 +2,8 @@
 // compression, the lateral stress σ11 is held at its initial value (or ε11 held, the plane
 // strain box), ε12 = ε21 = κ = 0; the void ratio follows (3.25) inside evaluate().
 #pragma once
-#include "runtime/limits.hpp"
-#include "runtime/model.hpp"
+#include "runtime/analysis/limits.hpp"
+#include "gt/model.hpp"
 
 namespace gt {
 

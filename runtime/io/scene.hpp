@@ -31,8 +31,8 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/params.hpp"
-#include "runtime/solver.hpp"
+#include "gt/params.hpp"
+#include "runtime/analysis/solver.hpp"
 
 namespace gt {
 

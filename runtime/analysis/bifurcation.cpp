@@ -23,8 +23,8 @@
 //   ṡ_xy = σ°_xy + Ω_xy σ_yy − σ_xx Ω_xy + σ_xy v_y' − σ_xy v_y',
 //   ṡ_yy = σ°_yy + Ω_yx σ_xy − σ_yx Ω_xy + σ_yy v_y' − σ_yy v_y',  Ω_yx = −Ω_xy,
 // which are the brackets of (E1), (E2).
-#include "runtime/bifurcation.hpp"
-#include "runtime/limits.hpp"
+#include "runtime/analysis/bifurcation.hpp"
+#include "runtime/analysis/limits.hpp"
 
 #include <algorithm>
 #include <cmath>

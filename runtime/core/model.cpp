@@ -1,5 +1,5 @@
 // evaluate(q): regions, region integrals (generated kernels), Leibniz terms, void ratio.
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <string>
 
 #include "generated/registry.hpp"
-#include "runtime/law_kernels.hpp"
-#include "runtime/trig_roots.hpp"
+#include "runtime/core/law_kernels.hpp"
+#include "runtime/core/trig_roots.hpp"
 
 namespace gt {
 
@@ -255,7 +255,7 @@ double Model::checked_void_ratio(const State& q) const {
     if (!std::isfinite(q[i]))
       throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(q[i]) + " is not finite");
   // (3.25) void ratio, valid where (3.23) gives 0 <= N <= 6.
-  const double nu = p_.nu0 + (1.0 + p_.nu0) * (q[0] + q[3]);
+  const double nu = void_ratio(p_.nu0, q[0], q[3]);
   if (!(nu >= nu_min() && nu <= nu_max()))
     throw std::domain_error("state void ratio nu = " + format_double(nu) + " (3.25) is outside [" +
                             format_double(nu_min()) + ", " + format_double(nu_max()) +

@@ -15,7 +15,7 @@
 #pragma once
 #include <string>
 
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 
 namespace gt {
 

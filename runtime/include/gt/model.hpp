@@ -1,10 +1,11 @@
 // The constitutive model at one state: stress, couple stress, consistent tangent, regions.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
-#include "runtime/params.hpp"
+#include "gt/params.hpp"
 
 namespace gt {
 
@@ -43,6 +44,65 @@ struct Evaluation {
 // ∂μ/∂κ of order R²·C, since κ and μ carry one length (R) each; used to measure errors.
 double block_scale(const Tangent& J, double R);
 
+
+// ---------------------------------------------------------------- the material-point API
+// What a finite-element code calls at every quadrature point (Model::evaluate_point and
+// Model::evaluate_batch below): no exception, no allocation, caller-owned memory, a status.
+
+// The outcome of one evaluation. The numbers are part of the C ABI (gt/material.h): append
+// new codes, never renumber.
+enum class Status : int {
+  ok = 0,
+  non_finite_input = 1,         // a component of q is NaN or ±inf
+  void_ratio_out_of_range = 2,  // ν of (3.25) outside [nu_min(), nu_max()], where (3.23) holds
+  response_overflow = 3,        // s, J or a boundary function is not finite in double
+  iteration_limit = 4,          // a bounded loop of the root finder reached its bound
+  invalid_argument = 5,         // a null pointer where one is required, or a bad count/stride
+  region_capacity = 6,          // more regions than the caller's RegionBuffer holds
+};
+inline constexpr int kStatusCount = 7;
+const char* status_name(Status s) noexcept;     // "ok", "non_finite_input", ... (the enumerator)
+const char* status_message(Status s) noexcept;  // one sentence, for a log line
+
+// A caller-owned buffer for the contact-mode regions of one evaluation (optional output).
+struct RegionBuffer {
+  Region* data = nullptr;
+  int capacity = 0;
+  int count = 0;  // written: the number of regions (also when it exceeds capacity)
+};
+
+// Per-point warm-start memory, owned by the caller (one per material point). Value-initialised
+// (Workspace{}) it is empty and the next call takes the cold path. Trivially copyable.
+struct Workspace {
+  bool valid = false;
+  double data[120] = {};  // the model's own bookkeeping (previous roots and their certificate)
+};
+
+// Optional facts about one evaluation.
+struct PointInfo {
+  double nu = 0.0;              // void ratio (3.25)
+  bool reduced_kernel = false;  // the κ = 0, χ = 0 kernels were used
+  bool warm = false;            // the workspace's roots were refined (no cold root search)
+};
+
+enum class Kernels { automatic, general };  // general: never the κ = 0, χ = 0 kernels
+
+// n states at q + i*q_stride (doubles), responses at s + i*s_stride, tangents at
+// J + i*J_stride (J null: none), a status per point (status null: none), workspaces ws[i]
+// (null: all cold). Strides are in doubles and must be at least 6 (s, q) and 36 (J).
+struct Batch {
+  std::size_t n = 0;
+  const double* q = nullptr;
+  std::ptrdiff_t q_stride = 6;
+  double* s = nullptr;
+  std::ptrdiff_t s_stride = 6;
+  double* J = nullptr;
+  std::ptrdiff_t J_stride = 36;
+  Status* status = nullptr;
+  Workspace* ws = nullptr;
+  int threads = 1;  // 1: the calling thread; 0: std::thread::hardware_concurrency(); else that many
+};
+
 struct LawKernels;
 class Model;
 
@@ -77,6 +137,15 @@ class Model {
   // Throws std::domain_error when the state's void ratio (3.25) leaves the range of (3.23).
   // allow_reduced = false forces the general kernels even where κ = 0 and χ = 0.
   Evaluation evaluate(const State& q, bool with_tangent = true, bool allow_reduced = true) const;
+  // The material-point call: q[6] in; s[6] out; J[36] row-major ∂s_i/∂q_j or null (not
+  // computed); regions, info, ws optional. Throws nothing and allocates nothing. Anything but
+  // Status::ok leaves s and J unspecified. Results equal evaluate() (same regions, s and J).
+  Status evaluate_point(const double* q, double* s, double* J = nullptr, RegionBuffer* regions = nullptr,
+                        PointInfo* info = nullptr, Workspace* ws = nullptr,
+                        Kernels kernels = Kernels::automatic) const noexcept;
+  // n evaluate_point calls (bitwise identical to them, whatever the thread count). Returns ok
+  // when every point is ok, else the status of the first point (in index order) that is not.
+  Status evaluate_batch(const Batch& b, Kernels kernels = Kernels::automatic) const noexcept;
   // The contact of direction θ (rad) at state q.
   Contact contact(const State& q, double theta) const;
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):

@@ -1,4 +1,4 @@
-#include "runtime/scene.hpp"
+#include "runtime/io/scene.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,7 +11,7 @@
 
 #include <toml++/toml.h>
 
-#include "runtime/model.hpp"
+#include "gt/model.hpp"
 // kDefaultScene: scenes/default.toml, embedded at configure time (runtime/default_scene.hpp.in)
 #include "default_scene.hpp"
 
