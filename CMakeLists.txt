@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(gt_shearband VERSION 0.1.0 LANGUAGES CXX)
+project(gt_shearband VERSION 0.1.0 LANGUAGES C CXX)  # C: the C ABI's test (tests/capi)
 
 # Gardiner & Tordesillas (2004) micropolar granular model and its shear-band analysis.
 # Layout: generator/ (GiNaC, emits generated/), generated/ (checked in, do not edit),
@@ -146,4 +146,22 @@ if(GT_BUILD_TESTS)
   endif()
   add_dependencies(gt_tests shearband)
   catch_discover_tests(gt_tests)
+endif()
+
+# ---------------------------------------------------------------- bindings and the package
+# The C ABI (runtime/capi, gt/material.h), the Python module (python/), cmake --install and
+# find_package(gtshearband) (cmake/package.cmake). GT_SANITIZED: built with -fsanitize (the
+# asan and fuzz presets), where the Python module is off by default.
+include(GNUInstallDirs)
+string(FIND "${CMAKE_CXX_FLAGS}" "-fsanitize" gt_sanitize_at)
+if(gt_sanitize_at GREATER_EQUAL 0)
+  set(GT_SANITIZED ON)
+else()
+  set(GT_SANITIZED OFF)
+endif()
+add_subdirectory(runtime/capi)
+add_subdirectory(python)
+include(cmake/package.cmake)
+if(GT_BUILD_TESTS)
+  include(cmake/bindings_tests.cmake)
 endif()

@@ -3,9 +3,10 @@
 # and says what it installs. Safe to run repeatedly.
 set -euo pipefail
 # clang and libclang-rt-dev (libFuzzer, the sanitizer runtimes of clang): the fuzz preset only.
+# pybind11-dev, python3-dev, python3-numpy: the Python module (python/); python3-pytest: its tests.
 pkgs=(g++ cmake pkg-config libginac-dev libcln-dev libeigen3-dev libboost-dev
       libmpfr-dev catch2 libtomlplusplus-dev libcli11-dev python3-matplotlib
-      clang libclang-rt-dev)
+      clang libclang-rt-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

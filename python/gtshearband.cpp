@@ -1,0 +1,210 @@
+// The Python module gtshearband: gt::Model's material-point API (gt/model.hpp) on NumPy arrays.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gt/model.hpp"
+#include "params_text.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Keyword values as ModelParams::set reads them: str as given, numbers through number_text.
+gt::ModelParams params_from_kwargs(const py::kwargs& kw) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto& [key, value] : kw) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::str>(value)) {
+      pairs.emplace_back(name, value.cast<std::string>());
+    } else if (!py::isinstance<py::bool_>(value) && (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+                                                     py::hasattr(value, "__float__"))) {
+      pairs.emplace_back(name, gt::bindings::number_text(value.cast<double>()));
+    } else {
+      throw py::type_error("parameter " + name + ": expected a number or a str, got " +
+                           std::string(py::str(py::type::of(value).attr("__name__"))));
+    }
+  }
+  return gt::bindings::params_from_text(pairs);
+}
+
+std::string state_text(const double* q) {
+  std::ostringstream o;
+  o << "q = [";
+  for (int i = 0; i < 6; ++i) o << (i ? ", " : "") << gt::format_double(q[i]);
+  o << "]";
+  return o.str();
+}
+
+[[noreturn]] void raise_status(gt::Status st, const double* q, std::ptrdiff_t index) {
+  std::string where = index < 0 ? "" : "state " + std::to_string(index) + " ";
+  throw py::value_error(where + "(" + state_text(q) + "): " + gt::status_message(st) + " (status " +
+                        std::to_string(static_cast<int>(st)) + ", " + gt::status_name(st) + ")");
+}
+
+int checked_threads(int threads) {
+  if (threads < 0)
+    throw py::value_error("threads = " + std::to_string(threads) +
+                          " must be >= 0 (0: all hardware threads, 1: the calling thread)");
+  return threads;
+}
+
+// q as (6,) or (n, 6); returns n, or -1 for a single state.
+py::ssize_t points_of(const InArray& q) {
+  if (q.ndim() == 1 && q.shape(0) == 6) return -1;
+  if (q.ndim() == 2 && q.shape(1) == 6) return q.shape(0);
+  std::string shape = "(";
+  for (py::ssize_t d = 0; d < q.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(q.shape(d));
+  throw py::value_error("q must have shape (6,) or (n, 6), got " + shape + (q.ndim() == 1 ? ",)" : ")"));
+}
+
+py::object evaluate(const gt::Model& m, const InArray& q, bool tangent, bool return_status, int threads) {
+  checked_threads(threads);
+  const py::ssize_t n = points_of(q);
+  const bool single = n < 0;
+  const py::ssize_t np = single ? 1 : n;
+  py::array_t<double> s(single ? std::vector<py::ssize_t>{6} : std::vector<py::ssize_t>{np, 6});
+  py::array_t<double> J;
+  if (tangent) J = py::array_t<double>(single ? std::vector<py::ssize_t>{6, 6} : std::vector<py::ssize_t>{np, 6, 6});
+  py::array_t<int> status(std::vector<py::ssize_t>{np});
+  gt::Batch b;
+  b.n = static_cast<std::size_t>(np);
+  b.q = q.data();
+  b.s = s.mutable_data();
+  b.J = tangent ? J.mutable_data() : nullptr;
+  b.status = reinterpret_cast<gt::Status*>(status.mutable_data());  // int-sized, see gt/material.h
+  b.threads = threads;
+  gt::Status first;
+  {
+    py::gil_scoped_release release;
+    first = m.evaluate_batch(b);
+  }
+  if (!return_status && first != gt::Status::ok) {
+    const int* st = status.data();
+    const py::ssize_t i = std::find_if(st, st + np, [](int v) { return v != 0; }) - st;
+    raise_status(first, q.data() + 6 * i, single ? -1 : i);
+  }
+  py::object st = single ? py::object(py::int_(status.data()[0])) : py::object(status);
+  if (tangent && return_status) return py::make_tuple(s, J, st);
+  if (tangent) return py::make_tuple(s, J);
+  if (return_status) return py::make_tuple(s, st);
+  return s;
+}
+
+py::list regions(const gt::Model& m, const InArray& q) {
+  if (points_of(q) >= 0) throw py::value_error("regions: q must have shape (6,)");
+  gt::Region buf[128];
+  gt::RegionBuffer rb{buf, 128, 0};
+  double s[6];
+  const gt::Status st = m.evaluate_point(q.data(), s, nullptr, &rb);
+  if (st != gt::Status::ok) raise_status(st, q.data(), -1);
+  py::list out;
+  for (int i = 0; i < rb.count; ++i) out.append(py::make_tuple(buf[i].from, buf[i].to, gt::mode_name(buf[i].mode)));
+  return out;
+}
+
+py::dict params_dict(const gt::ModelParams& p) {
+  py::dict d;
+  for (const std::string& name : gt::ModelParams::names()) {
+    if (name == "law") d["law"] = p.law;
+    else d[py::str(name)] = p.get(name);
+  }
+  return d;
+}
+
+// The best of `repeats` wall times [s] of the same C++ evaluate_batch that evaluate() calls,
+// outputs allocated once outside the timing: the reference of bench/bench_python.py.
+double time_cpp_batch(const gt::Model& m, const InArray& q, int repeats, bool tangent, int threads) {
+  const py::ssize_t n = points_of(q);
+  if (n < 0) throw py::value_error("_time_cpp_batch: q must have shape (n, 6)");
+  if (repeats < 1) throw py::value_error("_time_cpp_batch: repeats must be >= 1");
+  std::vector<double> s(static_cast<std::size_t>(6 * n)), J(tangent ? static_cast<std::size_t>(36 * n) : 0);
+  std::vector<gt::Status> status(static_cast<std::size_t>(n));
+  gt::Batch b;
+  b.n = static_cast<std::size_t>(n);
+  b.q = q.data();
+  b.s = s.data();
+  b.J = tangent ? J.data() : nullptr;
+  b.status = status.data();
+  b.threads = checked_threads(threads);
+  double best = std::numeric_limits<double>::infinity();
+  py::gil_scoped_release release;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m.evaluate_batch(b);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(gtshearband, mod) {
+  mod.doc() =
+      "The Gardiner & Tordesillas (2004) micropolar granular model at a material point.\n\n"
+      "q = (eps11, eps12, eps21, eps22, kappa1, kappa2), s = (sigma11, sigma12, sigma21, sigma22,\n"
+      "mu1, mu2), J[i, j] = ds_i/dq_j. Parameters by the names of the CLI's --set.";
+  mod.attr("__version__") = GT_VERSION;
+
+  py::enum_<gt::Status>(mod, "Status", py::arithmetic(), "Outcome of an evaluation (numbers of gt/material.h).")
+      .value("ok", gt::Status::ok)
+      .value("non_finite_input", gt::Status::non_finite_input)
+      .value("void_ratio_out_of_range", gt::Status::void_ratio_out_of_range)
+      .value("response_overflow", gt::Status::response_overflow)
+      .value("iteration_limit", gt::Status::iteration_limit)
+      .value("invalid_argument", gt::Status::invalid_argument)
+      .value("region_capacity", gt::Status::region_capacity);
+
+  mod.def(
+      "status_message", [](int code) { return gt::status_message(static_cast<gt::Status>(code)); }, py::arg("code"),
+      "One sentence for a status code; 'unknown status code' for a number that is none.");
+  mod.def(
+      "status_name", [](int code) { return gt::status_name(static_cast<gt::Status>(code)); }, py::arg("code"),
+      "The name of a status code ('ok', 'non_finite_input', ...).");
+  mod.attr("parameter_names") = gt::ModelParams::names();
+
+  py::class_<gt::Model>(mod, "Model",
+                        "The constitutive model with fixed parameters; immutable, shareable between threads.")
+      .def(py::init([](const py::kwargs& kw) { return gt::Model(params_from_kwargs(kw)); }),
+           "Model(**params): keyword parameters by the names of the CLI's --set (R, k_n, k_t, k_s,\n"
+           "k_ns, mu, g, nu0, chi, f_initial, f_c, law), the paper's defaults for the rest.\n"
+           "Numbers or str: law='cohesive', f_initial='printed' | 'g_kn_R' (-g k_n R) | a number.\n"
+           "Raises ValueError with the CLI's message for an unknown name or a value out of range.")
+      .def("evaluate", &evaluate, py::arg("q"), py::kw_only(), py::arg("tangent") = true,
+           py::arg("return_status") = false, py::arg("threads") = 1,
+           "evaluate(q, *, tangent=True, return_status=False, threads=1)\n\n"
+           "q of shape (6,) gives s (6,) and J (6, 6); q of shape (n, 6) gives s (n, 6) and\n"
+           "J (n, 6, 6). Returns (s, J); s alone with tangent=False. A state that cannot be\n"
+           "evaluated raises ValueError with the status message, unless return_status=True:\n"
+           "then a status (int, or an int32 array of shape (n,); 0 = ok, see Status) is appended\n"
+           "and s, J of points that are not ok are unspecified. threads: 1 the calling thread,\n"
+           "0 all hardware threads, k that many (results do not depend on it). The GIL is\n"
+           "released during the evaluation.")
+      .def("regions", &regions, py::arg("q"),
+           "regions(q): the contact-mode regions at state q (6,): a list of (from, to, mode)\n"
+           "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick'.")
+      .def_property_readonly(
+          "params", [](const gt::Model& m) { return params_dict(m.params()); },
+          "The parameters as a dict (f_initial as resolved, law as str).")
+      .def("__repr__",
+           [](const gt::Model& m) {
+             std::string r = "gtshearband.Model(";
+             for (const auto& [name, value] : m.params().describe())
+               if (name != "f_initial_source") r += name + (name == "law" ? "='" + value + "', " : "=" + value + ", ");
+             return r.substr(0, r.size() - 2) + ")";
+           })
+      .def("_time_cpp_batch", &time_cpp_batch, py::arg("q"), py::arg("repeats") = 3, py::arg("tangent") = true,
+           py::arg("threads") = 1,
+           "Best wall time [s] of `repeats` C++ evaluate_batch calls on q (n, 6) (benchmark only).");
+}

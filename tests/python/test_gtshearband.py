@@ -1,0 +1,206 @@
+"""The Python module gtshearband: values equal to the C++ batch (through the C ABI with ctypes,
+which forwards to the same gt::Model::evaluate_batch), shapes, errors, statuses, threads.
+Run by ctest with PYTHONPATH at the built module and GT_CAPI_LIB at libgtshearband.so."""
+import ctypes
+import os
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import gtshearband
+
+# States in the valid range (void ratio 0.25 + 1.25 (e11 + e22) inside [0.103, 0.442]).
+Q = np.array([[-1e-3, 2e-4, -1e-4, -5e-4, 0.0, 0.0],
+              [-1e-3, 2e-4, -1e-4, -5e-4, 0.1, -0.05],
+              [-2e-3, 1e-3, 5e-4, 1e-3, 0.3, 0.2]])
+
+
+def random_states(n, seed=1):
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(-3e-3, 3e-3, size=(n, 6))
+    q[:, 4:] = rng.uniform(-0.4, 0.4, size=(n, 2))  # R kappa ~ 2e-3, like the strains
+    return q
+
+
+class CApi:
+    """gt/material.h through ctypes: the C++ batch seen from outside the module."""
+
+    def __init__(self, **params):
+        self.lib = ctypes.CDLL(os.environ["GT_CAPI_LIB"])
+        lib = self.lib
+        lib.gt_model_create_text.restype = ctypes.c_void_p
+        lib.gt_model_create_text.argtypes = [ctypes.POINTER(ctypes.c_char_p), ctypes.POINTER(ctypes.c_char_p),
+                                             ctypes.c_int, ctypes.c_char_p, ctypes.c_size_t]
+        lib.gt_model_destroy.argtypes = [ctypes.c_void_p]
+        dp = ctypes.POINTER(ctypes.c_double)
+        lib.gt_model_evaluate_batch.argtypes = [ctypes.c_void_p, ctypes.c_size_t, dp, dp, dp,
+                                                ctypes.POINTER(ctypes.c_int), ctypes.c_int]
+        names = (ctypes.c_char_p * len(params))(*[k.encode() for k in params])
+        values = (ctypes.c_char_p * len(params))(*[str(v).encode() for v in params.values()])
+        err = ctypes.create_string_buffer(512)
+        self.m = lib.gt_model_create_text(names, values, len(params), err, 512)
+        assert self.m, err.value
+
+    def batch(self, q):
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        n = q.shape[0]
+        s, J, st = np.empty((n, 6)), np.empty((n, 6, 6)), np.empty(n, dtype=np.intc)
+        dp = ctypes.POINTER(ctypes.c_double)
+        self.lib.gt_model_evaluate_batch(self.m, n, q.ctypes.data_as(dp), s.ctypes.data_as(dp),
+                                         J.ctypes.data_as(dp), st.ctypes.data_as(ctypes.POINTER(ctypes.c_int)), 1)
+        return s, J, st
+
+    def __del__(self):
+        if getattr(self, "m", None):
+            self.lib.gt_model_destroy(self.m)
+
+
+@pytest.mark.parametrize("params", [{}, {"mu": 0.4, "chi": 0.2},
+                                    {"law": "cohesive", "f_c": 5.0, "f_initial": "g_kn_R"}])
+def test_values_equal_the_cpp_batch(params):
+    q = np.vstack([Q, random_states(50)])
+    s_ref, J_ref, st_ref = CApi(**params).batch(q)
+    assert (st_ref == 0).all()
+    m = gtshearband.Model(**params)
+    s, J = m.evaluate(q)
+    # Bitwise: the module and the C ABI call the same C++ evaluate_batch on the same doubles.
+    assert np.array_equal(s, s_ref) and np.array_equal(J, J_ref)
+    for i in range(len(Q)):  # one state: the same numbers as its row of the batch
+        s1, J1 = m.evaluate(q[i])
+        assert np.array_equal(s1, s_ref[i]) and np.array_equal(J1, J_ref[i])
+
+
+def test_shapes_and_return_forms():
+    m = gtshearband.Model()
+    s, J = m.evaluate(Q[1])
+    assert s.shape == (6,) and J.shape == (6, 6) and s.dtype == np.float64
+    s, J = m.evaluate(Q)
+    assert s.shape == (3, 6) and J.shape == (3, 6, 6)
+    s_only = m.evaluate(Q, tangent=False)
+    assert isinstance(s_only, np.ndarray) and np.array_equal(s_only, s)
+    s2, J2, st = m.evaluate(Q, return_status=True)
+    assert st.shape == (3,) and (st == 0).all() and np.array_equal(s2, s) and np.array_equal(J2, J)
+    s3, st1 = m.evaluate(Q[1], tangent=False, return_status=True)
+    assert st1 == 0 and isinstance(st1, int) and np.array_equal(s3, s[1])
+    # Lists, ints and non-contiguous arrays are converted; zero states give empty arrays.
+    s4, _ = m.evaluate(list(Q[1]))
+    assert np.array_equal(s4, s[1])
+    wide = np.zeros((3, 12))
+    wide[:, ::2] = Q
+    assert np.array_equal(m.evaluate(wide[:, ::2], tangent=False), s)
+    s0, J0 = m.evaluate(np.zeros((0, 6)))
+    assert s0.shape == (0, 6) and J0.shape == (0, 6, 6)
+    assert m.evaluate([0, 0, 0, 0, 0, 0], tangent=False).shape == (6,)
+
+
+@pytest.mark.parametrize("shape", [(5,), (7,), (3, 5), (2, 3, 6), ()])
+def test_bad_shapes_raise(shape):
+    with pytest.raises(ValueError, match=r"q must have shape \(6,\) or \(n, 6\)"):
+        gtshearband.Model().evaluate(np.zeros(shape))
+
+
+def test_bad_states_raise_or_give_statuses():
+    m = gtshearband.Model()
+    q = Q.copy()
+    q[1, 2] = np.nan
+    q[2, 0] = q[2, 3] = 0.2  # void ratio 0.25 + 1.25 * 0.4 = 0.75 > 0.442
+    with pytest.raises(ValueError) as e:
+        m.evaluate(q)
+    assert str(e.value).startswith("state 1 (q = [-0.001, 2e-04, nan, -5e-04, 0.1, -0.05]): ")
+    assert gtshearband.status_message(1) in str(e.value) and "non_finite_input" in str(e.value)
+    with pytest.raises(ValueError, match="void ratio"):
+        m.evaluate(q[2])
+    s, J, st = m.evaluate(q, return_status=True)
+    assert st.dtype == np.intc and [int(v) for v in st] == [int(gtshearband.Status.ok),
+                                                            int(gtshearband.Status.non_finite_input),
+                                                            int(gtshearband.Status.void_ratio_out_of_range)]
+    assert np.array_equal(s[0], m.evaluate(Q[0], tangent=False))  # the good point is evaluated
+    _, st1 = m.evaluate(q[2], tangent=False, return_status=True)
+    assert st1 == 2
+
+
+def test_bad_parameters_raise_the_cli_message():
+    with pytest.raises(ValueError) as e:
+        gtshearband.Model(mu=-1)
+    assert str(e.value) == "parameter mu = -1 is out of range: the friction coefficient must be finite and >= 0"
+    with pytest.raises(ValueError, match=r"unknown parameter 'muu' .*did you mean 'mu'\?"):
+        gtshearband.Model(muu=0.3)
+    with pytest.raises(ValueError, match="parameter mu: 'abc' is not a number"):
+        gtshearband.Model(mu="abc")
+    with pytest.raises(ValueError, match="nope"):
+        gtshearband.Model(law="nope")
+    with pytest.raises(TypeError, match="expected a number or a str"):
+        gtshearband.Model(mu=[0.4])
+    with pytest.raises(TypeError):
+        gtshearband.Model(mu=True)
+    with pytest.raises(ValueError, match="threads = -1 must be >= 0"):
+        gtshearband.Model().evaluate(Q, threads=-1)
+
+
+def test_params_dict():
+    m = gtshearband.Model(mu=0.4, law="cohesive", f_initial="g_kn_R", R=0.004)
+    p = m.params
+    assert p["mu"] == 0.4 and p["law"] == "cohesive" and p["R"] == 0.004
+    assert p["f_initial"] == -0.05 * 4e7 * 0.004  # -g k_n R of the final R, as scenes resolve it
+    assert set(p) == set(gtshearband.parameter_names)
+    assert gtshearband.Model(f_initial="printed").params["f_initial"] == gtshearband.Model().params["f_initial"]
+    assert gtshearband.Model(f_initial=-3).params["f_initial"] == -3.0
+    assert "mu=0.4" in repr(m) and "law='cohesive'" in repr(m)
+
+
+def test_threads_do_not_change_results():
+    m = gtshearband.Model()
+    q = random_states(200, seed=2)
+    s1, J1 = m.evaluate(q, threads=1)
+    for threads in (0, 2, 3):
+        s, J = m.evaluate(q, threads=threads)
+        assert np.array_equal(s, s1) and np.array_equal(J, J1)
+
+
+def test_the_gil_is_released_during_a_batch():
+    # A Python thread records time stamps; holding the GIL, evaluate() would let none of them
+    # fall inside the call. (Correctness, not speed: any positive count passes.)
+    m = gtshearband.Model()
+    q = random_states(30000, seed=3)
+    ticks, stop, started = [], threading.Event(), threading.Event()
+
+    def ticker():
+        started.set()
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.0005)
+
+    t = threading.Thread(target=ticker)
+    t.start()
+    started.wait()
+    t0 = time.perf_counter()
+    m.evaluate(q, threads=1)
+    t1 = time.perf_counter()
+    stop.set()
+    t.join()
+    assert any(t0 < x < t1 for x in ticks)
+
+
+def test_status_codes_and_messages():
+    assert gtshearband.status_name(0) == "ok"
+    assert gtshearband.status_message(1) == "a component of the state q is NaN or infinite"
+    assert gtshearband.status_name(6) == "region_capacity"
+    assert gtshearband.status_message(99) == "unknown status code"
+    assert gtshearband.status_name(-1) == "unknown_status"
+    assert [int(s) for s in gtshearband.Status.__members__.values()] == list(range(7))
+
+
+def test_regions_cover_the_circle():
+    r = gtshearband.Model().regions(Q[2])
+    assert len(r) > 1 and r[0][0] >= 0
+    assert all(a[1] == b[0] for a, b in zip(r, r[1:]))  # adjacent, no gaps
+    # One full turn: the last boundary is the first plus 2 pi in double, to a few ulps of that sum.
+    assert abs(r[-1][1] - (r[0][0] + 2 * np.pi)) <= 4 * np.spacing(r[0][0] + 2 * np.pi)
+    assert all(mode in ("none", "slide+", "slide-", "stick") for _, _, mode in r)
+
+
+def test_docstrings():
+    for f in (gtshearband.Model, gtshearband.Model.evaluate, gtshearband.Model.regions, gtshearband.status_message):
+        assert f.__doc__ and len(f.__doc__) > 40
