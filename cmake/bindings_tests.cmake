@@ -16,16 +16,21 @@ add_test(NAME capi_symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TAR
 add_test(NAME readme_examples COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${PROJECT_SOURCE_DIR}/tests/consumer/check_readme.cmake)
 
-# The Python tests need pytest next to NumPy in the module's interpreter.
+# The Python tests need NumPy and pytest in the module's interpreter, the Python example NumPy.
+set(gt_python_numpy OFF)
 if(GT_PYTHON_MODULE)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE gt_no_pytest OUTPUT_QUIET ERROR_QUIET)
-  if(gt_no_pytest EQUAL 0)
-    add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  execute_process(COMMAND ${GT_PYTHON_EXECUTABLE} -c "import numpy" RESULT_VARIABLE gt_rc OUTPUT_QUIET ERROR_QUIET)
+  if(gt_rc EQUAL 0)
+    set(gt_python_numpy ON)
+  endif()
+  execute_process(COMMAND ${GT_PYTHON_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE gt_rc OUTPUT_QUIET ERROR_QUIET)
+  if(gt_rc EQUAL 0)
+    add_test(NAME python COMMAND ${GT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
              ${PROJECT_SOURCE_DIR}/tests/python/test_gtshearband.py)
     set_tests_properties(python PROPERTIES ENVIRONMENT
       "PYTHONPATH=$<TARGET_FILE_DIR:gt_python>;GT_CAPI_LIB=$<TARGET_FILE:gt_capi>")
   else()
-    message(STATUS "Python tests: off (${Python3_EXECUTABLE} has no pytest; see scripts/setup.sh)")
+    message(STATUS "Python tests: off (${GT_PYTHON_EXECUTABLE} lacks numpy or pytest; see scripts/setup.sh)")
   endif()
 endif()
 
@@ -33,8 +38,8 @@ endif()
 # sanitizers, whose build preset builds neither the whole install set nor the module).
 if(NOT GT_SANITIZED)
   set(gt_python_args "")
-  if(GT_PYTHON_MODULE)
-    set(gt_python_args -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${GT_PYTHON_INSTALL_DIR})
+  if(gt_python_numpy)
+    set(gt_python_args -DPYTHON=${GT_PYTHON_EXECUTABLE} -DPYTHON_DIR=${GT_PYTHON_INSTALL_DIR})
   endif()
   add_test(NAME consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
            -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test

@@ -8,6 +8,7 @@ set(GT_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE 
 
 set(GT_PYTHON_MODULE OFF PARENT_SCOPE)
 if(GT_BUILD_PYTHON STREQUAL "OFF" OR (GT_BUILD_PYTHON STREQUAL "AUTO" AND GT_SANITIZED))
+  message(STATUS "Python module gtshearband: off (GT_BUILD_PYTHON=${GT_BUILD_PYTHON}, sanitized build: ${GT_SANITIZED})")
   return()
 endif()
 
@@ -50,4 +51,5 @@ set_target_properties(gt_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 install(TARGETS gt_python LIBRARY DESTINATION ${GT_PYTHON_INSTALL_DIR} COMPONENT python)
 set(GT_PYTHON_MODULE ON PARENT_SCOPE)
+set(GT_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" PARENT_SCOPE)  # for the tests
 message(STATUS "Python module gtshearband: on (${Python3_EXECUTABLE}, installed to <prefix>/${GT_PYTHON_INSTALL_DIR})")
