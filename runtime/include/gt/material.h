@@ -93,7 +93,8 @@ GT_API int gt_model_regions(const gt_model* m, const double* q, double* from, do
 
 /* Warm-start memory for n material points (point i: index i), for consecutive states of the
    same points (load steps, Newton iterations). Created empty: the first call at each point is
-   cold. NULL when n = 0 or memory is short. */
+   cold. NULL when n = 0 or memory is short. One point's memory must not be used by two threads
+   at once (different points may be). */
 typedef struct gt_workspace gt_workspace;
 GT_API gt_workspace* gt_workspace_create(size_t n);
 GT_API void gt_workspace_destroy(gt_workspace* ws); /* ws may be NULL */
