@@ -1,8 +1,10 @@
 // Tests of the bifurcation analysis (runtime/analysis/bifurcation.hpp, SHEARBAND.md §2–§4).
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <random>
 #include <stdexcept>
 
@@ -637,4 +639,110 @@ TEST_CASE("degenerate inputs", "[bifurcation]") {
   const auto r1 = polynomial_roots({cplx(0.0), cplx(3.0)});
   REQUIRE(r1.size() == 1);
   CHECK(r1[0] == cplx(0.0, 0.0));
+}
+
+// ------------------------------------------------------------------ one M0 builder
+
+namespace {
+
+// The scan's former fast path (solver.cpp band_scalars before the M0 builder was shared,
+// commit 2339744), verbatim: the reference the shared builder must reproduce bit for bit, so
+// that the bifurcation curves computed before and after are the same numbers.
+struct OldScalars {
+  double detM0, detA, Fyy, beta2;
+};
+OldScalars old_fast_path(const Response& s, const Tangent& J, double th, Spin spin) {
+  double C[4][4], sig[4], F[4];
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) C[i][j] = J[i][j];
+    sig[i] = s[i];
+  }
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 2; ++c) F[2 * a + c] = J[4 + a][4 + c];
+  double w[4][4];
+  const double c = std::cos(th), sn = std::sin(th);
+  const double e[2][2] = {{c, sn}, {-sn, c}};
+  constexpr int pairs[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  for (int m = 0; m < 4; ++m)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) w[m][2 * a + b] = e[pairs[m][0]][a] * e[pairs[m][1]][b];
+  enum { xy = 0, yy = 1, yx = 2, xx = 3 };
+  double S[3][4];
+  for (int m = 0; m < 3; ++m)
+    for (int k = 0; k < 4; ++k)
+      S[m][k] = w[m][0] * C[0][k] + w[m][1] * C[1][k] + w[m][2] * C[2][k] + w[m][3] * C[3][k];
+  double Cp[3][3];
+  for (int m = 0; m < 3; ++m)
+    for (int n = 0; n < 3; ++n)
+      Cp[m][n] = w[n][0] * S[m][0] + w[n][1] * S[m][1] + w[n][2] * S[m][2] + w[n][3] * S[m][3];
+  auto dot4 = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]; };
+  const double sxx = dot4(w[xx], sig), syy = dot4(w[yy], sig);
+  const double sxy = dot4(w[xy], sig), syx = dot4(w[yx], sig);
+  OldScalars r;
+  r.Fyy = dot4(w[yy], F);
+  const double w1 = spin == Spin::continuum ? 0.5 : 0.0;
+  const double w3 = spin == Spin::continuum ? 0.0 : -1.0;
+  const double dsig = syy - sxx, ssum = sxy + syx;
+  const double m00 = Cp[xy][xy] + w1 * dsig, m01 = Cp[xy][yy];
+  const double m02 = Cp[xy][xy] - Cp[xy][yx] + w3 * dsig;
+  const double m10 = Cp[yy][xy] - w1 * ssum, m11 = Cp[yy][yy];
+  const double m12 = Cp[yy][xy] - Cp[yy][yx] - w3 * ssum;
+  const double m20 = Cp[yx][xy] - Cp[xy][xy], m21 = Cp[yx][yy] - Cp[xy][yy];
+  const double m22 = (Cp[yx][xy] - Cp[xy][xy]) - (Cp[yx][yx] - Cp[xy][yx]);
+  r.detA = m00 * m11 - m01 * m10;
+  r.detM0 = m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20) + m02 * (m10 * m21 - m11 * m20);
+  r.beta2 = r.detM0 / (r.Fyy * r.detA);
+  return r;
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+}  // namespace
+
+TEST_CASE("band_tangent's det M0, det A, F'_yy, beta^2 are the former scan fast path's, bit for bit",
+          "[bifurcation]") {
+  Rng rng;
+  int compared = 0;
+  for (int n = 0; n < 200; ++n) {
+    const Tangent J = assemble_tangent(random_parts(rng, 0.0));
+    const Response s = random_stress(rng);
+    const double th = rng(0.0, kPi);
+    for (Spin spin : {Spin::continuum, Spin::cosserat}) {
+      const BandTangent bt = band_tangent(s, J, th, spin);
+      const Bifurcation b = analyse(bt);
+      const OldScalars o = old_fast_path(s, J, th, spin);
+      INFO("theta = " << th);
+      CHECK(same_bits(bt.detM0, o.detM0));
+      CHECK(same_bits(bt.detA, o.detA));
+      CHECK(same_bits(bt.Fyy, o.Fyy));
+      CHECK(same_bits(b.beta2, o.beta2));
+      ++compared;
+    }
+  }
+  CHECK(compared == 400);
+}
+
+TEST_CASE("the shared M0 agrees with M0 from the fully rotated tangent to roundoff", "[bifurcation]") {
+  // The former general builder: M0 (§4) from rotate4's C' and rotate2's σ'. Both sum products
+  // of the same O(10) entries (C, σ from random_parts, random_stress) with rotation weights of
+  // size ≤ 1, in another order: 16 products of ≤ 13 each, so 1e-12 is ~100 ulps of the terms.
+  Rng rng;
+  for (int n = 0; n < 100; ++n) {
+    const Tangent J = assemble_tangent(random_parts(rng, 0.0));
+    const Response s = random_stress(rng);
+    const double th = rng(0.0, kPi);
+    const BandTangent bt = band_tangent(s, J, th);
+    const T4& C = bt.rotated.C;
+    const T2& sg = bt.stress.sigma;
+    constexpr int X = 0, Y = 1;
+    const double dsig = sg[Y][Y] - sg[X][X], ssum = sg[X][Y] + sg[Y][X];
+    Eigen::Matrix3d M0;
+    M0 << C[X][Y][X][Y] + 0.5 * dsig, C[X][Y][Y][Y], C[X][Y][X][Y] - C[X][Y][Y][X],
+        C[Y][Y][X][Y] - 0.5 * ssum, C[Y][Y][Y][Y], C[Y][Y][X][Y] - C[Y][Y][Y][X],
+        C[Y][X][X][Y] - C[X][Y][X][Y], C[Y][X][Y][Y] - C[X][Y][Y][Y],
+        (C[Y][X][X][Y] - C[X][Y][X][Y]) - (C[Y][X][Y][X] - C[X][Y][Y][X]);
+    CHECK(max_abs(bt.M0 - M0) < 1e-12);
+    CHECK(bt.detM0 == Approx(M0.determinant()).margin(1e-10 * permanent(M0.cwiseAbs())));
+    CHECK(bt.Fyy == bt.rotated.F[Y][Y]);  // the same products, summed in the same order
+  }
 }

@@ -24,6 +24,7 @@
 //   ṡ_yy = σ°_yy + Ω_yx σ_xy − σ_yx Ω_xy + σ_yy v_y' − σ_yy v_y',  Ω_yx = −Ω_xy,
 // which are the brackets of (E1), (E2).
 #include "runtime/analysis/bifurcation.hpp"
+#include "runtime/analysis/band_m0.hpp"
 #include "runtime/analysis/limits.hpp"
 
 #include <algorithm>
@@ -167,7 +168,7 @@ StressParts rotate(const StressParts& p, const T2& Q) {
 
 namespace {
 
-bool is_decoupled(const TangentParts& p) {
+bool decoupled_parts(const TangentParts& p) {
   double maxC = 0.0, maxDE = 0.0, maxF = 0.0;
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) {
@@ -182,6 +183,8 @@ bool is_decoupled(const TangentParts& p) {
 
 }  // namespace
 
+bool is_decoupled(const Tangent& J) { return decoupled_parts(split_tangent(J)); }
+
 BandTangent band_tangent(const Response& s, const Tangent& J, double theta_B, Spin spin) {
   BandTangent bt;
   bt.theta_B = theta_B;
@@ -190,33 +193,15 @@ BandTangent band_tangent(const Response& s, const Tangent& J, double theta_B, Sp
   const T2 Q = band_rotation(theta_B);
   bt.rotated = rotate(global, Q);
   bt.stress = rotate(split_stress(s), Q);
-  bt.decoupled = is_decoupled(global);
+  bt.decoupled = decoupled_parts(global);
 
-  const T4& C = bt.rotated.C;
+  // M0, det M0, det A, F'_yy: the one builder (band_m0.hpp), shared with the onset search.
+  const BandM0 m = band_m0(band_input(s, J), BandFrame(theta_B), spin);
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) bt.M0(j, k) = m.M0[j][k];
+
   const T3& D = bt.rotated.D;
   const T3& E = bt.rotated.E;
-  const T2& sg = bt.stress.sigma;
-
-  // Ω_xy = ω1 X + ω3 W (header: Spin).
-  const double w1 = spin == Spin::continuum ? 0.5 : 0.0;
-  const double w3 = spin == Spin::continuum ? 0.0 : -1.0;
-  const double dsig = sg[Y][Y] - sg[X][X];  // σ'_yy − σ'_xx, (E1)
-  const double ssum = sg[X][Y] + sg[Y][X];  // σ'_xy + σ'_yx, (E2)
-
-  Eigen::Matrix3d& M0 = bt.M0;
-  // (E1) σ°_xy + Ω_xy(σ_yy − σ_xx) = 0
-  M0(0, 0) = C[X][Y][X][Y] + w1 * dsig;
-  M0(0, 1) = C[X][Y][Y][Y];
-  M0(0, 2) = C[X][Y][X][Y] - C[X][Y][Y][X] + w3 * dsig;
-  // (E2) σ°_yy − Ω_xy(σ_xy + σ_yx) = 0
-  M0(1, 0) = C[Y][Y][X][Y] - w1 * ssum;
-  M0(1, 1) = C[Y][Y][Y][Y];
-  M0(1, 2) = C[Y][Y][X][Y] - C[Y][Y][Y][X] - w3 * ssum;
-  // (E3) σ°_yx − σ°_xy (the μ° part is in M1 and F'_yy)
-  M0(2, 0) = C[Y][X][X][Y] - C[X][Y][X][Y];
-  M0(2, 1) = C[Y][X][Y][Y] - C[X][Y][Y][Y];
-  M0(2, 2) = (C[Y][X][X][Y] - C[X][Y][X][Y]) - (C[Y][X][Y][X] - C[X][Y][Y][X]);
-
   Eigen::Matrix3d& M1 = bt.M1;  // coefficient of iβ
   M1.setZero();
   M1(0, 2) = D[X][Y][Y];                                            // (E1) D'_xyy κ̇_y
@@ -225,10 +210,10 @@ BandTangent band_tangent(const Response& s, const Tangent& J, double theta_B, Sp
   M1(2, 1) = E[Y][Y][Y];                                            //
   M1(2, 2) = E[Y][X][Y] - E[Y][Y][X] + D[Y][X][Y] - D[X][Y][Y];  // μ° and σ°_yx − σ°_xy
 
-  bt.Fyy = bt.rotated.F[Y][Y];
-  bt.A = M0.topLeftCorner<2, 2>();
-  bt.detM0 = M0.determinant();
-  bt.detA = bt.A.determinant();
+  bt.Fyy = m.Fyy;  // = rotated.F[Y][Y], the same products summed in the same order
+  bt.A = bt.M0.topLeftCorner<2, 2>();
+  bt.detM0 = m.detM0;
+  bt.detA = m.detA;
   return bt;
 }
 

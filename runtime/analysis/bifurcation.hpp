@@ -89,9 +89,12 @@ StressParts rotate(const StressParts& p, const T2& Q);
 // is ~ M1/F, against β ~ sqrt(M0/F)). 1e-12 keeps roundoff-level D, E of a κ = 0 tangent
 // (≈1e-16 relative) decoupled while any physical coupling goes to the polynomial path.
 inline constexpr double kDecoupledTol = 1e-12;
+// The test above on the global parts of J; band_tangent applies it there too, so the answer
+// does not depend on θ_B.
+bool is_decoupled(const Tangent& J);
 
 struct BandTangent {
-  Eigen::Matrix3d M0 = Eigen::Matrix3d::Zero();  // §4, with the chosen spin
+  Eigen::Matrix3d M0 = Eigen::Matrix3d::Zero();  // §4, with the chosen spin (band_m0.hpp)
   Eigen::Matrix3d M1 = Eigen::Matrix3d::Zero();  // iβ-coefficient from D', E' (header comment)
   Eigen::Matrix2d A = Eigen::Matrix2d::Zero();   // upper-left 2×2 block of M0
   double Fyy = 0.0;                               // F'_yy

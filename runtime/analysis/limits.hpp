@@ -18,18 +18,17 @@ namespace gt {
 struct IterationLimits {
   int path_newton = 100;      // biaxial.cpp: safeguarded Newton for σ11 = σ11⁰ at one state
   int path_secant = 100;      // biaxial.cpp: secant fallback of at_gamma (each trial a Newton solve)
-  int onset_brent = 200;      // solver.cpp: Brent's zero finder refining one crossing
-  int onset_bisection = 200;  // solver.cpp: bisection on the band predicate refining one crossing
-  int onset_band_side = 40;   // solver.cpp: steps from the refined onset to a state with a band
-  int minimiser = 200;        // solver.cpp: Brent's minimiser of the onset over the inclination
-  long band_steps = 0;        // solver.cpp: band evolution steps; 0 = automatic: the steps needed
-                              // from the onset to band_gamma_stop at the smallest step, + 100
+  int onset_brent = 200;      // onset.cpp: Brent's zero finder refining one crossing
+  int onset_bisection = 200;  // onset.cpp: bisection on the band predicate refining one crossing
+  int minimiser = 200;        // curve.cpp: Brent's minimiser of the onset over the inclination
+  long band_steps = 0;        // band_evolution.cpp: band evolution steps; 0 = automatic: the steps
+                              // needed from the onset to band_gamma_stop at the smallest step, + 100
 };
 
 // Which loop reached its bound, the bound, and where (the state or bracket it was working on).
 struct LimitHit {
   std::string loop;  // "path_newton", "path_secant", "onset_brent", "onset_bisection",
-                     // "onset_band_side", "minimiser", "band_steps", "companion_schur"
+                     // "minimiser", "band_steps", "companion_schur"
   long limit = 0;    // the bound reached (= the iterations done)
   std::string where;
   std::string message() const {

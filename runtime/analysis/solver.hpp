@@ -1,6 +1,8 @@
 // The shear-band solver (SHEARBAND.md): bifurcation curve over band inclinations on the
 // homogeneous biaxial path, its minimum, and the post-localisation band evolution (§5).
 // Every choice SHEARBAND.md §6 leaves open is an option here, stated in every output.
+// The public header of the analysis layer; implemented in onset.cpp (the march of the path and
+// the refinement of crossings), curve.cpp (the curve and its minimum), band_evolution.cpp.
 #pragma once
 #include <functional>
 #include <optional>
@@ -58,9 +60,13 @@ struct BifurcationCurve {
                                    // limit_hit) or "path_not_solved: <what>" (another failure)
   std::optional<LimitHit> limit_hit;  // a bound reached with this result kept: the path march
                                       // ("path_newton", "path_secant") or the minimiser
+  // The homogeneous states marched, from γ = 0: the grid γ_k = k·path_dgamma below the onset
+  // at the minimum, then that onset state (= onset); without an onset, every state marched
+  // (up to path_gamma_end). The homogeneous_path series is this vector.
+  std::vector<PathState> path;
 };
 
-// One record per centre state (solver.cpp, band_evolution, states the conventions): the state
+// One record per centre state (band_evolution.cpp states the conventions): the state
 // before the step's increment, and the increment's velocity jumps. The last record is the
 // final state (γ = band_gamma_stop: V1 = V2 = 0; arrested: also β = thickness = NaN).
 struct BandStep {
@@ -88,6 +94,10 @@ struct BandEvolution {
   std::vector<double> omega;     // accumulated rotation ω(y) since onset
   std::vector<State> q;          // accumulated (ε, κ) per grid point, global axes
   std::vector<double> nu;        // void ratio per grid point
+  // The homogeneous path from γ = 0 to this band's onset (its last entry, the state of the
+  // first record): the curve's path at its minimum, else the path marched to the onset at
+  // inclination_deg (grid γ_k = k·path_dgamma below it, as the curve's).
+  std::vector<PathState> path;
 };
 
 using Progress = std::function<void(double fraction, const std::string& what)>;

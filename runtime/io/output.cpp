@@ -513,7 +513,6 @@ J options_json(const Scene& sc) {
       .add("path_secant", J::num(l.path_secant))
       .add("onset_brent", J::num(l.onset_brent))
       .add("onset_bisection", J::num(l.onset_bisection))
-      .add("onset_band_side", J::num(l.onset_band_side))
       .add("minimiser", J::num(l.minimiser))
       .add("band_steps", l.band_steps > 0 ? J::num(static_cast<double>(l.band_steps)) : J::str("auto"));
   j.add("iteration_limits", lim);
@@ -676,34 +675,6 @@ PlotOutcome run_plot_script(const std::string& python, const std::string& script
 
 std::string with_suffix(const std::string& base, const std::string& suffix, const std::string& ext) {
   return base + (suffix.empty() ? "" : "_" + suffix) + ext;
-}
-
-// The homogeneous path from γ = 0 to γ_end in steps of about path_dgamma (at most 2000 steps).
-// A path solve that reaches its bound ends the series early and is reported through `limit`.
-std::vector<PathState> homogeneous_path(const Model& model, const AnalysisOptions& a, double gamma_end,
-                                        const std::function<void(const std::string&)>& warn,
-                                        const std::string& label,
-                                        const std::function<void(const LimitHit&)>& limit) {
-  const BiaxialPath bp(model, a.lateral, a.limits);
-  std::vector<PathState> path;
-  PathState st = bp.at_e22(0.0, 0.0);
-  path.push_back(st);
-  if (!(gamma_end > 0)) return path;
-  const int n = std::clamp(static_cast<int>(std::ceil(gamma_end / a.path_dgamma - 1e-9)), 1, 2000);
-  for (int i = 1; i <= n; ++i) {
-    const double g = gamma_end * i / n;
-    try {
-      st = bp.at_gamma(g, st);
-    } catch (const IterationLimit& e) {
-      limit(e.hit);
-      break;
-    } catch (const std::exception& e) {
-      warn(label + "homogeneous path stopped at gamma = " + format_double(st.gamma()) + ": " + e.what());
-      break;
-    }
-    path.push_back(st);
-  }
-  return path;
 }
 
 }  // namespace
@@ -896,12 +867,9 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
         }
       }
       if (out.wants("homogeneous_path")) {
-        double g_end = a.path_gamma_max;
-        if (band_ran && !be.steps.empty()) g_end = be.steps.front().gamma;
-        else if (has_onset) g_end = curve.minimum.gamma;
-        const auto path = homogeneous_path(model, a, g_end, warn, tag, note_limit);
+        // The states the curve marched, up to the band's onset (or the curve's, or the path end).
         const std::string f = with_suffix("homogeneous_path", cs.suffix, ".csv");
-        write(f, path_csv(path));
+        write(f, path_csv(band_ran ? be.path : curve.path));
         files.add("homogeneous_path", J::str(f));
       }
     } catch (const OutputError&) {
