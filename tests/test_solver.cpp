@@ -2,10 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
+#include "runtime/analysis/onset.hpp"
 #include "runtime/analysis/solver.hpp"
 
 using namespace gt;
@@ -361,4 +364,101 @@ TEST_CASE("solver: invalid options are refused", "[solver]") {
   o = AnalysisOptions{};
   o.profile_points = 1;
   CHECK_THROWS_AS(band_evolution(default_model(), o, default_curve()), std::invalid_argument);
+}
+
+// ------------------------------------------------------------------ one M0, one march
+
+namespace {
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+}  // namespace
+
+TEST_CASE("solver: the scan's band test is analyse's, bit for bit, up to the onset", "[solver]") {
+  // The onset search (onset.cpp) and band_evolution (analyse of band_tangent) build M0 with the
+  // one builder (band_m0.hpp): the same det M0, det A, F'_yy and β², so the sign of β² is the
+  // same even within roundoff of det M0 = 0 — the onset state found by the scan carries a band
+  // for band_evolution too. States: the last 40 of the default curve's path (the onset and the
+  // grid just below it, where det M0 of the minimum's inclination changes sign), every 0.25°
+  // and the minimum's inclination, both spins.
+  const BifurcationCurve& c = default_curve();
+  REQUIRE(c.path.size() > 40);
+  std::vector<double> thetas{c.minimum.inclination_deg};
+  for (int i = 0; i <= 720; ++i) thetas.push_back(0.25 * i);
+  long compared = 0, bands = 0, differ = 0;
+  std::string first;  // the first disagreement, if any
+  for (size_t k = c.path.size() - 40; k < c.path.size(); ++k) {
+    const detail::StateData d = detail::make_state_data(c.path[k]);
+    REQUIRE(d.decoupled);  // κ = 0 on the path: the closed form (the coupled case calls analyse itself)
+    for (Spin spin : {Spin::continuum, Spin::cosserat})
+      for (double th : thetas) {
+        const detail::Scalars sc = detail::band_scalars(d, BandFrame(th * detail::kDeg), spin);
+        const Bifurcation b = analyse(c.path[k].ev.s, c.path[k].ev.J, th * detail::kDeg, spin);
+        const bool same = same_bits(sc.detM0, b.detM0) && same_bits(sc.detA, b.detA) && same_bits(sc.Fyy, b.Fyy) &&
+                          same_bits(sc.beta2, b.beta2) && sc.band == !b.real_beta.empty();
+        if (!same && differ++ == 0)
+          first = "gamma = " + format_double(c.path[k].gamma()) + ", theta = " + format_double(th) +
+                  ": beta^2 " + format_double(sc.beta2) + " vs " + format_double(b.beta2);
+        bands += sc.band;
+        ++compared;
+      }
+  }
+  INFO(first);
+  CHECK(differ == 0);
+  CHECK(compared == 40 * 2 * 722);
+  CHECK(bands > 0);  // not vacuous: some inclinations have a band here
+  // The onset itself: a band at the minimum's inclination, by either (it is band_evolution's start).
+  CHECK_FALSE(analyse(c.onset.ev.s, c.onset.ev.J, c.minimum.inclination_deg * detail::kDeg).real_beta.empty());
+}
+
+TEST_CASE("solver: the curve keeps the homogeneous states it marched, up to the onset", "[solver]") {
+  const BifurcationCurve& c = default_curve();
+  const AnalysisOptions o;
+  REQUIRE(c.path.size() >= 2);
+  // γ = 0 first: ε = 0 solves σ11 = σ11⁰ exactly (σ11⁰ is defined there).
+  CHECK(c.path.front().e11 == 0.0);
+  CHECK(c.path.front().e22 == 0.0);
+  // The grid γ_k = k·path_dgamma below the onset: at_gamma holds ε11 = ε22 + γ_k, so e11 − e22
+  // is γ_k up to the rounding of that sum and difference (|ε| < 0.2: 1e-16 absolute each).
+  for (size_t k = 0; k + 1 < c.path.size(); ++k) {
+    CHECK(c.path[k].gamma() == Approx(static_cast<double>(k) * o.path_dgamma).margin(1e-16));
+    CHECK(c.path[k].gamma() < c.minimum.gamma);
+  }
+  // The last is the onset state itself (the same numbers: no second march).
+  CHECK(c.path.back().e11 == c.onset.e11);
+  CHECK(c.path.back().e22 == c.onset.e22);
+  CHECK(c.path.back().ev.s == c.onset.ev.s);
+  CHECK(c.path.size() == static_cast<size_t>(std::ceil(c.minimum.gamma / o.path_dgamma)) + 1);
+
+  // The band at the minimum keeps the curve's path; its first record is the path's last state.
+  const BandEvolution& b = default_band();
+  REQUIRE(b.path.size() == c.path.size());
+  CHECK(b.path.back().gamma() == b.steps.front().gamma);
+
+  // A prescribed inclination: the path marched to its own onset, the same grid below it.
+  AnalysisOptions p;
+  p.band_inclination_deg = 55.0;
+  p.band_gamma_stop = 0.26;
+  const BandEvolution b55 = band_evolution(default_model(), p, c);
+  REQUIRE(b55.path.size() >= 2);
+  CHECK(b55.path.back().gamma() == b55.steps.front().gamma);
+  CHECK(b55.path.back().gamma() > c.minimum.gamma);  // off the minimum: a later onset
+  for (size_t k = 0; k + 1 < b55.path.size(); ++k)
+    CHECK(b55.path[k].gamma() == Approx(static_cast<double>(k) * o.path_dgamma).margin(1e-16));
+}
+
+TEST_CASE("solver: without an onset the path is every state marched", "[solver]") {
+  // Default parameters, γ ≤ 0.15 (the earliest onset is near 0.2): no crossing; the march goes
+  // to path_gamma_max on the grid, 750 steps, with no cap on their number.
+  AnalysisOptions o = reduced(50.0, 70.0);
+  o.path_gamma_max = 0.15;
+  const BifurcationCurve c = bifurcation_curve(default_model(), o);
+  REQUIRE(std::isnan(c.minimum.gamma));
+  CHECK(c.path_end == "gamma_max");
+  REQUIRE(c.path.size() == 751);
+  CHECK(c.path.back().gamma() == c.path_gamma_end);
+  CHECK(c.path.back().gamma() == Approx(0.15).margin(1e-16));
+
+  // A path of more than 2000 steps (the former series' cap): 0.15 / 5e-5 = 3000.
+  o.path_dgamma = 5e-5;
+  const BifurcationCurve f = bifurcation_curve(default_model(), o);
+  CHECK(f.path.size() == 3001);
 }

@@ -41,24 +41,6 @@ StateData make_state_data(PathState st) {
   return d;
 }
 
-Scalars band_scalars(const StateData& d, const BandFrame& inc, Spin spin) {
-  Scalars r;
-  if (!d.decoupled) {  // general tangent: the polynomial path of analyse()
-    const BandTangent bt = band_tangent(d.st.ev.s, d.st.ev.J, inc.theta, spin);
-    const Bifurcation b = analyse(bt);
-    r.detM0 = bt.detM0, r.detA = bt.detA, r.Fyy = bt.Fyy;
-    r.band = !b.real_beta.empty();
-    r.beta2 = r.band ? b.real_beta.front() * b.real_beta.front() : kNaN;
-    return r;
-  }
-  const BandM0 m = band_m0(d.in, inc, spin);
-  r.detM0 = m.detM0, r.detA = m.detA, r.Fyy = m.Fyy;
-  r.beta2 = r.detM0 / (r.Fyy * r.detA);  // §4, closed form (D = E = 0), as analyse()
-  // analyse() finds the roots ±√β², real and one positive exactly when β² is finite and > 0.
-  r.band = r.beta2 > 0.0 && std::isfinite(r.beta2);
-  return r;
-}
-
 OnsetSearch::OnsetSearch(const Model& model, const AnalysisOptions& opt)
     : opt_(opt), path_(model, opt.lateral, opt.limits) {
   kmax_ = static_cast<long>(std::floor(opt.path_gamma_max / opt.path_dgamma * (1 + 1e-12)));

@@ -4,6 +4,7 @@
 // one inclination (band_m0.hpp: the same numbers as band_tangent), and the refinement of a
 // crossing bracketed by the grid. The method is described in onset.cpp.
 #pragma once
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <map>
@@ -32,7 +33,24 @@ struct Scalars {
   double detM0 = kNaN, detA = kNaN, Fyy = kNaN, beta2 = kNaN;
   bool band = false;  // a real positive β exists (§4); the same answer as analyse(band_tangent)
 };
-Scalars band_scalars(const StateData& d, const BandFrame& inc, Spin spin);
+// Inline, as band_m0: called for every grid state and open inclination of the scan.
+inline Scalars band_scalars(const StateData& d, const BandFrame& inc, Spin spin) {
+  Scalars r;
+  if (!d.decoupled) {  // general tangent: the polynomial path of analyse()
+    const BandTangent bt = band_tangent(d.st.ev.s, d.st.ev.J, inc.theta, spin);
+    const Bifurcation b = analyse(bt);
+    r.detM0 = bt.detM0, r.detA = bt.detA, r.Fyy = bt.Fyy;
+    r.band = !b.real_beta.empty();
+    r.beta2 = r.band ? b.real_beta.front() * b.real_beta.front() : kNaN;
+    return r;
+  }
+  const BandM0 m = band_m0(d.in, inc, spin);
+  r.detM0 = m.detM0, r.detA = m.detA, r.Fyy = m.Fyy;
+  r.beta2 = r.detM0 / (r.Fyy * r.detA);  // §4, closed form (D = E = 0), as analyse()
+  // analyse() finds the roots ±√β², real and one positive exactly when β² is finite and > 0.
+  r.band = r.beta2 > 0.0 && std::isfinite(r.beta2);
+  return r;
+}
 
 struct Onset {
   bool found = false;
