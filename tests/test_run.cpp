@@ -215,6 +215,12 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   CHECK(std::count(polar.begin(), polar.end(), '\n') == 37);
   const std::string prof = slurp(out / "profile.csv");
   CHECK(std::count(prof.begin(), prof.end(), '\n') == 22);
+  // The homogeneous path is the states the analysis marched: it ends at the band's onset, the
+  // state of the band's first record (the same double, so the same shortest text).
+  const std::string path = slurp(out / "homogeneous_path.csv"), bandcsv = slurp(out / "band_evolution.csv");
+  const size_t last = path.rfind('\n', path.size() - 2) + 1;
+  const size_t first = bandcsv.find('\n') + 1;
+  CHECK(path.substr(last, path.find(',', last) - last) == bandcsv.substr(first, bandcsv.find(',', first) - first));
   if (::access("/usr/bin/python3", X_OK) == 0) {  // the summary is valid JSON
     CHECK(std::system(("/usr/bin/python3 -c 'import json,sys; json.load(open(sys.argv[1]))' " +
                        (out / "summary.json").string())

@@ -4,7 +4,8 @@
 // - Inclination θ_B = opt.band_inclination_deg, or the curve's minimum. The onset state is the
 //   curve's onset at the minimum; for any other θ_B the onset at that θ_B is located afresh
 //   (same path and refinement as the curve). The band side of the refined bracket is used, so
-//   β² > 0 at the first step. Outside the band the material stays at the onset state.
+//   β² > 0 at the first step (the scan builds M0 as band_tangent does: band_m0.hpp). Outside
+//   the band the material stays at the onset state.
 // - Grid y_k = k·Y/(n − 1), k = 0 … n − 1, Y = profile_extent_diameters·2R (half profile; the
 //   fields are even in y except κ_y, which is odd). Each point accumulates ε (4), κ (2), ω and ν,
 //   initialised to the onset state (ω = 0: rotation since onset).
