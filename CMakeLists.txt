@@ -71,7 +71,14 @@ file(GLOB GT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/io/*.cpp)
 add_library(gt_io STATIC ${GT_IO_SOURCES})
 add_library(gtshearband::io ALIAS gt_io)
 target_link_libraries(gt_io PUBLIC gt_analysis PRIVATE tomlplusplus::tomlplusplus)
-target_compile_definitions(gt_io PRIVATE GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# No source path in the binaries: the plot runner finds plot.py beside the executable (the build
+# tree, copied there below) or at this path relative to the executable's directory (the install).
+include(GNUInstallDirs)
+set(GT_PLOT_SCRIPT_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/gtshearband)
+file(RELATIVE_PATH GT_PLOT_SCRIPT_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${GT_PLOT_SCRIPT_INSTALL_DIR}/plot.py)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/runtime/io/plot_runner.cpp PROPERTIES
+  COMPILE_DEFINITIONS GT_PLOT_SCRIPT_FROM_BINDIR="${GT_PLOT_SCRIPT_FROM_BINDIR}")
 # The default scene is embedded in the binary from scenes/default.toml (re-read on change).
 file(READ ${CMAKE_SOURCE_DIR}/scenes/default.toml GT_DEFAULT_SCENE)
 configure_file(${CMAKE_SOURCE_DIR}/runtime/io/default_scene.hpp.in
@@ -93,10 +100,28 @@ add_library(gt_methods STATIC ${GT_METHODS_SOURCES})
 add_library(gtshearband::methods ALIAS gt_methods)
 target_link_libraries(gt_methods PUBLIC gt_core gt_reference PRIVATE Boost::boost)
 
-# the CLI app (runtime/cli): the shearband program.
-file(GLOB GT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
-add_executable(shearband ${GT_CLI_SOURCES})
-target_link_libraries(shearband PRIVATE gt_io gt_methods CLI11::CLI11)
+# the CLI app (runtime/cli): the `shearband run` orchestration (run_scene, its CSV series and
+# summary.json) in gt_app, which the tests and benchmarks link too; main.cpp is the program.
+file(GLOB GT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
+list(REMOVE_ITEM GT_APP_SOURCES ${CMAKE_SOURCE_DIR}/runtime/cli/main.cpp)
+add_library(gt_app STATIC ${GT_APP_SOURCES})
+target_link_libraries(gt_app PUBLIC gt_io CLI11::CLI11)  # CLI11: runtime/cli/run.hpp
+add_executable(shearband ${CMAKE_SOURCE_DIR}/runtime/cli/main.cpp)
+target_link_libraries(shearband PRIVATE gt_app gt_methods)
+# scripts/plot.py beside the executables of the build tree (shearband, gt_tests, bench_scenes),
+# where the plot runner looks for it; copied again whenever it changes.
+if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(GT_RUNTIME_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+else()
+  set(GT_RUNTIME_DIR ${CMAKE_BINARY_DIR})
+endif()
+add_custom_command(OUTPUT ${GT_RUNTIME_DIR}/plot.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/scripts/plot.py ${GT_RUNTIME_DIR}/plot.py
+  DEPENDS ${CMAKE_SOURCE_DIR}/scripts/plot.py
+  COMMENT "Copying scripts/plot.py beside the executables"
+  VERBATIM)
+add_custom_target(gt_plot_script DEPENDS ${GT_RUNTIME_DIR}/plot.py)
+add_dependencies(shearband gt_plot_script)
 
 file(GLOB GT_VERIFY_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/tools/*.cpp)
 foreach(src ${GT_VERIFY_TOOLS})
@@ -110,7 +135,7 @@ file(GLOB GT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${GT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gt_io gt_methods)
+  target_link_libraries(${name} PRIVATE gt_app gt_methods)
   target_compile_definitions(${name} PRIVATE GT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
 
@@ -130,7 +155,7 @@ if(GT_BUILD_TESTS)
                                      ${CMAKE_SOURCE_DIR}/tests/test_workflow.cpp)
   endif()
   add_executable(gt_tests ${GT_TEST_SOURCES})
-  target_link_libraries(gt_tests PRIVATE gt_io gt_methods Catch2::Catch2)
+  target_link_libraries(gt_tests PRIVATE gt_app gt_methods Catch2::Catch2)
   target_compile_definitions(gt_tests PRIVATE
     GT_SHEARBAND_EXE="$<TARGET_FILE:shearband>"
     GT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
@@ -147,3 +172,9 @@ if(GT_BUILD_TESTS)
   add_dependencies(gt_tests shearband)
   catch_discover_tests(gt_tests)
 endif()
+
+# ---------------------------------------------------------------- install: the program
+# (The libraries' package rules are a block of their own.) shearband and the plot script it
+# finds relative to itself: <prefix>/bin/shearband, <prefix>/share/gtshearband/plot.py.
+install(TARGETS shearband RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_SOURCE_DIR}/scripts/plot.py DESTINATION ${GT_PLOT_SCRIPT_INSTALL_DIR})

@@ -8,7 +8,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "runtime/io/output.hpp"
+#include "runtime/cli/run_scene.hpp"
 #include "runtime/io/scene.hpp"
 
 int main(int argc, char** argv) {

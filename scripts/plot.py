@@ -15,6 +15,10 @@ Exit status: 0 done, 2 bad usage or unreadable output, 3 matplotlib cannot be im
   polar_onset[_<case>].png       Fig. 7: f_n/<f_n>, f_t/<f_n> and contact modes at onset
   polar_band[_<case>].png        Fig. 8: the same in the band centre at the end of the band evolution
   rotation_profile.png           Fig. 9: accumulated rotation omega across the band at the end
+
+Each case keeps one colour in every figure that shows several cases: matplotlib's C<i> for the
+case at index i of the summary's "runs" (modulo 10), whether or not the other cases appear in
+that figure. (The polar figures show one case each; their colours are f_t's sign and the modes.)
 """
 import csv
 import json
@@ -102,16 +106,24 @@ def main(argv):
         f = run.get("files", {}).get(key)
         return os.path.join(outdir, f) if f else None
 
+    def color(i):
+        """The colour of the case at index i of the scene's runs, the same in every figure."""
+        return "C%d" % (i % 10)
+
+    def with_file(key):
+        """(index, run, file) of the runs that wrote the series `key`, indexed in all runs."""
+        return [(i, r, files(r, key)) for i, r in enumerate(runs) if files(r, key)]
+
     # Figs. 2, 3: bifurcation curves and the line through their minima.
-    curves = [(r, files(r, "bifurcation_curve")) for r in runs if files(r, "bifurcation_curve")]
+    curves = with_file("bifurcation_curve")
     if curves:
         fig, ax = plt.subplots(figsize=(6.4, 4.8))
         mins = []
-        for r, path in curves:
+        for i, r, path in curves:
             rows = read_csv(path)
             o = r.get("onset", {})
             none = o.get("shear_strain") is None
-            ax.plot(col(rows, "inclination_deg"), col(rows, "gamma"),
+            ax.plot(col(rows, "inclination_deg"), col(rows, "gamma"), color=color(i),
                     label=label(r) + (" (no onset)" if none else ""))
             if o.get("shear_strain") is not None:
                 mins.append((o["inclination_deg"], o["shear_strain"]))
@@ -127,14 +139,14 @@ def main(argv):
         save(fig, "bifurcation_curves.png")
 
     # Figs. 4, 5: band thickness vs shear strain (the onset value is huge when beta -> 0: clipped).
-    bands = [(r, files(r, "band_evolution")) for r in runs if files(r, "band_evolution")]
+    bands = with_file("band_evolution")
     if bands:
         fig, ax = plt.subplots(figsize=(6.4, 4.8))
         top = 0.0
-        for r, path in bands:
+        for i, r, path in bands:
             rows = read_csv(path)
             t = col(rows, "thickness_diameters")
-            ax.plot(col(rows, "gamma"), t, label=label(r))
+            ax.plot(col(rows, "gamma"), t, color=color(i), label=label(r))
             finite = sorted(x for x in t if math.isfinite(x))
             if finite:
                 top = max(top, finite[len(finite) // 2])
@@ -147,19 +159,18 @@ def main(argv):
         save(fig, "band_thickness.png")
 
     # Fig. 6: void ratio, homogeneous before onset, band centre after.
-    paths = [r for r in runs if files(r, "homogeneous_path") or files(r, "band_evolution")]
+    paths = [(i, r) for i, r in enumerate(runs) if files(r, "homogeneous_path") or files(r, "band_evolution")]
     if paths:
         fig, ax = plt.subplots(figsize=(6.4, 4.8))
-        for i, r in enumerate(paths):
-            color = "C%d" % (i % 10)
+        for i, r in paths:
             p = files(r, "homogeneous_path")
             if p:
                 rows = read_csv(p)
-                ax.plot(col(rows, "gamma"), col(rows, "nu"), color=color, label=label(r))
+                ax.plot(col(rows, "gamma"), col(rows, "nu"), color=color(i), label=label(r))
             b = files(r, "band_evolution")
             if b:
                 rows = read_csv(b)
-                ax.plot(col(rows, "gamma"), col(rows, "nu_centre"), color=color, ls="--",
+                ax.plot(col(rows, "gamma"), col(rows, "nu_centre"), color=color(i), ls="--",
                         label=None if p else label(r))
         ax.set_xlabel("shear strain  eps11 - eps22 (band centre after onset)")
         ax.set_ylabel("void ratio")
@@ -171,10 +182,7 @@ def main(argv):
     # Figs. 7, 8: polar plots.
     mode_colors = {"none": "0.85", "stick": "tab:blue", "slide+": "tab:red", "slide-": "tab:orange"}
     for key, title in (("polar_onset", "at onset"), ("polar_band", "band centre, end of band evolution")):
-        for r in runs:
-            path = files(r, key)
-            if not path:
-                continue
+        for _, r, path in with_file(key):  # one case a figure: colours are f_t's sign and the modes
             rows = read_csv(path)
             th = [math.radians(x) for x in col(rows, "theta_deg")]
             fn = col(rows, "fn_scaled")
@@ -211,16 +219,16 @@ def main(argv):
             save(fig, key + suffix + ".png")
 
     # Fig. 9: accumulated rotation across the band (mirrored: omega is symmetric in y).
-    profs = [(r, files(r, "profile")) for r in runs if files(r, "profile")]
+    profs = with_file("profile")
     if profs:
         fig, ax = plt.subplots(figsize=(6.4, 4.8))
-        for r, path in profs:
+        for i, r, path in profs:
             rows = read_csv(path)
             y = col(rows, "y_diameters")
             w = col(rows, "omega")
             ys = [-v for v in reversed(y)] + y
             ws = list(reversed(w)) + w
-            ax.plot(ys, ws, label=label(r))
+            ax.plot(ys, ws, color=color(i), label=label(r))
         ax.set_xlabel("y / particle diameter (across the band)")
         ax.set_ylabel("accumulated rotation since onset (rad)")
         ax.set_title("Particle rotation across the band: " + scene)

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "runtime/analysis/biaxial.hpp"
-#include "runtime/io/output.hpp"
+#include "runtime/cli/run_scene.hpp"
 #include "runtime/io/scene.hpp"
 #include "runtime/analysis/solver.hpp"
 #include "support/files.hpp"

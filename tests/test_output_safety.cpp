@@ -1,4 +1,4 @@
-// Output safety and determinism of `shearband run` (runtime/io/output.hpp): a run interrupted by
+// Output safety and determinism of `shearband run` (runtime/cli/run_scene.hpp): a run interrupted by
 // SIGINT or SIGTERM — while a temporary file exists, while computing, while the plot script
 // runs — removes its temporaries, leaves only complete files (no summary.json), exits 130/143,
 // and a rerun into the same directory completes; a killed run's temporaries are removed by the

@@ -1,5 +1,6 @@
-// `shearband run` and runtime/io/output.hpp: the pointwise contact law of the polar data against
-// the model's stress integrals, atomic file writes, and runs of tiny scenes through the binary
+// `shearband run`: the pointwise contact law of the polar data (runtime/analysis/polar.hpp)
+// against the model's stress integrals, atomic file writes (runtime/io/atomic_file.hpp), and
+// runs of tiny scenes through the binary
 // (documented files and summary keys, no *.tmp left, bad scenes write nothing).
 #include <catch2/catch.hpp>
 
@@ -11,13 +12,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "gt/model.hpp"
-#include "runtime/io/output.hpp"
+#include "runtime/analysis/polar.hpp"
+#include "runtime/io/atomic_file.hpp"
 #include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
@@ -311,6 +315,114 @@ TEST_CASE("shearband run makes the PNG plots when matplotlib is there", "[run][c
   }
   CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"ok\"") && Catch::Contains("rotation_profile.png"));
   CHECK_FALSE(any_tmp(out));
+}
+
+TEST_CASE("scripts/plot.py gives each case one colour in every figure", "[run][cli][plots]") {
+  if (!have_matplotlib()) {
+    WARN("no matplotlib for /usr/bin/python3: plot colour test skipped");
+    return;
+  }
+  // A sweep whose first case (nu0 = 0.18, dense) has no band: it is in the bifurcation curves
+  // and the void ratio but not in the band thickness or the rotation profile, so colours taken
+  // from the position in each figure's own list would shift there.
+  TempDir d("colours");
+  gt::Scene s = tiny_scene("colours");
+  s.polar = false;
+  s.output.series = {"bifurcation_curve", "homogeneous_path", "band_evolution", "profile"};
+  s.sweep = gt::Sweep{"nu0", {0.18, 0.25, 0.33}, {}};
+  const fs::path scene = write_scene(d.path, s);
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE_FALSE(fs::exists(out / "band_evolution_0.18.csv"));
+  REQUIRE(fs::exists(out / "band_evolution_0.25.csv"));
+  // The script as the build placed it beside the executables, run with Axes.plot wrapped so
+  // that each line's figure (the PNG it is saved to), label and colour are printed.
+  const fs::path rec = d.path / "record.py";
+  std::ofstream(rec) << "import runpy, sys\n"
+                        "import matplotlib\n"
+                        "matplotlib.use('Agg')\n"
+                        "import matplotlib.axes, matplotlib.colors, matplotlib.figure\n"
+                        "lines, plot, save = [], matplotlib.axes.Axes.plot, matplotlib.figure.Figure.savefig\n"
+                        "def rec_plot(self, *a, **k):\n"
+                        "    got = plot(self, *a, **k)\n"
+                        "    lines.extend((l.get_label(), matplotlib.colors.to_hex(l.get_color())) for l in got)\n"
+                        "    return got\n"
+                        "def rec_save(self, name, *a, **k):\n"
+                        "    for label, c in lines: print('line\\t%s\\t%s\\t%s' % (name, c, label))\n"
+                        "    del lines[:]\n"
+                        "    return save(self, name, *a, **k)\n"
+                        "matplotlib.axes.Axes.plot, matplotlib.figure.Figure.savefig = rec_plot, rec_save\n"
+                        "sys.argv = sys.argv[1:]\n"
+                        "runpy.run_path(sys.argv[0], run_name='__main__')\n";
+  const fs::path listing_file = d.path / "lines.txt";
+  const std::string cmd = "/usr/bin/python3 " + rec.string() + " " GT_BINARY_DIR "/plot.py " + out.string() + " > " +
+                          listing_file.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::map<std::string, std::set<std::string>> colours, figures;  // per case label
+  std::istringstream in(slurp(listing_file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("line\t", 0) != 0) continue;
+    std::istringstream f(line.substr(5));
+    std::string png, colour, label;
+    std::getline(f, png, '\t');
+    std::getline(f, colour, '\t');
+    std::getline(f, label);
+    if (label.rfind("nu0 = ", 0) != 0) continue;  // minima, unlabelled band-centre lines
+    label = label.substr(0, label.find(" (no onset)"));
+    colours[label].insert(colour);
+    figures[label].insert(fs::path(png).filename().string());
+  }
+  INFO(slurp(listing_file));
+  REQUIRE(colours.size() == 3);
+  for (const auto& [label, c] : colours) {
+    INFO(label);
+    CHECK(c.size() == 1);
+  }
+  CHECK(figures["nu0 = 0.18"] == std::set<std::string>{"bifurcation_curves.png.tmp", "void_ratio.png.tmp"});
+  CHECK(figures["nu0 = 0.25"] == std::set<std::string>{"band_thickness.png.tmp", "bifurcation_curves.png.tmp",
+                                                        "rotation_profile.png.tmp", "void_ratio.png.tmp"});
+  CHECK(*colours["nu0 = 0.18"].begin() != *colours["nu0 = 0.25"].begin());
+  CHECK(*colours["nu0 = 0.25"].begin() != *colours["nu0 = 0.33"].begin());
+  CHECK(*colours["nu0 = 0.18"].begin() != *colours["nu0 = 0.33"].begin());
+}
+
+// The plot script is found relative to the executable, so that a copy of the program outside
+// the build tree (an install: bin/shearband, share/gtshearband/plot.py) needs no source tree.
+// The "python" is /bin/sh and the "plot script" a shell script, so no matplotlib is needed.
+TEST_CASE("shearband finds the plot script in the install layout and says where it looked when missing", "[run][cli]") {
+  TempDir d("install");
+  gt::Scene s = tiny_scene("install");
+  s.output.plots = true;
+  s.band = false;
+  s.polar = false;
+  s.output.series = {"bifurcation_curve"};
+  const fs::path scene = write_scene(d.path, s);
+  fs::create_directories(d.path / "prefix" / "bin");
+  const fs::path exe = d.path / "prefix" / "bin" / "shearband";
+  fs::copy_file(GT_SHEARBAND_EXE, exe);
+  auto run = [&](const std::string& name) {
+    const fs::path err = d.path / (name + ".err");
+    const std::string cmd = "env -u GT_PLOT_SCRIPT GT_PYTHON=/bin/sh " + exe.string() + " run " + scene.string() +
+                            " --out " + (d.path / name).string() + " > /dev/null 2> " + err.string();
+    const int rc = std::system(cmd.c_str());
+    return std::pair{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(err)};
+  };
+  // Not installed: the run says where it looked and exits 4 (the plot script failed).
+  const auto [rc_missing, err_missing] = run("missing");
+  INFO(err_missing);
+  CHECK(rc_missing == 4);
+  CHECK_THAT(err_missing, Catch::Contains("plot script not found: neither '" + (d.path / "prefix/bin/plot.py").string() +
+                                          "' nor '" + (d.path / "prefix/share/gtshearband/plot.py").string() +
+                                          "' exists"));
+  fs::create_directories(d.path / "prefix" / "share" / "gtshearband");
+  std::ofstream(d.path / "prefix" / "share" / "gtshearband" / "plot.py") << "echo 'wrote installed.png'\n";
+  const auto [rc_installed, err_installed] = run("installed");
+  INFO(err_installed);
+  CHECK(rc_installed == 0);
+  CHECK_THAT(slurp(d.path / "installed" / "summary.json"),
+             Catch::Contains("\"status\": \"ok\"") && Catch::Contains("\"installed.png\""));
 }
 
 TEST_CASE("shearband run with a bad scene exits non-zero and writes nothing", "[run][cli]") {

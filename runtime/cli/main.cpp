@@ -5,6 +5,7 @@
 //   shearband run   [SCENE] [--out DIR] (runtime/cli/run.cpp)
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,12 +18,12 @@
 #include "runtime/cli/run.hpp"
 #include "runtime/methods/evaluate_method.hpp"
 #include "gt/model.hpp"
-#include "runtime/io/output.hpp"
+#include "runtime/io/atomic_file.hpp"
+#include "runtime/io/json.hpp"
 
 namespace {
 
-// Shortest text that reads back as the same double (the project's one number formatter).
-std::string num(double v) { return gt::format_double(v); }
+using gt::Json;
 
 // One number of a list; `what` names where it came from. Throws std::invalid_argument.
 double parse_number(const std::string& what, const std::string& item) {
@@ -58,15 +59,17 @@ gt::ModelParams parse_params(const std::vector<std::string>& sets) {
   return p;
 }
 
-std::string params_json(const gt::ModelParams& p) {
-  std::string o = "{";
-  bool first = true;
+// The parameters as ModelParams::describe gives them: its numbers (shortest round-trip text,
+// read back exactly) as numbers, law and f_initial_source as text.
+Json params_json(const gt::ModelParams& p) {
+  Json o = Json::obj();
   for (const auto& [k, v] : p.describe()) {
+    double x = 0;
     const bool is_text = (k == "law" || k == "f_initial_source");
-    o += (first ? "" : ", ") + gt::json_quote(k) + ": " + (is_text ? gt::json_quote(v) : v);
-    first = false;
+    if (!is_text) std::from_chars(v.data(), v.data() + v.size(), x);
+    o.add(k, is_text ? Json::str(v) : Json::num(x));
   }
-  return o + "}";
+  return o;
 }
 
 // One state from a --batch line: six numbers separated by blanks and/or commas.
@@ -121,25 +124,47 @@ bool all_finite(const gt::MethodResult& r, bool with_tangent) {
   return finite;
 }
 
-// The result of one state as JSON: pretty (one state) or on one line (--batch).
-std::string result_json(const gt::MethodResult& r, bool with_tangent, bool pretty) {
-  const std::string nl = pretty ? "\n  " : " ", row = pretty ? ",\n              [" : ", [";
-  std::string o = "\"stress\": [[" + num(r.s[0]) + ", " + num(r.s[1]) + "], [" + num(r.s[2]) + ", " + num(r.s[3]) +
-                  "]]," + nl + "\"couple_stress\": [" + num(r.s[4]) + ", " + num(r.s[5]) + "],";
+// A JSON array of the n numbers at v.
+Json numbers(const double* v, int n) {
+  Json a = Json::arr();
+  for (int i = 0; i < n; ++i) a.push(Json::num(v[i]));
+  return a;
+}
+
+// The result of one state: stress, couple stress, tangent, void ratio, integrand calls.
+void add_result(Json& o, const gt::MethodResult& r, bool with_tangent) {
+  o.add("stress", Json::arr().push(numbers(&r.s[0], 2)).push(numbers(&r.s[2], 2)))
+      .add("couple_stress", numbers(&r.s[4], 2));
   if (with_tangent) {
-    o += nl + "\"tangent\": [";
-    for (int i = 0; i < 6; ++i) {
-      o += i ? row : "[";
-      for (int j = 0; j < 6; ++j) o += (j ? ", " : "") + num(r.J[i][j]);
-      o += "]";
-    }
-    o += "],";
+    Json t = Json::arr();
+    for (int i = 0; i < 6; ++i) t.push(numbers(r.J[i].data(), 6));
+    o.add("tangent", t);
   }
-  o += nl + "\"void_ratio\": " + num(r.nu);
+  o.add("void_ratio", Json::num(r.nu));
   if (r.integrand_calls > 0)
-    o += "," + nl + "\"integrand_calls\": " + std::to_string(r.integrand_calls) + ", \"converged\": " +
-         (r.converged ? "true" : "false");
-  return o;
+    o.add("integrand_calls", Json::integer(r.integrand_calls)).add("converged", Json::boolean(r.converged));
+}
+
+// The layout of one evaluated state: a member a line, the rows of the tangent and the regions
+// each on a line of their own aligned under the first, "converged" beside "integrand_calls".
+std::string eval_text(const Json& o) {
+  std::string t = "{";
+  bool first = true;
+  for (const auto& [k, v] : o.members()) {
+    t += k == "converged" ? ", " : first ? "\n  " : ",\n  ";
+    first = false;
+    const std::string key = gt::json_quote(k) + ": ";
+    t += key;
+    if (k == "tangent" || k == "regions") {
+      const std::string align = ",\n" + std::string(2 + key.size() + 1, ' ');
+      t += "[";
+      for (size_t i = 0; i < v.elements().size(); ++i) t += (i ? align : "") + v.elements()[i].compact();
+      t += "]";
+    } else {
+      t += v.compact();
+    }
+  }
+  return t + "\n}\n";
 }
 
 const char* kMethodHelp =
@@ -220,17 +245,17 @@ int main(int argc, char** argv) {
         if (app.get_subcommand("eval")->count("--strain") || app.get_subcommand("eval")->count("--curvature"))
           throw std::invalid_argument("--batch reads the states from FILE: give no --strain or --curvature");
         for (const auto& [line, q] : read_batch(batch_file)) {
-          std::string head = "{\"line\": " + std::to_string(line) + ", \"state\": [";
-          for (int i = 0; i < 6; ++i) head += (i ? ", " : "") + num(q[i]);
-          head += "], ";
+          Json j = Json::obj();
+          j.add("line", Json::integer(line)).add("state", numbers(q.data(), 6));
           try {
             const gt::MethodResult r = gt::evaluate_method(model, q, spec, with_tangent);
             if (!all_finite(r, with_tangent)) throw std::runtime_error("the response is not finite in double precision");
-            o += head + result_json(r, with_tangent, false) + "}\n";
+            add_result(j, r, with_tangent);
           } catch (const std::exception& ex) {
-            o += head + "\"error\": " + gt::json_quote(ex.what()) + "}\n";
+            j.add("error", Json::str(ex.what()));
             ++failed;
           }
+          o += j.compact() + "\n";
         }
       } else {
         const auto e = parse_list("--strain", strain, 4);
@@ -241,19 +266,21 @@ int main(int argc, char** argv) {
         if (!all_finite(r, with_tangent))
           throw std::runtime_error("the response at this state is not finite in double precision "
                                    "(stress, couple stress or tangent overflow); reduce the strain, curvature or parameters");
-        o = "{\n  \"method\": " + gt::json_quote(spec.name()) + ",\n  " + result_json(r, with_tangent, true);
-        if (with_tangent) o += ",\n  \"tangent_source\": " + gt::json_quote(spec.tangent_source());
+        Json j = Json::obj();
+        j.add("method", Json::str(spec.name()));
+        add_result(j, r, with_tangent);
+        if (with_tangent) j.add("tangent_source", Json::str(spec.tangent_source()));
         if (spec.method != gt::Method::fixed) {  // the regions the method integrates over
-          const auto regions = model.regions(q);
-          o += ",\n  \"regions\": [";
-          for (size_t i = 0; i < regions.size(); ++i) {
-            const auto& rg = regions[i];
-            o += std::string(i ? ",\n              " : "") + "{\"from\": " + num(rg.from) + ", \"to\": " +
-                 num(rg.to) + ", \"mode\": " + gt::json_quote(gt::mode_name(rg.mode)) + "}";
-          }
-          o += "]";
+          Json regions = Json::arr();
+          for (const auto& rg : model.regions(q))
+            regions.push(Json::obj()
+                             .add("from", Json::num(rg.from))
+                             .add("to", Json::num(rg.to))
+                             .add("mode", Json::str(gt::mode_name(rg.mode))));
+          j.add("regions", regions);
         }
-        o += ",\n  \"parameters\": " + params_json(p) + "\n}\n";
+        j.add("parameters", params_json(p));
+        o = eval_text(j);
       }
       if (output_file.empty()) std::cout << o;
       else gt::write_file_atomic(output_file, o);

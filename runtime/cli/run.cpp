@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "runtime/io/output.hpp"
+#include "runtime/cli/run_scene.hpp"
+#include "runtime/io/interrupts.hpp"
 #include "runtime/io/scene.hpp"
 
 namespace gt::cli {

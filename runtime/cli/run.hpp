@@ -23,7 +23,7 @@ CLI::App* add_run_subcommand(CLI::App& app, RunArgs& args);
 
 // Runs it; returns the process exit status (0 success, 2 bad scene or I/O error, 3 the analysis
 // of some case failed while the others were written, 4 the plot script failed). A signal during
-// the run exits 128 + signal from its handler (runtime/io/output.hpp).
+// the run exits 128 + signal from its handler (runtime/io/interrupts.hpp).
 int run_command(const RunArgs& args);
 
 }  // namespace gt::cli

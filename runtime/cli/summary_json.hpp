@@ -1,0 +1,20 @@
+// The parts of summary.json that describe the inputs (the parameters of a case, the scene's
+// analysis options) and the polar data of a state.
+#pragma once
+#include <string>
+
+#include "runtime/analysis/polar.hpp"
+#include "runtime/io/json.hpp"
+#include "runtime/io/scene.hpp"
+
+namespace gt {
+
+// Every parameter (ModelParams::describe: numbers as numbers, law and f_initial_source as text)
+// and the scene's f_initial spec.
+Json params_json(const ModelParams& p, const Scene& sc);
+// The [analysis] options and the iteration limits.
+Json options_json(const Scene& sc);
+// <f_n>, the contact fraction, the fraction of directions in each mode, and the CSV file (if any).
+Json polar_json(const PolarData& d, const std::string& file);
+
+}  // namespace gt

@@ -1,0 +1,27 @@
+// Result files that are never half-written: each is written to "<name>.tmp" in the same
+// directory, fsynced and renamed into place. While a temporary file exists, a signal handler
+// (runtime/io/interrupts.hpp) removes it. Temporary result files left by a killed run (SIGKILL)
+// are removed when the next run into the directory starts (prepare_output_dir). Two runs into
+// one directory at the same time are not supported.
+#pragma once
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+namespace gt {
+
+// A result file cannot be written (the run stops).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `content` to path.tmp (same directory), fsyncs and renames it to path.
+// (Testing aid: $GT_TEST_WRITE_DELAY_MS pauses that long between writing and renaming.)
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+// Creates the output directory if needed and checks that a file can be created in it (throws
+// OutputError naming the directory and the reason); removes stale *.csv.tmp, *.json.tmp,
+// *.png.tmp files of a killed earlier run.
+void prepare_output_dir(const std::filesystem::path& dir);
+
+}  // namespace gt
