@@ -1,7 +1,8 @@
 // `shearband run`: the pointwise contact law of the polar data (runtime/analysis/polar.hpp)
-// against the model's stress integrals, atomic file writes (runtime/io/atomic_file.hpp), and
-// runs of tiny scenes through the binary
-// (documented files and summary keys, no *.tmp left, bad scenes write nothing).
+// against the model's stress integrals, atomic file writes (runtime/io/atomic_file.hpp), the
+// JSON value of the outputs (runtime/io/json.hpp), runs of tiny scenes through the binary
+// (documented files and summary keys, no *.tmp left, bad scenes write nothing), the plot
+// script's colours and where the program finds it.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -22,6 +23,7 @@
 #include "gt/model.hpp"
 #include "runtime/analysis/polar.hpp"
 #include "runtime/io/atomic_file.hpp"
+#include "runtime/io/json.hpp"
 #include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
@@ -167,6 +169,26 @@ TEST_CASE("polar data: scaled by the fabric-weighted mean normal force of contac
   gt::ModelParams bad;
   bad.law = "unknown-law";
   CHECK_THROWS_AS(gt::contact_force(bad, {0, 0, 0, 0, 0, 0}, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("Json: escaping, non-finite numbers as null, the indented and the one-line layout", "[run][json]") {
+  using gt::Json;
+  // RFC 8259 section 7: quote, backslash and the control characters below 0x20 are escaped.
+  CHECK(gt::json_quote("a\"b\\c\nd\te\x01") == "\"a\\\"b\\\\c\\nd\\te\\u0001\"");
+  Json o = Json::obj();
+  o.add("x", Json::num(0.1)).add("nan", Json::num(NAN)).add("inf", Json::num(INFINITY)).add("n", Json::integer(100000));
+  o.add("v", Json::arr().push(Json::num(1)).push(Json::boolean(true)).push(Json::str("s")));
+  o.add("rows", Json::arr().push(Json::arr().push(Json::num(1))).push(Json::obj()));
+  o.insert(1, "first", Json::null());
+  CHECK(o.compact() ==
+        "{\"x\": 0.1, \"first\": null, \"nan\": null, \"inf\": null, \"n\": 100000, \"v\": [1, true, \"s\"], "
+        "\"rows\": [[1], {}]}");
+  CHECK(o.text() ==
+        "{\n  \"x\": 0.1,\n  \"first\": null,\n  \"nan\": null,\n  \"inf\": null,\n  \"n\": 100000,\n"
+        "  \"v\": [1, true, \"s\"],\n  \"rows\": [\n    [1],\n    {}\n  ]\n}\n");
+  REQUIRE(o.find("v") != nullptr);
+  CHECK(o.find("v")->elements().size() == 3);
+  CHECK(o.find("missing") == nullptr);
 }
 
 TEST_CASE("write_file_atomic writes through a temporary file and leaves none behind", "[run]") {
