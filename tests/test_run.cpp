@@ -1,6 +1,8 @@
-// `shearband run` and runtime/io/output.hpp: the pointwise contact law of the polar data against
-// the model's stress integrals, atomic file writes, and runs of tiny scenes through the binary
-// (documented files and summary keys, no *.tmp left, bad scenes write nothing).
+// `shearband run`: the pointwise contact law of the polar data (runtime/analysis/polar.hpp)
+// against the model's stress integrals, atomic file writes (runtime/io/atomic_file.hpp), the
+// JSON value of the outputs (runtime/io/json.hpp), runs of tiny scenes through the binary
+// (documented files and summary keys, no *.tmp left, bad scenes write nothing), the plot
+// script's colours and where the program finds it.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -11,13 +13,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "gt/model.hpp"
-#include "runtime/io/output.hpp"
+#include "runtime/analysis/polar.hpp"
+#include "runtime/io/atomic_file.hpp"
+#include "runtime/io/json.hpp"
 #include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
@@ -163,6 +169,26 @@ TEST_CASE("polar data: scaled by the fabric-weighted mean normal force of contac
   gt::ModelParams bad;
   bad.law = "unknown-law";
   CHECK_THROWS_AS(gt::contact_force(bad, {0, 0, 0, 0, 0, 0}, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("Json: escaping, non-finite numbers as null, the indented and the one-line layout", "[run][json]") {
+  using gt::Json;
+  // RFC 8259 section 7: quote, backslash and the control characters below 0x20 are escaped.
+  CHECK(gt::json_quote("a\"b\\c\nd\te\x01") == "\"a\\\"b\\\\c\\nd\\te\\u0001\"");
+  Json o = Json::obj();
+  o.add("x", Json::num(0.1)).add("nan", Json::num(NAN)).add("inf", Json::num(INFINITY)).add("n", Json::integer(100000));
+  o.add("v", Json::arr().push(Json::num(1)).push(Json::boolean(true)).push(Json::str("s")));
+  o.add("rows", Json::arr().push(Json::arr().push(Json::num(1))).push(Json::obj()));
+  o.insert(1, "first", Json::null());
+  CHECK(o.compact() ==
+        "{\"x\": 0.1, \"first\": null, \"nan\": null, \"inf\": null, \"n\": 100000, \"v\": [1, true, \"s\"], "
+        "\"rows\": [[1], {}]}");
+  CHECK(o.text() ==
+        "{\n  \"x\": 0.1,\n  \"first\": null,\n  \"nan\": null,\n  \"inf\": null,\n  \"n\": 100000,\n"
+        "  \"v\": [1, true, \"s\"],\n  \"rows\": [\n    [1],\n    {}\n  ]\n}\n");
+  REQUIRE(o.find("v") != nullptr);
+  CHECK(o.find("v")->elements().size() == 3);
+  CHECK(o.find("missing") == nullptr);
 }
 
 TEST_CASE("write_file_atomic writes through a temporary file and leaves none behind", "[run]") {
@@ -317,6 +343,114 @@ TEST_CASE("shearband run makes the PNG plots when matplotlib is there", "[run][c
   }
   CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"ok\"") && Catch::Contains("rotation_profile.png"));
   CHECK_FALSE(any_tmp(out));
+}
+
+TEST_CASE("scripts/plot.py gives each case one colour in every figure", "[run][cli][plots]") {
+  if (!have_matplotlib()) {
+    WARN("no matplotlib for /usr/bin/python3: plot colour test skipped");
+    return;
+  }
+  // A sweep whose first case (nu0 = 0.18, dense) has no band: it is in the bifurcation curves
+  // and the void ratio but not in the band thickness or the rotation profile, so colours taken
+  // from the position in each figure's own list would shift there.
+  TempDir d("colours");
+  gt::Scene s = tiny_scene("colours");
+  s.polar = false;
+  s.output.series = {"bifurcation_curve", "homogeneous_path", "band_evolution", "profile"};
+  s.sweep = gt::Sweep{"nu0", {0.18, 0.25, 0.33}, {}};
+  const fs::path scene = write_scene(d.path, s);
+  const fs::path out = d.path / "o";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE_FALSE(fs::exists(out / "band_evolution_0.18.csv"));
+  REQUIRE(fs::exists(out / "band_evolution_0.25.csv"));
+  // The script as the build placed it beside the executables, run with Axes.plot wrapped so
+  // that each line's figure (the PNG it is saved to), label and colour are printed.
+  const fs::path rec = d.path / "record.py";
+  std::ofstream(rec) << "import runpy, sys\n"
+                        "import matplotlib\n"
+                        "matplotlib.use('Agg')\n"
+                        "import matplotlib.axes, matplotlib.colors, matplotlib.figure\n"
+                        "lines, plot, save = [], matplotlib.axes.Axes.plot, matplotlib.figure.Figure.savefig\n"
+                        "def rec_plot(self, *a, **k):\n"
+                        "    got = plot(self, *a, **k)\n"
+                        "    lines.extend((l.get_label(), matplotlib.colors.to_hex(l.get_color())) for l in got)\n"
+                        "    return got\n"
+                        "def rec_save(self, name, *a, **k):\n"
+                        "    for label, c in lines: print('line\\t%s\\t%s\\t%s' % (name, c, label))\n"
+                        "    del lines[:]\n"
+                        "    return save(self, name, *a, **k)\n"
+                        "matplotlib.axes.Axes.plot, matplotlib.figure.Figure.savefig = rec_plot, rec_save\n"
+                        "sys.argv = sys.argv[1:]\n"
+                        "runpy.run_path(sys.argv[0], run_name='__main__')\n";
+  const fs::path listing_file = d.path / "lines.txt";
+  const std::string cmd = "/usr/bin/python3 " + rec.string() + " " GT_BINARY_DIR "/plot.py " + out.string() + " > " +
+                          listing_file.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::map<std::string, std::set<std::string>> colours, figures;  // per case label
+  std::istringstream in(slurp(listing_file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("line\t", 0) != 0) continue;
+    std::istringstream f(line.substr(5));
+    std::string png, colour, label;
+    std::getline(f, png, '\t');
+    std::getline(f, colour, '\t');
+    std::getline(f, label);
+    if (label.rfind("nu0 = ", 0) != 0) continue;  // minima, unlabelled band-centre lines
+    label = label.substr(0, label.find(" (no onset)"));
+    colours[label].insert(colour);
+    figures[label].insert(fs::path(png).filename().string());
+  }
+  INFO(slurp(listing_file));
+  REQUIRE(colours.size() == 3);
+  for (const auto& [label, c] : colours) {
+    INFO(label);
+    CHECK(c.size() == 1);
+  }
+  CHECK(figures["nu0 = 0.18"] == std::set<std::string>{"bifurcation_curves.png.tmp", "void_ratio.png.tmp"});
+  CHECK(figures["nu0 = 0.25"] == std::set<std::string>{"band_thickness.png.tmp", "bifurcation_curves.png.tmp",
+                                                        "rotation_profile.png.tmp", "void_ratio.png.tmp"});
+  CHECK(*colours["nu0 = 0.18"].begin() != *colours["nu0 = 0.25"].begin());
+  CHECK(*colours["nu0 = 0.25"].begin() != *colours["nu0 = 0.33"].begin());
+  CHECK(*colours["nu0 = 0.18"].begin() != *colours["nu0 = 0.33"].begin());
+}
+
+// The plot script is found relative to the executable, so that a copy of the program outside
+// the build tree (an install: bin/shearband, share/gtshearband/plot.py) needs no source tree.
+// The "python" is /bin/sh and the "plot script" a shell script, so no matplotlib is needed.
+TEST_CASE("shearband finds the plot script in the install layout and says where it looked when missing", "[run][cli]") {
+  TempDir d("install");
+  gt::Scene s = tiny_scene("install");
+  s.output.plots = true;
+  s.band = false;
+  s.polar = false;
+  s.output.series = {"bifurcation_curve"};
+  const fs::path scene = write_scene(d.path, s);
+  fs::create_directories(d.path / "prefix" / "bin");
+  const fs::path exe = d.path / "prefix" / "bin" / "shearband";
+  fs::copy_file(GT_SHEARBAND_EXE, exe);
+  auto run = [&](const std::string& name) {
+    const fs::path err = d.path / (name + ".err");
+    const std::string cmd = "env -u GT_PLOT_SCRIPT GT_PYTHON=/bin/sh " + exe.string() + " run " + scene.string() +
+                            " --out " + (d.path / name).string() + " > /dev/null 2> " + err.string();
+    const int rc = std::system(cmd.c_str());
+    return std::pair{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(err)};
+  };
+  // Not installed: the run says where it looked and exits 4 (the plot script failed).
+  const auto [rc_missing, err_missing] = run("missing");
+  INFO(err_missing);
+  CHECK(rc_missing == 4);
+  CHECK_THAT(err_missing, Catch::Contains("plot script not found: neither '" + (d.path / "prefix/bin/plot.py").string() +
+                                          "' nor '" + (d.path / "prefix/share/gtshearband/plot.py").string() +
+                                          "' exists"));
+  fs::create_directories(d.path / "prefix" / "share" / "gtshearband");
+  std::ofstream(d.path / "prefix" / "share" / "gtshearband" / "plot.py") << "echo 'wrote installed.png'\n";
+  const auto [rc_installed, err_installed] = run("installed");
+  INFO(err_installed);
+  CHECK(rc_installed == 0);
+  CHECK_THAT(slurp(d.path / "installed" / "summary.json"),
+             Catch::Contains("\"status\": \"ok\"") && Catch::Contains("\"installed.png\""));
 }
 
 TEST_CASE("shearband run with a bad scene exits non-zero and writes nothing", "[run][cli]") {
