@@ -6,8 +6,9 @@
 //     -inf, through `shearband eval --set` and through a scene file (with the line);
 //   - the state components of `eval --strain/--curvature`: NaN, +inf, -inf, void ratio;
 //   - every [analysis] option at each bound, choices, wrong types, malformed TOML, unknown keys
-//     at every level (with "did you mean" when the edit distance is small), missing keys and
-//     tables, [output] and [sweep] errors, an empty, missing or directory scene file;
+//     at every level (with "did you mean" when the edit distance is small), a default put out
+//     of range by another key, [output] and [sweep] errors, an empty, missing or directory
+//     scene file (keys and tables left out take their defaults: not an error);
 //   - an unwritable output directory.
 // Values at an inclusive bound are accepted (checked too, so that the bounds are where the
 // messages say).
@@ -292,7 +293,7 @@ TEST_CASE("bad input, scene: values at an inclusive bound are accepted", "[bad_i
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"k_s", "0.0"}, {"k_ns", "0"}, {"mu", "0.0"}, {"g", "0.0"}, {"nu0", "0.10265779084358417"},
            {"nu0", "0.4422470294369918"}, {"chi", "0.9999999999999999"}, {"f_initial", "0.0"}, {"f_c", "0.0"},
-           {"scan_from_deg", "89.9"}, {"scan_step_deg", "0.001"}, {"path_dgamma", "1e-5"},
+           {"scan_from_deg", "89.9"}, {"scan_to_deg", "0.0"}, {"scan_to_deg", "180.0"}, {"scan_step_deg", "0.001"}, {"path_dgamma", "1e-5"},
            {"path_gamma_max", "1.0"}, {"onset_tol", "1e-14"}, {"inclination_tol_deg", "10.0"},
            {"band_gamma_stop", "1.0"}, {"profile_points", "3"}, {"profile_points", "20001"},
            {"profile_extent_diameters", "10000.0"}, {"polar_points", "8"}, {"polar_points", "1000000"}}) {
@@ -312,8 +313,8 @@ TEST_CASE("bad input, scene: NaN, +inf, -inf for every numeric key", "[bad_input
     }
   // [analysis] floats: the range named is the key's own
   const std::vector<std::pair<std::string, std::string>> ranges = {
-      {"scan_from_deg", "in [0, 90)"},
-      {"scan_to_deg", "in (scan_from_deg = 0, 90]"},
+      {"scan_from_deg", "in [0, 180)"},
+      {"scan_to_deg", "in [scan_from_deg = 0, 180]"},
       {"scan_step_deg", "in [0.001, 90]"},
       {"path_dgamma", "in [1e-05, 0.1]"},
       {"path_gamma_max", "in (path_dgamma = 2e-04, 1]"},
@@ -359,10 +360,10 @@ TEST_CASE("bad input, scene: every [analysis] option at each bound and beyond", 
     const char* range;
   };
   const Bound bounds[] = {
-      {"scan_from_deg", "-5e-324", "-5e-324", "in [0, 90)"},
-      {"scan_from_deg", "90.0", "90.0", "in [0, 90)"},
-      {"scan_to_deg", "0.0", "0.0", "in (scan_from_deg = 0, 90]"},
-      {"scan_to_deg", "90.00000000000001", "90.00000000000001", "in (scan_from_deg = 0, 90]"},
+      {"scan_from_deg", "-5e-324", "-5e-324", "in [0, 180)"},
+      {"scan_from_deg", "180.0", "180.0", "in [0, 180)"},
+      {"scan_to_deg", "-5e-324", "-5e-324", "in [scan_from_deg = 0, 180]"},
+      {"scan_to_deg", "180.00000000000003", "180.00000000000003", "in [scan_from_deg = 0, 180]"},
       {"scan_step_deg", "0.00099999", "0.00099999", "in [0.001, 90]"},
       {"scan_step_deg", "90.00000000000001", "90.00000000000001", "in [0.001, 90]"},
       {"path_dgamma", "9.99e-6", "9.99e-06", "in [1e-05, 0.1]"},
@@ -549,18 +550,17 @@ TEST_CASE("bad input, scene: unknown keys at every level, with 'did you mean'", 
              "\"k_t\", \"k_s\", \"k_ns\", \"mu\", \"g\", \"nu0\", \"chi\", \"f_initial\", \"f_c\""});
 }
 
-TEST_CASE("bad input, scene: missing keys and tables, [output] and [sweep] values", "[bad_input][scene][cli]") {
+TEST_CASE("bad input, scene: a default put out of range, [output] and [sweep] values", "[bad_input][scene][cli]") {
   SceneRunner run;
-  const auto [t1, l1] = edit("chi", "# chi removed");
-  run.check({"missing chi", t1, line_of("R") - 1,
-             "[model] is missing the key 'chi' (allowed: in [0, 1)); every key must be stated, see "
-             "scenes/default.toml"});
-  std::string t2 = default_text();
-  const auto a = t2.find("\n[analysis]"), b = t2.find("\n[output]");
-  t2.erase(a, b - a);
-  run.check({"missing [analysis]", t2, 1,
-             "the scene has no [analysis] table (required tables: [model], [analysis], [output]; see "
-             "scenes/default.toml)"});
+  // band_dgamma left out keeps its default 1e-3, which band_gamma_stop = 5e-4 puts out of range:
+  // the message names the default and the line of the key that did it.
+  const auto [t0, l0] = edit("band_dgamma", "# band_dgamma removed");
+  const auto [t1, l1] = edit("band_gamma_stop", "band_gamma_stop = 5e-4", t0);
+  run.check({"default band_dgamma", t1, l1,
+             "[analysis] band_dgamma = 0.001 (its default: the key is left out) is out of range: allowed in [1e-05, "
+             "band_gamma_stop = 5e-04)"});
+  run.check({"a one-key scene", "[analysis]\npath_dgamma = 1e-8\n", 2,
+             "[analysis] path_dgamma = 1e-08 is out of range: allowed in [1e-05, 0.1]"});
   for (const char* name : {"\"../escape\"", "\"\"", "\".\"", "\"a b\""}) {
     const auto [t, l] = edit("name", std::string("name = ") + name);
     run.check({std::string("name = ") + name, t, l,
@@ -592,7 +592,7 @@ TEST_CASE("bad input, scene: missing keys and tables, [output] and [sweep] value
              "[sweep] values[1] = 0.9: " + out_of_range("nu0", "0.9")});
   run.check({"sweep values missing", with_sweep("parameter = \"nu0\"\n"), sweep_line(0),
              "[sweep] is missing the key 'values' (allowed: " + nu0 + "); every key must be stated, see "
-             "scenes/default.toml"});
+             "scenes/default.toml"});  // [sweep] has no defaults: a sweep needs its parameter and values
   run.check({"sweep extra empty", with_sweep("parameter = \"nu0\"\nvalues = [0.2]\nextra = [{}]\n"), sweep_line(3),
              "[sweep] extra[0] = {} is out of range: allowed at least one key = number"});
   run.check({"sweep extra repeat",
@@ -605,12 +605,11 @@ TEST_CASE("bad input, scene: missing keys and tables, [output] and [sweep] value
 TEST_CASE("bad input, scene: an empty, blank, missing or directory scene file", "[bad_input][scene][cli]") {
   SceneRunner run;
   const std::string empty =
-      "the scene is empty: it needs the tables [model], [analysis] and [output] (see scenes/default.toml)";
+      "the scene is empty: it states no key (state at least one; every key left out takes its default, see "
+      "scenes/default.toml)";
   run.check({"empty file", "", 1, empty});
   run.check({"blank file", "  \n\n\t\n", 1, empty});
-  run.check({"comments only", "# nothing\n", 1,
-             "the scene has no [model] table (required tables: [model], [analysis], [output]; see "
-             "scenes/default.toml)"});
+  run.check({"comments only", "# nothing\n", 1, empty});
   const fs::path out = run.dir() / "never";
   const fs::path missing = run.dir() / "missing.toml";
   Run r = shearband("run " + missing.string() + " --out " + out.string());

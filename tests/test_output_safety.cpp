@@ -65,6 +65,7 @@ size_t check_interrupted_dir(const fs::path& out) {
   for (const auto& f : listing(out)) {
     INFO(f);
     if (ends_with(f, ".png")) continue;  // written by a plot script before the interruption
+    if (f == "scene.toml") continue;     // written after the CSV files, complete (write_file_atomic)
     CHECK(ends_with(f, ".csv"));
     CHECK(csv_complete(slurp(out / f)));
     ++n;
@@ -87,7 +88,7 @@ std::vector<std::string> full_listing(const gt::Scene& s) {
   std::vector<std::string> v;
   for (double x : s.sweep->values)
     for (const auto& series : gt::kSeriesNames) v.push_back(series + "_" + gt::format_double(x) + ".csv");
-  v.insert(v.end(), {"summary.json", "sweep_minima.csv", "timing.json"});
+  v.insert(v.end(), {"scene.toml", "summary.json", "sweep_minima.csv", "timing.json"});
   std::sort(v.begin(), v.end());
   return v;
 }
@@ -163,7 +164,7 @@ TEST_CASE("SIGINT while the plot script runs: it is stopped and cleans up, the p
   CHECK(check_interrupted_dir(out) == 1);           // bifurcation_curve.csv
   s.output.plots = false;
   const fs::path scene2 = write_scene(d.path, s);
-  check_rerun(scene2, out, {"bifurcation_curve.csv", "summary.json", "timing.json"});
+  check_rerun(scene2, out, {"bifurcation_curve.csv", "scene.toml", "summary.json", "timing.json"});
 }
 
 TEST_CASE("a killed run's temporary files are removed by the next run into the directory", "[run][cli][signal]") {
@@ -180,7 +181,8 @@ TEST_CASE("a killed run's temporary files are removed by the next run into the d
   CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve.csv.tmp"});
   std::ofstream(out / "notes.txt") << "not ours\n";
   check_rerun(scene, out,
-              {"bifurcation_curve.csv", "homogeneous_path.csv", "notes.txt", "summary.json", "timing.json"});
+              {"bifurcation_curve.csv", "homogeneous_path.csv", "notes.txt", "scene.toml", "summary.json",
+               "timing.json"});
 }
 
 TEST_CASE("a plot script that does not finish is stopped after GT_PLOT_TIMEOUT_S: exit 4", "[run][cli][signal]") {

@@ -85,3 +85,37 @@ TEST_CASE("parse_double: all of the text, an optional leading '+', range errors 
   p.set("mu", "+0.4");
   CHECK(p.mu == 0.4);
 }
+
+TEST_CASE("the parameter table drives set, get, describe and names", "[params]") {
+  // Each parameter set by name reads back by name and through its member, and describe() lists
+  // it in table order; a value that no default has (1.25 or, for f_initial, -1.25) tells them apart.
+  const auto& table = gt::param_info();
+  REQUIRE(table.size() == 11);
+  for (const auto& info : table) {
+    INFO(info.name);
+    gt::ModelParams p;
+    const double v = info.name == "f_initial" ? -1.25 : 1.25;
+    p.set(info.name, gt::format_double(v));
+    CHECK(p.get(info.name) == v);
+    CHECK(info.get(p) == v);
+    gt::ModelParams q;
+    info.set(q, v);
+    CHECK(q.get(info.name) == v);
+    int changed = 0;  // exactly one parameter differs from the defaults
+    for (const auto& other : table) changed += other.get(p) != other.get(gt::ModelParams{});
+    // f_initial of (3.2) follows g, k_n and R: setting one of those changes it too
+    const bool moves_f = info.name == "g" || info.name == "k_n" || info.name == "R";
+    CHECK(changed == (moves_f ? 2 : 1));
+  }
+  std::vector<std::string> names;
+  for (const auto& info : table) names.push_back(info.name);
+  names.push_back("law");
+  CHECK(gt::ModelParams::names() == names);
+  std::vector<std::string> described;
+  for (const auto& [k, v] : gt::ModelParams{}.describe()) described.push_back(k);
+  std::vector<std::string> expect = names;
+  expect.insert(expect.begin() + 10, "f_initial_source");  // after f_initial
+  CHECK(described == expect);
+  CHECK(gt::param_default_text(*gt::find_param_info("R")) == "0.005");
+  CHECK(gt::param_default_text(*gt::find_param_info("f_initial")) == "-g k_n R/(2 pi), (3.2) as printed");
+}

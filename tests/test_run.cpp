@@ -186,7 +186,8 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   REQUIRE(r.status == 0);
   const std::vector<std::string> expected = {"band_evolution.csv", "bifurcation_curve.csv", "homogeneous_path.csv",
                                              "polar_band.csv",     "polar_onset.csv",       "profile.csv",
-                                             "profile_history.csv", "summary.json",   "timing.json"};
+                                             "profile_history.csv", "scene.toml",     "summary.json",
+                                             "timing.json"};
   CHECK(listing(out) == expected);
   CHECK_FALSE(any_tmp(out));
   CHECK(first_line(out / "bifurcation_curve.csv") == "inclination_deg,gamma,crossing");
@@ -235,8 +236,8 @@ TEST_CASE("shearband run of a sweep writes one file per case and the minima", "[
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(listing(out) == std::vector<std::string>{"bifurcation_curve_0.25.csv", "bifurcation_curve_0.33.csv",
-                                                  "bifurcation_curve_k_ns_0.csv", "summary.json",
-                                                  "sweep_minima.csv", "timing.json"});
+                                                  "bifurcation_curve_k_ns_0.csv", "scene.toml",
+                                                  "summary.json", "sweep_minima.csv", "timing.json"});
   const std::string minima = slurp(out / "sweep_minima.csv");
   CHECK_THAT(minima, Catch::StartsWith("nu0,label,inclination_deg,gamma,crossing\n0.25,nu0 = 0.25,"));
   CHECK(std::count(minima.begin(), minima.end(), '\n') == 4);
@@ -266,7 +267,8 @@ TEST_CASE("shearband run without matplotlib warns, writes CSV and JSON, exits 0"
   CHECK(r.status == 0);
   CHECK_THAT(r.err, Catch::Contains("warning") && (Catch::Contains("matplotlib") || Catch::Contains("could not be run")));
   CHECK(listing(out) ==
-        std::vector<std::string>{"bifurcation_curve.csv", "polar_onset.csv", "summary.json", "timing.json"});
+        std::vector<std::string>{"bifurcation_curve.csv", "polar_onset.csv", "scene.toml", "summary.json",
+                                 "timing.json"});
   CHECK_THAT(slurp(out / "summary.json"), Catch::Contains("\"status\": \"skipped\""));
   CHECK_FALSE(any_tmp(out));
 }

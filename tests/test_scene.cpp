@@ -12,6 +12,8 @@
 #include <string>
 
 #include "runtime/io/scene.hpp"
+#include "runtime/io/schema.hpp"
+#include "support/files.hpp"
 #include "support/process.hpp"
 
 namespace fs = std::filesystem;
@@ -338,11 +340,6 @@ TEST_CASE("scene errors name the key, the value, the allowed range and the line"
     CHECK_THAT(error_of(t), Catch::Contains("line " + std::to_string(line)) && Catch::Contains("../escape") &&
                                 Catch::Contains("directory name"));
   }
-  SECTION("missing key") {
-    auto [t, line] = with_line("chi", "# chi removed");
-    CHECK_THAT(error_of(t), Catch::Contains("missing the key 'chi'") && Catch::Contains("in [0, 1)") &&
-                                Catch::Contains("line "));
-  }
   SECTION("TOML syntax error") {
     auto [t, line] = with_line("g", "g = = 0.05");
     CHECK_THAT(error_of(t), Catch::Contains("line " + std::to_string(line)) && Catch::Contains("TOML syntax"));
@@ -385,4 +382,134 @@ TEST_CASE("band_inclination_deg is optional and range checked", "[scene]") {
   const int line = 1 + static_cast<int>(std::count(base.begin(), base.begin() + static_cast<long>(at), '\n'));
   CHECK_THAT(error_of(bad), Catch::Contains("line " + std::to_string(line)) &&
                                 Catch::Contains("band_inclination_deg = 95.0") && Catch::Contains("in (0, 90)"));
+}
+
+// ================================================================== keys left out
+
+TEST_CASE("a key left out takes its default, and to_toml states it", "[scene]") {
+  auto [t, line] = with_line("chi", "# chi removed");
+  std::string text = t;
+  text.replace(text.find("onset_tol = "), std::string("onset_tol = ").size(), "# onset_tol = ");
+  const gt::Scene s = gt::parse_scene(text, "t.toml");
+  CHECK(s.model.chi == gt::ModelParams{}.chi);
+  CHECK(s.analysis.onset_tol == gt::AnalysisOptions{}.onset_tol);
+  const std::string out = gt::to_toml(s);
+  CHECK_THAT(out, Catch::Contains("\nchi = 0.0\n") && Catch::Contains("\nonset_tol = 1e-08\n"));
+  // every key of every table is stated (band_inclination_deg only when set)
+  for (const auto& p : gt::param_info()) CHECK_THAT(out, Catch::Contains("\n" + p.name + " = "));
+  for (const auto* fields : {&gt::scene_analysis_fields(), &gt::scene_output_fields()})
+    for (const auto& f : *fields)
+      if (f.name != "band_inclination_deg") CHECK_THAT(out, Catch::Contains("\n" + f.name + " = "));
+}
+
+TEST_CASE("the defaults are the values scenes/default.toml states", "[scene]") {
+  // A scene that states only the description and the name resolves to the default scene.
+  const gt::Scene d = gt::default_scene();
+  const gt::Scene s =
+      gt::parse_scene("description = \"" + d.description + "\"\n[output]\nname = \"default\"\n", "other.toml");
+  CHECK(gt::to_toml(s) == gt::to_toml(d));
+  // and scenes/default.toml states every key (band_inclination_deg: as the comment it is)
+  const std::string file(gt::default_scene_text());
+  for (const auto& p : gt::param_info()) CHECK_THAT(file, Catch::Contains("\n" + p.name + " = "));
+  for (const auto* fields : {&gt::scene_analysis_fields(), &gt::scene_output_fields()})
+    for (const auto& f : *fields) {
+      INFO(f.name);
+      std::string line = f.optional ? "\n# " : "\n";
+      line += f.name;
+      line += " = ";
+      CHECK_THAT(file, Catch::Contains(line));
+    }
+}
+
+TEST_CASE("defaults of [output]: the name of the scene file, every series the flags allow", "[scene]") {
+  const gt::Scene a = gt::parse_scene("[model]\nnu0 = 0.3\n", "dir/my-run.1.toml");
+  CHECK(a.output.name == "my-run.1");
+  CHECK(a.output.series == gt::kSeriesNames);
+  CHECK(a.output.plots);
+  const gt::Scene b = gt::parse_scene("[analysis]\nband = false\n", "odd name!.toml");
+  CHECK(b.output.name == "odd_name_");
+  CHECK(b.output.series == std::vector<std::string>{"bifurcation_curve", "homogeneous_path", "polar_onset"});
+  const gt::Scene c = gt::parse_scene("[analysis]\nband = false\npolar = false\n", "..");
+  CHECK(c.output.name == "scene");  // nothing directory-safe is left of ".."
+  CHECK(c.output.series == std::vector<std::string>{"bifurcation_curve", "homogeneous_path"});
+}
+
+TEST_CASE("scene round trip through to_toml of a resolved short scene", "[scene]") {
+  const gt::Scene a = gt::parse_scene(
+      "[model]\nf_initial = \"g_kn_R\"\n[analysis]\nband_inclination_deg = 55.5\npolar = false\n"
+      "[sweep]\nparameter = \"mu\"\nvalues = [0.3, 0.6]\n",
+      "short.toml");
+  const std::string t = gt::to_toml(a);
+  INFO(t);
+  gt::Scene b;
+  REQUIRE_NOTHROW(b = gt::parse_scene(t, "scene.toml"));
+  require_same(a, b);
+  CHECK(gt::to_toml(b) == t);
+  CHECK(b.output.name == "short");  // stated in the resolved text, not taken from "scene.toml"
+}
+
+namespace {
+
+// summary.json without its scene_source line (the one line that names the scene file).
+std::string without_source(const std::string& summary) {
+  std::istringstream in(summary);
+  std::string o, l;
+  while (std::getline(in, l))
+    if (l.find("\"scene_source\": ") == std::string::npos) o += l + "\n";
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a one-line scene runs, and its scene.toml re-runs to the same files", "[scene][run][cli]") {
+  gt::test::TempDir d("one_line");
+  // One line: an inline [analysis] table of a coarse scan and a short band (well under a second).
+  const fs::path scene = d.path / "one.toml";
+  std::ofstream(scene) << "analysis = { scan_from_deg = 50.0, scan_to_deg = 70.0, scan_step_deg = 10.0, "
+                          "path_dgamma = 2e-3, onset_tol = 1e-6, inclination_tol_deg = 0.1, band_dgamma = 0.02, "
+                          "band_gamma_stop = 0.3, profile_points = 21, polar_points = 36 }\n";
+  const fs::path a = d.path / "a", b = d.path / "b";
+  const gt::test::Run r1 = gt::test::shearband("run " + scene.string() + " --no-plots --out " + a.string());
+  INFO(r1.err);
+  REQUIRE(r1.status == 0);
+  REQUIRE(fs::exists(a / "scene.toml"));
+  const std::string resolved = slurp(a / "scene.toml");
+  const gt::Scene s = gt::parse_scene(resolved, "scene.toml");
+  CHECK(s.output.name == "one");
+  CHECK(s.analysis.profile_points == 21);
+  CHECK(s.model.chi == 0.0);  // left out: the default, stated in scene.toml
+  CHECK_THAT(resolved, Catch::Contains("\nchi = 0.0\n") && Catch::Contains("\nspin = \"continuum\"\n"));
+  CHECK_THAT(slurp(a / "summary.json"), Catch::Contains("\"scene.toml\""));  // listed with the outputs
+  // scene.toml run again: the same scene.toml, CSV files and summary.json byte for byte (the
+  // summary's scene_source names the other file)
+  const gt::test::Run r2 = gt::test::shearband("run " + (a / "scene.toml").string() + " --no-plots --out " + b.string());
+  INFO(r2.err);
+  REQUIRE(r2.status == 0);
+  const auto files = gt::test::listing(a);
+  REQUIRE(files == gt::test::listing(b));
+  size_t compared = 0;
+  for (const auto& f : files) {
+    INFO(f);
+    if (f == "timing.json") continue;  // wall-clock times
+    if (f == "summary.json") CHECK(without_source(slurp(a / f)) == without_source(slurp(b / f)));
+    else CHECK(slurp(a / f) == slurp(b / f));
+    ++compared;
+  }
+  CHECK(compared == 9);  // 7 CSV series, scene.toml, summary.json
+}
+
+TEST_CASE("shearband run --help lists every scene key with its default, from the tables", "[scene][cli]") {
+  const gt::test::Run h = gt::test::shearband("run --help");
+  REQUIRE(h.status == 0);
+  for (const auto& p : gt::param_info()) CHECK_THAT(h.out, Catch::Contains("    " + p.name + " = "));
+  CHECK_THAT(h.out, Catch::Contains("    law = \"paper\""));
+  for (const auto* fields : {&gt::scene_analysis_fields(), &gt::scene_output_fields()})
+    for (const auto& f : *fields) {
+      INFO(f.name);
+      CHECK_THAT(h.out, Catch::Contains("    " + f.name + " = " + std::string(f.kind == gt::FieldKind::choice ? "\"" : "") +
+                                        (f.default_note.empty() ? gt::default_text(f) : "(" + f.default_note + ")")));
+      CHECK_THAT(h.out, Catch::Contains(f.doc));
+    }
+  const gt::test::Run top = gt::test::shearband("eval --help");
+  for (const auto& p : gt::param_info()) CHECK_THAT(top.out, Catch::Contains("  " + p.name + "=" + gt::param_default_text(p)));
 }

@@ -30,6 +30,7 @@
 //
 // Band evolution (§5): see band_evolution() below for the exact conventions.
 #include "runtime/analysis/solver.hpp"
+#include "runtime/analysis/option_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -51,31 +52,6 @@ constexpr double kDeg = pi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const auto fmt = format_double;
-
-void check_options(const AnalysisOptions& o) {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("analysis option " + what);
-  };
-  need(o.scan_step_deg > 0 && std::isfinite(o.scan_step_deg), "scan_step_deg must be > 0");
-  need(std::isfinite(o.scan_from_deg) && std::isfinite(o.scan_to_deg) && o.scan_from_deg <= o.scan_to_deg,
-       "scan_from_deg <= scan_to_deg required");
-  need(o.path_dgamma > 0 && std::isfinite(o.path_dgamma), "path_dgamma must be > 0");
-  need(o.path_gamma_max > 0 && std::isfinite(o.path_gamma_max), "path_gamma_max must be > 0");
-  need(o.onset_tol >= 1e-14, "onset_tol must be >= 1e-14 (below it the crossing is roundoff)");
-  // bounded work: a run must end
-  need((o.scan_to_deg - o.scan_from_deg) / o.scan_step_deg <= 1e6, "scan: at most 1e6 inclinations");
-  need(o.path_gamma_max / o.path_dgamma <= 1e6, "path_gamma_max / path_dgamma must be <= 1e6");
-  need(std::abs(o.band_gamma_stop) / o.band_dgamma <= 1e6, "band_gamma_stop / band_dgamma must be <= 1e6");
-  need(o.inclination_tol_deg > 0, "inclination_tol_deg must be > 0");
-  need(o.band_dgamma > 0 && std::isfinite(o.band_dgamma), "band_dgamma must be > 0");
-  need(std::isfinite(o.band_gamma_stop), "band_gamma_stop must be finite");
-  need(o.profile_points >= 2, "profile_points must be >= 2");
-  need(o.profile_extent_diameters > 0, "profile_extent_diameters must be > 0");
-  const IterationLimits& l = o.limits;
-  need(l.path_newton >= 1 && l.path_secant >= 1 && l.onset_brent >= 1 && l.onset_bisection >= 1 &&
-           l.onset_band_side >= 1 && l.minimiser >= 1 && l.band_steps >= 0,
-       "limits: every bound must be >= 1 (band_steps >= 0, 0 = automatic)");
-}
 
 // ------------------------------------------------------------------ band-axis scalars
 
@@ -468,7 +444,7 @@ std::pair<double, double> brent_minimise(F&& f, double a, double b, double x, do
 
 BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& opt,
                                    const Progress& progress) {
-  check_options(opt);
+  validate(opt);  // the one check of the options (option_fields.cpp), also the scene's
   OnsetSearch search(model, opt);
 
   // The scan: scan_from, scan_from + step, …, ≤ scan_to (θ and 180° − θ mirror each other, §3).
@@ -600,7 +576,7 @@ BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& op
 
 BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
                              const BifurcationCurve& curve, const Progress& progress) {
-  check_options(opt);
+  validate(opt);  // the one check of the options (option_fields.cpp), also the scene's
   BandEvolution ev;
   const double R = model.params().R;
   const bool at_minimum = !opt.band_inclination_deg ||

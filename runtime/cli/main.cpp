@@ -18,6 +18,7 @@
 #include "runtime/methods/evaluate_method.hpp"
 #include "gt/model.hpp"
 #include "runtime/io/output.hpp"
+#include "runtime/io/schema.hpp"
 
 namespace {
 
@@ -154,12 +155,6 @@ const char* kMethodHelp =
     "Batch (--batch FILE, '-' = stdin): one state per line 'e11 e12 e21 e22 k1 k2' (blanks or commas;\n"
     "  '#' comments); prints one JSON object per line with \"line\", \"state\" and the results, or \"error\".\n";
 
-const char* kParamHelp =
-    "Parameters (--set name=value; code names of MODEL.md section 2, paper defaults):\n"
-    "  R=0.005 [m]  k_n=4e7 k_t=4e7 [N/m]  k_s=700 k_ns=700 [N m/rad]  mu=0.5  g=0.05\n"
-    "  nu0=0.25  chi=0  f_initial (default (3.2) as printed: -g k_n R/(2 pi))\n"
-    "  law=paper|cohesive  f_c=0 [N] (cohesive law: tensile strength of a contact)\n";
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,7 +162,8 @@ int main(int argc, char** argv) {
       "shearband: Gardiner & Tordesillas (2004) micropolar granular model and its shear-band "
       "analysis.\nState q = (e11, e12, e21, e22, k1, k2); tension positive."};
   app.require_subcommand(1);
-  app.footer(std::string(kParamHelp) + gt::cli::scene_format_brief());
+  const std::string param_help = gt::params_help();  // from the parameter table
+  app.footer(param_help + gt::cli::scene_format_brief());
 
   auto* eval = app.add_subcommand("eval", "Evaluate stress, couple stress, tangent and contact regions at one state; prints JSON");
   std::string strain = "0,0,0,0", curvature = "0,0";
@@ -181,7 +177,7 @@ int main(int argc, char** argv) {
   eval->add_option("--batch", batch_file, "states from FILE, one per line ('-' = stdin); JSON lines out");
   eval->add_flag("--no-tangent", no_tangent, "stress and couple stress only (no J)");
   eval->add_option("--output", output_file, "write to FILE (atomically: all or nothing) instead of stdout");
-  eval->footer(std::string(kMethodHelp) + kParamHelp);
+  eval->footer(std::string(kMethodHelp) + param_help);
 
   auto* path = app.add_subcommand("path", "Evaluate the model along the homogeneous biaxial path (sigma11 held); prints a table");
   std::vector<std::string> path_sets;
@@ -190,7 +186,7 @@ int main(int argc, char** argv) {
   path->add_option("--set", path_sets, "name=value, repeatable (see below)");
   path->add_option("--gamma-max", gamma_max, "last shear strain gamma = e11 - e22, in (0, 1]")->capture_default_str();
   path->add_option("--steps", steps, "number of steps")->capture_default_str()->check(CLI::Range(1, 100000));
-  path->footer(kParamHelp);
+  path->footer(param_help);
 
   gt::cli::RunArgs run_args;
   auto* run = gt::cli::add_run_subcommand(app, run_args);

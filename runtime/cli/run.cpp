@@ -9,34 +9,30 @@
 
 #include "runtime/io/output.hpp"
 #include "runtime/io/scene.hpp"
+#include "runtime/io/schema.hpp"
 
 namespace gt::cli {
 
 namespace {
 
+// The scene format: the keys come from the tables of runtime/io/schema.hpp.
+std::string run_footer_head() {
+  return "Scene format (TOML; the documented example is scenes/default.toml, also printed by\n"
+         "--print-default). A scene states what differs from the defaults: every key left out takes\n"
+         "the default shown (every table too; a scene without any key is refused). Each run writes the\n"
+         "scene as run, every key resolved, to scene.toml in its output directory.\n" +
+         scene_keys_help() +
+         "  [sweep]    optional: parameter = a numeric [model] key, values = [...] (one case each),\n"
+         "             extra = [{ key = number, ... }] (optional further cases, e.g. { k_ns = 0.0 })\n";
+}
+
 const char* kRunFooter =
-    "Scene format (TOML; the documented example is scenes/default.toml, also printed by\n"
-    "--print-default). Every key of [model], [analysis] and [output] must be stated:\n"
-    "  description = \"...\"   optional free text\n"
-    "  [model]    R k_n k_t k_s k_ns mu g nu0 chi f_c (numbers, SI), law = \"paper\"|\"cohesive\",\n"
-    "             f_initial = \"printed\" (-g k_n R/(2 pi), (3.2) as printed) | \"g_kn_R\" (-g k_n R)\n"
-    "             | a number [N] <= 0\n"
-    "  [analysis] spin = \"continuum\"|\"cosserat\", thickness = \"pi_over_beta\"|\"two_pi_over_beta\",\n"
-    "             lateral = \"sigma11_constant\"|\"eps11_constant\", step_control = \"fixed\"|\"adaptive\",\n"
-    "             scan_from_deg scan_to_deg scan_step_deg path_dgamma path_gamma_max onset_tol\n"
-    "             inclination_tol_deg band_dgamma band_gamma_stop profile_extent_diameters (numbers),\n"
-    "             profile_points polar_points (integers), band polar (booleans),\n"
-    "             band_inclination_deg (optional; absent: the band forms at the curve minimum)\n"
-    "  [output]   name (directory name), plots (boolean), series = [\"bifurcation_curve\",\n"
-    "             \"homogeneous_path\", \"band_evolution\", \"profile\", \"profile_history\",\n"
-    "             \"polar_onset\", \"polar_band\"]\n"
-    "  [sweep]    optional: parameter = a numeric [model] key, values = [...] (one case each),\n"
-    "             extra = [{ key = number, ... }] (optional further cases, e.g. { k_ns = 0.0 })\n"
     "Errors (one line on stderr, exit status 2) name the line, the key, the value and the allowed\n"
     "range, with \"did you mean 'x'?\" for a misspelt key; nothing is written then.\n"
     "\n"
     "Output directory (each file written to <name>.tmp and renamed; summary.json last, so that\n"
     "summary.json present means the run completed):\n"
+    "  scene.toml                      the scene as run, every key stated (after the CSV files)\n"
     "  bifurcation_curve[_<case>].csv  inclination_deg,gamma,crossing (detM0|detA|Fyy|polynomial|none)\n"
     "  sweep_minima.csv                per case: the minimum of its curve (sweeps only)\n"
     "  homogeneous_path[_<case>].csv   gamma,e11,e22,nu,sigma11,sigma22 up to onset\n"
@@ -119,7 +115,7 @@ CLI::App* add_run_subcommand(CLI::App& app, RunArgs& args) {
   run->add_flag("--check", args.check, "parse and validate the scene, print its cases, write nothing");
   run->add_flag("--print-default", args.print_default,
                 "print the embedded default scene (scenes/default.toml) to stdout and exit");
-  run->footer(kRunFooter);
+  run->footer(run_footer_head() + kRunFooter);
   return run;
 }
 

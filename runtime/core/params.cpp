@@ -107,22 +107,30 @@ ContactParams ModelParams::contact() const {
 }
 
 const std::vector<ParamInfo>& param_info() {
+  using P = ModelParams;
+  // One row per parameter; GT_PARAM_ACCESS: the member's read and write (f_initial below).
+#define GT_PARAM_ACCESS(m) [](const P& p) { return p.m; }, [](P& p, double v) { p.m = v; }
   static const std::vector<ParamInfo> t = {
-      {"R", "the particle radius [m]", "> 0", [](double v) { return v > 0; }},
-      {"k_n", "the normal contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }},
-      {"k_t", "the tangential contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }},
-      {"k_s", "the rolling stiffness of sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; }},
-      {"k_ns", "the rolling stiffness of non-sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; }},
-      {"mu", "the friction coefficient", ">= 0", [](double v) { return v >= 0; }},
-      {"g", "the initial confinement (relative overlap)", ">= 0", [](double v) { return v >= 0; }},
+      {"R", "the particle radius [m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(R)},
+      {"k_n", "the normal contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_n)},
+      {"k_t", "the tangential contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_t)},
+      {"k_s", "the rolling stiffness of sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; },
+       GT_PARAM_ACCESS(k_s)},
+      {"k_ns", "the rolling stiffness of non-sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; },
+       GT_PARAM_ACCESS(k_ns)},
+      {"mu", "the friction coefficient", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(mu)},
+      {"g", "the initial confinement (relative overlap)", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(g)},
       {"nu0", "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))",
        "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
-       [](double v) { return v >= nu_min() && v <= nu_max(); }},
-      {"chi", "the degree of contact anisotropy", "in [0, 1)", [](double v) { return v >= 0 && v < 1; }},
+       [](double v) { return v >= nu_min() && v <= nu_max(); }, GT_PARAM_ACCESS(nu0)},
+      {"chi", "the degree of contact anisotropy", "in [0, 1)", [](double v) { return v >= 0 && v < 1; },
+       GT_PARAM_ACCESS(chi)},
       {"f_initial", "the initial normal contact force (compression negative) [N]", "<= 0",
-       [](double v) { return v <= 0; }},
-      {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }},
+       [](double v) { return v <= 0; }, [](const P& p) { return p.f_initial_resolved(); },
+       [](P& p, double v) { p.f_initial = v; }},
+      {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(f_c)},
   };
+#undef GT_PARAM_ACCESS
   return t;
 }
 
@@ -130,6 +138,11 @@ const ParamInfo* find_param_info(const std::string& name) {
   for (const auto& p : param_info())
     if (p.name == name) return &p;
   return nullptr;
+}
+
+std::string param_default_text(const ParamInfo& p) {
+  if (p.name == "f_initial") return "-g k_n R/(2 pi), (3.2) as printed";
+  return fmt(p.get(ModelParams{}));
 }
 
 void ModelParams::validate() const {
@@ -147,23 +160,17 @@ void ModelParams::validate() const {
 }
 
 double ModelParams::get(const std::string& name) const {
-  if (name == "R") return R;
-  if (name == "k_n") return k_n;
-  if (name == "k_t") return k_t;
-  if (name == "k_s") return k_s;
-  if (name == "k_ns") return k_ns;
-  if (name == "mu") return mu;
-  if (name == "g") return g;
-  if (name == "nu0") return nu0;
-  if (name == "chi") return chi;
-  if (name == "f_initial") return f_initial_resolved();
-  if (name == "f_c") return f_c;
+  if (const ParamInfo* p = find_param_info(name)) return p->get(*this);
   throw std::invalid_argument("parameter '" + name + "' is not numeric" + did_you_mean(name, names()));
 }
 
 const std::vector<std::string>& ModelParams::names() {
-  static const std::vector<std::string> n = {"R",  "k_n", "k_t", "k_s",       "k_ns", "mu",
-                                             "g",  "nu0", "chi", "f_initial", "f_c",  "law"};
+  static const std::vector<std::string> n = [] {
+    std::vector<std::string> v;
+    for (const auto& p : param_info()) v.push_back(p.name);
+    v.push_back("law");
+    return v;
+  }();
   return n;
 }
 
@@ -189,13 +196,14 @@ void ModelParams::set(const std::string& name, const std::string& value) {
     law = value;
     return;
   }
-  double v = 0;
-  if (name != "law" && !find_param_info(name)) {
+  const ParamInfo* p = find_param_info(name);
+  if (!p) {
     std::string all;
     for (const auto& n : names()) all += (all.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")" +
                                 did_you_mean(name, names()));
   }
+  double v = 0;
   switch (parse_double(value, v)) {
     case ParseStatus::ok: break;
     case ParseStatus::out_of_range:
@@ -203,33 +211,18 @@ void ModelParams::set(const std::string& name, const std::string& value) {
     case ParseStatus::not_a_number:
       throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a number");
   }
-  if (name == "R") R = v;
-  else if (name == "k_n") k_n = v;
-  else if (name == "k_t") k_t = v;
-  else if (name == "k_s") k_s = v;
-  else if (name == "k_ns") k_ns = v;
-  else if (name == "mu") mu = v;
-  else if (name == "g") g = v;
-  else if (name == "nu0") nu0 = v;
-  else if (name == "chi") chi = v;
-  else if (name == "f_initial") f_initial = v;
-  else if (name == "f_c") f_c = v;
+  p->set(*this, v);
 }
 
 std::vector<std::pair<std::string, std::string>> ModelParams::describe() const {
-  return {{"R", fmt(R)},
-          {"k_n", fmt(k_n)},
-          {"k_t", fmt(k_t)},
-          {"k_s", fmt(k_s)},
-          {"k_ns", fmt(k_ns)},
-          {"mu", fmt(mu)},
-          {"g", fmt(g)},
-          {"nu0", fmt(nu0)},
-          {"chi", fmt(chi)},
-          {"f_initial", fmt(f_initial_resolved())},
-          {"f_initial_source", f_initial ? "explicit" : "(3.2) as printed: -g*k_n*R/(2*pi)"},
-          {"f_c", fmt(f_c)},
-          {"law", law}};
+  std::vector<std::pair<std::string, std::string>> d;
+  for (const ParamInfo& p : param_info()) {
+    d.emplace_back(p.name, fmt(p.get(*this)));
+    if (p.name == "f_initial")
+      d.emplace_back("f_initial_source", f_initial ? "explicit" : "(3.2) as printed: -g*k_n*R/(2*pi)");
+  }
+  d.emplace_back("law", law);
+  return d;
 }
 
 }  // namespace gt

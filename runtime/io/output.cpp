@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "runtime/analysis/biaxial.hpp"
+#include "runtime/io/schema.hpp"
 
 #ifndef GT_SOURCE_DIR
 #define GT_SOURCE_DIR "."
@@ -242,7 +243,7 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   std::vector<fs::path> stale;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string f = e.path().filename().string();
-    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp"})
+    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp", ".toml.tmp"})
       if (f.size() > x.size() && f.compare(f.size() - x.size(), x.size(), x) == 0) stale.push_back(e.path());
   }
   for (const auto& f : stale) fs::remove(f, ec);
@@ -488,25 +489,14 @@ J params_json(const ModelParams& p, const Scene& sc) {
 J options_json(const Scene& sc) {
   const AnalysisOptions& a = sc.analysis;
   J j = J::obj();
-  j.add("spin", J::str(spin_name(a.spin)))
-      .add("thickness", J::str(thickness_name(a.thickness)))
-      .add("lateral", J::str(lateral_name(a.lateral)))
-      .add("step_control", J::str(step_control_name(a.step_control)))
-      .add("scan_from_deg", J::num(a.scan_from_deg))
-      .add("scan_to_deg", J::num(a.scan_to_deg))
-      .add("scan_step_deg", J::num(a.scan_step_deg))
-      .add("path_dgamma", J::num(a.path_dgamma))
-      .add("path_gamma_max", J::num(a.path_gamma_max))
-      .add("onset_tol", J::num(a.onset_tol))
-      .add("inclination_tol_deg", J::num(a.inclination_tol_deg))
-      .add("band_inclination_deg", a.band_inclination_deg ? J::num(*a.band_inclination_deg) : J::null())
-      .add("band", J::boolean(sc.band))
-      .add("band_dgamma", J::num(a.band_dgamma))
-      .add("band_gamma_stop", J::num(a.band_gamma_stop))
-      .add("profile_points", J::num(a.profile_points))
-      .add("profile_extent_diameters", J::num(a.profile_extent_diameters))
-      .add("polar", J::boolean(sc.polar))
-      .add("polar_points", J::num(sc.polar_points));
+  for (const auto& f : scene_analysis_fields()) {  // runtime/io/schema.hpp: every [analysis] key
+    const FieldValue v = f.get(sc);
+    if (const auto* d = std::get_if<double>(&v)) j.add(f.name, J::num(*d));
+    else if (const auto* i = std::get_if<std::int64_t>(&v)) j.add(f.name, J::num(static_cast<double>(*i)));
+    else if (const auto* b = std::get_if<bool>(&v)) j.add(f.name, J::boolean(*b));
+    else if (const auto* t = std::get_if<std::string>(&v)) j.add(f.name, J::str(*t));
+    else j.add(f.name, J::null());  // an unset optional key
+  }
   const IterationLimits& l = a.limits;
   J lim = J::obj();
   lim.add("path_newton", J::num(l.path_newton))
@@ -726,6 +716,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   // is interrupted: it goes first (this run's summary is written when its CSV files are).
   std::filesystem::remove(out_dir / "summary.json");
   std::filesystem::remove(out_dir / "timing.json");
+  std::filesystem::remove(out_dir / "scene.toml");
   auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out_dir / name, text);
     if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);
@@ -944,6 +935,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     if (settings.progress) settings.progress(static_cast<double>(ci + 1) / static_cast<double>(ncase), tag + "done");
   }
   if (sc.sweep && out.wants("bifurcation_curve")) write("sweep_minima.csv", minima_csv.text());
+  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/io/schema.hpp)
 
   // The primary run: the one at the scene's own [model] value of the swept key, else the first.
   size_t primary = 0;

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "gt/model.hpp"
+#include "runtime/io/schema.hpp"
 // kDefaultScene: scenes/default.toml, embedded at configure time (runtime/default_scene.hpp.in)
 #include "default_scene.hpp"
 
@@ -39,6 +40,12 @@ std::string model_range(const std::string& key) {
 }
 
 bool is_numeric_model_key(const std::string& key) { return find_param_info(key) != nullptr; }
+
+std::vector<std::string> names_of(const std::vector<Field<Scene>>& fields) {
+  std::vector<std::string> v;
+  for (const auto& f : fields) v.push_back(f.name);
+  return v;
+}
 
 std::string list_of(const std::vector<std::string>& v, bool quote) {
   std::string o;
@@ -165,45 +172,11 @@ class Parser {
     if (auto v = n.as_integer()) return static_cast<double>(v->get());
     wrong_type(n, section, key, "a number", range);
   }
-  // A finite number satisfying ok(v).
-  template <class Ok>
-  double number_in(const toml::table& t, const std::string& section, const std::string& key,
-                   const std::string& range, Ok ok) const {
-    const toml::node& n = need(t, section, key, range);
-    const double v = number(n, section, key, range);
-    if (!std::isfinite(v) || !ok(v)) out_of_range(n, section, key, range);
-    return v;
-  }
-  template <class Ok>
-  int64_t integer_in(const toml::table& t, const std::string& section, const std::string& key,
-                     const std::string& range, Ok ok) const {
-    const toml::node& n = need(t, section, key, range);
-    auto v = n.as_integer();
-    if (!v) wrong_type(n, section, key, "an integer", range);
-    if (!ok(v->get())) out_of_range(n, section, key, range);
-    return v->get();
-  }
-  bool boolean(const toml::table& t, const std::string& section, const std::string& key) const {
-    const toml::node& n = need(t, section, key, "true, false");
-    auto v = n.as_boolean();
-    if (!v) wrong_type(n, section, key, "a boolean", "true, false");
-    return v->get();
-  }
   std::string string(const toml::node& n, const std::string& section, const std::string& key,
                      const std::string& range) const {
     auto v = n.as_string();
     if (!v) wrong_type(n, section, key, "a string", range);
     return v->get();
-  }
-  // One of a fixed set of strings; returns its index.
-  size_t choice(const toml::table& t, const std::string& section, const std::string& key,
-                const std::vector<std::string>& allowed) const {
-    const std::string range = list_of(allowed, true);
-    const toml::node& n = need(t, section, key, range);
-    const std::string s = string(n, section, key, range);
-    const auto it = std::find(allowed.begin(), allowed.end(), s);
-    if (it == allowed.end()) out_of_range(n, section, key, "one of " + range + did_you_mean(s, allowed, '"'));
-    return static_cast<size_t>(it - allowed.begin());
   }
 
   const std::string& src() const { return src_; }
@@ -222,6 +195,108 @@ void validate_model_value(const Parser& P, const toml::node& n, const std::strin
   } catch (const std::invalid_argument& e) {
     P.fail(Parser::line_of(n), e.what());
   }
+}
+
+// A node read as a value of kind k; std::monostate when the node is of another type.
+FieldValue read_node(const toml::node& n, FieldKind k) {
+  switch (k) {
+    case FieldKind::number:
+      if (auto v = n.as_floating_point()) return v->get();
+      if (auto v = n.as_integer()) return static_cast<double>(v->get());
+      break;
+    case FieldKind::integer:
+      if (auto v = n.as_integer()) return v->get();
+      break;
+    case FieldKind::boolean:
+      if (auto v = n.as_boolean()) return v->get();
+      break;
+    case FieldKind::choice:
+    case FieldKind::text:
+      if (auto v = n.as_string()) return v->get();
+      break;
+    case FieldKind::text_list: break;  // read by its own code ([output] series)
+  }
+  return {};
+}
+
+const char* expected_text(FieldKind k) {
+  switch (k) {
+    case FieldKind::number: return "a number";
+    case FieldKind::integer: return "an integer";
+    case FieldKind::boolean: return "a boolean";
+    case FieldKind::text_list: return "an array of strings";
+    default: return "a string";
+  }
+}
+
+// A field value as TOML text (to_toml, and the messages about a default).
+std::string toml_value(const FieldValue& v) {
+  struct {
+    std::string operator()(std::monostate) const { return ""; }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const { return toml_double(d); }
+    std::string operator()(const std::string& s) const { return toml_quote(s); }
+    std::string operator()(const std::vector<std::string>& l) const {
+      std::string o = "[";
+      for (size_t i = 0; i < l.size(); ++i) o += (i ? ", " : "") + toml_quote(l[i]);
+      return o + "]";
+    }
+  } visit;
+  return std::visit(visit, v);
+}
+
+// The "allowed ..." clause of an out-of-range message: a choice says "one of" and suggests.
+std::string allowed_clause(const Field<Scene>& f, const std::string& range, const FieldValue& v) {
+  if (f.kind != FieldKind::choice) return range;
+  const auto* s = std::get_if<std::string>(&v);
+  return "one of " + range + (s ? did_you_mean(*s, f.choices, '"') : "");
+}
+
+// The stated keys of table t (nullptr: absent) into sc, per the field table; keys left out keep
+// sc's defaults. The first fault in key order is reported: a wrong type, or a value outside a
+// range of its own; ranges that name another key are checked once every key is read
+// (check_fields), so that they state that key's value as the scene gives it.
+void read_fields(const Parser& P, const toml::table* t, const std::string& S, const std::vector<Field<Scene>>& fields,
+                 Scene& sc) {
+  if (!t) return;
+  struct Fault {
+    const Field<Scene>* f;
+    const toml::node* n;
+    FieldValue v;  // monostate: the wrong type
+  };
+  std::optional<Fault> fault;
+  for (const auto& f : fields) {
+    const toml::node* n = t->get(f.name);
+    if (!n || f.kind == FieldKind::text_list) continue;
+    FieldValue v = read_node(*n, f.kind);
+    const bool wrong_type = std::holds_alternative<std::monostate>(v);
+    if (wrong_type || (f.depends_on.empty() && !field_allows(f, sc, v))) {
+      if (!fault) fault = Fault{&f, n, std::move(v)};
+      continue;
+    }
+    f.set(sc, v);
+  }
+  if (!fault) return;
+  const Field<Scene>& f = *fault->f;
+  const std::string r = f.range(sc);
+  if (std::holds_alternative<std::monostate>(fault->v)) P.wrong_type(*fault->n, S, f.name, expected_text(f.kind), r);
+  P.out_of_range(*fault->n, S, f.name, allowed_clause(f, r, fault->v));
+}
+
+// Every field of sc, stated or default, within its range given the others (first_violation).
+// A default can be put out of range only by the key its range names: that key's line is named.
+void check_fields(const Parser& P, const toml::table* t, const std::string& S, const std::vector<Field<Scene>>& fields,
+                  const Scene& sc) {
+  const auto v = first_violation(fields, sc);
+  if (!v) return;
+  const Field<Scene>& f = *v->field;
+  const toml::node* n = t ? t->get(f.name) : nullptr;
+  if (n) P.out_of_range(*n, S, f.name, allowed_clause(f, v->range, v->value));
+  const toml::node* d = t && !f.depends_on.empty() ? t->get(f.depends_on) : nullptr;
+  const uint32_t line = d ? Parser::line_of(*d) : t ? Parser::line_of(*t) : 1;
+  P.fail(line, S + " " + f.name + " = " + toml_value(v->value) + " (its default: the key is left out) is out of " +
+                   "range: allowed " + allowed_clause(f, v->range, v->value));
 }
 
 std::string sanitize(const std::string& s) {
@@ -304,46 +379,47 @@ std::vector<SceneCase> scene_cases(const Scene& sc) {
 
 Scene parse_scene(std::string_view text, const std::string& source) {
   const Parser P(source);
-  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    P.fail(1, "the scene is empty: it needs the tables [model], [analysis] and [output] (see scenes/default.toml)");
+  const std::string empty =
+      "the scene is empty: it states no key (state at least one; every key left out takes its default, see "
+      "scenes/default.toml)";
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) P.fail(1, empty);
   toml::table root;
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     P.fail(e.source().begin.line, std::string("TOML syntax error: ") + std::string(e.description()));
   }
+  if (root.empty()) P.fail(1, empty);
   Scene sc;
   sc.source = source;
 
   P.check_keys(root, "the top level", {"description", "model", "analysis", "output", "sweep"});
   if (const toml::node* d = root.get("description")) sc.description = P.string(*d, "the top level", "description", "any text");
-  auto table = [&](const std::string& key, bool required) -> const toml::table* {
+  // A table, or nullptr when the scene leaves it out (its keys then take their defaults).
+  auto table = [&](const std::string& key) -> const toml::table* {
     const toml::node* n = root.get(key);
-    if (!n) {
-      if (required)
-        P.fail(1, "the scene has no [" + key + "] table (required tables: [model], [analysis], [output]; "
-                  "see scenes/default.toml)");
-      return nullptr;
-    }
+    if (!n) return nullptr;
     if (!n->is_table()) P.wrong_type(*n, "the top level", key, "a table", "[" + key + "]");
     return n->as_table();
   };
+  static const toml::table kNone;
 
   // ------------------------------------------------------------ [model]
   {
-    const toml::table& t = *table("model", true);
+    const toml::table* tp = table("model");
+    const toml::table& t = tp ? *tp : kNone;
     const std::string S = "[model]";
     P.check_keys(t, S, ModelParams::names());
     for (const auto& key : numeric_model_keys()) {
-      const std::string r = model_range(key);
-      const toml::node& n = P.need(t, S, key, r);
-      const double v = P.number(n, S, key, r);
-      validate_model_value(P, n, key, v);
+      const toml::node* n = t.get(key);
+      if (!n) continue;  // the default of ModelParams
+      const double v = P.number(*n, S, key, model_range(key));
+      validate_model_value(P, *n, key, v);
       sc.model.set(key, format_double(v));
     }
-    {
+    if (const toml::node* np = t.get("f_initial")) {
+      const toml::node& n = *np;
       const std::string r = model_range("f_initial");
-      const toml::node& n = P.need(t, S, "f_initial", r);
       if (auto s = n.as_string()) {
         if (s->get() == "printed") sc.f_initial.kind = FInitialSpec::Kind::printed;
         else if (s->get() == "g_kn_R") sc.f_initial.kind = FInitialSpec::Kind::g_kn_R;
@@ -356,14 +432,12 @@ Scene parse_scene(std::string_view text, const std::string& source) {
         P.wrong_type(n, S, "f_initial", "a string or a number", r);
       }
     }
-    {
-      const std::string r = model_range("law");
-      const toml::node& n = P.need(t, S, "law", r);
-      sc.model.law = P.string(n, S, "law", r);
+    if (const toml::node* n = t.get("law")) {
+      sc.model.law = P.string(*n, S, "law", model_range("law"));
       try {
         (void)find_law(sc.model.law);
       } catch (const std::invalid_argument& e) {
-        P.fail(Parser::line_of(n), e.what());
+        P.fail(Parser::line_of(*n), e.what());
       }
     }
     sc.model.f_initial = sc.f_initial.resolve(sc.model);
@@ -371,7 +445,7 @@ Scene parse_scene(std::string_view text, const std::string& source) {
       sc.model.validate();
     } catch (const std::invalid_argument& e) {
       // A check across parameters: name the line of the parameter the message names.
-      uint32_t line = Parser::line_of(t);
+      uint32_t line = tp ? Parser::line_of(t) : 1;
       const std::string msg = e.what();
       for (const auto& key : ModelParams::names())
         if (msg.rfind("parameter " + key + " ", 0) == 0 && t.get(key)) line = Parser::line_of(*t.get(key));
@@ -381,72 +455,25 @@ Scene parse_scene(std::string_view text, const std::string& source) {
 
   // ------------------------------------------------------------ [analysis]
   {
-    const toml::table& t = *table("analysis", true);
+    const toml::table* t = table("analysis");
     const std::string S = "[analysis]";
-    P.check_keys(t, S,
-                 {"spin", "thickness", "lateral", "step_control", "scan_from_deg", "scan_to_deg", "scan_step_deg",
-                  "path_dgamma", "path_gamma_max", "onset_tol", "inclination_tol_deg", "band_inclination_deg",
-                  "band", "band_dgamma", "band_gamma_stop", "profile_points", "profile_extent_diameters", "polar",
-                  "polar_points"});
-    AnalysisOptions& a = sc.analysis;
-    a.spin = P.choice(t, S, "spin", {"continuum", "cosserat"}) == 0 ? Spin::continuum : Spin::cosserat;
-    a.thickness = P.choice(t, S, "thickness", {"pi_over_beta", "two_pi_over_beta"}) == 0 ? Thickness::pi_over_beta
-                                                                                          : Thickness::two_pi_over_beta;
-    a.lateral = P.choice(t, S, "lateral", {"sigma11_constant", "eps11_constant"}) == 0 ? Lateral::sigma11_constant
-                                                                                       : Lateral::eps11_constant;
-    a.step_control = P.choice(t, S, "step_control", {"fixed", "adaptive"}) == 0 ? StepControl::fixed
-                                                                                : StepControl::adaptive;
-    a.scan_from_deg = P.number_in(t, S, "scan_from_deg", "in [0, 90)", [](double v) { return v >= 0 && v < 90; });
-    const double from = a.scan_from_deg;
-    a.scan_to_deg = P.number_in(t, S, "scan_to_deg", "in (scan_from_deg = " + format_double(from) + ", 90]",
-                                [&](double v) { return v > from && v <= 90; });
-    // Lower bounds keep a run finite: at most 9e4 inclinations, 1e5 path states, 1e5 band steps.
-    a.scan_step_deg = P.number_in(t, S, "scan_step_deg", "in [0.001, 90]", [](double v) { return v >= 0.001 && v <= 90; });
-    a.path_dgamma = P.number_in(t, S, "path_dgamma", "in [1e-05, 0.1]", [](double v) { return v >= 1e-5 && v <= 0.1; });
-    const double dg = a.path_dgamma;
-    a.path_gamma_max = P.number_in(t, S, "path_gamma_max", "in (path_dgamma = " + format_double(dg) + ", 1]",
-                                   [&](double v) { return v > dg && v <= 1; });
-    a.onset_tol = P.number_in(t, S, "onset_tol", "in [1e-14, path_dgamma = " + format_double(dg) + ")",
-                              [&](double v) { return v >= 1e-14 && v < dg; });
-    a.inclination_tol_deg =
-        P.number_in(t, S, "inclination_tol_deg", "in (0, 10]", [](double v) { return v > 0 && v <= 10; });
-    if (t.get("band_inclination_deg"))
-      a.band_inclination_deg = P.number_in(t, S, "band_inclination_deg", "in (0, 90) (or leave the key out)",
-                                           [](double v) { return v > 0 && v < 90; });
-    else
-      a.band_inclination_deg.reset();
-    sc.band = P.boolean(t, S, "band");
-    a.band_gamma_stop =
-        P.number_in(t, S, "band_gamma_stop", "in (0, 1]", [](double v) { return v > 0 && v <= 1; });
-    const double stop = a.band_gamma_stop;
-    a.band_dgamma = P.number_in(t, S, "band_dgamma", "in [1e-05, band_gamma_stop = " + format_double(stop) + ")",
-                                [&](double v) { return v >= 1e-5 && v < stop; });
-    a.profile_points = static_cast<int>(
-        P.integer_in(t, S, "profile_points", "an integer in [3, 20001]", [](int64_t v) { return v >= 3 && v <= 20001; }));
-    a.profile_extent_diameters = P.number_in(t, S, "profile_extent_diameters", "in (0, 10000]",
-                                             [](double v) { return v > 0 && v <= 10000; });
-    sc.polar = P.boolean(t, S, "polar");
-    sc.polar_points = static_cast<int>(P.integer_in(t, S, "polar_points", "an integer in [8, 1000000]",
-                                                    [](int64_t v) { return v >= 8 && v <= 1000000; }));
+    const auto& fields = scene_analysis_fields();
+    if (t) P.check_keys(*t, S, names_of(fields));
+    read_fields(P, t, S, fields, sc);
+    check_fields(P, t, S, fields, sc);
   }
 
   // ------------------------------------------------------------ [output]
   {
-    const toml::table& t = *table("output", true);
+    const toml::table* t = table("output");
     const std::string S = "[output]";
-    P.check_keys(t, S, {"name", "plots", "series"});
-    {
-      const std::string r = "a non-empty directory name of letters, digits, '.', '_', '-' (not \".\" or \"..\")";
-      const toml::node& n = P.need(t, S, "name", r);
-      sc.output.name = P.string(n, S, "name", r);
-      const std::string& s = sc.output.name;
-      const bool ok = !s.empty() && s.size() <= 200 && s != "." && s != ".." && sanitize(s) == s;
-      if (!ok) P.out_of_range(n, S, "name", r);
-    }
-    sc.output.plots = P.boolean(t, S, "plots");
-    {
+    const auto& fields = scene_output_fields();
+    if (t) P.check_keys(*t, S, names_of(fields));
+    sc.output.name = default_output_name(source);
+    read_fields(P, t, S, fields, sc);
+    if (const toml::node* np = t ? t->get("series") : nullptr) {
+      const toml::node& n = *np;
       const std::string r = "an array of distinct strings from " + list_of(kSeriesNames, true);
-      const toml::node& n = P.need(t, S, "series", r);
       const toml::array* arr = n.as_array();
       if (!arr) P.wrong_type(n, S, "series", "an array of strings", r);
       std::set<std::string> seen;
@@ -457,21 +484,21 @@ Scene parse_scene(std::string_view text, const std::string& source) {
         if (std::find(kSeriesNames.begin(), kSeriesNames.end(), s) == kSeriesNames.end())
           P.out_of_range(e, S, key, "one of " + list_of(kSeriesNames, true) + did_you_mean(s, kSeriesNames, '"'));
         if (!seen.insert(s).second) P.out_of_range(e, S, key, "each series once (\"" + s + "\" repeats)");
-        const bool needs_band =
-            s == "band_evolution" || s == "profile" || s == "profile_history" || s == "polar_band";
-        const bool needs_polar = s == "polar_onset" || s == "polar_band";
-        if (needs_band && !sc.band)
+        if (series_needs_band(s) && !sc.band)
           P.out_of_range(e, S, key, "only with [analysis] band = true (it is false)");
-        if (needs_polar && !sc.polar)
+        if (series_needs_polar(s) && !sc.polar)
           P.out_of_range(e, S, key, "only with [analysis] polar = true (it is false)");
       }
       for (const auto& s : kSeriesNames)
         if (seen.count(s)) sc.output.series.push_back(s);
+    } else {
+      sc.output.series = default_series(sc.band, sc.polar);
     }
+    check_fields(P, t, S, fields, sc);
   }
 
   // ------------------------------------------------------------ [sweep]
-  if (const toml::table* tp = table("sweep", false)) {
+  if (const toml::table* tp = table("sweep")) {
     const toml::table& t = *tp;
     const std::string S = "[sweep]";
     P.check_keys(t, S, {"parameter", "values", "extra"});
@@ -573,31 +600,17 @@ std::string to_toml(const Scene& sc) {
     << (sc.f_initial.kind == FInitialSpec::Kind::value ? toml_double(sc.f_initial.value) : toml_quote(sc.f_initial.text()))
     << "\n";
   o << "law = " << toml_quote(sc.model.law) << "\n";
-  const AnalysisOptions& a = sc.analysis;
-  o << "\n[analysis]\n"
-    << "spin = " << toml_quote(spin_name(a.spin)) << "\n"
-    << "thickness = " << toml_quote(thickness_name(a.thickness)) << "\n"
-    << "lateral = " << toml_quote(lateral_name(a.lateral)) << "\n"
-    << "step_control = " << toml_quote(step_control_name(a.step_control)) << "\n"
-    << "scan_from_deg = " << toml_double(a.scan_from_deg) << "\n"
-    << "scan_to_deg = " << toml_double(a.scan_to_deg) << "\n"
-    << "scan_step_deg = " << toml_double(a.scan_step_deg) << "\n"
-    << "path_dgamma = " << toml_double(a.path_dgamma) << "\n"
-    << "path_gamma_max = " << toml_double(a.path_gamma_max) << "\n"
-    << "onset_tol = " << toml_double(a.onset_tol) << "\n"
-    << "inclination_tol_deg = " << toml_double(a.inclination_tol_deg) << "\n";
-  if (a.band_inclination_deg) o << "band_inclination_deg = " << toml_double(*a.band_inclination_deg) << "\n";
-  o << "band = " << (sc.band ? "true" : "false") << "\n"
-    << "band_dgamma = " << toml_double(a.band_dgamma) << "\n"
-    << "band_gamma_stop = " << toml_double(a.band_gamma_stop) << "\n"
-    << "profile_points = " << a.profile_points << "\n"
-    << "profile_extent_diameters = " << toml_double(a.profile_extent_diameters) << "\n"
-    << "polar = " << (sc.polar ? "true" : "false") << "\n"
-    << "polar_points = " << sc.polar_points << "\n";
-  o << "\n[output]\nname = " << toml_quote(sc.output.name) << "\nplots = " << (sc.output.plots ? "true" : "false")
-    << "\nseries = [";
-  for (size_t i = 0; i < sc.output.series.size(); ++i) o << (i ? ", " : "") << toml_quote(sc.output.series[i]);
-  o << "]\n";
+  // Every key, defaults included (an unset optional key is left out), so that the text is the
+  // complete record of the run.
+  auto fields = [&](const char* table, const std::vector<Field<Scene>>& fs) {
+    o << "\n[" << table << "]\n";
+    for (const auto& f : fs) {
+      const FieldValue v = f.get(sc);
+      if (!std::holds_alternative<std::monostate>(v)) o << f.name << " = " << toml_value(v) << "\n";
+    }
+  };
+  fields("analysis", scene_analysis_fields());
+  fields("output", scene_output_fields());
   if (sc.sweep) {
     o << "\n[sweep]\nparameter = " << toml_quote(sc.sweep->parameter) << "\nvalues = [";
     for (size_t i = 0; i < sc.sweep->values.size(); ++i) o << (i ? ", " : "") << toml_double(sc.sweep->values[i]);

@@ -2,20 +2,19 @@
 // the options of SHEARBAND.md §6, what to compute and what to write). scenes/default.toml is the
 // documented example and is embedded in the binary (default_scene_text()).
 //
-// Format (every key of [model], [analysis] and [output] must be present, so that a scene file is
-// a complete record of a run; band_inclination_deg is the one optional analysis key):
+// Format: every key may be left out and then takes its default (ModelParams, AnalysisOptions and
+// the tables of runtime/io/schema.hpp, which also give each key's type and range; `shearband run
+// --help` lists them). A scene without any key is refused. to_toml writes every key resolved,
+// and a run writes that beside its outputs (scene.toml), so the record stays complete while a
+// scene states only what differs.
 //   description = "..."                       optional, free text
-//   [model]     R k_n k_t k_s k_ns mu g nu0 chi f_c (numbers), law (string),
+//   [model]     R k_n k_t k_s k_ns mu g nu0 chi f_c (numbers; param_info), law (string),
 //               f_initial = "printed" (−g k_n R/(2π), (3.2) as printed) | "g_kn_R" (−g k_n R,
 //               MODEL.md §7.1) | a number [N] (≤ 0)
-//   [analysis]  spin = "continuum"|"cosserat", thickness = "pi_over_beta"|"two_pi_over_beta",
-//               lateral = "sigma11_constant"|"eps11_constant", step_control = "fixed"|"adaptive",
-//               scan_from_deg scan_to_deg scan_step_deg path_dgamma path_gamma_max onset_tol
-//               inclination_tol_deg [band_inclination_deg] band_dgamma band_gamma_stop
-//               profile_extent_diameters (numbers), profile_points polar_points (integers),
-//               band polar (booleans: run the band evolution / compute the polar data)
-//   [output]    name (directory-safe string), plots (boolean), series (array of strings, see
-//               kSeriesNames)
+//   [analysis]  scene_analysis_fields(): the options of AnalysisOptions (analysis_fields(), the
+//               one validation the library applies too) and band, polar, polar_points
+//   [output]    scene_output_fields(): name (default: the scene file's name), plots, series
+//               (default: every series that band and polar allow)
 //   [sweep]     optional: parameter (a numeric [model] key), values (non-empty array of numbers),
 //               extra (optional array of inline tables {key = number, ...}: further cases that
 //               set other [model] keys on top of the base, e.g. the k_ns = 0 limit of Fig. 5)

@@ -42,17 +42,25 @@ inline double void_ratio(double nu0, double eps11, double eps22) { return nu0 + 
 double coordination_number(double nu);
 double coordination_number_dnu(double nu);
 
-// One numeric parameter: its code name, its meaning, its allowed range as messages state it and
-// the check. validate() and the scene parser both read this table (MODEL.md §2–§3, plus f_c).
+struct ModelParams;
+
+// One numeric parameter: its code name, its meaning, its allowed range as messages state it, the
+// check, and how to read and write it. The one parameter table: validate(), set(), get(),
+// describe(), names(), the scene parser and the --help texts all read it (MODEL.md §2–§3, f_c).
 struct ParamInfo {
   std::string name;   // code name (MODEL.md §2)
   std::string what;   // meaning [unit]
   std::string range;  // e.g. "> 0", "in [0, 1)"; every value must also be finite
   bool (*ok)(double);
+  double (*get)(const ModelParams&);   // f_initial: as resolved
+  void (*set)(ModelParams&, double);   // f_initial: the explicit value
 };
 // R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c (MODEL.md §2 order, then f_c).
 const std::vector<ParamInfo>& param_info();
 const ParamInfo* find_param_info(const std::string& name);  // nullptr for law or an unknown name
+// The default of a parameter as --help and scenes state it: the number, or for f_initial the
+// rule of (3.2) as printed.
+std::string param_default_text(const ParamInfo& p);
 
 struct ModelParams {
   double R = 0.005;
