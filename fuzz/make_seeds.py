@@ -95,7 +95,11 @@ def scenes():
     yield "broken_type", base.replace("k_n = 4.0e7", 'k_n = "4.0e7"', 1)
     yield "broken_range", base.replace("mu = 0.5", "mu = -0.5", 1)
     yield "broken_unknown_key", base.replace("[output]", "[output]\ncolour = true", 1)
-    yield "broken_missing_table", base.split("[analysis]")[0]
+    yield "broken_missing_table", base.split("[analysis]")[0]  # a valid scene since keys may be left out
+    # short scenes: every other key takes its default (one inline-table line; a default put out of
+    # range by the key its range names)
+    yield "short_one_line", 'analysis = { scan_from_deg = 50.0, scan_to_deg = 70.0, band = false }\n'
+    yield "short_default_out_of_range", "[analysis]\nband_gamma_stop = 5e-4\n"
     yield "sweep_extra", base + '\n[sweep]\nparameter = "nu0"\nvalues = [0.2, 0.3]\nextra = [{ k_ns = 0.0 }]\n'
 
 
