@@ -37,7 +37,7 @@
 #include <string>
 #include <utility>
 
-#include "runtime/analysis/check_options.hpp"
+#include "runtime/analysis/option_fields.hpp"
 #include "runtime/analysis/onset.hpp"
 #include "runtime/analysis/solver.hpp"
 
@@ -55,7 +55,7 @@ const auto fmt = format_double;
 
 BandEvolution band_evolution(const Model& model, const AnalysisOptions& opt,
                              const BifurcationCurve& curve, const Progress& progress) {
-  detail::check_options(opt);
+  validate(opt);  // the one check of the options (option_fields.cpp), also the scene's
   BandEvolution ev;
   const double R = model.params().R;
   const bool at_minimum = !opt.band_inclination_deg ||

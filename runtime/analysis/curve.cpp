@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "runtime/analysis/brent_minimise.hpp"
-#include "runtime/analysis/check_options.hpp"
+#include "runtime/analysis/option_fields.hpp"
 #include "runtime/analysis/onset.hpp"
 #include "runtime/analysis/solver.hpp"
 
@@ -38,7 +38,7 @@ const auto fmt = format_double;
 
 BifurcationCurve bifurcation_curve(const Model& model, const AnalysisOptions& opt,
                                    const Progress& progress) {
-  detail::check_options(opt);
+  validate(opt);  // the one check of the options (option_fields.cpp), also the scene's
   OnsetSearch search(model, opt);
 
   // The scan: scan_from, scan_from + step, …, ≤ scan_to (θ and 180° − θ mirror each other, §3).

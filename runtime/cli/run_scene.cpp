@@ -1,4 +1,5 @@
 #include "runtime/cli/run_scene.hpp"
+#include "runtime/io/schema.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +46,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   // is interrupted: it goes first (this run's summary is written when its CSV files are).
   std::filesystem::remove(out_dir / "summary.json");
   std::filesystem::remove(out_dir / "timing.json");
+  std::filesystem::remove(out_dir / "scene.toml");
   auto write = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out_dir / name, text);
     if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);
@@ -248,6 +250,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     if (settings.progress) settings.progress(static_cast<double>(ci + 1) / static_cast<double>(ncase), tag + "done");
   }
   if (sc.sweep && out.wants("bifurcation_curve")) write("sweep_minima.csv", minima_csv.text());
+  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/io/schema.hpp)
 
   // The primary run: the one at the scene's own [model] value of the swept key, else the first.
   size_t primary = 0;

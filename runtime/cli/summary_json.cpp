@@ -1,6 +1,9 @@
 #include "runtime/cli/summary_json.hpp"
+#include "runtime/io/schema.hpp"
 
 #include <charconv>
+#include <cstdint>
+#include <variant>
 #include <system_error>
 
 namespace gt {
@@ -20,25 +23,14 @@ Json params_json(const ModelParams& p, const Scene& sc) {
 Json options_json(const Scene& sc) {
   const AnalysisOptions& a = sc.analysis;
   Json j = Json::obj();
-  j.add("spin", Json::str(spin_name(a.spin)))
-      .add("thickness", Json::str(thickness_name(a.thickness)))
-      .add("lateral", Json::str(lateral_name(a.lateral)))
-      .add("step_control", Json::str(step_control_name(a.step_control)))
-      .add("scan_from_deg", Json::num(a.scan_from_deg))
-      .add("scan_to_deg", Json::num(a.scan_to_deg))
-      .add("scan_step_deg", Json::num(a.scan_step_deg))
-      .add("path_dgamma", Json::num(a.path_dgamma))
-      .add("path_gamma_max", Json::num(a.path_gamma_max))
-      .add("onset_tol", Json::num(a.onset_tol))
-      .add("inclination_tol_deg", Json::num(a.inclination_tol_deg))
-      .add("band_inclination_deg", a.band_inclination_deg ? Json::num(*a.band_inclination_deg) : Json::null())
-      .add("band", Json::boolean(sc.band))
-      .add("band_dgamma", Json::num(a.band_dgamma))
-      .add("band_gamma_stop", Json::num(a.band_gamma_stop))
-      .add("profile_points", Json::num(a.profile_points))
-      .add("profile_extent_diameters", Json::num(a.profile_extent_diameters))
-      .add("polar", Json::boolean(sc.polar))
-      .add("polar_points", Json::num(sc.polar_points));
+  for (const auto& f : scene_analysis_fields()) {  // runtime/io/schema.hpp: every [analysis] key
+    const FieldValue v = f.get(sc);
+    if (const auto* d = std::get_if<double>(&v)) j.add(f.name, Json::num(*d));
+    else if (const auto* i = std::get_if<std::int64_t>(&v)) j.add(f.name, Json::num(static_cast<double>(*i)));
+    else if (const auto* b = std::get_if<bool>(&v)) j.add(f.name, Json::boolean(*b));
+    else if (const auto* t = std::get_if<std::string>(&v)) j.add(f.name, Json::str(*t));
+    else j.add(f.name, Json::null());  // an unset optional key
+  }
   const IterationLimits& l = a.limits;
   Json lim = Json::obj();
   lim.add("path_newton", Json::num(l.path_newton))

@@ -95,7 +95,7 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   std::vector<fs::path> stale;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string f = e.path().filename().string();
-    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp"})
+    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp", ".toml.tmp"})
       if (f.size() > x.size() && f.compare(f.size() - x.size(), x.size(), x) == 0) stale.push_back(e.path());
   }
   for (const auto& f : stale) fs::remove(f, ec);
