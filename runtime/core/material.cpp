@@ -1,10 +1,8 @@
 // The material-point API of gt/model.hpp: status codes, evaluate_point, evaluate_batch.
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <stdexcept>
+#include <functional>
 #include <thread>
-#include <vector>
 
 #include "gt/model.hpp"
 
@@ -38,88 +36,71 @@ const char* status_message(Status s) noexcept {
   return "unknown status code";
 }
 
-// First implementation over evaluate(): correct, but it allocates (the region vector) and
-// catches. To be replaced by the allocation-free path.
 Status Model::evaluate_point(const double* q, double* s, double* J, RegionBuffer* regions, PointInfo* info,
                              Workspace* ws, Kernels kernels) const noexcept {
   if (!q || !s) return Status::invalid_argument;
-  State x;
-  for (int i = 0; i < 6; ++i) {
-    x[i] = q[i];
-    if (!std::isfinite(x[i])) return Status::non_finite_input;
-  }
-  try {
-    const Evaluation ev = evaluate(x, J != nullptr, kernels == Kernels::automatic);
-    for (int i = 0; i < 6; ++i) s[i] = ev.s[i];
-    if (J)
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) J[6 * i + j] = ev.J[i][j];
-    if (info) *info = PointInfo{ev.nu, ev.reduced_kernel, false};
-    if (ws) ws->valid = false;
-    if (regions) {
-      regions->count = static_cast<int>(ev.regions.size());
-      if (regions->count > regions->capacity || (!regions->data && regions->count > 0))
-        return Status::region_capacity;
-      std::copy(ev.regions.begin(), ev.regions.end(), regions->data);
-    }
-    return Status::ok;
-  } catch (const std::domain_error&) {
-    return Status::void_ratio_out_of_range;
-  } catch (const std::invalid_argument&) {
-    return Status::response_overflow;  // the only invalid_argument left: a non-finite result
-  } catch (...) {
-    return Status::iteration_limit;
+  if (regions && regions->capacity < 0) return Status::invalid_argument;
+  return evaluate_impl(q, s, J, nullptr, regions, info, ws, kernels == Kernels::automatic, nullptr);
+}
+
+namespace {
+
+// Points [lo, hi) of the batch; the status of each to b.status, the first failure to *first.
+struct Chunk {
+  std::size_t lo = 0, hi = 0;
+  Status first = Status::ok;
+  std::size_t first_i = 0;
+};
+
+void run_chunk(const Model& model, const Batch& b, Kernels kernels, Chunk& c) noexcept {
+  c.first = Status::ok;
+  c.first_i = b.n;
+  for (std::size_t i = c.lo; i < c.hi; ++i) {
+    const auto k = static_cast<std::ptrdiff_t>(i);
+    const Status st = model.evaluate_point(b.q + k * b.q_stride, b.s + k * b.s_stride,
+                                           b.J ? b.J + k * b.J_stride : nullptr, nullptr, nullptr,
+                                           b.ws ? b.ws + i : nullptr, kernels);
+    if (b.status) b.status[i] = st;
+    if (st != Status::ok && c.first_i == b.n) c.first = st, c.first_i = i;
   }
 }
+
+}  // namespace
 
 Status Model::evaluate_batch(const Batch& b, Kernels kernels) const noexcept {
   if (b.n == 0) return Status::ok;
   if (!b.q || !b.s || b.q_stride < 6 || b.s_stride < 6 || (b.J && b.J_stride < 36) || b.threads < 0)
     return Status::invalid_argument;
-  auto one = [&](std::size_t i) {
-    return evaluate_point(b.q + static_cast<std::ptrdiff_t>(i) * b.q_stride,
-                          b.s + static_cast<std::ptrdiff_t>(i) * b.s_stride,
-                          b.J ? b.J + static_cast<std::ptrdiff_t>(i) * b.J_stride : nullptr, nullptr, nullptr,
-                          b.ws ? b.ws + i : nullptr, kernels);
-  };
   unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : unsigned(b.threads);
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, b.n));
-  Status first = Status::ok;
-  std::size_t first_i = b.n;
   if (threads <= 1) {
-    for (std::size_t i = 0; i < b.n; ++i) {
-      const Status st = one(i);
-      if (b.status) b.status[i] = st;
-      if (st != Status::ok && i < first_i) first = st, first_i = i;
-    }
-    return first;
+    Chunk c{0, b.n};
+    run_chunk(*this, b, kernels, c);
+    return c.first;
   }
-  // Contiguous chunks, one per thread; each point is independent, so the result does not
-  // depend on the thread count. (std::thread may throw: then fall back to one thread.)
-  std::vector<Status> firsts(threads, Status::ok);
-  std::vector<std::size_t> first_is(threads, b.n);
+  // Contiguous chunks, one per thread (the calling thread takes chunk 0); each point is
+  // independent, so the results do not depend on the thread count. A fixed array of chunks
+  // (at most kMaxThreads; more threads than that are not used) keeps this allocation-free
+  // but for the threads themselves.
+  constexpr unsigned kMaxThreads = 256;
+  threads = std::min(threads, kMaxThreads);
+  Chunk chunks[kMaxThreads];
+  for (unsigned t = 0; t < threads; ++t) chunks[t] = Chunk{b.n * t / threads, b.n * (t + 1) / threads};
+  std::thread pool[kMaxThreads];
+  unsigned started = 1;  // chunk 0 is the caller's
   try {
-    std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (unsigned t = 0; t < threads; ++t) {
-      pool.emplace_back([&, t] {
-        const std::size_t lo = b.n * t / threads, hi = b.n * (t + 1) / threads;
-        for (std::size_t i = lo; i < hi; ++i) {
-          const Status st = one(i);
-          if (b.status) b.status[i] = st;
-          if (st != Status::ok && i < first_is[t]) firsts[t] = st, first_is[t] = i;
-        }
-      });
-    }
-    for (auto& th : pool) th.join();
+    for (; started < threads; ++started)
+      pool[started] = std::thread(run_chunk, std::cref(*this), std::cref(b), kernels, std::ref(chunks[started]));
   } catch (...) {
-    Batch single = b;
-    single.threads = 1;
-    return evaluate_batch(single, kernels);
+    // std::thread failed (std::system_error, or bad_alloc): the chunks from `started` on run
+    // here, after chunk 0, in the same way.
   }
+  run_chunk(*this, b, kernels, chunks[0]);
+  for (unsigned t = started; t < threads; ++t) run_chunk(*this, b, kernels, chunks[t]);
+  for (unsigned t = 1; t < started; ++t) pool[t].join();
   for (unsigned t = 0; t < threads; ++t)
-    if (first_is[t] < first_i) first = firsts[t], first_i = first_is[t];
-  return first;
+    if (chunks[t].first != Status::ok) return chunks[t].first;  // chunks in index order
+  return Status::ok;
 }
 
 }  // namespace gt

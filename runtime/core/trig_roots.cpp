@@ -246,8 +246,10 @@ template <class T, int N>
 struct SmallVec {
   T a[N];
   int n = 0;
+  bool dropped = false;  // a push found the vector full (a split point, hence maybe a root, lost)
   void push(const T& t) {
     if (n < N) a[n++] = t;
+    else dropped = true;
   }
 };
 
@@ -291,6 +293,19 @@ class Solver {
     return finish(out);
   }
 
+  // After run(): the split points (normalised, sorted, distinct) with h there, and whether
+  // the bounded list of them overflowed.
+  int split_points(double* x, double* v) const {
+    for (int k = 0; k < nsplit_; ++k) x[k] = pts_.a[k].x, v[k] = pts_.a[k].v;
+    return nsplit_;
+  }
+  bool dropped() const { return pts_.dropped; }
+  // The root finder's safeguarded Halley iteration on [lo, hi], for refining a root (warm start).
+  double refine(double lo, double hi, bool pos_lo, double x0) {
+    double dh;
+    return halley(lo, hi, pos_lo, x0, dh);
+  }
+
  private:
   TrigPoly2 c_;
   bool deg2_;
@@ -300,6 +315,7 @@ class Solver {
   static constexpr int kMaxPts = 160;
   static_assert(kMaxPts + 1 <= kMaxTrigRoots, "finish() returns at most one root per split point, plus 0");
   SmallVec<Pt, kMaxPts> pts_;
+  int nsplit_ = 0;  // split points kept by finish()
   bool pencil_ok_ = true;
 
   void add_point(double x) {
@@ -665,6 +681,7 @@ class Solver {
       if (w == 0 || p[k].x - p[w - 1].x > 4 * kEps * std::max(1.0, p[k].x)) p[w++] = p[k];
     m = w;
     if (m >= 2 && p[0].x + kTwoPiHi - p[m - 1].x <= 32 * kEps) --m;
+    nsplit_ = m;
     for (int k = 0; k < m; ++k)
       if (std::abs(p[k].v) < Vdd_) {
         double h1;
@@ -841,6 +858,45 @@ std::vector<double> trig_roots(const TrigPoly2& c) {
 }
 
 namespace detail {
+bool trig_normalise(const TrigPoly2& c, TrigPoly2& out, int& e) {
+  if (!normalise(c, out)) return false;
+  double s = 0;
+  for (double v : c) s = std::max(s, std::abs(v));
+  e = std::ilogb(s);
+  return true;
+}
+bool trig_no_roots(const TrigPoly2& n) { return no_roots(n); }
+
+int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots], double* split_x, double* split_v,
+                          int& nsplit, bool& dropped) {
+  Solver S(n);
+  const int r = S.run(false, out);
+  nsplit = S.split_points(split_x, split_v);
+  dropped = S.dropped();
+  return r;
+}
+
+double trig_refine_root(const TrigPoly2& n, double lo, double hi, bool pos_lo, double x0) {
+  return Solver(n).refine(lo, hi, pos_lo, x0);
+}
+
+double trig_add_pi(double x) {
+  const DD t = two_sum(x, kPi);
+  const double r = t.hi + (t.lo + kPiLo);
+  return r < kTwoPiHi ? r : 0.0;
+}
+
+double trig_wrap_negative(double r) {
+  const DD s = two_sum(r, kTwoPiHi);  // r + 2π, rounded once
+  r = s.hi + (s.lo + kTwoPiLo);
+  return r < kTwoPiHi ? r : 0.0;
+}
+
+bool trig_zero_at_0(const TrigPoly2& n) {
+  const DD h0 = add(two_sum(n[0], n[1]), n[3]);
+  return h0.hi == 0 && h0.lo == 0;
+}
+
 std::vector<double> trig_roots_subdivision(const TrigPoly2& c) {
   TrigPoly2 n;
   if (!normalise(c, n)) return {};

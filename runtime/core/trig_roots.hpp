@@ -52,6 +52,24 @@ int trig_roots(const TrigPoly2& c, double (&out)[kMaxTrigRoots]);
 int trig_roots_half_period(const TrigPoly2& c, double (&out)[kMaxTrigRoots]);
 
 namespace detail {
+// Pieces of trig_roots for the warm start (runtime/core/warm_roots.cpp), which repeats
+// trig_roots' top level with them and must give the same roots.
+inline constexpr int kMaxSplitPoints = 160;
+// out = c · 2^-e with max |out_k| in [1, 2) (exact); false for c ≡ 0 or a non-finite c.
+bool trig_normalise(const TrigPoly2& c, TrigPoly2& out, int& e);
+// The no-root shortcut of trig_roots on a normalised polynomial.
+bool trig_no_roots(const TrigPoly2& n);
+// The root finder on a normalised polynomial (no shortcut but its own), with the split points
+// it used (ascending in [0, 2π), a superset of the extrema of n, with n there) and whether
+// its bounded list of split points overflowed (a root may then be missing).
+int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots], double* split_x, double* split_v,
+                          int& nsplit, bool& dropped);
+// Its safeguarded Halley iteration for the root in [lo, hi] (h(lo) > 0 iff pos_lo), from x0.
+double trig_refine_root(const TrigPoly2& n, double lo, double hi, bool pos_lo, double x0);
+double trig_add_pi(double x);         // x + π rounded once as trig_roots does (0 when it reaches 2π)
+double trig_wrap_negative(double r);  // r + 2π for r < 0 as trig_roots does (0 when it reaches 2π)
+bool trig_zero_at_0(const TrigPoly2& n);  // n(0) = 0 exactly (then trig_roots returns 0 as a root)
+
 // The same, with the split points always found by the subdivision fallback instead of the
 // factorisation of h' (for tests of the fallback).
 std::vector<double> trig_roots_subdivision(const TrigPoly2& c);

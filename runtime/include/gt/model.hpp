@@ -73,6 +73,15 @@ struct RegionBuffer {
 
 // Per-point warm-start memory, owned by the caller (one per material point). Value-initialised
 // (Workspace{}) it is empty and the next call takes the cold path. Trivially copyable.
+// What it keeps, per boundary function h_c, h_+, h_- (runtime/core/warm_roots.hpp): the
+// polynomial and roots of the last cold root search (the anchor), a window around each root
+// and a lower bound of |h| outside the windows (the certificate), and the last roots found.
+// A call whose boundary function is close enough to the anchor that no root can have been
+// born or lost refines the last roots in their windows (Halley, as the cold search does);
+// otherwise that function is searched cold and re-anchored. Results equal the cold path's:
+// the same regions, their boundaries and s, J to rounding (a few ulp). One workspace may
+// follow any state sequence and any Model: the certificate is checked against the polynomial
+// itself, so a stale or foreign workspace only costs a cold search.
 struct Workspace {
   bool valid = false;
   double data[120] = {};  // the model's own bookkeeping (previous roots and their certificate)
@@ -83,6 +92,7 @@ struct PointInfo {
   double nu = 0.0;              // void ratio (3.25)
   bool reduced_kernel = false;  // the κ = 0, χ = 0 kernels were used
   bool warm = false;            // the workspace's roots were refined (no cold root search)
+  int cold_functions = 0;       // of h_c, h_+, h_-, how many had their roots searched cold (0-3)
 };
 
 enum class Kernels { automatic, general };  // general: never the κ = 0, χ = 0 kernels
@@ -105,6 +115,9 @@ struct Batch {
 
 struct LawKernels;
 class Model;
+namespace detail {
+struct Failure;  // what failed, for evaluate's messages (runtime/core/point_failure.hpp)
+}
 
 // The integrand of (3.17)–(3.18) at one state, evaluated direction by direction: what a
 // quadrature method integrates. w(θ) = P · (integrand of the mode at θ), with the prefactor
@@ -134,8 +147,11 @@ class Model {
   // With kernels given explicitly (for example freshly generated ones); p.law is ignored.
   Model(ModelParams p, const LawKernels* law);
   const ModelParams& params() const { return p_; }
-  // Throws std::domain_error when the state's void ratio (3.25) leaves the range of (3.23).
+  // Throws std::domain_error when the state's void ratio (3.25) leaves the range of (3.23),
+  // std::invalid_argument for a non-finite q or a result that overflows double (naming the
+  // value, the state and the parameters), std::runtime_error for Status::iteration_limit.
   // allow_reduced = false forces the general kernels even where κ = 0 and χ = 0.
+  // A wrapper over evaluate_point's path (the same numbers), plus the messages.
   Evaluation evaluate(const State& q, bool with_tangent = true, bool allow_reduced = true) const;
   // The material-point call: q[6] in; s[6] out; J[36] row-major ∂s_i/∂q_j or null (not
   // computed); regions, info, ws optional. Throws nothing and allocates nothing. Anything but
@@ -144,9 +160,14 @@ class Model {
                         PointInfo* info = nullptr, Workspace* ws = nullptr,
                         Kernels kernels = Kernels::automatic) const noexcept;
   // n evaluate_point calls (bitwise identical to them, whatever the thread count). Returns ok
-  // when every point is ok, else the status of the first point (in index order) that is not.
+  // when every point is ok, else the status of the first point (in index order) that is not;
+  // invalid_argument (nothing evaluated) for null q or s with n > 0, or a stride too small.
+  // With threads > 1 the points go in contiguous chunks to that many std::threads (the caller
+  // runs the first chunk); if creating a thread fails, the threads started are joined and the
+  // chunks left are evaluated on the calling thread (never std::terminate). Threads allocate.
   Status evaluate_batch(const Batch& b, Kernels kernels = Kernels::automatic) const noexcept;
-  // The contact of direction θ (rad) at state q.
+  // The contact of direction θ (rad) at state q. Same checks on q as evaluate() (finite,
+  // void ratio in range, finite boundary functions).
   Contact contact(const State& q, double theta) const;
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
   // what a quadrature over the regions needs. Same checks on q as evaluate().
@@ -160,6 +181,10 @@ class Model {
   const LawKernels* law_;
   // Checks q and returns ν (3.25); throws as documented at evaluate().
   double checked_void_ratio(const State& q) const;
+  // The one evaluation path (runtime/core/point.cpp) behind evaluate_point and evaluate:
+  // J_leibniz (optional, with J) the Leibniz part of J; why (optional) what failed.
+  Status evaluate_impl(const double* q, double* s, double* J, double* J_leibniz, RegionBuffer* regions,
+                       PointInfo* info, Workspace* ws, bool allow_reduced, detail::Failure* why) const noexcept;
 };
 
 }  // namespace gt

@@ -1,0 +1,147 @@
+// The material-point API on path-like state sequences, measured side by side in one run:
+//   cold Model::evaluate (returns an Evaluation, allocates), cold evaluate_point, warm
+//   evaluate_point (one Workspace per material point), evaluate_batch (warm, 1 and 2 threads),
+//   each for s alone and for s and J.
+// Sequences: P material points, each on its own loading path of K small increments (visited
+// step by step, all points per step, as a finite-element loop does); the workspaces start
+// empty in every round. Two families: a biaxial path (κ = 0, χ = 0: the π-periodic kernels)
+// and a general path (non-symmetric shear, curvature, fabric χ = 0.3).
+// Every variant runs once per round, rounds interleaved; the median round is reported.
+//   bench_material [points] [steps] [rounds]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gt/model.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+volatile double g_sink = 0;
+
+struct Sequence {
+  const char* name;
+  gt::Model model;
+  int P, K;
+  std::vector<double> q;  // [(k * P + p) * 6 + i]: step k of point p
+};
+
+Sequence make(const char* name, const gt::ModelParams& prm, bool general, int P, int K, unsigned seed) {
+  Sequence s{name, gt::Model(prm), P, K, {}};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<std::array<double, 6>> end(P);
+  for (auto& e : end) {
+    e = {1.5e-3 * (1 + 0.2 * U(rng)), 0, 0, -4e-3 * (1 + 0.2 * U(rng)), 0, 0};
+    if (general) {
+      e[1] = 1.5e-3 * U(rng), e[2] = 1.5e-3 * U(rng);
+      e[4] = 0.3 * U(rng), e[5] = 0.3 * U(rng);
+    }
+  }
+  s.q.resize(static_cast<size_t>(K) * P * 6);
+  for (int k = 0; k < K; ++k)
+    for (int p = 0; p < P; ++p)
+      for (int i = 0; i < 6; ++i) s.q[(static_cast<size_t>(k) * P + p) * 6 + i] = end[p][i] * (k + 1) / K;
+  return s;
+}
+
+struct Variant {
+  std::string name;
+  std::function<void(const Sequence&)> run;
+  std::vector<double> us;  // µs per state, per round
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int P = argc > 1 ? std::atoi(argv[1]) : 256;
+  const int K = argc > 2 ? std::atoi(argv[2]) : 100;
+  const int rounds = argc > 3 ? std::atoi(argv[3]) : 9;
+  gt::ModelParams biax;
+  gt::ModelParams gen;
+  gen.chi = 0.3, gen.k_s = 300, gen.k_ns = 900;
+  std::vector<Sequence> seqs;
+  seqs.push_back(make("biaxial path (kappa = 0, chi = 0)", biax, false, P, K, 1));
+  seqs.push_back(make("general path (shear, curvature, chi = 0.3)", gen, true, P, K, 2));
+  std::printf("bench_material: %d material points x %d steps per sequence, %d rounds (median)\n", P, K, rounds);
+
+  for (const Sequence& seq : seqs) {
+    const size_t n = static_cast<size_t>(seq.P) * seq.K;
+    std::vector<gt::Workspace> ws(seq.P);
+    std::vector<double> s(n * 6), J(n * 36);
+    long warm = 0, states = 0, cold_fns = 0;
+    auto each = [&](bool tangent, bool use_ws) {
+      return [&, tangent, use_ws](const Sequence& q) {
+        std::fill(ws.begin(), ws.end(), gt::Workspace{});
+        for (int k = 0; k < q.K; ++k)
+          for (int p = 0; p < q.P; ++p) {
+            const size_t i = static_cast<size_t>(k) * q.P + p;
+            gt::PointInfo info;
+            q.model.evaluate_point(&q.q[i * 6], &s[i * 6], tangent ? &J[i * 36] : nullptr, nullptr,
+                                   use_ws ? &info : nullptr, use_ws ? &ws[p] : nullptr);
+            if (use_ws) warm += info.warm, cold_fns += info.cold_functions, ++states;
+          }
+      };
+    };
+    auto batch = [&](bool tangent, int threads) {
+      return [&, tangent, threads](const Sequence& q) {
+        std::fill(ws.begin(), ws.end(), gt::Workspace{});
+        for (int k = 0; k < q.K; ++k) {  // one batch over the points per step
+          const size_t i = static_cast<size_t>(k) * q.P;
+          gt::Batch b;
+          b.n = q.P, b.q = &q.q[i * 6], b.s = &s[i * 6], b.J = tangent ? &J[i * 36] : nullptr;
+          b.ws = ws.data(), b.threads = threads;
+          q.model.evaluate_batch(b);
+        }
+      };
+    };
+    auto eval = [&](bool tangent) {
+      return [&, tangent](const Sequence& q) {
+        for (size_t i = 0; i < n; ++i) {
+          gt::State x;
+          std::copy(&q.q[i * 6], &q.q[i * 6] + 6, x.begin());
+          g_sink = g_sink + q.model.evaluate(x, tangent).s[3];
+        }
+      };
+    };
+    std::vector<Variant> v = {
+        {"evaluate(), cold, s", eval(false), {}},
+        {"evaluate_point, cold, s", each(false, false), {}},
+        {"evaluate_point, warm, s", each(false, true), {}},
+        {"evaluate_batch, warm, 1 thread, s", batch(false, 1), {}},
+        {"evaluate_batch, warm, 2 threads, s", batch(false, 2), {}},
+        {"evaluate(), cold, s and J", eval(true), {}},
+        {"evaluate_point, cold, s and J", each(true, false), {}},
+        {"evaluate_point, warm, s and J", each(true, true), {}},
+        {"evaluate_batch, warm, 1 thread, s and J", batch(true, 1), {}},
+        {"evaluate_batch, warm, 2 threads, s and J", batch(true, 2), {}},
+    };
+    for (auto& x : v) x.run(seq);  // warm-up
+    warm = states = cold_fns = 0;
+    for (int r = 0; r < rounds; ++r)
+      for (auto& x : v) {
+        const auto t0 = Clock::now();
+        x.run(seq);
+        x.us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+      }
+    std::printf("\n%s: %zu states; warm: %.1f%% of the calls without any cold root search, %.3f cold "
+                "boundary functions per call\n",
+                seq.name, n, 100.0 * warm / std::max(1L, states), double(cold_fns) / std::max(1L, states));
+    std::printf("  %-44s %9s %10s\n", "variant", "us/state", "vs cold pt");
+    for (size_t k = 0; k < v.size(); ++k) {
+      const double base = median(v[k < 5 ? 1 : 6].us);
+      std::printf("  %-44s %9.3f %10.2f\n", v[k].name.c_str(), median(v[k].us), median(v[k].us) / base);
+    }
+  }
+  return 0;
+}

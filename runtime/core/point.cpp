@@ -1,0 +1,195 @@
+// The allocation-free evaluation at one state behind Model::evaluate_point and Model::evaluate:
+// void ratio (3.25), boundary functions, regions (roots cold or warm), region kernels,
+// Leibniz terms, each failure reported as a Status (and, for evaluate's messages, a Failure).
+#include <cmath>
+#include <numbers>
+
+#include "gt/model.hpp"
+#include "runtime/core/point_failure.hpp"
+#include "runtime/core/regions.hpp"
+#include "runtime/core/warm_roots.hpp"
+
+namespace gt {
+
+namespace {
+
+using std::numbers::pi;
+using namespace core;
+
+// Workspace::data: [0] a tag that this layout was written (garbage is not trusted), then one
+// slot of warm::kSlot doubles per boundary function.
+constexpr double kWorkspaceTag = 0x1.6a09e667f3bcdp+7;  // an arbitrary value, √2 · 128
+constexpr int kSlotBase = 8;
+static_assert(kSlotBase + 3 * warm::kSlot <= static_cast<int>(sizeof(Workspace::data) / sizeof(double)));
+
+double* workspace_slots(Workspace* ws) {
+  if (!ws) return nullptr;
+  if (!ws->valid || ws->data[0] != kWorkspaceTag) {
+    for (double& d : ws->data) d = 0.0;  // every slot: no certificate
+    ws->data[0] = kWorkspaceTag;
+    ws->valid = true;
+  }
+  return ws->data + kSlotBase;
+}
+
+Status fail(detail::Failure* why, detail::Failure::Kind kind, int i, int j, double v, Status st) {
+  if (why) *why = {kind, i, j, v};
+  return st;
+}
+
+// 0 when every x[0, n) is finite (x·0 is NaN for ±inf and NaN), NaN otherwise; vectorises.
+double non_finite(const double* x, int n) {
+  double acc = 0.0;
+  for (int k = 0; k < n; ++k) acc += x[k] * 0.0;
+  return acc;
+}
+
+}  // namespace
+
+Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_leibniz, RegionBuffer* rb,
+                            PointInfo* info, Workspace* ws, bool allow_reduced, detail::Failure* why) const noexcept {
+  using F = detail::Failure;
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(q[i])) return fail(why, F::state, i, 0, q[i], Status::non_finite_input);
+  // (3.25) void ratio, valid where (3.23) gives 0 <= N <= 6.
+  const double nu = void_ratio(p_.nu0, q[0], q[3]);
+  if (!(nu >= nu_min() && nu <= nu_max())) return fail(why, F::void_ratio, 0, 0, nu, Status::void_ratio_out_of_range);
+  // (3.23) coordination number and the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π).
+  const double N = coordination_number(nu);
+  const double P = N / (2.0 * pi * pi * p_.R * (1.0 + nu));
+  const bool with_tangent = J != nullptr;
+
+  // The generated boundary functions and region kernels skip the q-derivatives when given a
+  // null output for them: s alone needs none.
+  double h[15], dh_dq[90];
+  law_->boundary(cp_, q, h, with_tangent ? dh_dq : nullptr);
+  if (non_finite(h, 15) != 0.0)
+    for (int k = 0; k < 15; ++k)
+      if (!std::isfinite(h[k])) return fail(why, F::boundary, k, 0, h[k], Status::response_overflow);
+  const BoundaryData B{h, with_tangent ? dh_dq : nullptr};
+
+  // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
+  // κ = 0 kernels (the paper's (3.20)–(3.21)). Otherwise the general kernels on [0, 2π).
+  const bool reduced = allow_reduced && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0;
+  const double period = reduced ? pi : kTwoPi;
+  // The cuts: the roots of h_c, h_+, h_-, warm from the workspace's certificates where they
+  // hold, else cold (and anchored anew in the workspace).
+  double cuts[kMaxCuts];
+  int nc = 0, cold = 0;
+  double* slots = workspace_slots(ws);
+  for (int f = 0; f < 3; ++f) {
+    double r[kMaxTrigRoots];
+    double* slot = slots ? slots + f * warm::kSlot : nullptr;
+    int n = slot ? warm::warm_roots(B.poly(f), reduced, r, slot) : -1;
+    if (n < 0) {
+      bool dropped = false;
+      n = warm::cold_roots(B.poly(f), reduced, r, slot, dropped);
+      ++cold;
+      if (dropped) return fail(why, F::roots, f, 0, 0.0, Status::iteration_limit);
+    }
+    for (int k = 0; k < n; ++k) cuts[nc++] = r[k];
+  }
+  RegionList regions;
+  ModeBasis basis;  // the basis summed per mode (the kernels are linear in it)
+  find_regions(B, period, cuts, nc, regions, &basis);
+  if (regions.n == 1) {  // one region covering the period: its exact basis
+    basis = ModeBasis{};
+    if (regions.r[0].mode != Mode::none) {
+      double Bv[NB];
+      full_period_basis(period, Bv);
+      basis.add(regions.r[0].mode, Bv);
+    }
+  }
+  double raw[6] = {0}, rawJ[36], leibniz[36];
+  if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0), std::fill(leibniz, leibniz + 36, 0.0);
+  // One region covering the period (all contacts in one mode, the common case): the mean
+  // kernel, which reads B[0] only.
+  const generated::MeanKernels* mean = regions.n == 1 ? mean_kernels(law_) : nullptr;
+  for (int m = 1; m < 4; ++m) {
+    if (!basis.used[m]) continue;
+    double s_r[6], ds_r[36];
+    const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[m]
+                                 : (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
+    kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
+    for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
+    if (with_tangent)
+      for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+  }
+  if (reduced) {
+    for (double& v : raw) v *= 2.0;
+    if (with_tangent)
+      for (double& v : rawJ) v *= 2.0;
+  }
+
+  double Jl[36];
+  if (with_tangent) {
+    // Leibniz terms: a boundary θ_b between modes L (before) and R (after) contributes
+    // (w_L − w_R)(θ_b) ⊗ dθ_b/dq, with dθ_b/dq = −(∂h/∂q)/(∂h/∂θ) for the h that changes sign.
+    auto boundary_term = [&](const Region& L, const Region& R) {
+      const TrigAngle theta(std::fmod(L.to, kTwoPi));
+      const int f = owner(L.mode, R.mode);
+      const double dh_dtheta = trig_deriv(B.poly(f), theta);
+      // The integrands w_L, w_R at θ_b: the (general) region kernels with the point basis,
+      // computed once for both, give the integrands (values only).
+      double Bp[NB];
+      generated::point_basis_cs(theta.C, theta.S, Bp);
+      double wl[6] = {0}, wr[6] = {0};
+      if (L.mode != Mode::none) law_->region[static_cast<int>(L.mode)](cp_, q, Bp, wl, nullptr);
+      if (R.mode != Mode::none) law_->region[static_cast<int>(R.mode)](cp_, q, Bp, wr, nullptr);
+      for (int j = 0; j < 6; ++j) {
+        const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
+        if (dtheta == 0.0) continue;
+        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += (wl[k] - wr[k]) * dtheta;
+      }
+    };
+    const int n = regions.n;
+    if (n > 1) {
+      for (int i = 0; i < n; ++i) boundary_term(regions.r[i], regions.r[(i + 1) % n]);
+      // The boundaries of [0, π) and the same at θ_b + π, where the modes are the same. At
+      // κ = 0, χ = 0 (the symmetry the κ = 0 kernels rest on), under θ → θ + π the σ integrands
+      // and ∂h/∂ε are even, the μ integrands and ∂h/∂κ odd: the second copy doubles the
+      // (σ, ε) and (μ, κ) blocks and cancels the others (which the κ = 0 kernels give as 0 too).
+      if (reduced)
+        for (int i = 0; i < 6; ++i)
+          for (int j = 0; j < 6; ++j) leibniz[6 * i + j] *= ((i < 4) == (j < 4)) ? 2.0 : 0.0;
+    }
+    const double dP_dnu =
+        (coordination_number_dnu(nu) * (1.0 + nu) - N) / (2.0 * pi * pi * p_.R * (1.0 + nu) * (1.0 + nu));
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        // ν depends on q through ε11 + ε22 (3.25)
+        const double dnu = (j == 0 || j == 3) ? (1.0 + p_.nu0) : 0.0;
+        Jl[6 * i + j] = P * leibniz[6 * i + j];
+        J[6 * i + j] = P * (rawJ[6 * i + j] + leibniz[6 * i + j]) + dP_dnu * dnu * raw[i];
+      }
+    if (J_leibniz) std::copy(Jl, Jl + 36, J_leibniz);
+  }
+  for (int i = 0; i < 6; ++i) s[i] = P * raw[i];
+  // Absurd but valid inputs (R = 5e-324, a shear strain of 1e303, ...) overflow double: a
+  // status rather than inf or NaN. The first offender in evaluate's order: s_i, then row i of J.
+  if (non_finite(s, 6) + (with_tangent ? non_finite(J, 36) + non_finite(Jl, 36) : 0.0) != 0.0) {
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite(s[i])) return fail(why, F::response, i, 0, s[i], Status::response_overflow);
+      for (int j = 0; j < 6 && with_tangent; ++j) {
+        if (!std::isfinite(J[6 * i + j])) return fail(why, F::tangent, i, j, J[6 * i + j], Status::response_overflow);
+        if (!std::isfinite(Jl[6 * i + j])) return fail(why, F::leibniz, i, j, Jl[6 * i + j], Status::response_overflow);
+      }
+    }
+  }
+  if (info) {
+    info->nu = nu;
+    info->reduced_kernel = reduced;
+    info->warm = slots && cold == 0;
+    info->cold_functions = cold;
+  }
+  if (rb) {
+    Region full[2 * kMaxCuts];
+    const int n = full_circle(regions, reduced, full);
+    rb->count = n;
+    if (n > rb->capacity || !rb->data) return Status::region_capacity;
+    std::copy(full, full + n, rb->data);
+  }
+  return Status::ok;
+}
+
+}  // namespace gt

@@ -1,0 +1,482 @@
+// The material-point API (Model::evaluate_point, evaluate_batch): status codes from real
+// inputs, equality with evaluate(), batches against single calls, the warm start against the
+// cold path (paths, root births and deaths, jumps), no allocation, the tangent against central
+// differences.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gt/model.hpp"
+#include "tests/support/sampling.hpp"
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Point {
+  gt::Status st = gt::Status::ok;
+  double s[6] = {}, J[36] = {};
+  std::vector<gt::Region> regions;
+  gt::PointInfo info;
+};
+
+Point point(const gt::Model& m, const gt::State& q, bool tangent, gt::Workspace* ws = nullptr,
+            gt::Kernels k = gt::Kernels::automatic) {
+  Point p;
+  gt::Region buf[64];
+  gt::RegionBuffer rb{buf, 64, 0};
+  p.st = m.evaluate_point(q.data(), p.s, tangent ? p.J : nullptr, &rb, &p.info, ws, k);
+  if (p.st == gt::Status::ok) p.regions.assign(buf, buf + rb.count);
+  return p;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A loading path: n states from q0 to q1 in equal steps.
+std::vector<gt::State> path(const gt::State& q0, const gt::State& q1, int n) {
+  std::vector<gt::State> v;
+  for (int k = 0; k <= n; ++k) {
+    gt::State q;
+    for (int i = 0; i < 6; ++i) q[i] = q0[i] + (q1[i] - q0[i]) * k / n;
+    v.push_back(q);
+  }
+  return v;
+}
+
+struct WarmStats {
+  int states = 0, warm = 0, topology_changes = 0, changes_taken_cold = 0;
+  double s_ulps = 0, J_ulps = 0, theta = 0;  // largest differences: in eps of the scale, rad
+};
+
+// Every state of seq evaluated warm (one workspace along seq) and cold; they must agree:
+//  - the same regions (count and modes), boundaries within 128 eps rad: each side is a root of
+//    the same h polished in double, accurate to ~4 eps Σ|c| / |h'| (trig_roots.hpp), and the
+//    warm path certifies only roots with |h'| >= Σ|c|/16;
+//  - s within 8 eps of its scale (max |σ|; max |μ| + R max |σ| for μ) and J within 8 eps of
+//    its block scale: both sides' roots are correct to rounding but not to the same double
+//    (they differ by up to ~2 ulp, 1.8e-15 rad measured), and a boundary moved by δ moves s by
+//    the jump of the integrand there times δ, a few eps of the scale (measured: up to 4.4 eps
+//    for s, 5.2 eps for J; the test WARNs the largest).
+WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, bool tangent) {
+  WarmStats st;
+  gt::Workspace ws{};
+  size_t prev_cuts = 0;
+  bool first = true;
+  const double R = m.params().R;
+  for (const auto& q : seq) {
+    const Point w = point(m, q, tangent, &ws), c = point(m, q, tangent);
+    REQUIRE(w.st == c.st);
+    if (c.st != gt::Status::ok) continue;
+    ++st.states;
+    st.warm += w.info.warm;
+    INFO("state " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " " << q[5]);
+    REQUIRE(w.regions.size() == c.regions.size());
+    for (size_t k = 0; k < c.regions.size(); ++k) {
+      CHECK(w.regions[k].mode == c.regions[k].mode);
+      CHECK(std::abs(w.regions[k].from - c.regions[k].from) <= 128 * kEps);
+      CHECK(std::abs(w.regions[k].to - c.regions[k].to) <= 128 * kEps);
+      st.theta = std::max({st.theta, std::abs(w.regions[k].from - c.regions[k].from),
+                           std::abs(w.regions[k].to - c.regions[k].to)});
+    }
+    double smax = 0, mmax = 0;
+    for (int i = 0; i < 4; ++i) smax = std::max(smax, std::abs(c.s[i]));
+    for (int i = 4; i < 6; ++i) mmax = std::max(mmax, std::abs(c.s[i]));
+    for (int i = 0; i < 6; ++i) {
+      const double scale = i < 4 ? smax : mmax + R * smax;
+      CHECK(std::abs(w.s[i] - c.s[i]) <= 8 * kEps * scale);
+      if (scale > 0) st.s_ulps = std::max(st.s_ulps, std::abs(w.s[i] - c.s[i]) / (kEps * scale));
+    }
+    if (tangent) {
+      gt::Tangent J;
+      for (int i = 0; i < 36; ++i) J[i / 6][i % 6] = c.J[i];
+      const double C = gt::block_scale(J, R);
+      for (int i = 0; i < 36; ++i) {
+        const double scale = C * (i / 6 >= 4 ? R : 1.0) * (i % 6 >= 4 ? R : 1.0);
+        CHECK(std::abs(w.J[i] - c.J[i]) <= 8 * kEps * scale);
+        if (scale > 0) st.J_ulps = std::max(st.J_ulps, std::abs(w.J[i] - c.J[i]) / (kEps * scale));
+      }
+    }
+    if (!first && c.regions.size() != prev_cuts) {
+      ++st.topology_changes;
+      // No root born or lost on the warm path: a change of the regions needs a cold search.
+      CHECK(w.info.cold_functions > 0);
+      st.changes_taken_cold += w.info.cold_functions > 0;
+    }
+    prev_cuts = c.regions.size();
+    first = false;
+  }
+  return st;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- status codes
+
+TEST_CASE("material point: status names and messages for every code", "[material]") {
+  std::vector<std::string> names;
+  for (int k = 0; k < gt::kStatusCount; ++k) {
+    const auto s = static_cast<gt::Status>(k);
+    names.push_back(gt::status_name(s));
+    CHECK(!std::string(gt::status_message(s)).empty());
+  }
+  CHECK(names[0] == "ok");
+  CHECK(names[2] == "void_ratio_out_of_range");
+  std::sort(names.begin(), names.end());
+  CHECK(std::unique(names.begin(), names.end()) == names.end());
+}
+
+TEST_CASE("material point: each status from a real input", "[material]") {
+  const gt::Model m{gt::ModelParams{}};
+  double s[6], J[36];
+  const gt::State ok{-1e-3, 1e-4, 2e-4, -2e-3, 0, 0};
+  CHECK(m.evaluate_point(ok.data(), s, J) == gt::Status::ok);
+  const gt::State nan_q{0, 0, 0, 0, kNaN, 0};
+  CHECK(m.evaluate_point(nan_q.data(), s, J) == gt::Status::non_finite_input);
+  const gt::State inf_q{0, std::numeric_limits<double>::infinity(), 0, 0, 0, 0};
+  CHECK(m.evaluate_point(inf_q.data(), s) == gt::Status::non_finite_input);
+  const gt::State loose{0.1, 0, 0, 0.1, 0, 0};  // ν = 0.5 > nu_max
+  CHECK(m.evaluate_point(loose.data(), s) == gt::Status::void_ratio_out_of_range);
+  const gt::State dense{-0.1, 0, 0, -0.1, 0, 0};  // ν = 0 < nu_min
+  CHECK(m.evaluate_point(dense.data(), s) == gt::Status::void_ratio_out_of_range);
+  const gt::State huge{0, 1e303, 0, 0, 0, 0};  // the shear of tests/test_fuzz_regressions.cpp
+  CHECK(m.evaluate_point(huge.data(), s, J) == gt::Status::response_overflow);
+  CHECK_THROWS_WITH(m.evaluate(huge), Catch::Contains("is not finite in double"));
+  CHECK(m.evaluate_point(nullptr, s) == gt::Status::invalid_argument);
+  CHECK(m.evaluate_point(ok.data(), nullptr) == gt::Status::invalid_argument);
+  gt::RegionBuffer negative{nullptr, -1, 0};
+  CHECK(m.evaluate_point(ok.data(), s, nullptr, &negative) == gt::Status::invalid_argument);
+  // region_capacity: a state with several regions, a buffer of one; count says how many.
+  const gt::State sliding{0, 3e-3, 3e-3, -1e-3, 0, 0};
+  const auto ev = m.evaluate(sliding);
+  REQUIRE(ev.regions.size() > 1);
+  gt::Region one[1];
+  gt::RegionBuffer small{one, 1, 0};
+  CHECK(m.evaluate_point(sliding.data(), s, J, &small) == gt::Status::region_capacity);
+  CHECK(small.count == static_cast<int>(ev.regions.size()));
+  gt::RegionBuffer none{nullptr, 0, 0};
+  CHECK(m.evaluate_point(sliding.data(), s, J, &none) == gt::Status::region_capacity);
+  // batch: bad strides, null pointers, negative thread count
+  double qs[12] = {}, ss[12];
+  gt::Batch b;
+  b.n = 2, b.q = qs, b.s = ss;
+  CHECK(m.evaluate_batch(b) == gt::Status::ok);
+  gt::Batch bad = b;
+  bad.q_stride = 5;
+  CHECK(m.evaluate_batch(bad) == gt::Status::invalid_argument);
+  bad = b, bad.s = nullptr;
+  CHECK(m.evaluate_batch(bad) == gt::Status::invalid_argument);
+  bad = b, bad.J = J, bad.J_stride = 35;
+  CHECK(m.evaluate_batch(bad) == gt::Status::invalid_argument);
+  bad = b, bad.threads = -1;
+  CHECK(m.evaluate_batch(bad) == gt::Status::invalid_argument);
+}
+
+TEST_CASE("material point: evaluate keeps its messages and contact checks the state", "[material]") {
+  const gt::Model m{gt::ModelParams{}};
+  CHECK_THROWS_WITH(m.evaluate({0, 0, 0, 0, kNaN, 0}), Catch::Contains("state k1 = nan is not finite"));
+  CHECK_THROWS_AS(m.evaluate({0.1, 0, 0, 0.1, 0, 0}), std::domain_error);
+  CHECK_THROWS_AS(m.contact({0.1, 0, 0, 0.1, 0, 0}, 0.3), std::domain_error);
+  CHECK_THROWS_WITH(m.contact({0.1, 0, 0, 0.1, 0, 0}, 0.3), Catch::Contains("void ratio nu = 0.5"));
+  CHECK_THROWS_WITH(m.contact({kNaN, 0, 0, 0, 0, 0}, 0.3), Catch::Contains("state e11 = nan is not finite"));
+  CHECK(m.contact({-1e-3, 0, 0, -1e-3, 0, 0}, 0.3).mode == gt::Mode::stick);
+}
+
+// ---------------------------------------------------------------- equal to evaluate
+
+TEST_CASE("material point: evaluate_point equals evaluate bit for bit on random states", "[material]") {
+  std::mt19937_64 rng(2026);
+  int multi = 0;
+  for (int n = 0; n < 400; ++n) {
+    const gt::test::Sample smp = gt::test::draw(rng, n);
+    const gt::Model m(smp.p);
+    for (bool general : {false, true}) {
+      const auto ev = m.evaluate(smp.q, true, !general);
+      const Point p = point(m, smp.q, true, nullptr, general ? gt::Kernels::general : gt::Kernels::automatic);
+      const auto evs = m.evaluate(smp.q, false, !general);
+      double s_only[6];
+      REQUIRE(m.evaluate_point(smp.q.data(), s_only, nullptr, nullptr, nullptr, nullptr,
+                               general ? gt::Kernels::general : gt::Kernels::automatic) == gt::Status::ok);
+      REQUIRE(p.st == gt::Status::ok);
+      INFO(smp.kind << " sample " << n);
+      for (int i = 0; i < 6; ++i) {
+        CHECK(same_bits(p.s[i], ev.s[i]));
+        CHECK(same_bits(s_only[i], evs.s[i]));
+        for (int j = 0; j < 6; ++j) CHECK(same_bits(p.J[6 * i + j], ev.J[i][j]));
+      }
+      REQUIRE(p.regions.size() == ev.regions.size());
+      for (size_t k = 0; k < ev.regions.size(); ++k) {
+        CHECK(same_bits(p.regions[k].from, ev.regions[k].from));
+        CHECK(same_bits(p.regions[k].to, ev.regions[k].to));
+        CHECK(p.regions[k].mode == ev.regions[k].mode);
+      }
+      CHECK(same_bits(p.info.nu, ev.nu));
+      CHECK(p.info.reduced_kernel == ev.reduced_kernel);
+      multi += ev.regions.size() > 1;
+    }
+  }
+  CHECK(multi > 50);  // the sample exercises several regions (roots, Leibniz terms)
+}
+
+// ---------------------------------------------------------------- batch
+
+TEST_CASE("material point: batch equals single calls, any thread count and strides", "[material][batch]") {
+  gt::ModelParams prm;
+  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.2;
+  const gt::Model m(prm);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  constexpr int n = 61, qs = 8, ss = 7, js = 40;
+  std::vector<double> q(n * qs, -7.0);
+  for (int i = 0; i < n; ++i) {
+    const double a = 3e-3 * std::abs(U(rng));
+    const gt::State x{a * U(rng), a * U(rng), a * U(rng), a * U(rng), 0.3 * U(rng), 0.3 * U(rng)};
+    for (int k = 0; k < 6; ++k) q[i * qs + k] = x[k];
+  }
+  q[5 * qs + 2] = kNaN;                        // non_finite_input
+  q[17 * qs + 0] = q[17 * qs + 3] = 0.1;       // void ratio 0.5
+  q[40 * qs + 1] = 1e303;                      // response_overflow
+  // the single calls, two passes with a workspace each (the second warm)
+  std::vector<gt::Workspace> ws1(n);
+  std::vector<double> s1(n * 6), J1(n * 36);
+  std::vector<gt::Status> st1(n);
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < 6; ++k) q[i * qs + k] += pass * 1e-7;
+      st1[i] = m.evaluate_point(&q[i * qs], &s1[i * 6], &J1[i * 36], nullptr, nullptr, &ws1[i]);
+      for (int k = 0; k < 6; ++k) q[i * qs + k] -= pass * 1e-7;
+    }
+  CHECK(st1[5] == gt::Status::non_finite_input);
+  CHECK(st1[17] == gt::Status::void_ratio_out_of_range);
+  CHECK(st1[40] == gt::Status::response_overflow);
+  for (int threads : {1, 2, 3, 0}) {
+    std::vector<gt::Workspace> ws(n);
+    std::vector<double> s(n * ss, -1.0), J(n * js, -1.0);
+    std::vector<gt::Status> st(n);
+    gt::Batch b;
+    b.n = n, b.q = q.data(), b.q_stride = qs, b.s = s.data(), b.s_stride = ss, b.J = J.data(), b.J_stride = js;
+    b.status = st.data(), b.ws = ws.data(), b.threads = threads;
+    CHECK(m.evaluate_batch(b) == gt::Status::non_finite_input);  // the first bad point (index 5)
+    for (double& v : q) v += 1e-7;
+    CHECK(m.evaluate_batch(b) == gt::Status::non_finite_input);
+    for (double& v : q) v -= 1e-7;
+    INFO("threads " << threads);
+    for (int i = 0; i < n; ++i) {
+      CHECK(st[i] == st1[i]);
+      if (st[i] != gt::Status::ok) continue;
+      for (int k = 0; k < 6; ++k) CHECK(same_bits(s[i * ss + k], s1[i * 6 + k]));
+      for (int k = 0; k < 36; ++k) CHECK(same_bits(J[i * js + k], J1[i * 36 + k]));
+      CHECK(s[i * ss + 6] == -1.0);  // the stride's gap untouched
+      CHECK(std::memcmp(&ws[i], &ws1[i], sizeof(gt::Workspace)) == 0);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- warm start
+
+TEST_CASE("warm start: equals the cold path along loading paths", "[material][warm]") {
+  gt::ModelParams prm;
+  const gt::Model paper(prm);
+  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
+  const gt::Model fabric(prm);
+  // biaxial compression (κ = 0: the π-periodic kernels) into sliding, small increments
+  auto biaxial = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 400);
+  // a non-symmetric shear path with curvature (general kernels, degree-2 boundary functions)
+  auto general = path({-1e-3, 1e-4, -2e-4, -1e-3, 0.05, -0.02}, {1e-3, 2e-3, 1.5e-3, -3e-3, 0.3, 0.2}, 400);
+  for (bool tangent : {false, true}) {
+    const auto a = warm_against_cold(paper, biaxial, tangent);
+    const auto b = warm_against_cold(fabric, general, tangent);
+    const auto c = warm_against_cold(paper, general, tangent);
+    // The certificate must hold on most steps of such paths (else the warm start is useless).
+    CHECK(a.warm > a.states / 2);
+    CHECK(b.warm > b.states / 2);
+    CHECK(c.warm > c.states / 2);
+    WARN("largest warm-cold differences: s " << std::max({a.s_ulps, b.s_ulps, c.s_ulps}) << " eps, J "
+                                             << std::max({a.J_ulps, b.J_ulps, c.J_ulps}) << " eps, boundaries "
+                                             << std::max({a.theta, b.theta, c.theta}) << " rad");
+    WARN("warm fraction: biaxial " << a.warm << "/" << a.states << ", general (chi) " << b.warm << "/" << b.states
+                                   << ", general " << c.warm << "/" << c.states);
+  }
+}
+
+TEST_CASE("warm start: root births and deaths, tangencies and jumps fall back to cold", "[material][warm]") {
+  const gt::Model m{gt::ModelParams{}};
+  gt::ModelParams prm;
+  prm.chi = 0.4;
+  const gt::Model fabric(prm);
+  WarmStats total;
+  auto add = [&](const WarmStats& s) {
+    total.states += s.states, total.warm += s.warm, total.topology_changes += s.topology_changes;
+    total.changes_taken_cold += s.changes_taken_cold;
+    total.s_ulps = std::max(total.s_ulps, s.s_ulps), total.J_ulps = std::max(total.J_ulps, s.J_ulps);
+    total.theta = std::max(total.theta, s.theta);
+  };
+  for (bool tangent : {false, true}) {
+    // sliding appears as shear grows from 0 (all stick first), then contacts are lost
+    add(warm_against_cold(m, path({-1e-3, 0, 0, -1e-3, 0, 0}, {-1e-3, 4e-3, 4e-3, -1e-3, 0, 0}, 300), tangent));
+    add(warm_against_cold(m, path({-1e-3, 1e-3, 0, -1e-3, 0, 0}, {6e-3, 1e-3, 0, -1e-3, 0, 0}, 300), tangent));
+    // extension through the loss of contact and back (contact regions appear and vanish)
+    add(warm_against_cold(fabric, path({-2e-3, 1e-4, 0, 2e-3, 0.1, 0}, {8e-3, -1e-4, 3e-4, 6e-3, -0.1, 0.1}, 300),
+                          tangent));
+    add(warm_against_cold(fabric, path({8e-3, -1e-4, 3e-4, 6e-3, -0.1, 0.1}, {-2e-3, 1e-4, 0, 2e-3, 0.1, 0}, 300),
+                          tangent));
+    // big jumps: random states one after another through one workspace
+    std::mt19937_64 rng(5);
+    std::vector<gt::State> jumps;
+    for (int k = 0; k < 200; ++k) jumps.push_back(gt::test::draw(rng, 3 * (k % 2)).q);
+    add(warm_against_cold(m, jumps, tangent));
+  }
+  // the sequences do cross changes of the regions, and each was taken cold (checked per step)
+  CHECK(total.topology_changes > 10);
+  CHECK(total.changes_taken_cold == total.topology_changes);
+  CHECK(total.warm < total.states);
+  WARN("births and deaths: " << total.warm << " of " << total.states << " warm, " << total.topology_changes
+                             << " changes of the regions; largest differences s " << total.s_ulps << " eps, J "
+                             << total.J_ulps << " eps, boundaries " << total.theta << " rad");
+}
+
+TEST_CASE("warm start: a stale or foreign workspace only costs a cold search", "[material][warm]") {
+  const gt::Model a{gt::ModelParams{}};
+  gt::ModelParams prm;
+  prm.mu = 0.2;
+  const gt::Model b(prm);
+  gt::Workspace ws{};
+  const gt::State q{0, 2e-3, 2e-3, -1e-3, 0, 0};
+  point(a, q, true, &ws);
+  const Point w = point(b, q, true, &ws), c = point(b, q, true);
+  REQUIRE(w.regions.size() == c.regions.size());
+  CHECK(w.info.cold_functions > 0);  // mu changed h_+, h_-: their certificates fail
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(w.s[i] - c.s[i]) <= 4 * kEps * std::abs(c.s[3]));
+  // garbage marked valid is not trusted (the layout tag)
+  gt::Workspace junk{};
+  junk.valid = true;
+  for (double& d : junk.data) d = 0.5;
+  const Point g = point(b, q, true, &junk);
+  CHECK(g.info.cold_functions == 3);
+  for (int i = 0; i < 6; ++i) CHECK(same_bits(g.s[i], c.s[i]));
+}
+
+// ---------------------------------------------------------------- tangent
+
+TEST_CASE("material point: the tangent equals central differences of s (twin test)", "[material][tangent]") {
+  gt::ModelParams prm;
+  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
+  const gt::Model m(prm);
+  const gt::State states[] = {{-1e-3, 2e-3, 1e-3, -2e-3, 0.2, -0.1},
+                              {1e-3, -5e-4, 5e-4, -3e-3, 0.0, 0.3},
+                              {-2e-3, 1e-3, 1e-3, -1e-3, -0.3, 0.1}};
+  for (const auto& q : states) {
+    gt::Workspace ws{};
+    double s[6], J[36];
+    REQUIRE(m.evaluate_point(q.data(), s, J, nullptr, nullptr, &ws) == gt::Status::ok);
+    gt::Tangent T;
+    for (int i = 0; i < 36; ++i) T[i / 6][i % 6] = J[i];
+    const double C = gt::block_scale(T, prm.R);
+    double smax = 0;
+    for (double v : s) smax = std::max(smax, std::abs(v));
+    for (int j = 0; j < 6; ++j) {
+      // as tests/test_model.cpp: step 1e-8 of the strain (1e-3) or curvature (0.2) scale;
+      // rounding ~50 eps |s| / h plus O(h²) truncation within 1e-6 of the block scale.
+      const double h = (j < 4 ? 1e-3 : 0.2) * 1e-8;
+      gt::State qp = q, qm = q;
+      qp[j] += h, qm[j] -= h;
+      double sp[6], sm[6];
+      REQUIRE(m.evaluate_point(qp.data(), sp, nullptr, nullptr, nullptr, &ws) == gt::Status::ok);  // warm
+      REQUIRE(m.evaluate_point(qm.data(), sm, nullptr, nullptr, nullptr, &ws) == gt::Status::ok);
+      for (int i = 0; i < 6; ++i) {
+        const double fd = (sp[i] - sm[i]) / (2 * h);
+        const double scale = C * (i >= 4 ? prm.R : 1.0) * (j >= 4 ? prm.R : 1.0);
+        const double smax_i = i >= 4 ? smax * prm.R : smax;
+        INFO("J[" << i << "][" << j << "] = " << J[6 * i + j] << " fd " << fd);
+        CHECK(std::abs(fd - J[6 * i + j]) <= 1e-6 * scale + 50 * kEps * smax_i / h);
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------- no allocation
+// A replaced global operator new counts the allocations made while t_counting is set. Under
+// AddressSanitizer (the asan preset) the sanitizer's own operator new is kept, and this test
+// is not built (its replacement would bypass ASan's allocation checks for the whole binary).
+#if defined(__SANITIZE_ADDRESS__)
+#define GT_TEST_NO_NEW_REPLACEMENT 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GT_TEST_NO_NEW_REPLACEMENT 1
+#endif
+#endif
+
+#ifndef GT_TEST_NO_NEW_REPLACEMENT
+namespace {
+thread_local bool t_counting = false;
+thread_local long t_allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (t_counting) ++t_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  if (t_counting) ++t_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+TEST_CASE("material point: evaluate_point and a one-thread batch allocate nothing", "[material][alloc]") {
+  gt::ModelParams prm;
+  prm.k_s = 300, prm.k_ns = 900;
+  const gt::Model m(prm);
+  const auto seq = path({-1e-3, 0, 0, -1e-3, 0, 0}, {1e-3, 3e-3, 2e-3, -3e-3, 0.2, 0.1}, 200);
+  const auto biax = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 200);
+  // the counter itself counts (the check can fail)
+  t_counting = true;
+  std::vector<double>* probe = new std::vector<double>(3);
+  t_counting = false;
+  CHECK(t_allocations == 2);
+  delete probe;
+  t_allocations = 0;
+  gt::Workspace ws{};
+  gt::Region buf[64];
+  double s[6], J[36];
+  int warm = 0, multi = 0;
+  for (const auto* v : {&seq, &biax})
+    for (const auto& q : *v) {
+      gt::RegionBuffer rb{buf, 64, 0};
+      gt::PointInfo info;
+      t_counting = true;
+      const gt::Status st1 = m.evaluate_point(q.data(), s, J, &rb, &info, &ws);
+      const gt::Status st2 = m.evaluate_point(q.data(), s, nullptr, nullptr, nullptr, nullptr);
+      t_counting = false;
+      REQUIRE(st1 == gt::Status::ok);
+      REQUIRE(st2 == gt::Status::ok);
+      warm += info.warm;
+      multi += rb.count > 1;
+    }
+  CHECK(t_allocations == 0);
+  CHECK(warm > 0);
+  CHECK(multi > 0);
+  std::vector<double> qs;
+  for (const auto& q : seq) qs.insert(qs.end(), q.begin(), q.end());
+  std::vector<double> ss(qs.size());
+  gt::Batch b;
+  b.n = seq.size(), b.q = qs.data(), b.s = ss.data();
+  t_counting = true;
+  const gt::Status st = m.evaluate_batch(b);
+  t_counting = false;
+  CHECK(st == gt::Status::ok);
+  CHECK(t_allocations == 0);
+}
+#endif
