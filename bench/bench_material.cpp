@@ -6,10 +6,14 @@
 // step by step, all points per step, as a finite-element loop does); the workspaces start
 // empty in every round. Two families: a biaxial path (κ = 0, χ = 0: the π-periodic kernels)
 // and a general path (non-symmetric shear, curvature, fabric χ = 0.3).
-// Every variant runs once per round, rounds interleaved; the median round is reported.
+// Every variant runs once per round, rounds interleaved; the median round is reported, timed
+// in CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID: time spent descheduled by other
+// load does not count) for the one-thread variants, in wall time for the two-thread batch
+// (whose work is on two threads; it includes creating a thread per batch call).
 //   bench_material [points] [steps] [rounds]
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -53,8 +57,15 @@ Sequence make(const char* name, const gt::ModelParams& prm, bool general, int P,
 struct Variant {
   std::string name;
   std::function<void(const Sequence&)> run;
+  bool wall = false;       // timed in wall time (else CPU time of this thread)
   std::vector<double> us;  // µs per state, per round
 };
+
+double thread_cpu_us() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -66,7 +77,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int P = argc > 1 ? std::atoi(argv[1]) : 256;
   const int K = argc > 2 ? std::atoi(argv[2]) : 100;
-  const int rounds = argc > 3 ? std::atoi(argv[3]) : 9;
+  const int rounds = argc > 3 ? std::atoi(argv[3]) : 15;
   gt::ModelParams biax;
   gt::ModelParams gen;
   gen.chi = 0.3, gen.k_s = 300, gen.k_ns = 900;
@@ -115,24 +126,27 @@ int main(int argc, char** argv) {
       };
     };
     std::vector<Variant> v = {
-        {"evaluate(), cold, s", eval(false), {}},
-        {"evaluate_point, cold, s", each(false, false), {}},
-        {"evaluate_point, warm, s", each(false, true), {}},
-        {"evaluate_batch, warm, 1 thread, s", batch(false, 1), {}},
-        {"evaluate_batch, warm, 2 threads, s", batch(false, 2), {}},
-        {"evaluate(), cold, s and J", eval(true), {}},
-        {"evaluate_point, cold, s and J", each(true, false), {}},
-        {"evaluate_point, warm, s and J", each(true, true), {}},
-        {"evaluate_batch, warm, 1 thread, s and J", batch(true, 1), {}},
-        {"evaluate_batch, warm, 2 threads, s and J", batch(true, 2), {}},
+        {"evaluate(), cold, s", eval(false), false, {}},
+        {"evaluate_point, cold, s", each(false, false), false, {}},
+        {"evaluate_point, warm, s", each(false, true), false, {}},
+        {"evaluate_batch, warm, 1 thread, s", batch(false, 1), false, {}},
+        {"evaluate_batch, warm, 2 threads, s (wall)", batch(false, 2), true, {}},
+        {"evaluate(), cold, s and J", eval(true), false, {}},
+        {"evaluate_point, cold, s and J", each(true, false), false, {}},
+        {"evaluate_point, warm, s and J", each(true, true), false, {}},
+        {"evaluate_batch, warm, 1 thread, s and J", batch(true, 1), false, {}},
+        {"evaluate_batch, warm, 2 threads, s and J (wall)", batch(true, 2), true, {}},
     };
     for (auto& x : v) x.run(seq);  // warm-up
     warm = states = cold_fns = 0;
     for (int r = 0; r < rounds; ++r)
       for (auto& x : v) {
         const auto t0 = Clock::now();
+        const double c0 = thread_cpu_us();
         x.run(seq);
-        x.us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+        const double c1 = thread_cpu_us();
+        const double wall = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        x.us.push_back((x.wall ? wall : c1 - c0) / n);
       }
     std::printf("\n%s: %zu states; warm: %.1f%% of the calls without any cold root search, %.3f cold "
                 "boundary functions per call\n",

@@ -2,6 +2,8 @@
 #include "runtime/core/warm_roots.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -15,8 +17,13 @@ constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;  // 2π − fl(2π)
 constexpr int kMaxAnchored = 4;  // a trigonometric polynomial of degree <= 2 has <= 4 roots
 
 // The slot: what each double holds.
-enum : int { kKind = 0, kExp = 1, kCount = 2, kCoef = 3, kL1 = 8, kM = 9, kRoot = 10, kW = 14, kD = 18, kSlope = 22, kPrev = 26 };
-static_assert(kPrev + kMaxAnchored <= kSlot);
+enum : int {
+  kKind = 0, kExp = 1, kCount = 2, kCoef = 3, kL1 = 8, kM = 9, kRoot = 10, kW = 14, kD = 18, kSlope = 22,
+  kPrev = 26,   // the roots found by the last call
+  kPrev2 = 30,  // and by the call before (for a linear extrapolation along a path)
+  kDeg1 = 34,   // 1: degree 1 (the closed-form certificate; kPrev[0, 1]: the falling, rising root)
+};
+static_assert(kDeg1 < kSlot);
 
 // How the roots are sought: on the circle (plain), in φ = 2θ for a π-periodic h whose roots are
 // wanted on [0, π) (half) or on [0, 2π) (doubled, the θ + π copies added). 0: no certificate.
@@ -42,7 +49,23 @@ void mark_unusable(double* slot) {
 void anchor(double* slot, Kind kind, int e, const TrigPoly2& Q, const double* r, int n, const double* sx,
             const double* sv, int ns, bool shortcut) {
   slot[kKind] = kNone;
+  slot[kDeg1] = 0;
   if (n > kMaxAnchored || n % 2 != 0) return;
+  if (Q[3] == 0.0 && Q[4] == 0.0) {
+    // Degree 1: the closed-form certificate of warm_degree1 needs no window, only the last
+    // roots as starting points, sorted by the arc they are on (h falling, rising).
+    if (n != 0 && n != 2) return;
+    for (int j = 0; j < 2; ++j) slot[kPrev + j] = slot[kPrev2 + j] = std::numeric_limits<double>::quiet_NaN();
+    for (int j = 0; j < n; ++j) {
+      const double d1 = Q[2] * std::cos(r[j]) - Q[1] * std::sin(r[j]);
+      const int arc = d1 < 0 ? 0 : 1;
+      slot[kPrev + arc] = slot[kPrev2 + arc] = r[j];
+    }
+    slot[kExp] = e;
+    slot[kDeg1] = 1;
+    slot[kKind] = kind;
+    return;
+  }
   const double L1 = l1(Q), E = 4.0 * kEps * L1, Eg = 4.0 * kEps * lg(Q), M2 = m2(Q);
   double m = std::numeric_limits<double>::infinity();
   if (n == 0 && shortcut) {
@@ -62,7 +85,7 @@ void anchor(double* slot, Kind kind, int e, const TrigPoly2& Q, const double* r,
       slot[kW + j] = s / (2.0 * M2);
       slot[kD + j] = 0.5 * s;
       slot[kSlope + j] = d1 > 0 ? 1.0 : -1.0;
-      slot[kPrev + j] = r[j];
+      slot[kPrev + j] = slot[kPrev2 + j] = r[j];
       m = std::min(m, 3.0 * s * s / (8.0 * M2) - std::abs(h) - E);  // |h| at the window edges
     }
     for (int j = 0; j < n; ++j) {  // windows disjoint, slopes alternating (each a sign change)
@@ -97,6 +120,69 @@ int doubled_output(const double* half, int m, double (&out)[kMaxTrigRoots]) {
   for (int i = 0; i < m && k < kMaxTrigRoots; ++i) out[k++] = detail::trig_add_pi(half[i]);
   std::sort(out, out + k);
   return static_cast<int>(std::unique(out, out + k) - out);
+}
+
+// The start for Halley on (lo, hi): the last two roots extrapolated, shifted by whole turns into
+// (lo, hi); else the last root so shifted; else the middle.
+double start(double prev, double prev2, double lo, double hi) {
+  for (double x : {2.0 * prev - prev2, prev}) {
+    if (!std::isfinite(x)) continue;
+    x += kTwoPiHi * std::nearbyint((0.5 * (lo + hi) - x) / kTwoPiHi);
+    if (x > lo && x < hi) return x;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// A root found on a real interval, to [0, 2π) as trig_roots returns it.
+double to_circle(double x) {
+  if (x >= kTwoPiHi) x = (x - kTwoPiHi) - kTwoPiLo;
+  if (x < 0) x = detail::trig_wrap_negative(x);
+  return x;
+}
+
+// Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π (the cold path's split
+// points, by the same atan2), so exactly 2 roots when ρ − |c0| clears the margin (one on each
+// arc between them, where Q is monotone) and none when |c0| − ρ does; otherwise -1 (cold). The
+// margin as in warm_roots.hpp keeps Q clear of trig_roots' tolerances; a root with |Q'| =
+// sqrt(ρ² − c0²) below Σ|c|/16 (polished in double-double by the cold path) also goes cold.
+int warm_degree1(const TrigPoly2& Q, double* slot, double* r) {
+  const double rho = std::sqrt(Q[1] * Q[1] + Q[2] * Q[2]), a0 = std::abs(Q[0]);
+  const double L1 = l1(Q), margin = 0x1p23 * kEps * L1;
+  if (!(rho > 0)) return -1;
+  if (a0 - rho * (1.0 + 16.0 * kEps) > margin) return 0;
+  if (!(rho * (1.0 - 16.0 * kEps) - a0 > margin)) return -1;
+  if (!(std::sqrt((rho - a0) * (rho + a0)) > 1.01 * 0.0625 * L1)) return -1;
+  if (detail::trig_zero_at_0(Q)) return -1;  // the cold path returns such a root as exactly 0
+  const double amax = std::atan2(Q[2], Q[1]), amin = std::atan2(-Q[2], -Q[1]);
+  const double lo[2] = {amax, amin};
+  const double hi[2] = {amin > amax ? amin : amin + kTwoPiHi, amax > amin ? amax : amax + kTwoPiHi};
+  double raw[2];
+  for (int j = 0; j < 2; ++j) {  // j = 0: Q falls from its maximum (Q(lo) > 0); j = 1: rises
+    const double x0 = start(slot[kPrev + j], slot[kPrev2 + j], lo[j], hi[j]);
+    raw[j] = detail::trig_refine_root(Q, lo[j], hi[j], j == 0, x0);
+    if (!(raw[j] >= lo[j] && raw[j] <= hi[j])) return -1;
+  }
+  for (int j = 0; j < 2; ++j) {
+    slot[kPrev2 + j] = slot[kPrev + j];
+    slot[kPrev + j] = raw[j];
+    r[j] = to_circle(raw[j]);
+  }
+  if (r[1] < r[0]) std::swap(r[0], r[1]);
+  return 2;
+}
+
+// The roots of the search variable r[0, n) (ascending, in [0, 2π)) as the caller wants them.
+int finish(int kind, double* r, int n, double (&out)[kMaxTrigRoots]) {
+  if (kind == kPlain) {
+    std::copy(r, r + n, out);
+    return n;
+  }
+  for (int j = 0; j < n; ++j) r[j] *= 0.5;
+  if (kind == kHalf) {
+    std::copy(r, r + n, out);
+    return n;
+  }
+  return doubled_output(r, n, out);
 }
 
 }  // namespace
@@ -150,12 +236,21 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   // h in the anchor's scale (a power of two: exact unless it leaves the normal range).
   const int e = static_cast<int>(slot[kExp]);
   if (!(e >= -1000 && e <= 1000)) return -1;
-  const double f = std::ldexp(1.0, -e);  // exact; c_k · f rounds only where it is subnormal, as ldexp
+  // 2^-e from its bit pattern (exact); c_k · 2^-e rounds only where it is subnormal, as ldexp.
+  const double f = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);
   TrigPoly2 nn;
   double mx = 0;
   for (int k = 0; k < 5; ++k) mx = std::max(mx, std::abs(nn[k] = c[k] * f));
   if (!(mx >= 0x1p-8 && mx <= 0x1p8)) return -1;
   const TrigPoly2 Q = kind == kPlain ? nn : phi_poly(nn);
+  double r[kMaxAnchored];
+  int n = 0;
+  if (slot[kDeg1] == 1) {
+    if (Q[3] != 0.0 || Q[4] != 0.0) return -1;  // no longer of degree 1
+    n = warm_degree1(Q, slot, r);
+    if (n < 0) return -1;
+    return finish(kind, r, n, out);
+  }
   TrigPoly2 A;
   for (int k = 0; k < 5; ++k) A[k] = slot[kCoef + k];
   double dl[5];
@@ -166,7 +261,7 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   const double D = (std::abs(dl[0]) + r1 + r2) * grow, D1 = (r1 + 2.0 * r2) * grow;
   const double margin = 0x1p23 * kEps * (La + L1);
   if (!(D + margin < slot[kM])) return -1;
-  const int n = static_cast<int>(slot[kCount]);
+  n = static_cast<int>(slot[kCount]);
   if (n == 0) return 0;
   if (detail::trig_zero_at_0(Q)) return -1;  // the cold path returns such a root as exactly 0
   double raw[kMaxAnchored];
@@ -174,32 +269,23 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
     // In the window h' keeps its sign and |h'| stays above the cold path's double-double bound.
     if (!(D1 + margin < slot[kD + j] - 0.0625 * L1)) return -1;
     const double lo = slot[kRoot + j] - slot[kW + j], hi = slot[kRoot + j] + slot[kW + j];
-    double x0 = slot[kPrev + j];
+    // Start from the last two roots extrapolated (a path moves them smoothly: the error is
+    // second order in the step, and one Halley step is then enough), else the last root.
+    double x0 = 2.0 * slot[kPrev + j] - slot[kPrev2 + j];
+    if (!(x0 > lo && x0 < hi)) x0 = slot[kPrev + j];
     if (!(x0 > lo && x0 < hi)) x0 = slot[kRoot + j];
     const double x = detail::trig_refine_root(Q, lo, hi, slot[kSlope + j] < 0, x0);
     if (!(x >= lo && x <= hi)) return -1;
     raw[j] = x;
   }
-  double r[kMaxAnchored];
   for (int j = 0; j < n; ++j) {
+    slot[kPrev2 + j] = slot[kPrev + j];
     slot[kPrev + j] = raw[j];
-    double x = raw[j];
-    if (x >= kTwoPiHi) x = (x - kTwoPiHi) - kTwoPiLo;
-    if (x < 0) x = detail::trig_wrap_negative(x);
-    r[j] = x;
+    r[j] = to_circle(raw[j]);
   }
   for (int i = 1; i < n; ++i)  // insertion sort (n <= 4)
     for (int j = i; j > 0 && r[j] < r[j - 1]; --j) std::swap(r[j], r[j - 1]);
-  if (kind == kPlain) {
-    std::copy(r, r + n, out);
-    return n;
-  }
-  for (int j = 0; j < n; ++j) r[j] *= 0.5;
-  if (kind == kHalf) {
-    std::copy(r, r + n, out);
-    return n;
-  }
-  return doubled_output(r, n, out);
+  return finish(kind, r, n, out);
 }
 
 }  // namespace gt::warm

@@ -15,13 +15,14 @@
 // exactly one root in each window, no root born or lost. The margin (2^23 eps Σ|c|) keeps h
 // clear of every tolerance of trig_roots (tangency 8 eps Σ|c|, double-double below
 // 2^22 eps Σ|c|), so the cold path would take the same, double, Halley route to each root;
-// the warm path runs that same Halley iteration, started from the previous call's root.
+// the warm path runs that same Halley iteration, started from the last two calls' roots
+// extrapolated linearly (inside the window; else the last root).
 #pragma once
 #include "runtime/core/trig_roots.hpp"
 
 namespace gt::warm {
 
-inline constexpr int kSlot = 32;  // doubles per boundary function
+inline constexpr int kSlot = 37;  // doubles per boundary function
 
 // The roots cold, as find_regions always did: half_period (the κ = 0, χ = 0 evaluation on
 // [0, π)): trig_roots_half_period, or trig_roots reduced mod π when h is not π-periodic; else
