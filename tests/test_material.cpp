@@ -324,7 +324,8 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
       for (int k = 0; k < 6; ++k) CHECK(same_bits(s[i * ss + k], s1[i * 6 + k]));
       for (int k = 0; k < 36; ++k) CHECK(same_bits(J[i * js + k], J1[i * 36 + k]));
       CHECK(s[i * ss + 6] == -1.0);  // the stride's gap untouched
-      CHECK(std::memcmp(&ws[i], &ws1[i], sizeof(gt::Workspace)) == 0);
+      CHECK(ws[i].valid == ws1[i].valid);  // (fields, not bytes: the padding is unspecified)
+      CHECK(std::memcmp(ws[i].data, ws1[i].data, sizeof ws[i].data) == 0);
     }
   }
 }

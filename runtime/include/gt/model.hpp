@@ -56,7 +56,8 @@ enum class Status : int {
   non_finite_input = 1,         // a component of q is NaN or ±inf
   void_ratio_out_of_range = 2,  // ν of (3.25) outside [nu_min(), nu_max()], where (3.23) holds
   response_overflow = 3,        // s, J or a boundary function is not finite in double
-  iteration_limit = 4,          // a bounded loop of the root finder reached its bound
+  iteration_limit = 4,          // the root finder's bounded list of split points overflowed
+                                // (a root may be lost; no input known to reach it)
   invalid_argument = 5,         // a null pointer where one is required, or a bad count/stride
   region_capacity = 6,          // more regions than the caller's RegionBuffer holds
 };
@@ -77,9 +78,11 @@ struct RegionBuffer {
 // polynomial and roots of the last cold root search (the anchor), a window around each root
 // and a lower bound of |h| outside the windows (the certificate), and the last roots found.
 // A call whose boundary function is close enough to the anchor that no root can have been
-// born or lost refines the last roots in their windows (Halley, as the cold search does);
-// otherwise that function is searched cold and re-anchored. Results equal the cold path's:
-// the same regions, their boundaries and s, J to rounding (a few ulp). One workspace may
+// born or lost refines the last roots in their windows (Halley, as the cold search does); a
+// function of degree 1 in its search variable (every one at κ = 0, χ = 0) has its root count
+// certified in closed form instead; otherwise that function is searched cold and re-anchored.
+// Results equal the cold path's: the same regions, boundaries to rounding (~2 ulp), s and J
+// to the rounding that moves with them (a few eps of their scale). One workspace may
 // follow any state sequence and any Model: the certificate is checked against the polynomial
 // itself, so a stale or foreign workspace only costs a cold search.
 struct Workspace {
@@ -155,7 +158,12 @@ class Model {
   Evaluation evaluate(const State& q, bool with_tangent = true, bool allow_reduced = true) const;
   // The material-point call: q[6] in; s[6] out; J[36] row-major ∂s_i/∂q_j or null (not
   // computed); regions, info, ws optional. Throws nothing and allocates nothing. Anything but
-  // Status::ok leaves s and J unspecified. Results equal evaluate() (same regions, s and J).
+  // Status::ok leaves s and J unspecified (region_capacity: s, J computed, regions->count set,
+  // nothing copied). Without ws, results equal evaluate() bit for bit (the same code path;
+  // evaluate() wraps it); with ws, they equal it to rounding (see Workspace). regions: the
+  // regions over [0, 2π) as Evaluation::regions lists them; a negative capacity is
+  // invalid_argument. Status order of the checks: q finite, ν in range, boundary functions
+  // finite, roots, s then J finite, region capacity.
   Status evaluate_point(const double* q, double* s, double* J = nullptr, RegionBuffer* regions = nullptr,
                         PointInfo* info = nullptr, Workspace* ws = nullptr,
                         Kernels kernels = Kernels::automatic) const noexcept;
