@@ -862,7 +862,8 @@ bool trig_normalise(const TrigPoly2& c, TrigPoly2& out, int& e) {
   if (!normalise(c, out)) return false;
   double s = 0;
   for (double v : c) s = std::max(s, std::abs(v));
-  e = std::ilogb(s);
+  const int biased = static_cast<int>((std::bit_cast<std::uint64_t>(s) >> 52) & 0x7ff);
+  e = biased >= 1 ? biased - 1023 : std::ilogb(s);  // ilogb(s), from the bits where s is normal
   return true;
 }
 bool trig_no_roots(const TrigPoly2& n) { return no_roots(n); }
