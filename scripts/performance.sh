@@ -6,6 +6,8 @@
 #   bench_kernels      the closed form's own breakdown
 #   study_hard_cases   every method along the hard-case families
 #   study_solver       onset and inclination against the solver's settings
+#   bench_material     the material-point API: cold against warm start, batch (path-like states)
+#   bench_python.py    the Python module's batch against the C++ batch (when the module is built)
 # and scripts/performance_report.py (tables, plots, machine, compiler flags).
 # --quick: a small state set (a smoke run; the report says so).
 set -euo pipefail
@@ -15,7 +17,9 @@ quick=0
 out=verification/performance
 mkdir -p "$out"
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_methods bench_kernels study_hard_cases study_solver shearband >/dev/null
+cmake --build --preset release --target bench_methods bench_kernels study_hard_cases study_solver bench_material shearband >/dev/null
+# the Python module, when pybind11 is there (its absence only drops that table)
+cmake --build --preset release --target gt_python >/dev/null 2>&1 || true
 bin=build/release
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
@@ -29,6 +33,15 @@ echo "performance: study_hard_cases" >&2
 taskset -c 0 "$bin/study_hard_cases" --csv "$out/hard_cases.csv" > "$out/study_hard_cases.txt"
 echo "performance: study_solver" >&2
 taskset -c 0 "$bin/study_solver" --csv "$out/solver.csv" > "$out/study_solver.txt"
+if [ $quick = 1 ]; then material_args=(32 20 3); else material_args=(256 100 15); fi
+echo "performance: bench_material ${material_args[*]}" >&2
+taskset -c 0 "$bin/bench_material" "${material_args[@]}" > "$out/bench_material.txt"
+rm -f "$out/bench_python.txt"
+if ls "$bin"/python/gtshearband*.so >/dev/null 2>&1; then
+  echo "performance: bench_python.py" >&2
+  if [ $quick = 1 ]; then py_args=(--n 10000 --rounds 3); else py_args=(); fi
+  PYTHONPATH="$bin/python" taskset -c 0 "$python" bench/bench_python.py "${py_args[@]}" > "$out/bench_python.txt"
+fi
 echo "performance: report" >&2
 "$python" scripts/performance_report.py --dir "$out" --build "$bin" --quick "$quick" > verification/PERFORMANCE.md
 echo "performance: wrote verification/PERFORMANCE.md and $out/" >&2

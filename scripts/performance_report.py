@@ -169,6 +169,51 @@ FINDINGS = """### What the numbers say
 """
 
 
+def material_row(text, path, variant):
+    """us/state of one variant line of bench_material's table for one path ('biaxial', 'general')."""
+    block = text.split(path + " path", 1)
+    if len(block) < 2:
+        return None
+    for line in block[1].splitlines():
+        if line.strip().startswith(variant):
+            m = re.search(r"\s([0-9.]+)\s+[0-9.]+\s*$", line)
+            return float(m.group(1)) if m else None
+    return None
+
+
+def material_section(d, w):
+    """The material-point API (bench_material) and the Python module (bench_python.py)."""
+    path = os.path.join(d, "bench_material.txt")
+    if not os.path.exists(path):
+        return
+    text = open(path).read()
+    w("## Material-point API and warm start\n")
+    w("`bench/bench_material.cpp`: `Model::evaluate_point` (no exception, no allocation, caller memory, a "
+      "`Status`) against `Model::evaluate`, cold and warm (one `Workspace` per material point, the certificate of "
+      "`runtime/core/warm_roots.hpp`), and `evaluate_batch`, on path-like sequences: material points each on its "
+      "own loading path of equal increments, visited step by step (all points per step, as a finite-element loop "
+      "does), workspaces emptied at the start of every round; interleaved rounds, medians; one-thread variants in "
+      "the thread's CPU time, the two-thread batch in wall time.\n")
+    w("```\n" + text.rstrip() + "\n```\n")
+    targets = [("s", "evaluate_point, warm, s ", 0.25), ("s and J", "evaluate_point, warm, s and J", 0.40)]
+    for p in ("biaxial", "general"):
+        cells = []
+        for what, variant, target in targets:
+            v = material_row(text, p, variant)
+            if v is not None:
+                cells.append(f"{what} {v:.3f} µs ({'met' if v <= target else 'missed'}: target ≤ {target} µs)")
+        if cells:
+            w(f"- {p} path, warm: " + "; ".join(cells))
+    w("")
+    py = os.path.join(d, "bench_python.txt")
+    if os.path.exists(py):
+        w("### The Python module's batch against the C++ batch\n")
+        w("`bench/bench_python.py`: the same `evaluate_batch` on the same states, timed inside the module (C++) and "
+          "as a user calls it (`Model.evaluate`: conversion, output arrays, the GIL released); fastest of interleaved "
+          "rounds. Target: overhead ≤ 10 % at n = 10^5.\n")
+        w("```\n" + open(py).read().rstrip() + "\n```\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dir")
@@ -322,6 +367,7 @@ def main():
     w("(* the rule reported no convergence or an error.)\n")
     if plot_note:
         w(f"_{plot_note}_\n")
+    material_section(d, w)
     sys.stdout.write("\n".join(o) + "\n")
 
 
