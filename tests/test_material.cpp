@@ -16,6 +16,7 @@
 
 #include "gt/model.hpp"
 #include "runtime/core/law_kernels.hpp"
+#include "runtime/core/regions.hpp"
 #include "runtime/core/trig_roots.hpp"
 #include "tests/support/sampling.hpp"
 
@@ -283,7 +284,8 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
   const gt::Model m(prm);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-1, 1);
-  constexpr int n = 61, qs = 8, ss = 7, js = 40;
+  // n above 3 × 512 (evaluate_batch uses a thread per 512 points at most): 3 threads do run.
+  constexpr int n = 1601, qs = 8, ss = 7, js = 40;
   std::vector<double> q(n * qs, -7.0);
   for (int i = 0; i < n; ++i) {
     const double a = 3e-3 * std::abs(U(rng));
@@ -297,12 +299,12 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
   std::vector<gt::Workspace> ws1(n);
   std::vector<double> s1(n * 6), J1(n * 36);
   std::vector<gt::Status> st1(n);
-  for (int pass = 0; pass < 2; ++pass)
-    for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < 6; ++k) q[i * qs + k] += pass * 1e-7;
-      st1[i] = m.evaluate_point(&q[i * qs], &s1[i * 6], &J1[i * 36], nullptr, nullptr, &ws1[i]);
-      for (int k = 0; k < 6; ++k) q[i * qs + k] -= pass * 1e-7;
-    }
+  // (the moved states stored, not q + 1e-7 − 1e-7, which need not round back to q)
+  std::vector<double> q2(q);
+  for (double& v : q2) v += 1e-7;
+  for (const std::vector<double>* x : {&q, &q2})
+    for (int i = 0; i < n; ++i)
+      st1[i] = m.evaluate_point(&(*x)[i * qs], &s1[i * 6], &J1[i * 36], nullptr, nullptr, &ws1[i]);
   CHECK(st1[5] == gt::Status::non_finite_input);
   CHECK(st1[17] == gt::Status::void_ratio_out_of_range);
   CHECK(st1[40] == gt::Status::response_overflow);
@@ -314,9 +316,8 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
     b.n = n, b.q = q.data(), b.q_stride = qs, b.s = s.data(), b.s_stride = ss, b.J = J.data(), b.J_stride = js;
     b.status = st.data(), b.ws = ws.data(), b.threads = threads;
     CHECK(m.evaluate_batch(b) == gt::Status::non_finite_input);  // the first bad point (index 5)
-    for (double& v : q) v += 1e-7;
+    b.q = q2.data();
     CHECK(m.evaluate_batch(b) == gt::Status::non_finite_input);
-    for (double& v : q) v -= 1e-7;
     INFO("threads " << threads);
     for (int i = 0; i < n; ++i) {
       CHECK(st[i] == st1[i]);
@@ -355,6 +356,66 @@ TEST_CASE("warm start: equals the cold path along loading paths", "[material][wa
     WARN("warm fraction: biaxial " << a.warm << "/" << a.states << ", general (chi) " << b.warm << "/" << b.states
                                    << ", general " << c.warm << "/" << c.states);
   }
+}
+
+TEST_CASE("warm start: modes from the order of the cuts equal the mode rule as roots pass each other",
+          "[material][warm]") {
+  using namespace gt::core;
+  // h_f = σ_f (cos(θ − m_f) − cos w_f): simple roots at m_f ± w_f and no other, as the warm
+  // certificate guarantees. One root of h_+ sweeps past both roots of h_- and back out of the
+  // contact arc of h_c (no root born or lost, the order of the cuts changing).
+  auto put = [](double* h, double m, double w, double sigma) {
+    h[0] = -sigma * std::cos(w), h[1] = sigma * std::cos(m), h[2] = sigma * std::sin(m), h[3] = h[4] = 0.0;
+  };
+  int fast = 0, fallback = 0, orders = 0;
+  std::vector<int> last_order;
+  for (int step = 0; step <= 400; ++step) {
+    double h[15];
+    put(h, 2.65, 2.35, -1.0);                    // h_c < 0 (contact) on (0.3, 5.0)
+    put(h + 5, 1.2 + 2.0 * step / 400.0, 0.6, 1.0);  // h_+: roots 0.6 .. 2.6 and 1.8 .. 3.8
+    put(h + 10, 2.0, 0.5, -1.0);                 // h_-: roots 1.5, 2.5
+    const BoundaryData B(h, nullptr);
+    double cuts[kMaxCuts];
+    CutOwners own;
+    int nc = 0;
+    for (int f = 0; f < 3; ++f) {
+      for (double r : gt::trig_roots(B.poly(f))) own.f[nc] = f, cuts[nc++] = r;
+      const auto& u = B.sign_poly(f);
+      own.neg0[f] = u[0] + u[1] + u[3] < 0;  // far from 0 here: no rounding question
+    }
+    REQUIRE(nc == 6);
+    std::vector<std::pair<double, int>> sorted;
+    for (int i = 0; i < nc; ++i) sorted.push_back({cuts[i], own.f[i]});
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<int> order;
+    for (auto& x : sorted) order.push_back(x.second);
+    orders += order != last_order;
+    last_order = order;
+    RegionList fr, rule;
+    ModeBasis bf, br;
+    const bool ok = regions_from_signs(kTwoPi, cuts, nc, own, fr, &bf);
+    find_regions(B, kTwoPi, cuts, nc, rule, &br);
+    ok ? ++fast : ++fallback;
+    if (!ok) continue;
+    INFO("step " << step);
+    REQUIRE(fr.n == rule.n);
+    for (int i = 0; i < fr.n; ++i) {
+      CHECK(same_bits(fr.r[i].from, rule.r[i].from));
+      CHECK(same_bits(fr.r[i].to, rule.r[i].to));
+      CHECK(fr.r[i].mode == rule.r[i].mode);
+    }
+    for (int m = 0; m < 4; ++m) {
+      REQUIRE(bf.used[m] == br.used[m]);
+      for (int k = 0; k < NB && bf.used[m]; ++k) CHECK(same_bits(bf.B[m][k], br.B[m][k]));
+    }
+  }
+  // h_+'s roots 1.8 + step/200 and 0.6 + step/200 pass h_-'s 2.5 (step 140), 1.5 (180) and 2.5
+  // (380): the first order and three changes.
+  CHECK(orders >= 4);
+  CHECK(fast > 350);
+  // At those steps the two roots meet to rounding, closer than kSignGap: the order is not
+  // trusted there and the mode rule decides.
+  CHECK(fallback >= 3);
 }
 
 TEST_CASE("warm start: root births and deaths, tangencies and jumps fall back to cold", "[material][warm]") {

@@ -72,7 +72,12 @@ Status Model::evaluate_batch(const Batch& b, Kernels kernels) const noexcept {
   if (!b.q || !b.s || b.q_stride < 6 || b.s_stride < 6 || (b.J && b.J_stride < 36) || b.threads < 0)
     return Status::invalid_argument;
   unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : unsigned(b.threads);
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, b.n));
+  // A thread is created per call (tens of µs, more under load), a point costs ~0.3-1.5 µs: no
+  // thread for fewer than kMinPointsPerThread points, so that creating it stays a small part
+  // of its chunk's work (bench_material: 256 points on 2 threads were slower than on one).
+  // Results do not depend on the thread count, only the time does.
+  constexpr std::size_t kMinPointsPerThread = 512;
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, b.n / kMinPointsPerThread)));
   if (threads <= 1) {
     Chunk c{0, b.n};
     run_chunk(*this, b, kernels, c);

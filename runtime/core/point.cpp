@@ -75,6 +75,7 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
   // The cuts: the roots of h_c, h_+, h_-, warm from the workspace's certificates where they
   // hold, else cold (and anchored anew in the workspace).
   double cuts[kMaxCuts];
+  CutOwners owners;
   int nc = 0, cold = 0;
   double* slots = workspace_slots(ws);
   for (int f = 0; f < 3; ++f) {
@@ -87,11 +88,25 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
       ++cold;
       if (dropped) return fail(why, F::roots, f, 0, 0.0, Status::iteration_limit);
     }
-    for (int k = 0; k < n; ++k) cuts[nc++] = r[k];
+    for (int k = 0; k < n; ++k) owners.f[nc] = f, cuts[nc++] = r[k];
   }
   RegionList regions;
   ModeBasis basis;  // the basis summed per mode (the kernels are linear in it)
-  find_regions(B, period, cuts, nc, regions, &basis);
+  // Every function certified warm: the modes from the signs at θ = 0 and the order of the cuts
+  // (regions_from_signs, exact), no mode rule at the midpoints. h_f(0) = c0 + c1 + c3 (scaled
+  // copies: no overflow), its sign trusted only above its rounding bound.
+  bool from_signs = false;
+  if (slots && cold == 0) {
+    bool clear = true;
+    for (int f = 0; f < 3; ++f) {
+      const TrigPoly2& u = B.sign_poly(f);
+      const double v = u[0] + u[1] + u[3];
+      clear = clear && std::abs(v) > 4.0 * 0x1p-52 * (std::abs(u[0]) + std::abs(u[1]) + std::abs(u[3]));
+      owners.neg0[f] = v < 0;
+    }
+    from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
+  }
+  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
   if (regions.n == 1) {  // one region covering the period: its exact basis
     basis = ModeBasis{};
     if (regions.r[0].mode != Mode::none) {

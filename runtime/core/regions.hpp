@@ -123,6 +123,77 @@ inline int merge_regions(Region* r, int n, double period) {
   return n;
 }
 
+// The mode rule of MODEL.md §6 from strict signs (neg[f]: h_f < 0), as mode_at decides it.
+inline Mode mode_from_signs(const bool* neg) {
+  if (!neg[0]) return Mode::none;
+  if (!neg[1]) return Mode::slide_plus;
+  if (neg[2]) return Mode::slide_minus;
+  return Mode::stick;
+}
+
+// What the warm path knows about its cuts (every function certified, runtime/core/warm_roots.hpp):
+// which function each cut is a root of (in the caller's order of the cuts) and the sign of each
+// h_f at θ = 0.
+struct CutOwners {
+  int f[kMaxCuts];
+  bool neg0[3];
+};
+
+// The least gap between sorted cuts (and between a cut and θ = 0 or the period) for which the
+// signs are read from the order of the cuts. A certified warm root is a simple root with |h'| >=
+// Σ|c|/16 refined to a residual of a few eps Σ|c|, so it is within ~1e-13 of the true root of
+// the double polynomial (half that in θ where the search variable is φ = 2θ); a midpoint 2^-31
+// (4.7e-10) from its ends lies on the side of every true root that the order says, with a margin
+// thousands of times the root error.
+inline constexpr double kSignGap = 0x1p-30;
+
+// find_regions' regions and basis with the mode of each interval from the signs instead of
+// mode_at at its midpoint. Exact, not a heuristic: when every function is certified (exactly one
+// simple root in each window, no other sign change: warm_roots.hpp), the sign of h_f on an
+// interval between consecutive cuts is its sign at θ = 0 flipped once per root of f between 0
+// and the interval; with the gaps of kSignGap that is also the exact sign at the interval's
+// midpoint, which is what mode_at evaluates (trig_eval's sign is exact). So the modes, hence the
+// regions and the basis (the same harmonic_basis calls with the same sin, cos of the same
+// midpoints), are bit for bit find_regions'. Whatever the order of the cuts is now: nothing of
+// an earlier call is reused, so roots of two functions passing each other need no special case.
+// Returns false (out, basis untouched) for no cut, a gap below kSignGap, or an odd root count.
+inline bool regions_from_signs(double period, const double* cuts_in, int nc, const CutOwners& k, RegionList& out,
+                               ModeBasis* basis) {
+  if (nc == 0) return false;
+  struct Cut {
+    double x;
+    int f;
+  };
+  Cut c[kMaxCuts];
+  for (int i = 0; i < nc; ++i) c[i] = {cuts_in[i], k.f[i]};
+  small_sort(c, nc, [](const Cut& a, const Cut& b) { return a.x < b.x; });
+  if (!(c[0].x >= kSignGap && c[nc - 1].x <= period - kSignGap)) return false;
+  for (int i = 1; i < nc; ++i)
+    if (!(c[i].x - c[i - 1].x >= kSignGap)) return false;
+  // Each function has an even number of roots per period (a sign change each).
+  int count[3] = {0, 0, 0};
+  for (int i = 0; i < nc; ++i) ++count[c[i].f];
+  if (count[0] % 2 || count[1] % 2 || count[2] % 2) return false;
+  bool neg[3] = {k.neg0[0], k.neg0[1], k.neg0[2]};
+  out.n = 0;
+  for (int i = 0; i < nc; ++i) {
+    neg[c[i].f] = !neg[c[i].f];  // past a simple root of f
+    const double a = c[i].x;
+    const double b = (i + 1 < nc) ? c[i + 1].x : c[0].x + period;
+    const Mode m = mode_from_signs(neg);
+    if (basis && m != Mode::none) {
+      const double mid = 0.5 * (a + b);  // as TrigAngle(mid) in find_regions
+      double Bv[NB];
+      generated::harmonic_basis(a, b, std::sin(mid), std::cos(mid), Bv);
+      basis->add(m, Bv);
+    }
+    if (out.n > 0 && out.r[out.n - 1].mode == m) out.r[out.n - 1].to = b;
+    else out.r[out.n++] = {a, b, m};
+  }
+  out.n = merge_regions(out.r, out.n, period);
+  return true;
+}
+
 // Regions on [0, period) (period 2π, or π when the pattern repeats every π) from the cuts (the
 // roots of the three boundary functions, any order, duplicates allowed; sorted here). Each
 // region is [from, to) with from in [0, period); the last one may wrap past `period`. With
