@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kTwoPiHi = 0x1.921fb54442d18p+2;  // fl(2π)
+constexpr double kPiHi = 0x1.921fb54442d18p+1;     // fl(π)
 constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;  // 2π − fl(2π)
 constexpr int kMaxAnchored = 4;  // a trigonometric polynomial of degree <= 2 has <= 4 roots
 
@@ -141,7 +142,7 @@ double to_circle(double x) {
 }
 
 // Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π (the cold path's split
-// points, by the same atan2), so exactly 2 roots when ρ − |c0| clears the margin (one on each
+// points, to an ulp), so exactly 2 roots when ρ − |c0| clears the margin (one on each
 // arc between them, where Q is monotone) and none when |c0| − ρ does; otherwise -1 (cold). The
 // margin as in warm_roots.hpp keeps Q clear of trig_roots' tolerances; a root with |Q'| =
 // sqrt(ρ² − c0²) below Σ|c|/16 (polished in double-double by the cold path) also goes cold.
@@ -153,7 +154,11 @@ int warm_degree1(const TrigPoly2& Q, double* slot, double* r) {
   if (!(rho * (1.0 - 16.0 * kEps) - a0 > margin)) return -1;
   if (!(std::sqrt((rho - a0) * (rho + a0)) > 1.01 * 0.0625 * L1)) return -1;
   if (detail::trig_zero_at_0(Q)) return -1;  // the cold path returns such a root as exactly 0
-  const double amax = std::atan2(Q[2], Q[1]), amin = std::atan2(-Q[2], -Q[1]);
+  // The minimum as amax ∓ π, not a second atan2 (3% of a warm κ = 0 call): it is within an ulp
+  // of the cold path's atan2(−c2, −c1), and the arcs only bracket Halley (each root is >= 1/16
+  // rad from them, |Q'| = ρ |sin(x − α)| >= Σ|c|/16 there), so the roots do not depend on it.
+  const double amax = std::atan2(Q[2], Q[1]);
+  const double amin = amax > 0 ? amax - kPiHi : amax + kPiHi;
   const double lo[2] = {amax, amin};
   const double hi[2] = {amin > amax ? amin : amin + kTwoPiHi, amax > amin ? amax : amax + kTwoPiHi};
   double raw[2];
