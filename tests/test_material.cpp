@@ -410,12 +410,12 @@ TEST_CASE("warm start: modes from the order of the cuts equal the mode rule as r
     }
   }
   // h_+'s roots 1.8 + step/200 and 0.6 + step/200 pass h_-'s 2.5 (step 140), 1.5 (180) and 2.5
-  // (380): the first order and three changes.
-  CHECK(orders >= 4);
-  CHECK(fast > 350);
-  // At those steps the two roots meet to rounding, closer than kSignGap: the order is not
-  // trusted there and the mode rule decides.
-  CHECK(fallback >= 3);
+  // (380): the first order and three changes. At those three steps the two roots meet to
+  // rounding, closer than kSignGap: the order is not trusted there and the mode rule decides; at
+  // every other step all gaps are >= 1/200 rad, far above kSignGap, so the fast path answers.
+  CHECK(orders == 4);
+  CHECK(fallback == 3);
+  CHECK(fast == 398);
 }
 
 TEST_CASE("warm start: root births and deaths, tangencies and jumps fall back to cold", "[material][warm]") {
