@@ -113,7 +113,9 @@ struct Batch {
   std::ptrdiff_t J_stride = 36;
   Status* status = nullptr;
   Workspace* ws = nullptr;
-  int threads = 1;  // 1: the calling thread; 0: std::thread::hardware_concurrency(); else that many
+  // 1: the calling thread; 0: std::thread::hardware_concurrency(); else at most that many, and
+  // no more than one per 512 points (creating a thread costs more than a few hundred points).
+  int threads = 1;
 };
 
 struct LawKernels;
