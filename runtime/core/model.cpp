@@ -63,9 +63,15 @@ const char* const kS[6] = {"s11", "s12", "s21", "s22", "m1", "m2"};
 
 // Absurd but valid inputs (R = 5e-324, a shear strain of 1e303, ...) overflow
 // double: refuse them by name rather than return inf or NaN, or modes decided on inf.
-[[noreturn]] void overflows(const std::string& what, double v, const State& q, const ModelParams& p) {
+// "e11 = ..., e12 = ..., ..., k2 = ..." for messages.
+std::string state_text(const State& q) {
   std::string at;
   for (int i = 0; i < 6; ++i) at += (i ? ", " : "") + std::string(kQ[i]) + " = " + format_double(q[i]);
+  return at;
+}
+
+[[noreturn]] void overflows(const std::string& what, double v, const State& q, const ModelParams& p) {
+  const std::string at = state_text(q);
   std::string with;
   for (const auto& [k, x] : p.describe())
     if (k != "f_initial_source") with += (with.empty() ? "" : ", ") + k + " = " + x;
@@ -74,13 +80,6 @@ const char* const kS[6] = {"s11", "s12", "s21", "s22", "m1", "m2"};
 }
 
 const char* const kH[3] = {"h_c", "h_+", "h_-"};
-
-// The boundary functions' coefficients must be finite for the root finder and the mode rule.
-void check_boundary(const double* h, const State& q, const ModelParams& p) {
-  for (int k = 0; k < 15; ++k)
-    if (!std::isfinite(h[k]))
-      overflows(std::string("boundary function ") + kH[k / 5] + " coefficient " + std::to_string(k % 5), h[k], q, p);
-}
 
 [[noreturn]] void non_finite_state(int i, double v) {
   throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(v) + " is not finite");
@@ -107,10 +106,15 @@ void check_boundary(const double* h, const State& q, const ModelParams& p) {
     case F::roots:
     case F::none: break;
   }
-  std::string at;
-  for (int i = 0; i < 6; ++i) at += (i ? ", " : "") + std::string(kQ[i]) + " = " + format_double(q[i]);
-  throw std::runtime_error(std::string("the roots of boundary function ") + kH[why.i % 3] +
-                           " at the state (" + at + ") exceed the root finder's bounded list of split points");
+  throw std::runtime_error(std::string("the roots of boundary function ") + kH[why.i % 3] + " at the state (" +
+                           state_text(q) + ") exceed the root finder's bounded list of split points");
+}
+
+// The boundary functions' coefficients must be finite for the root finder and the mode rule
+// (the message is evaluate()'s for the same failure).
+void check_boundary(const double* h, const State& q, const ModelParams& p) {
+  for (int k = 0; k < 15; ++k)
+    if (!std::isfinite(h[k])) explain(detail::Failure{detail::Failure::boundary, k, 0, h[k]}, q, p);
 }
 
 }  // namespace
