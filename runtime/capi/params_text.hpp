@@ -9,23 +9,26 @@
 
 namespace gt::bindings {
 
-// f_initial also reads "printed" ((3.2) as printed, the default) and "g_kn_R" (−g k_n R of the
-// final g, k_n and R), as runtime/io/scene.cpp's FInitialSpec::resolve; a later pair for the
-// same name overrides an earlier one. Throws std::invalid_argument with ModelParams::set's
-// message; ranges are left to validate() (the Model constructor).
+// f_initial also reads the readings of FInitialSpec ("printed", the default, and "g_kn_R",
+// resolved with the final g, k_n and R); a later pair for the same name overrides an earlier
+// one. Throws std::invalid_argument with ModelParams::set's message; ranges are left to
+// validate() (the Model constructor).
 inline ModelParams params_from_text(const std::vector<std::pair<std::string, std::string>>& pairs) {
   ModelParams p;
-  bool g_kn_R = false;
+  FInitialSpec f;  // printed unless a pair says otherwise
   for (const auto& [name, text] : pairs) {
-    if (name == "f_initial" && (text == "printed" || text == "g_kn_R")) {
-      p.f_initial.reset();
-      g_kn_R = text == "g_kn_R";
+    if (name == "f_initial") {
+      if (const auto k = FInitialSpec::reading(text)) {
+        f = {*k, 0.0};
+        continue;
+      }
+      p.set(name, text);  // a number (or ModelParams::set's error)
+      f = {FInitialSpec::Kind::value, *p.f_initial};
       continue;
     }
-    if (name == "f_initial") g_kn_R = false;
     p.set(name, text);
   }
-  if (g_kn_R) p.f_initial = -p.g * p.k_n * p.R;
+  p.f_initial = f.resolve(p);
   return p;
 }
 

@@ -118,6 +118,30 @@ double ModelParams::f_initial_resolved() const {
   return f_initial ? *f_initial : -g * k_n * R / (2.0 * pi);  // (3.2) as printed
 }
 
+std::string FInitialSpec::text() const {
+  switch (kind) {
+    case Kind::printed: return "printed";
+    case Kind::g_kn_R: return "g_kn_R";
+    case Kind::value: return format_double(value);
+  }
+  return "?";
+}
+
+std::optional<double> FInitialSpec::resolve(const ModelParams& p) const {
+  switch (kind) {
+    case Kind::printed: return std::nullopt;  // ModelParams: (3.2) as printed, −g k_n R/(2π)
+    case Kind::g_kn_R: return -p.g * p.k_n * p.R;
+    case Kind::value: return value;
+  }
+  return std::nullopt;
+}
+
+std::optional<FInitialSpec::Kind> FInitialSpec::reading(std::string_view text) {
+  if (text == "printed") return Kind::printed;
+  if (text == "g_kn_R") return Kind::g_kn_R;
+  return std::nullopt;
+}
+
 ContactParams ModelParams::contact() const {
   return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c};
 }

@@ -343,24 +343,6 @@ const char* lateral_name(Lateral l) {
 }
 const char* step_control_name(StepControl s) { return s == StepControl::fixed ? "fixed" : "adaptive"; }
 
-std::string FInitialSpec::text() const {
-  switch (kind) {
-    case Kind::printed: return "printed";
-    case Kind::g_kn_R: return "g_kn_R";
-    case Kind::value: return format_double(value);
-  }
-  return "?";
-}
-
-std::optional<double> FInitialSpec::resolve(const ModelParams& p) const {
-  switch (kind) {
-    case Kind::printed: return std::nullopt;  // ModelParams: (3.2) as printed, −g k_n R/(2π)
-    case Kind::g_kn_R: return -p.g * p.k_n * p.R;
-    case Kind::value: return value;
-  }
-  return std::nullopt;
-}
-
 bool SceneOutput::wants(const std::string& s) const {
   return std::find(series.begin(), series.end(), s) != series.end();
 }
@@ -427,8 +409,7 @@ Scene parse_scene(std::string_view text, const std::string& source, SceneKind ki
       const toml::node& n = *np;
       const std::string r = model_range("f_initial");
       if (auto s = n.as_string()) {
-        if (s->get() == "printed") sc.f_initial.kind = FInitialSpec::Kind::printed;
-        else if (s->get() == "g_kn_R") sc.f_initial.kind = FInitialSpec::Kind::g_kn_R;
+        if (const auto k = FInitialSpec::reading(s->get())) sc.f_initial.kind = *k;
         else P.out_of_range(n, S, "f_initial", r);
       } else if (n.is_number()) {
         const double v = P.number(n, S, "f_initial", r);

@@ -53,15 +53,6 @@ inline const std::vector<std::string> kSeriesNames = {"bifurcation_curve", "homo
                                                       "profile_history",   "polar_onset",
                                                       "polar_band"};
 
-struct FInitialSpec {
-  enum class Kind { printed, g_kn_R, value };
-  Kind kind = Kind::printed;
-  double value = 0.0;      // Kind::value only [N]
-  std::string text() const;  // "printed", "g_kn_R" or the number
-  // The resolved f_initial for parameters p (p.f_initial itself is ignored).
-  std::optional<double> resolve(const ModelParams& p) const;  // nullopt: (3.2) as printed
-};
-
 using ParamSet = std::vector<std::pair<std::string, double>>;  // [model] key → value
 
 struct Sweep {

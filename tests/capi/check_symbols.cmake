@@ -1,7 +1,7 @@
 # ctest "capi_symbols": the shared C library exports exactly the functions declared in
 # gt/material.h (GT_API ... gt_name(...)) and nothing else of its own: the C++ core inside it is
-# hidden. Not ours: sanitizer bookkeeping (__asan..., under the asan preset) and GNU unique
-# symbols (nm type u: libstdc++'s template statics, one per process by design).
+# hidden, and so are libstdc++'s GNU unique symbols (nm type u; runtime/capi/gtshearband.map).
+# Not ours: sanitizer bookkeeping (__asan..., under the asan preset).
 # cmake -DNM=<nm> -DLIB=<libgtshearband.so> -DHEADER=<gt/material.h> -P check_symbols.cmake
 file(READ "${HEADER}" header)
 string(REGEX MATCHALL "GT_API [^;(]*[ *](gt_[a-z_]+)\\(" decls "${header}")
@@ -20,7 +20,7 @@ string(REGEX MATCHALL "[^\n]+" lines "${out}")
 set(exported "")
 foreach(line IN LISTS lines)
   string(REGEX REPLACE "^[0-9a-f]* *[A-Za-z] " "" sym "${line}")
-  if(NOT sym MATCHES "^__(asan|odr_asan|ubsan|sanitizer)" AND NOT line MATCHES "^[0-9a-f]* *u ")
+  if(NOT sym MATCHES "^__(asan|odr_asan|ubsan|sanitizer)")
     list(APPEND exported ${sym})
   endif()
 endforeach()

@@ -2,6 +2,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -109,6 +110,20 @@ struct ModelParams {
   // (name, value) pairs of every parameter, for metadata output.
   std::vector<std::pair<std::string, std::string>> describe() const;
   static const std::vector<std::string>& names();
+};
+
+// f_initial as a scene, --set, the C ABI or Python state it: a reading of (3.2) or a number.
+// The one place the readings are named and resolved (runtime/io/scene.cpp and
+// runtime/capi/params_text.hpp both use it).
+struct FInitialSpec {
+  enum class Kind { printed, g_kn_R, value };
+  Kind kind = Kind::printed;
+  double value = 0.0;        // Kind::value only [N]
+  std::string text() const;  // "printed", "g_kn_R" or the number
+  // The resolved f_initial for parameters p (p.f_initial itself is ignored).
+  std::optional<double> resolve(const ModelParams& p) const;  // nullopt: (3.2) as printed
+  // "printed" ((3.2) as printed, −g k_n R/(2π)) or "g_kn_R" (−g k_n R); nullopt for any other.
+  static std::optional<Kind> reading(std::string_view text);
 };
 
 }  // namespace gt
