@@ -52,7 +52,7 @@ gt::Response quadrature(const gt::Model& model, const gt::State& q, const gt::Ev
     const double h = 0.5 * (r.to - r.from), m = 0.5 * (r.to + r.from);
     auto add = [&](double t, double weight) {
       double v[6];
-      law.integrand[static_cast<int>(r.mode)](cp, q.data(), m + h * t, v);
+      law.integrand[static_cast<int>(r.mode)](cp, q.data(), std::cos(m + h * t), std::sin(m + h * t), v);
       for (int i = 0; i < 6; ++i) s[i] += P * h * weight * v[i];
     };
     // Boost stores the non-negative half of the symmetric rule.

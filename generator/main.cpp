@@ -372,13 +372,6 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   "compensated_region_" + mode + "(const ContactParams& p, const double* q, const T* B, T* s, T* ds_dq)",
                   L.name + "::" + variant + "::compensated_region_" + mode, compensated.outs, compensated.prologue,
                   compensated.split, compensated.guard, "T");
-    std::vector<Output> point;  // the integrand w_i(θ) (general variant only)
-    std::vector<std::string> point_prologue = {"double B[kBasisSize];", "point_basis(theta, B);"};
-    if (!reduced) {
-      const KernelForm f = kernel_outputs(H, q, q_zero, false, identity, affine, "w", false);
-      point = f.outs;
-      point_prologue.insert(point_prologue.end(), f.prologue.begin(), f.prologue.end());
-    }
     if (!reduced) {
       const ContactResponse& r = L.mode[m];
       const std::vector<Output> contact = {{"out[0]", expand(L.du_n)}, {"out[1]", expand(L.du_t)},
@@ -388,9 +381,19 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                     "contact_" + mode + "(const ContactParams& p, const double* q, double theta, double* out)",
                     L.name + "::contact_" + mode, contact,
                     {"const double c = std::cos(theta);", "const double s = std::sin(theta);"});
-      o << function(C, "// Mode " + mode + ": the integrand w_i(θ) at one angle (Leibniz boundary terms).\n",
-                    "integrand_" + mode + "(const ContactParams& p, const double* q, double theta, double* w)",
-                    L.name + "::integrand_" + mode, point, point_prologue);
+      // The integrand at one direction in two stages: the contact's f_n, f_t, M, then (2.1)–(2.2)
+      // from them (fully expanded in c, s it costs more than a region kernel with the point
+      // basis; this way a fraction of it).
+      const realsymbol fn("f_n"), ft("f_t"), mc("M");
+      const auto wf = integrands(S, ContactResponse{fn, ft, mc});
+      std::vector<Output> point = {{"const double f_n", expand(r.f_n)}, {"const double f_t", expand(r.f_t)},
+                                   {"const double M", expand(r.M)}};
+      for (int i = 0; i < 6; ++i) point.push_back({"w[" + std::to_string(i) + "]", expand(wf[i])});
+      o << function(C,
+                    "// Mode " + mode + ": the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)\n"
+                    "// without the prefactor (Leibniz boundary terms, pointwise quadrature).\n",
+                    "integrand_" + mode + "(const ContactParams& p, const double* q, double c, double s, double* w)",
+                    L.name + "::integrand_" + mode, point, {}, 3, "// (2.1)–(2.2) from the contact's f_n, f_t, M");
     }
   }
   o << "}  // namespace " << C.ns << "::" << L.name << "::" << variant << "\n";

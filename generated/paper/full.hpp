@@ -638,8 +638,9 @@ inline void contact_slide_plus(const ContactParams& p, const double* q, double t
   out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
 }
 
-// Mode slide_plus: the integrand w_i(θ) at one angle (Leibniz boundary terms).
-inline void integrand_slide_plus(const ContactParams& p, const double* q, double theta, double* w) {
+// Mode slide_plus: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms, pointwise quadrature).
+inline void integrand_slide_plus(const ContactParams& p, const double* q, double c, double s, double* w) {
   // inputs
   const double e11 = q[0];
   const double e12 = q[1];
@@ -653,95 +654,30 @@ inline void integrand_slide_plus(const ContactParams& p, const double* q, double
   const double mu = p.mu;
   const double chi = p.chi;
   const double f_initial = p.f_initial;
-  double B[kBasisSize];
-  point_basis(theta, B);
-  double D[36];  // D[6i+j] = ∂w[i]/∂q_j (w is affine in q)
   // intermediate terms
-  const double t0 = (1.0/2.0)*R*chi*k_n;
-  const double t1 = (3.0/4.0)*R*k_n;
-  const double t2 = (7.0/8.0)*R*chi*k_n;
-  const double t3 = (1.0/2.0)*R*k_n*mu;
-  const double t4 = (1.0/8.0)*R*chi*k_n*mu;
-  const double t5 = (1.0/4.0)*R*k_n;
-  const double t6 = (1.0/4.0)*R*chi*k_n*mu;
-  const double t7 = (1.0/4.0)*R*k_n*mu;
-  const double t8 = (1.0/8.0)*R*chi*k_n;
-  const double t9 = (1.0/2.0)*R*k_n;
-  const double t10 = (t9 + t8);
-  const double t11 = (-(1.0/4.0)*R*k_n*mu);
-  const double t12 = (1.0/4.0)*R*chi*k_n;
-  const double t13 = (t12 + t5);
-  const double t14 = (-(1.0/8.0)*R*chi*k_n*mu);
-  const double t15 = (t14 + t3);
-  const double t16 = (-(1.0/4.0)*R*k_n);
-  const double t17 = (t11 + t6);
-  const double t18 = (-(1.0/8.0)*R*chi*k_n);
-  const double t19 = (-(1.0/2.0)*R*chi*k_n*mu);
-  const double t20 = (-R*k_n*mu);
-  const double t21 = (t18 + t9);
-  const double t22 = (t16 + t12);
-  const double t23 = (-(1.0/2.0)*R*k_n*mu);
-  const double t24 = (t23 + t14);
-  const double t25 = (-(1.0/4.0)*R*chi*k_n*mu);
-  const double t26 = (t25 + t11);
-  const double t27 = (-(1.0/2.0)*R*chi*k_n);
-  const double t28 = (R*R);
-  const double t29 = (3.0/2.0)*t28*k_n*mu;
-  const double t30 = (1.0/2.0)*t28*k_n*mu;
-  const double t31 = (3.0/4.0)*t28*chi*k_n*mu;
-  const double t32 = (1.0/4.0)*t28*chi*k_n*mu;
-  const double t33 = (t30 + t32);
-  const double t34 = (-(1.0/2.0)*t28*k_n*mu);
-  const double t35 = (t34 + t32);
-  const double t36 = (-(1.0/4.0)*t28*chi*k_n*mu);
-  const double t37 = (1.0/2.0)*R*chi*k_s;
-  const double t38 = R*k_s;
-  const double t39 = R*chi*k_s;
-  const double t40 = (-(1.0/2.0)*R*chi*k_s);
-  const double t41 = (1.0/2.0)*f_initial;
-  const double t42 = (1.0/4.0)*chi*f_initial;
-  const double t43 = (1.0/2.0)*chi*f_initial;
-  const double t44 = (1.0/2.0)*f_initial*mu;
-  const double t45 = (-(1.0/4.0)*chi*f_initial*mu);
-  const double t46 = (-(1.0/2.0)*f_initial*mu);
-  const double t47 = (-(1.0/4.0)*chi*f_initial);
-  const double t48 = (1.0/2.0)*R*chi*f_initial*mu;
-  const double t49 = R*f_initial*mu;
+  const double t0 = (c*c);
+  const double t1 = (s*s);
   // outputs
-  D[0] = (t0 + t1)*B[0] + (t2 + R*k_n)*B[2] + (t3 + t4)*B[8] + (t0 + t5)*B[4] + (t6 + t7)*B[10] + t8*B[6] + t4*B[12];
-  D[1] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[2] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[3] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[6] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[7] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[8] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[9] = (t19 + (3.0/4.0)*R*k_n*mu)*B[0] + (t20 + (7.0/8.0)*R*chi*k_n*mu)*B[2] + t21*B[8] + (t19 + t7)*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[12] = (t19 - (3.0/4.0)*R*k_n*mu)*B[0] + (t20 - (7.0/8.0)*R*chi*k_n*mu)*B[2] + t10*B[8] + (t19 + t11)*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[13] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[14] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[15] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[18] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[19] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[20] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[21] = (t27 + t1)*B[0] + ((-R*k_n) + t2)*B[2] + (t23 + t4)*B[8] + (t27 + t5)*B[4] + (t25 + t7)*B[10] + t8*B[6] + t4*B[12];
-  D[24] = (t29 + t28*chi*k_n*mu)*B[1] + (t30 + t31)*B[3] + t32*B[5];
-  D[25] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[26] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[27] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[28] = (t37 + t38)*B[0] + (t39 + t38)*B[2] + t37*B[4];
-  D[29] = t38*B[8] + t37*B[10];
-  D[30] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[31] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[32] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[33] = ((-t28*chi*k_n*mu) + t29)*B[7] + (t34 + t31)*B[9] + t36*B[11];
-  D[34] = t38*B[8] + t37*B[10];
-  D[35] = (t40 + t38)*B[0] + ((-R*k_s) + t39)*B[2] + t40*B[4];
-  w[0] = (t41 + t42)*B[0] + (t43 + t41)*B[2] + t44*B[8] + t42*B[4] + (1.0/4.0)*chi*f_initial*mu*B[10] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
-  w[1] = (t45 + t44)*B[0] + (t46 + (1.0/2.0)*chi*f_initial*mu)*B[2] + t41*B[8] + t45*B[4] + t42*B[10] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
-  w[2] = (t46 + t45)*B[0] + ((-(1.0/2.0)*chi*f_initial*mu) + t46)*B[2] + t41*B[8] + t45*B[4] + t42*B[10] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
-  w[3] = (t47 + t41)*B[0] + ((-(1.0/2.0)*f_initial) + t43)*B[2] + t46*B[8] + t47*B[4] + t45*B[10] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
-  w[4] = (t48 + t49)*B[1] + t48*B[3] + e11*D[24] + e12*D[25] + e21*D[26] + e22*D[27] + k1*D[28] + k2*D[29];
-  w[5] = ((-(1.0/2.0)*R*chi*f_initial*mu) + t49)*B[7] + t48*B[9] + e11*D[30] + e12*D[31] + e21*D[32] + e22*D[33] + k1*D[34] + k2*D[35];
+  const double f_n = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  const double f_t = ((-f_initial*mu) - 2.0*R*t0*e11*k_n*mu - 2.0*R*t1*e22*k_n*mu - 2.0*R*c*e12*k_n*mu*s - 2.0*R*c*e21*k_n*mu*s);
+  const double M = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t2 = (c*c*c);
+  const double t3 = (c*c*c*c);
+  const double t4 = (s*s*s);
+  const double t5 = (-t0*t1*chi*f_t);
+  const double t6 = (-t4*c*chi*f_n);
+  const double t7 = t2*chi*f_n*s;
+  const double t8 = (s*s*s*s);
+  const double t9 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t0*t1*chi*f_n) - t2*chi*f_t*s - c*f_t*s + t0*f_n + t3*chi*f_n + t4*c*chi*f_t);
+  w[1] = (t5 - t1*f_t + t6 + t7 + t8*chi*f_t + t9);
+  w[2] = (t5 + t6 + t0*f_t + t7 + t3*chi*f_t + t9);
+  w[3] = ((-t4*c*chi*f_t) - t8*chi*f_n + t0*t1*chi*f_n + t2*chi*f_t*s + t1*f_n + c*f_t*s);
+  w[4] = ((-M*t1*c*chi) - R*t2*f_t - R*(c*c*c*c*c)*chi*f_t - R*t1*c*f_t + M*t2*chi + M*c + R*t8*c*chi*f_t);
+  w[5] = ((-M*t4*chi) - R*t0*f_t*s - R*t3*chi*f_t*s - R*t4*f_t + M*t0*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
 }
 
 // Mode slide_minus: s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))
@@ -1077,8 +1013,9 @@ inline void contact_slide_minus(const ContactParams& p, const double* q, double 
   out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
 }
 
-// Mode slide_minus: the integrand w_i(θ) at one angle (Leibniz boundary terms).
-inline void integrand_slide_minus(const ContactParams& p, const double* q, double theta, double* w) {
+// Mode slide_minus: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms, pointwise quadrature).
+inline void integrand_slide_minus(const ContactParams& p, const double* q, double c, double s, double* w) {
   // inputs
   const double e11 = q[0];
   const double e12 = q[1];
@@ -1092,95 +1029,30 @@ inline void integrand_slide_minus(const ContactParams& p, const double* q, doubl
   const double mu = p.mu;
   const double chi = p.chi;
   const double f_initial = p.f_initial;
-  double B[kBasisSize];
-  point_basis(theta, B);
-  double D[36];  // D[6i+j] = ∂w[i]/∂q_j (w is affine in q)
   // intermediate terms
-  const double t0 = (1.0/2.0)*R*chi*k_n;
-  const double t1 = (3.0/4.0)*R*k_n;
-  const double t2 = (7.0/8.0)*R*chi*k_n;
-  const double t3 = (-(1.0/2.0)*R*k_n*mu);
-  const double t4 = (-(1.0/8.0)*R*chi*k_n*mu);
-  const double t5 = (1.0/4.0)*R*k_n;
-  const double t6 = (-(1.0/4.0)*R*chi*k_n*mu);
-  const double t7 = (-(1.0/4.0)*R*k_n*mu);
-  const double t8 = (1.0/8.0)*R*chi*k_n;
-  const double t9 = (1.0/2.0)*R*k_n;
-  const double t10 = (t9 + t8);
-  const double t11 = (1.0/4.0)*R*k_n*mu;
-  const double t12 = (1.0/4.0)*R*chi*k_n;
-  const double t13 = (t12 + t5);
-  const double t14 = (1.0/8.0)*R*chi*k_n*mu;
-  const double t15 = (t3 + t14);
-  const double t16 = (-(1.0/4.0)*R*k_n);
-  const double t17 = (t6 + t11);
-  const double t18 = (-(1.0/8.0)*R*chi*k_n);
-  const double t19 = (1.0/2.0)*R*chi*k_n*mu;
-  const double t20 = R*k_n*mu;
-  const double t21 = (t18 + t9);
-  const double t22 = (t16 + t12);
-  const double t23 = (1.0/2.0)*R*k_n*mu;
-  const double t24 = (t23 + t14);
-  const double t25 = (1.0/4.0)*R*chi*k_n*mu;
-  const double t26 = (t25 + t11);
-  const double t27 = (-(1.0/2.0)*R*chi*k_n);
-  const double t28 = (R*R);
-  const double t29 = (-(3.0/2.0)*t28*k_n*mu);
-  const double t30 = (-(1.0/2.0)*t28*k_n*mu);
-  const double t31 = (-(3.0/4.0)*t28*chi*k_n*mu);
-  const double t32 = (-(1.0/4.0)*t28*chi*k_n*mu);
-  const double t33 = (t30 + t32);
-  const double t34 = (1.0/2.0)*t28*k_n*mu;
-  const double t35 = (t32 + t34);
-  const double t36 = (1.0/4.0)*t28*chi*k_n*mu;
-  const double t37 = (1.0/2.0)*R*chi*k_s;
-  const double t38 = R*k_s;
-  const double t39 = R*chi*k_s;
-  const double t40 = (-(1.0/2.0)*R*chi*k_s);
-  const double t41 = (1.0/2.0)*f_initial;
-  const double t42 = (1.0/4.0)*chi*f_initial;
-  const double t43 = (1.0/2.0)*chi*f_initial;
-  const double t44 = (-(1.0/2.0)*f_initial*mu);
-  const double t45 = (1.0/4.0)*chi*f_initial*mu;
-  const double t46 = (1.0/2.0)*f_initial*mu;
-  const double t47 = (-(1.0/4.0)*chi*f_initial);
-  const double t48 = (-R*f_initial*mu);
-  const double t49 = (-(1.0/2.0)*R*chi*f_initial*mu);
+  const double t0 = (c*c);
+  const double t1 = (s*s);
   // outputs
-  D[0] = (t0 + t1)*B[0] + (t2 + R*k_n)*B[2] + (t3 + t4)*B[8] + (t0 + t5)*B[4] + (t6 + t7)*B[10] + t8*B[6] + t4*B[12];
-  D[1] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[2] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[3] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[6] = t7*B[0] + t4*B[2] + t10*B[8] + t11*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[7] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[8] = t5*B[0] + t8*B[2] + t15*B[8] + t16*B[4] + t17*B[10] + t18*B[6] + t14*B[12];
-  D[9] = ((-(3.0/4.0)*R*k_n*mu) + t19)*B[0] + ((-(7.0/8.0)*R*chi*k_n*mu) + t20)*B[2] + t21*B[8] + (t7 + t19)*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[12] = (t19 + (3.0/4.0)*R*k_n*mu)*B[0] + ((7.0/8.0)*R*chi*k_n*mu + t20)*B[2] + t10*B[8] + (t19 + t11)*B[4] + t13*B[10] + t14*B[6] + t8*B[12];
-  D[13] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[14] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[15] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[18] = t5*B[0] + t8*B[2] + t24*B[8] + t16*B[4] + t26*B[10] + t18*B[6] + t14*B[12];
-  D[19] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[20] = t11*B[0] + t14*B[2] + t21*B[8] + t7*B[4] + t22*B[10] + t4*B[6] + t18*B[12];
-  D[21] = (t27 + t1)*B[0] + ((-R*k_n) + t2)*B[2] + (t4 + t23)*B[8] + (t27 + t5)*B[4] + (t7 + t25)*B[10] + t8*B[6] + t4*B[12];
-  D[24] = ((-t28*chi*k_n*mu) + t29)*B[1] + (t30 + t31)*B[3] + t32*B[5];
-  D[25] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[26] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[27] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[28] = (t37 + t38)*B[0] + (t39 + t38)*B[2] + t37*B[4];
-  D[29] = t38*B[8] + t37*B[10];
-  D[30] = t30*B[7] + t33*B[9] + t32*B[11];
-  D[31] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[32] = t30*B[1] + t35*B[3] + t36*B[5];
-  D[33] = (t29 + t28*chi*k_n*mu)*B[7] + (t31 + t34)*B[9] + t36*B[11];
-  D[34] = t38*B[8] + t37*B[10];
-  D[35] = (t40 + t38)*B[0] + ((-R*k_s) + t39)*B[2] + t40*B[4];
-  w[0] = (t41 + t42)*B[0] + (t43 + t41)*B[2] + t44*B[8] + t42*B[4] + (-(1.0/4.0)*chi*f_initial*mu)*B[10] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3];
-  w[1] = (t44 + t45)*B[0] + ((-(1.0/2.0)*chi*f_initial*mu) + t46)*B[2] + t41*B[8] + t45*B[4] + t42*B[10] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9];
-  w[2] = (t46 + t45)*B[0] + ((1.0/2.0)*chi*f_initial*mu + t46)*B[2] + t41*B[8] + t45*B[4] + t42*B[10] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15];
-  w[3] = (t47 + t41)*B[0] + ((-(1.0/2.0)*f_initial) + t43)*B[2] + t46*B[8] + t47*B[4] + t45*B[10] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21];
-  w[4] = (t48 + t49)*B[1] + t49*B[3] + e11*D[24] + e12*D[25] + e21*D[26] + e22*D[27] + k1*D[28] + k2*D[29];
-  w[5] = (t48 + (1.0/2.0)*R*chi*f_initial*mu)*B[7] + t49*B[9] + e11*D[30] + e12*D[31] + e21*D[32] + e22*D[33] + k1*D[34] + k2*D[35];
+  const double f_n = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  const double f_t = (2.0*R*t0*e11*k_n*mu + 2.0*R*t1*e22*k_n*mu + 2.0*R*c*e12*k_n*mu*s + 2.0*R*c*e21*k_n*mu*s + f_initial*mu);
+  const double M = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t2 = (c*c*c);
+  const double t3 = (c*c*c*c);
+  const double t4 = (s*s*s);
+  const double t5 = (-t0*t1*chi*f_t);
+  const double t6 = (-t4*c*chi*f_n);
+  const double t7 = t2*chi*f_n*s;
+  const double t8 = (s*s*s*s);
+  const double t9 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t0*t1*chi*f_n) - t2*chi*f_t*s - c*f_t*s + t0*f_n + t3*chi*f_n + t4*c*chi*f_t);
+  w[1] = (t5 - t1*f_t + t6 + t7 + t8*chi*f_t + t9);
+  w[2] = (t5 + t6 + t0*f_t + t7 + t3*chi*f_t + t9);
+  w[3] = ((-t4*c*chi*f_t) - t8*chi*f_n + t0*t1*chi*f_n + t2*chi*f_t*s + t1*f_n + c*f_t*s);
+  w[4] = ((-M*t1*c*chi) - R*t2*f_t - R*(c*c*c*c*c)*chi*f_t - R*t1*c*f_t + M*t2*chi + M*c + R*t8*c*chi*f_t);
+  w[5] = ((-M*t4*chi) - R*t0*f_t*s - R*t3*chi*f_t*s - R*t4*f_t + M*t0*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
 }
 
 // Mode stick: s[i] = ∫_x^y w_i dθ (without the prefactor 1/(πR(1+ν))·N/(2π))
@@ -1543,8 +1415,9 @@ inline void contact_stick(const ContactParams& p, const double* q, double theta,
   out[5] = (2.0*R*c*k1*k_ns + 2.0*R*k2*k_ns*s);
 }
 
-// Mode stick: the integrand w_i(θ) at one angle (Leibniz boundary terms).
-inline void integrand_stick(const ContactParams& p, const double* q, double theta, double* w) {
+// Mode stick: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms, pointwise quadrature).
+inline void integrand_stick(const ContactParams& p, const double* q, double c, double s, double* w) {
   // inputs
   const double e11 = q[0];
   const double e12 = q[1];
@@ -1558,116 +1431,31 @@ inline void integrand_stick(const ContactParams& p, const double* q, double thet
   const double k_ns = p.k_ns;
   const double chi = p.chi;
   const double f_initial = p.f_initial;
-  double B[kBasisSize];
-  point_basis(theta, B);
-  double D[36];  // D[6i+j] = ∂w[i]/∂q_j (w is affine in q)
   // intermediate terms
-  const double t0 = (1.0/2.0)*R*chi*k_n;
-  const double t1 = (1.0/4.0)*R*k_t;
-  const double t2 = (3.0/4.0)*R*k_n;
-  const double t3 = (1.0/8.0)*R*chi*k_t;
-  const double t4 = (7.0/8.0)*R*chi*k_n;
-  const double t5 = (-(1.0/4.0)*R*k_t);
-  const double t6 = (1.0/4.0)*R*k_n;
-  const double t7 = (-(1.0/8.0)*R*chi*k_t);
-  const double t8 = (1.0/8.0)*R*chi*k_n;
-  const double t9 = (t7 + t8);
-  const double t10 = (1.0/2.0)*R*k_n;
-  const double t11 = (1.0/2.0)*R*k_t;
-  const double t12 = (t7 + t10 + t11 + t8);
-  const double t13 = (1.0/4.0)*R*chi*k_n;
-  const double t14 = (1.0/4.0)*R*chi*k_t;
-  const double t15 = (t5 + t13 + t14 + t6);
-  const double t16 = (-(1.0/2.0)*R*k_t);
-  const double t17 = (t16 + t7 + t10 + t8);
-  const double t18 = (-(1.0/4.0)*R*chi*k_t);
-  const double t19 = (t18 + t5 + t13 + t6);
-  const double t20 = (t5 + t6);
-  const double t21 = (-(1.0/4.0)*R*k_n);
-  const double t22 = (t21 + t1);
-  const double t23 = (-(1.0/8.0)*R*chi*k_n);
-  const double t24 = (t23 + t3);
-  const double t25 = (R*R);
-  const double t26 = (1.0/2.0)*t25*k_t;
-  const double t27 = (1.0/4.0)*t25*chi*k_t;
-  const double t28 = (t26 + t27);
-  const double t29 = (-(1.0/2.0)*t25*k_t);
-  const double t30 = (t29 + t27);
-  const double t31 = (-(1.0/4.0)*t25*chi*k_t);
-  const double t32 = (-(1.0/2.0)*R*chi*k_t);
-  const double t33 = (3.0/4.0)*R*k_t;
-  const double t34 = (7.0/8.0)*R*chi*k_t;
-  const double t35 = (t16 + t23 + t10 + t3);
-  const double t36 = (t18 + t21 + t13 + t1);
-  const double t37 = (-t25*chi*k_t);
-  const double t38 = (t37 + (3.0/2.0)*t25*k_t);
-  const double t39 = (t29 + (3.0/4.0)*t25*chi*k_t);
-  const double t40 = (1.0/2.0)*R*chi*k_t;
-  const double t41 = (t23 + t10 + t11 + t3);
-  const double t42 = (t21 + t13 + t14 + t1);
-  const double t43 = (t37 - (3.0/2.0)*t25*k_t);
-  const double t44 = (t29 - (3.0/4.0)*t25*chi*k_t);
-  const double t45 = (t29 + t31);
-  const double t46 = (-(1.0/2.0)*R*chi*k_n);
-  const double t47 = (t31 + t26);
-  const double t48 = (1.0/2.0)*R*chi*k_ns;
-  const double t49 = (R*R*R);
-  const double t50 = (1.0/2.0)*t49*chi*k_t;
-  const double t51 = R*k_ns;
-  const double t52 = t49*k_t;
-  const double t53 = R*chi*k_ns;
-  const double t54 = t49*chi*k_t;
-  const double t55 = (t48 + t50);
-  const double t56 = (t51 + t52);
-  const double t57 = (-(1.0/2.0)*R*chi*k_ns);
-  const double t58 = (-(1.0/2.0)*t49*chi*k_t);
-  const double t59 = (1.0/2.0)*f_initial;
-  const double t60 = (1.0/4.0)*chi*f_initial;
-  const double t61 = (1.0/2.0)*chi*f_initial;
-  const double t62 = (-(1.0/4.0)*chi*f_initial);
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
   // outputs
-  D[0] = (t0 + t1 + t2)*B[0] + (t3 + t4 + R*k_n)*B[2] + (t5 + t0 + t6)*B[4] + t9*B[6];
-  D[1] = t12*B[8] + t15*B[10] + t9*B[12];
-  D[2] = t17*B[8] + t19*B[10] + t9*B[12];
-  D[3] = t20*B[0] + t9*B[2] + t22*B[4] + t24*B[6];
-  D[4] = t26*B[7] + t28*B[9] + t27*B[11];
-  D[5] = t26*B[1] + t30*B[3] + t31*B[5];
-  D[6] = t12*B[8] + t15*B[10] + t9*B[12];
-  D[7] = (t32 + t6 + t33)*B[0] + ((-R*k_t) + t8 + t34)*B[2] + (t32 + t21 + t1)*B[4] + t24*B[6];
-  D[8] = t20*B[0] + t9*B[2] + t22*B[4] + t24*B[6];
-  D[9] = t35*B[8] + t36*B[10] + t24*B[12];
-  D[10] = t26*B[1] + t30*B[3] + t31*B[5];
-  D[11] = t38*B[7] + t39*B[9] + t31*B[11];
-  D[12] = t17*B[8] + t19*B[10] + t9*B[12];
-  D[13] = t20*B[0] + t9*B[2] + t22*B[4] + t24*B[6];
-  D[14] = (t40 + t6 + t33)*B[0] + (t8 + t34 + R*k_t)*B[2] + (t21 + t40 + t1)*B[4] + t24*B[6];
-  D[15] = t41*B[8] + t42*B[10] + t24*B[12];
-  D[16] = t43*B[1] + t44*B[3] + t31*B[5];
-  D[17] = t29*B[7] + t45*B[9] + t31*B[11];
-  D[18] = t20*B[0] + t9*B[2] + t22*B[4] + t24*B[6];
-  D[19] = t35*B[8] + t36*B[10] + t24*B[12];
-  D[20] = t41*B[8] + t42*B[10] + t24*B[12];
-  D[21] = (t46 + t1 + t2)*B[0] + ((-R*k_n) + t3 + t4)*B[2] + (t46 + t5 + t6)*B[4] + t9*B[6];
-  D[22] = t29*B[7] + t45*B[9] + t31*B[11];
-  D[23] = t29*B[1] + t47*B[3] + t27*B[5];
-  D[24] = t26*B[7] + t28*B[9] + t27*B[11];
-  D[25] = t26*B[1] + t30*B[3] + t31*B[5];
-  D[26] = t43*B[1] + t44*B[3] + t31*B[5];
-  D[27] = t29*B[7] + t45*B[9] + t31*B[11];
-  D[28] = (t48 + t50 + t51 + t52)*B[0] + (t53 + t51 + t54 + t52)*B[2] + t55*B[4];
-  D[29] = t56*B[8] + t55*B[10];
-  D[30] = t26*B[1] + t30*B[3] + t31*B[5];
-  D[31] = t38*B[7] + t39*B[9] + t31*B[11];
-  D[32] = t29*B[7] + t45*B[9] + t31*B[11];
-  D[33] = t29*B[1] + t47*B[3] + t27*B[5];
-  D[34] = t56*B[8] + t55*B[10];
-  D[35] = (t57 + t58 + t51 + t52)*B[0] + ((-R*k_ns) - t52 + t53 + t54)*B[2] + (t57 + t58)*B[4];
-  w[0] = (t59 + t60)*B[0] + (t61 + t59)*B[2] + t60*B[4] + e11*D[0] + e12*D[1] + e21*D[2] + e22*D[3] + k1*D[4] + k2*D[5];
-  w[1] = t59*B[8] + t60*B[10] + e11*D[6] + e12*D[7] + e21*D[8] + e22*D[9] + k1*D[10] + k2*D[11];
-  w[2] = t59*B[8] + t60*B[10] + e11*D[12] + e12*D[13] + e21*D[14] + e22*D[15] + k1*D[16] + k2*D[17];
-  w[3] = (t62 + t59)*B[0] + ((-(1.0/2.0)*f_initial) + t61)*B[2] + t62*B[4] + e11*D[18] + e12*D[19] + e21*D[20] + e22*D[21] + k1*D[22] + k2*D[23];
-  w[4] = e11*D[24] + e12*D[25] + e21*D[26] + e22*D[27] + k1*D[28] + k2*D[29];
-  w[5] = e11*D[30] + e12*D[31] + e21*D[32] + e22*D[33] + k1*D[34] + k2*D[35];
+  const double f_n = (2.0*R*t0*e11*k_n + 2.0*R*t1*e22*k_n + 2.0*R*c*e12*k_n*s + 2.0*R*c*e21*k_n*s + f_initial);
+  const double f_t = ((-2.0*R*t1*e12*k_t) - 2.0*R*c*e11*k_t*s - 2.0*t2*c*k1*k_t - 2.0*t2*k2*k_t*s + 2.0*R*t0*e21*k_t + 2.0*R*c*e22*k_t*s);
+  const double M = (2.0*R*c*k1*k_ns + 2.0*R*k2*k_ns*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t3 = (c*c*c);
+  const double t4 = (c*c*c*c);
+  const double t5 = (s*s*s);
+  const double t6 = (-t0*t1*chi*f_t);
+  const double t7 = (-t5*c*chi*f_n);
+  const double t8 = t3*chi*f_n*s;
+  const double t9 = (s*s*s*s);
+  const double t10 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t0*t1*chi*f_n) - t3*chi*f_t*s - c*f_t*s + t0*f_n + t4*chi*f_n + t5*c*chi*f_t);
+  w[1] = (t6 - t1*f_t + t7 + t8 + t9*chi*f_t + t10);
+  w[2] = (t6 + t7 + t0*f_t + t8 + t4*chi*f_t + t10);
+  w[3] = ((-t5*c*chi*f_t) - t9*chi*f_n + t0*t1*chi*f_n + t3*chi*f_t*s + t1*f_n + c*f_t*s);
+  w[4] = ((-M*t1*c*chi) - R*t3*f_t - R*(c*c*c*c*c)*chi*f_t - R*t1*c*f_t + M*t3*chi + M*c + R*t9*c*chi*f_t);
+  w[5] = ((-M*t5*chi) - R*t0*f_t*s - R*t4*chi*f_t*s - R*t5*f_t + M*t0*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
 }
 
 }  // namespace gt::generated::paper::full

@@ -13,8 +13,8 @@ using BoundaryFn = void (*)(const ContactParams&, const double* q, double* h, do
 // s only).
 using RegionFn = void (*)(const ContactParams&, const double* q, const double* B, double* s,
                           double* ds_dq);
-// The integrand w[6] of one mode at angle θ.
-using IntegrandFn = void (*)(const ContactParams&, const double* q, double theta, double* w);
+// The integrand w[6] of one mode at the direction (c, s) = (cos θ, sin θ).
+using IntegrandFn = void (*)(const ContactParams&, const double* q, double c, double s, double* w);
 // The contact of one mode at angle θ: out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
 using ContactFn = void (*)(const ContactParams&, const double* q, double theta, double* out);
 

@@ -165,7 +165,7 @@ void Pointwise::integrand(double theta, Mode m, double* w) const {
     for (int i = 0; i < 6; ++i) w[i] = 0.0;
     return;
   }
-  law_->integrand[static_cast<int>(m)](cp_, q_.data(), theta, w);
+  law_->integrand[static_cast<int>(m)](cp_, q_.data(), std::cos(theta), std::sin(theta), w);
   for (int i = 0; i < 6; ++i) w[i] *= P_;
 }
 

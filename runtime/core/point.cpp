@@ -38,11 +38,16 @@ Status fail(detail::Failure* why, detail::Failure::Kind kind, int i, int j, doub
   return st;
 }
 
-// 0 when every x[0, n) is finite (x·0 is NaN for ±inf and NaN), NaN otherwise; vectorises.
+// 0 when every x[0, n) is finite (x·0 is NaN for ±inf and NaN), NaN otherwise. Four partial
+// sums: one running sum is a chain of dependent additions the compiler may not reorder (it
+// cost ~400 instructions per state with J); lanes in a fixed order vectorise.
 double non_finite(const double* x, int n) {
-  double acc = 0.0;
-  for (int k = 0; k < n; ++k) acc += x[k] * 0.0;
-  return acc;
+  double acc[4] = {0.0, 0.0, 0.0, 0.0};
+  int k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (int l = 0; l < 4; ++l) acc[l] += x[k + l] * 0.0;
+  for (; k < n; ++k) acc[0] += x[k] * 0.0;
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
 }  // namespace
@@ -153,13 +158,10 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
       const TrigAngle theta(std::fmod(L.to, kTwoPi));
       const int f = owner(L.mode, R.mode);
       const double dh_dtheta = trig_deriv(B.poly(f), theta);
-      // The integrands w_L, w_R at θ_b: the (general) region kernels with the point basis,
-      // computed once for both, give the integrands (values only).
-      double Bp[NB];
-      generated::point_basis_cs(theta.C, theta.S, Bp);
+      // The integrands w_L, w_R at θ_b, from the generated pointwise integrands.
       double wl[6] = {0}, wr[6] = {0};
-      if (L.mode != Mode::none) law_->region[static_cast<int>(L.mode)](cp_, q, Bp, wl, nullptr);
-      if (R.mode != Mode::none) law_->region[static_cast<int>(R.mode)](cp_, q, Bp, wr, nullptr);
+      if (L.mode != Mode::none) law_->integrand[static_cast<int>(L.mode)](cp_, q, theta.C, theta.S, wl);
+      if (R.mode != Mode::none) law_->integrand[static_cast<int>(R.mode)](cp_, q, theta.C, theta.S, wr);
       for (int j = 0; j < 6; ++j) {
         const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
         if (dtheta == 0.0) continue;
