@@ -21,10 +21,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return text  # a text column (load_displacement.csv's control)
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+    return {k: [number(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
 def field_picture(out, step, title):
@@ -72,9 +79,16 @@ def main():
     curve = read_csv(os.path.join(out, "load_displacement.csv"))
     fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
     if curve:
-        ax.plot(curve["strain"], [-s for s in curve["mean_sigma22_Pa"]], "-o", ms=3)
-        if band.get("formed"):
-            ax.axvline(band["strain"], color="r", ls="--", label="band forms (step %d)" % band["step"])
+        stress = [-s for s in curve["mean_sigma22_Pa"]]
+        control = curve.get("control", ["displacement"] * len(stress))
+        ax.plot(curve["strain"], stress, "-", color="0.6", lw=1)
+        for c, style in (("displacement", "o"), ("arc_length", "s")):
+            pts = [(e, s) for e, s, k in zip(curve["strain"], stress, control) if k == c]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], style, ms=3, label="%s control" % c.replace("_", " "))
+        if band.get("formed") or "arc_length" in control:
+            if band.get("formed"):
+                ax.axvline(band["strain"], color="r", ls="--", label="band forms (step %d)" % band["step"])
             ax.legend()
     ax.set_xlabel("nominal axial strain Delta/H")
     ax.set_ylabel("mean platen stress -sigma22 [Pa]")

@@ -163,6 +163,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   pb.solver = ld.solver == "gmres_amg" ? LinearSolver::gmres_amg : LinearSolver::mumps;
   pb.newton_rtol = ld.newton_rtol;
   pb.newton_max = ld.newton_max;
+  pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
   run.notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
                       std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
                       std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
@@ -173,6 +174,17 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
                                             : "rotation: free, m = 0 on every side");
   run.notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
                       (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
+  run.notes.push_back(
+      ld.control == "displacement"
+          ? std::string("control: displacement (Delta prescribed; the run stops when a step fails after its halvings)")
+          : std::string("control: ") + ld.control +
+                " (arc length, Crisfield's cylindrical constraint on the step's increment of (u1/D, u2/D, omega) over "
+                "every dof, Delta the unknown load parameter, bordered Newton system with dR/dDelta exact, secant "
+                "predictor; " +
+                (ld.control == "auto" ? "entered when a Delta step fails after its halvings" : "from step 2") +
+                "; the arc length is the last converged increment's, halved on non-convergence and doubled back "
+                "after a converged step up to a ceiling: 2^max_cuts times the first (auto) or the first step's scaled to a "
+                "full strain_step (arc_length))");
   run.notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
   run.notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
                                                                                        : "GMRES + BoomerAMG"));
@@ -188,7 +200,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   const bool write = !out_dir.empty();
   std::ostringstream curve;
   curve << "step,strain,delta_m,force_N_per_m,mean_sigma22_Pa,gamma_mean,omega_max,newton,cuts,residual,"
-           "localisation,band_inclination_deg,band_thickness_diameters\n";
+           "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length\n";
   std::vector<CellData> prev = gather(fe.cell_data(), comm), before = prev;
   std::vector<int> field_steps;
   auto write_fields = [&](int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
@@ -224,11 +236,22 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
 
   double strain = 0, ds = ld.strain_step;
   int step = 0, cuts = 0, after_band = -1;
+  // Arc length: active or not, its length, its ceiling (auto: 2^max_cuts times the entry length,
+  // what the last Δ step was before its halvings; arc_length: the first step's at a full Δ step).
+  const bool may_arc = ld.control != "displacement";
+  bool arc = false;
+  double dl = 0, dl_max = 0;
+  int arc_steps = 0;
   run.status = "strain_max";
-  while (strain < ld.strain_max * (1 - 1e-12)) {
+  while (arc || strain < ld.strain_max * (1 - 1e-12)) {
+    if (arc && arc_steps >= ld.arc_steps_max) {
+      run.status = "arc_step_limit";
+      break;
+    }
     const auto t0 = Clock::now();
-    const double target = std::min(strain + ds, ld.strain_max);
-    const NewtonReport rep = fe.solve(target);
+    const double target_asked = std::min(strain + ds, ld.strain_max);
+    const NewtonReport rep = arc ? fe.solve_arc_length(dl) : fe.solve(target_asked);
+    const double target = rep.lambda;
     run.t_assembly += rep.t_assembly;
     run.t_material += rep.t_material;
     run.t_solve += rep.t_solve;
@@ -238,14 +261,26 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       ++cuts;
       ++run.cuts_total;
       if (root && progress)
-        std::cerr << "  step " << step + 1 << ": strain " << target << " " << newton_status_name(rep.status)
-                  << (rep.message.empty() ? "" : " (" + rep.message + ")") << ", halving the step\n";
+        std::cerr << "  step " << step + 1 << (arc ? " [arc length " + num(dl) + "]" : "") << ": strain " << target << " "
+                  << newton_status_name(rep.status) << (rep.message.empty() ? "" : " (" + rep.message + ")")
+                  << ", halving the " << (arc ? "arc length" : "step") << "\n";
       if (cuts > ld.max_cuts) {
-        run.status = std::string("step_cut_limit: ") + newton_status_name(rep.status) + " at strain " + num(target) +
-                     " after " + std::to_string(ld.max_cuts) + " halvings" + (rep.message.empty() ? "" : " (" + rep.message + ")");
+        if (!arc && may_arc && step >= 1) {  // Δ control is exhausted here: arc length from the last increment
+          arc = true;
+          dl = fe.last_increment_norm();
+          dl_max = std::ldexp(dl, ld.max_cuts);
+          cuts = 0;
+          if (root && progress)
+            std::cerr << "  step " << step + 1 << ": switching to arc-length control, arc length " << dl << "\n";
+          continue;
+        }
+        run.status = std::string(arc ? "arc_length_cut_limit: " : "step_cut_limit: ") + newton_status_name(rep.status) +
+                     " at strain " + num(target) + " after " + std::to_string(ld.max_cuts) + " halvings" +
+                     (rep.message.empty() ? "" : " (" + rep.message + ")");
         break;
       }
-      ds *= 0.5;
+      if (arc) dl *= 0.5;
+      else ds *= 0.5;
       continue;
     }
     ++step;
@@ -255,6 +290,12 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     r.delta = target * Hm;
     r.cuts = cuts;
     r.newton = rep.iterations;
+    r.control = arc ? "arc_length" : "displacement";
+    r.arc_length = arc ? dl : 0.0;
+    if (arc) {
+      ++arc_steps;
+      if (run.switch_step < 0) run.switch_step = step;
+    }
     r.residual = rep.residual;
     r.force = fe.reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
     r.force = -r.force;
@@ -286,11 +327,15 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     curve << step << "," << num(r.strain) << "," << num(r.delta) << "," << num(r.force) << "," << num(r.mean_sigma22) << ","
           << num(r.gamma_mean) << "," << num(r.omega_max) << "," << r.newton << "," << r.cuts << "," << num(r.residual) << ","
           << num(r.increment.localisation) << "," << num(r.increment.inclination_deg) << ","
-          << num(r.increment.thickness) << "\n";
+          << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << "\n";
+    if (r.force > run.force_peak) run.force_peak = r.force, run.strain_at_peak = r.strain;
     if (root && progress)
-      std::fprintf(stderr, "  step %d: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
-                   step, target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation, r.seconds);
-    const bool last = (ld.stop_after_band && after_band >= ld.steps_after_band) || target >= ld.strain_max * (1 - 1e-12);
+      std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
+                   step, arc ? " [arc length]" : "", target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation,
+                   r.seconds);
+    const bool unloaded = arc && target <= 0;
+    const bool last = (ld.stop_after_band && after_band >= ld.steps_after_band) || target >= ld.strain_max * (1 - 1e-12) || unloaded;
+    if (unloaded) run.status = "arc_length_unloaded";
     if (last) {
       if (after_band >= ld.steps_after_band && ld.stop_after_band) run.status = "band_formed";
       run.band = r.increment;
@@ -308,7 +353,14 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     prev = now;
     strain = target;
     ds = std::min(ld.strain_step, 2 * ds);  // grows back after a cut
+    if (arc) dl = std::min(dl_max, 2 * dl);
     cuts = 0;
+    // "arc_length": from the second step on (the first Δ step's increment gives the arc length).
+    if (!arc && ld.control == "arc_length") {
+      arc = true;
+      dl = fe.last_increment_norm();
+      dl_max = dl * ld.strain_step / target;  // the first step scaled to a full Δ step
+    }
   }
   // A run stopped by the step cuts: the last converged state's fields too (prev and before hold it).
   if (!run.steps.empty() && (field_steps.empty() || field_steps.back() != step)) {
@@ -336,6 +388,10 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
          "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
          "maximum across it\"},\n";
+    j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
+      << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
+      << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
+      << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
     j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
       << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
     j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)

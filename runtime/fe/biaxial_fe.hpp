@@ -27,11 +27,17 @@ struct StepRecord {
   double residual = 0;
   BandMeasure increment;   // the band of this step's shear-strain increment
   double seconds = 0;      // wall time of the step
+  std::string control = "displacement";  // the control of this step: "displacement" | "arc_length"
+  double arc_length = 0;   // arc length of the step (weighted norm of the increment; 0 under Δ control)
 };
 
 struct BiaxialRun {
   std::vector<StepRecord> steps;
-  std::string status;      // "strain_max" | "band_formed" (stopped after it) | "step_cut_limit: ..."
+  // "strain_max" | "band_formed" (stopped after it) | "step_cut_limit: ..." (Δ control) |
+  // "arc_length_cut_limit: ..." | "arc_step_limit" | "arc_length_unloaded" (the path came back to Δ ≤ 0)
+  std::string status;
+  int switch_step = -1;    // the first arc-length step (-1: none)
+  double force_peak = 0, strain_at_peak = 0;  // the largest platen force and its Δ/H
   bool band_formed = false;
   int band_step = -1;      // first step with a localised increment (localisation ≥ kBandLocalisation)
   double band_strain = 0, band_gamma = 0;

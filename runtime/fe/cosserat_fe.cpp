@@ -28,6 +28,8 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <petscksp.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -101,6 +103,12 @@ struct CosseratFE::Impl {
   PETScWrappers::MPI::Vector f_int_ghost;
   double lam = 0, lam_prev = 0;
   bool have_prev = false;
+  // Arc length (set up at its first use): g = du/dλ of the prescribed values (the pattern of
+  // the Dirichlet data, affine in λ), dRdl = dR/dλ = −K g with the homogeneous constraints,
+  // wsq the squared weights of the norm per dof.
+  bool arc_ready = false;
+  PETScWrappers::MPI::Vector g, dRdl, wsq, a_vec, b_vec;  // owned
+  PETScWrappers::MPI::Vector g_ghost;                      // relevant
   std::vector<Workspace> ws;  // per active cell × quadrature point (warm starts)
   QGauss<2> quad;
   QGauss<1> face_quad;
@@ -208,19 +216,22 @@ struct CosseratFE::Impl {
     }
   }
 
-  // Assembles K (if wanted), R = f_ext − f_int (constrained rows zero) and f_int. Returns the
+  // Assembles K (if wanted), R = f_ext − f_int (constrained rows zero) and f_int, and with
+  // with_dRdl (needs the matrix) dRdl = −K g, the change of R per unit λ through the prescribed
+  // dofs: the local tangent times the local pattern, with the same constraints. Returns the
   // first material status that is not ok.
-  Status assemble(bool with_matrix, double& t_material, std::string& message) {
+  Status assemble(bool with_matrix, double& t_material, std::string& message, bool with_dRdl = false) {
     const UpdateFlags flags = update_values | update_gradients | update_JxW_values | update_quadrature_points;
     FEValues<2> fv(mapping, fe, quad, flags);
     FEFaceValues<2> ffv(mapping, fe, face_quad,
                         update_values | update_JxW_values | update_quadrature_points | update_normal_vectors);
     const unsigned n = fe.n_dofs_per_cell(), nq = quad.size();
     FullMatrix<double> Kc(n, n);
-    Vector<double> Rc(n), Fc(n);
+    Vector<double> Rc(n), Fc(n), gc(n), Lc(n);
     std::vector<types::global_dof_index> ids(n);
     std::vector<double> Bs(static_cast<size_t>(n) * 6), cell_u(n);
     if (with_matrix) K = 0;
+    if (with_dRdl) dRdl = 0;
     R = 0;
     f_int = 0;
     Status status = Status::ok;
@@ -286,11 +297,18 @@ struct CosseratFE::Impl {
             }
           }
         }
+      if (with_matrix && with_dRdl) {
+        for (unsigned i = 0; i < n; ++i) gc(i) = g_ghost(ids[i]);
+        Kc.vmult(Lc, gc);
+        Lc *= -1.0;
+        constraints.distribute_local_to_global(Lc, ids, dRdl);
+      }
       if (with_matrix) constraints.distribute_local_to_global(Kc, Rc, ids, K, R);
       else constraints.distribute_local_to_global(Rc, ids, R);
       f_int.add(ids, Fc);
     }
     if (with_matrix) K.compress(VectorOperation::add);
+    if (with_dRdl) dRdl.compress(VectorOperation::add);
     R.compress(VectorOperation::add);
     f_int.compress(VectorOperation::add);
     // The first failure anywhere fails every rank.
@@ -378,6 +396,183 @@ struct CosseratFE::Impl {
     u_ghost = u;
     return rep;
   }
+
+  // The pattern g, checked affine (g(2) = 2 g(1) − g(0) to rounding), and the weights.
+  void setup_arc() {
+    if (arc_ready) return;
+    for (auto* v : {&g, &dRdl, &wsq, &a_vec, &b_vec}) v->reinit(owned, comm);
+    g_ghost.reinit(owned, relevant, comm);
+    PETScWrappers::MPI::Vector z0(owned, comm), z2(owned, comm);
+    impose(z0, 0.0);
+    impose(g, 1.0);
+    impose(z2, 2.0);
+    g -= z0;
+    z2 -= z0;
+    z2.add(-2.0, g);
+    if (z2.linfty_norm() > 1e-12 * std::max(1.0, g.linfty_norm()))
+      throw std::invalid_argument("CosseratFE: arc length needs Dirichlet values affine in the load parameter");
+    g_ghost = g;
+    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+    for (const auto& cell : dof.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      cell->get_dof_indices(ids);
+      for (unsigned i = 0; i < ids.size(); ++i) {
+        if (!owned.is_element(ids[i])) continue;
+        const double w = p.arc_weight[fe.system_to_component_index(i).first];
+        wsq(ids[i]) = w * w;
+      }
+    }
+    wsq.compress(VectorOperation::insert);
+    arc_ready = true;
+  }
+
+  // (x, y)_w = Σ w_i² x_i y_i
+  double dot_w(const PETScWrappers::MPI::Vector& x, const PETScWrappers::MPI::Vector& y) const {
+    PETScWrappers::MPI::Vector t(x);
+    t.scale(wsq);
+    return t * y;
+  }
+
+  // K a = R and K b = dRdl with one factorisation (MUMPS through PETSc's KSP, as deal.II's
+  // SparseDirectMUMPS does, kept for the second right-hand side), or GMRES + AMG twice.
+  bool linear_solve_two(NewtonReport& rep) {
+    try {
+      if (p.solver == LinearSolver::mumps) {
+        KSP ksp;
+        PC pc;
+        PetscErrorCode e = KSPCreate(comm, &ksp);
+        if (!e) e = KSPSetOperators(ksp, K.petsc_matrix(), K.petsc_matrix());
+        if (!e) e = KSPSetType(ksp, KSPPREONLY);
+        if (!e) e = KSPGetPC(ksp, &pc);
+        if (!e) e = PCSetType(pc, PCLU);
+        if (!e) e = PCFactorSetMatSolverType(pc, MATSOLVERMUMPS);
+        if (!e) e = KSPSetUp(ksp);
+        if (!e) e = KSPSolve(ksp, R, a_vec);
+        if (!e) e = KSPSolve(ksp, dRdl, b_vec);
+        KSPConvergedReason why = KSP_CONVERGED_ITS;
+        if (!e) e = KSPGetConvergedReason(ksp, &why);
+        KSPDestroy(&ksp);
+        if (e || why < 0) {
+          rep.message = "linear solver: MUMPS (PETSc error " + std::to_string(static_cast<int>(e)) + ", reason " +
+                        std::to_string(static_cast<int>(why)) + ")";
+          return false;
+        }
+      } else {
+        PETScWrappers::PreconditionBoomerAMG::AdditionalData ad;
+        ad.symmetric_operator = false;
+        PETScWrappers::PreconditionBoomerAMG amg(K, ad);
+        for (auto [rhs, x] : {std::pair{&R, &a_vec}, std::pair{&dRdl, &b_vec}}) {
+          SolverControl sc(static_cast<unsigned>(p.gmres_max), p.gmres_rtol * std::max(rhs->l2_norm(), 1e-300));
+          PETScWrappers::SolverGMRES solver(sc, comm, PETScWrappers::SolverGMRES::AdditionalData(200));
+          *x = 0;
+          solver.solve(K, *x, *rhs, amg);
+          rep.linear_iterations += static_cast<int>(sc.last_step());
+        }
+      }
+    } catch (const std::exception& e) {
+      rep.message = std::string("linear solver: ") + e.what();
+      return false;
+    }
+    constraints.distribute(a_vec);
+    constraints.distribute(b_vec);
+    return true;
+  }
+
+  double last_increment_norm() {
+    if (!have_prev) return 0.0;
+    setup_arc();
+    PETScWrappers::MPI::Vector d(u);
+    d -= u_prev;
+    return std::sqrt(dot_w(d, d));
+  }
+
+  NewtonReport solve_arc_length(double length) {
+    NewtonReport rep;
+    if (!have_prev) throw std::logic_error("CosseratFE::solve_arc_length: no converged increment to start from");
+    setup_arc();
+    PETScWrappers::MPI::Vector u_saved(u), d_old(u), Du(u), t(u);
+    const std::vector<Workspace> ws_saved = ws;
+    d_old -= u_prev;  // the last converged increment (the secant)
+    const double n_old = std::sqrt(dot_w(d_old, d_old));
+    rep.lambda = lam;
+    if (!(n_old > 0) || !(length > 0)) {
+      rep.status = NewtonStatus::diverged;
+      rep.message = "arc length: no increment to follow (norm 0)";
+      return rep;
+    }
+    const double l2 = length * length, scale = length / n_old;
+    double lambda = lam + scale * (lam - lam_prev);  // predictor: the secant scaled to the arc length
+    u.add(scale, d_old);
+    impose(u, lambda);
+    double res0 = -1;
+    for (int it = 0;; ++it) {
+      u_ghost = u;
+      auto t0 = Clock::now();
+      double tm = 0;
+      const Status st = assemble(true, tm, rep.message, true);
+      rep.t_assembly += seconds_since(t0);
+      rep.t_material += tm;
+      if (st != Status::ok) { rep.status = NewtonStatus::material_failure; break; }
+      rep.residual = R.linfty_norm();
+      rep.residual_scale = f_int.linfty_norm();
+      if (!std::isfinite(rep.residual)) { rep.status = NewtonStatus::diverged; rep.message = "non-finite residual"; break; }
+      if (res0 < 0) res0 = rep.residual;
+      if (rep.residual <= p.newton_rtol * rep.residual_scale || rep.residual <= p.newton_atol) {
+        rep.status = NewtonStatus::converged;
+        rep.iterations = it;
+        break;
+      }
+      if (it >= p.newton_max) { rep.status = NewtonStatus::iteration_limit; rep.iterations = it; break; }
+      if (it > 3 && rep.residual > 1e8 * res0) { rep.status = NewtonStatus::diverged; rep.message = "residual grew 1e8-fold"; break; }
+      t0 = Clock::now();
+      const bool ok = linear_solve_two(rep);
+      rep.t_solve += seconds_since(t0);
+      if (!ok) { rep.status = NewtonStatus::solver_failure; break; }
+      // The corrector: Δx = (u − u_saved) + a + δλ t, t = b + g (the total change per unit λ),
+      // with |Δx|_w = length: A δλ² + B δλ + C = 0 (Crisfield 1981, cylindrical).
+      t = b_vec;
+      t += g;
+      Du = u;
+      Du -= u_saved;
+      Du += a_vec;
+      const double A = dot_w(t, t), B = 2 * dot_w(Du, t), C = dot_w(Du, Du) - l2, disc = B * B - 4 * A * C;
+      double dl;
+      if (A > 0 && disc >= 0) {
+        // Of the two roots the one whose increment turns least from the last step's (Crisfield).
+        const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+        const double r1 = q / A, r2 = q != 0 ? C / q : r1;
+        const double c1 = dot_w(d_old, Du) + r1 * dot_w(d_old, t), c2 = dot_w(d_old, Du) + r2 * dot_w(d_old, t);
+        dl = c1 >= c2 ? r1 : r2;
+      } else {
+        // No real root (the corrector left the sphere's reach): the constraint linearised at the
+        // current increment D = u − u_saved, (D, D + a + δλ t)_w = length² (updated normal plane).
+        PETScWrappers::MPI::Vector D(u);
+        D -= u_saved;
+        const double dt = dot_w(D, t);
+        if (dt == 0) { rep.status = NewtonStatus::diverged; rep.message = "arc length: the constraint is singular"; break; }
+        dl = (l2 - dot_w(D, Du)) / dt;
+        ++rep.fallbacks;
+      }
+      u += a_vec;
+      u.add(dl, b_vec);
+      lambda += dl;
+      impose(u, lambda);
+      rep.iterations = it + 1;
+    }
+    if (rep.status == NewtonStatus::converged) {
+      u_prev = u_saved;
+      lam_prev = lam;
+      lam = lambda;
+      have_prev = true;
+      rep.lambda = lambda;
+    } else {
+      u = u_saved;
+      ws = ws_saved;
+      rep.lambda = lambda;
+    }
+    u_ghost = u;
+    return rep;
+  }
 };
 
 CosseratFE::CosseratFE(Problem p, MPI_Comm comm) : impl_(std::make_unique<Impl>(std::move(p), comm)) {
@@ -386,7 +581,13 @@ CosseratFE::CosseratFE(Problem p, MPI_Comm comm) : impl_(std::make_unique<Impl>(
 }
 CosseratFE::~CosseratFE() = default;
 
-NewtonReport CosseratFE::solve(double lambda) { return impl_->solve(lambda); }
+NewtonReport CosseratFE::solve(double lambda) {
+  NewtonReport r = impl_->solve(lambda);
+  r.lambda = lambda;
+  return r;
+}
+NewtonReport CosseratFE::solve_arc_length(double length) { return impl_->solve_arc_length(length); }
+double CosseratFE::last_increment_norm() const { return impl_->last_increment_norm(); }
 double CosseratFE::lambda() const { return impl_->lam; }
 unsigned long CosseratFE::n_dofs() const { return impl_->dof.n_dofs(); }
 unsigned long CosseratFE::n_cells() const { return impl_->tria.n_global_active_cells(); }

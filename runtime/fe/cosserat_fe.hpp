@@ -70,6 +70,10 @@ struct Problem {
   int newton_max = 25;
   double gmres_rtol = 1e-12;
   int gmres_max = 2000;
+  // Arc-length control (CosseratFE::solve_arc_length): the increment's norm is
+  // sqrt(Σ (w_c Δx_i)²) over every dof i of component c (the prescribed ones too), so that
+  // displacements and rotations are made commensurate (the biaxial test: u / D and ω).
+  std::array<double, 3> arc_weight = {1.0, 1.0, 1.0};
 };
 
 enum class NewtonStatus { converged, iteration_limit, material_failure, solver_failure, diverged };
@@ -82,6 +86,8 @@ struct NewtonReport {
   int linear_iterations = 0;          // GMRES iterations summed (0 for MUMPS)
   double t_assembly = 0, t_material = 0, t_solve = 0;  // seconds, summed over the iterations
   std::string message;                // what failed, if anything
+  double lambda = 0;                  // the load parameter reached (solve: the one asked for)
+  int fallbacks = 0;                  // arc length: corrector steps on the linearised constraint
 };
 
 // Per-cell averages over the quadrature points (locally owned cells only).
@@ -104,6 +110,16 @@ class CosseratFE {
   // two converged states); on anything but converged the solution is restored.
   NewtonReport solve(double lambda);
   double lambda() const;  // of the last converged state
+
+  // One step of arc-length control (Crisfield's cylindrical constraint, the bordered Newton
+  // system): λ becomes an unknown and the step's total increment (u, ω, and the prescribed dofs
+  // moving with λ) has the weighted norm `length` (Problem::arc_weight). Predictor: the secant
+  // of the last two converged states, scaled to `length`; needs one converged solve() or
+  // solve_arc_length() before. The Dirichlet values must be affine in λ (checked). On anything
+  // but converged the solution is restored; report.lambda is the λ reached.
+  NewtonReport solve_arc_length(double length);
+  // The weighted norm of the last converged increment (0 before the first).
+  double last_increment_norm() const;
 
   unsigned long n_dofs() const;
   unsigned long n_cells() const;  // global

@@ -15,7 +15,8 @@ namespace {
 const char* kAbout =
     "shearband-fe: the biaxial test of FE.md on a 2D Cosserat finite-element mesh (deal.II, MPI).\n"
     "A rectangular specimen W x H (particle diameters) of the micromechanical model, compressed by\n"
-    "the top platen (displacement control), lateral dead load sigma11 = sigma0, an imperfection\n"
+    "the top platen (displacement control, or arc length past the load peak: [loading] control),\n"
+    "lateral dead load sigma11 = sigma0, an imperfection\n"
     "(nu0 raised in a few cells) from which a shear band forms. Writes to the output directory:\n"
     "scene.toml (every key resolved), summary.json (band inclination and thickness measured from\n"
     "the field, the step it formed, Newton/solver statistics, time per phase), load_displacement.csv,\n"

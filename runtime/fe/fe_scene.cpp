@@ -198,6 +198,12 @@ const std::vector<Field<LoadingSpec>>& loading_fields() {
                                  "void ratio outside (3.23): stop (Newton fails there) | extrapolate N past 6 (dense side) | "
                                  "clamp N at 6 (as [analysis] void_ratio_limit of `shearband run`)",
                                  {"stop", "extrapolate", "clamp"}));
+    v.push_back(choice_string<L>("control", &L::control,
+                                 "load control: displacement (Delta prescribed, stop when a step fails after max_cuts) | "
+                                 "auto (Delta, then arc length when a Delta step fails after its halvings) | arc_length "
+                                 "(from step 2; Crisfield's cylindrical constraint on the increment of u/D and omega)",
+                                 {"displacement", "auto", "arc_length"}));
+    v.push_back(integer_field<L>("arc_steps_max", &L::arc_steps_max, "arc-length steps before the run stops", 1, 100000));
     return v;
   }();
   return t;

@@ -41,6 +41,13 @@ struct LoadingSpec {
   // The model outside (3.23)'s void-ratio range (ModelParams::void_ratio_limit, as the analysis'
   // [analysis] void_ratio_limit): "stop" (the point fails) | "extrapolate" | "clamp".
   std::string void_ratio_limit = "stop";
+  // The load control (FE.md §2): "displacement" (Δ prescribed; the run stops when a step fails
+  // after max_cuts halvings) | "auto" (Δ control, switching to arc length when a Δ step fails
+  // after its halvings) | "arc_length" (arc length from the second step on; the first is a Δ
+  // step, whose increment gives the arc length). Arc length: Crisfield's cylindrical constraint
+  // on the whole increment (u / D, ω), halved on non-convergence like a Δ step.
+  std::string control = "displacement";
+  int arc_steps_max = 200;     // arc-length steps before the run stops (status arc_step_limit)
 };
 
 struct FeOutputSpec {

@@ -24,7 +24,8 @@ std::vector<std::vector<double>> read_numbers(const std::filesystem::path& p) {
     std::vector<double> r;
     std::stringstream ls(line);
     std::string cell;
-    while (std::getline(ls, cell, ',')) r.push_back(cell == "null" ? NAN : std::stod(cell));
+    while (std::getline(ls, cell, ','))  // the text column (control) is not compared: read as 0
+      r.push_back(cell == "null" ? NAN : (cell.find_first_of("0123456789") == std::string::npos ? 0.0 : std::stod(cell)));
     rows.push_back(r);
   }
   return rows;
