@@ -84,21 +84,17 @@ std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
 
 }  // namespace
 
-BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
-                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
-  const auto t_start = Clock::now();
-  BiaxialRun run;
-  MPI_Comm_size(comm, &run.ranks);
-  const bool root = rank_of(comm) == 0;
+BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
+  BiaxialSpecimen out;
   const SpecimenSpec& sp = sc.specimen;
   const LoadingSpec& ld = sc.loading;
   const ModelParams& p0 = sc.base.model;
-  run.D = 2.0 * p0.R;
-  const double D = run.D, Wm = sp.W * D, Hm = sp.H * D;
-
+  out.D = 2.0 * p0.R;
+  const double D = out.D, Wm = sp.W * D, Hm = sp.H * D;
+  auto& mats = out.materials;
+  std::vector<std::string>& notes = out.notes;
   // Materials: the base ν₀, and the imperfection's raised ν₀ (one material per distinct value).
-  std::vector<std::unique_ptr<MicromechanicalMaterial>> mats;
-  auto add_material = [&](double dnu) {
+    auto add_material = [&](double dnu) {
     ModelParams p = p0;
     p.nu0 = p0.nu0 + dnu;
     p.void_ratio_limit = ld.void_ratio_limit == "clamp"         ? VoidRatioLimit::clamp
@@ -113,7 +109,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     add_material(sp.weak_dnu0);
     const double cx = sp.weak_x * D, cy = sp.weak_y * D, r = sp.weak_radius * D;
     material_of = [=](double x, double y) { return std::hypot(x - cx, y - cy) <= r ? 1 : 0; };
-    run.notes.push_back("imperfection: nu0 + " + num(sp.weak_dnu0) + " in the cells whose centre is within " +
+    notes.push_back("imperfection: nu0 + " + num(sp.weak_dnu0) + " in the cells whose centre is within " +
                         num(sp.weak_radius) + " diameters of (" + num(sp.weak_x) + ", " + num(sp.weak_y) + ") diameters");
   } else if (sp.imperfection == "random") {
     for (int k = 1; k <= sp.random_levels; ++k) add_material(sp.weak_dnu0 * k / sp.random_levels);
@@ -128,10 +124,10 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       const int i = std::clamp(static_cast<int>(x / hx), 0, nx - 1), j = std::clamp(static_cast<int>(y / hy), 0, ny - 1);
       return (*field)[static_cast<size_t>(j * nx + i)];
     };
-    run.notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
+    notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
                         " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
   } else {
-    run.notes.push_back("imperfection: none (the specimen stays homogeneous)");
+    notes.push_back("imperfection: none (the specimen stays homogeneous)");
   }
 
   // σ⁰: the model's stress at q = 0 (isotropic; FE.md §2).
@@ -140,11 +136,11 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     double s[6];
     if (mats[0]->evaluate(q, s, nullptr, nullptr) != Status::ok)
       throw std::runtime_error("the model cannot be evaluated at q = 0");
-    run.sigma0 = s[0];
+    out.sigma0 = s[0];
   }
-  const double s11 = run.sigma0;
+  const double s11 = out.sigma0;
 
-  Problem pb;
+  Problem& pb = out.problem;
   pb.mesh = {0.0, 0.0, Wm, Hm, std::max(1, static_cast<int>(std::lround(sp.W / sp.h))),
              std::max(1, static_cast<int>(std::lround(sp.H / sp.h)))};
   pb.u_degree = sp.u_degree;
@@ -164,17 +160,17 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   pb.newton_rtol = ld.newton_rtol;
   pb.newton_max = ld.newton_max;
   pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
-  run.notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
+  notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
                       std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
                       std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
-  run.notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (displacement control); u1 = 0 at the "
+  notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (displacement control); u1 = 0 at the "
                       "bottom-left corner only (smooth platens)");
-  run.notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
-  run.notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
+  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
+  notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
                                             : "rotation: free, m = 0 on every side");
-  run.notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
+  notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
                       (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
-  run.notes.push_back(
+  notes.push_back(
       ld.control == "displacement"
           ? std::string("control: displacement (Delta prescribed; the run stops when a step fails after its halvings)")
           : std::string("control: ") + ld.control +
@@ -185,9 +181,27 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
                 "; the arc length is the last converged increment's, halved on non-convergence and doubled back "
                 "after a converged step up to a ceiling: 2^max_cuts times the first (auto) or the first step's scaled to a "
                 "full strain_step (arc_length))");
-  run.notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
-  run.notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
+  notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
+  notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
                                                                                        : "GMRES + BoomerAMG"));
+
+  return out;
+}
+
+BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
+                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
+  const auto t_start = Clock::now();
+  BiaxialRun run;
+  MPI_Comm_size(comm, &run.ranks);
+  const bool root = rank_of(comm) == 0;
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  const BiaxialSpecimen spec = biaxial_specimen(sc);
+  run.D = spec.D;
+  run.sigma0 = spec.sigma0;
+  run.notes = spec.notes;
+  const double D = run.D, Wm = sp.W * D, Hm = sp.H * D, s11 = run.sigma0;
+  const Problem& pb = spec.problem;
 
   CosseratFE fe(pb, comm);
   run.dofs = fe.n_dofs();
@@ -292,6 +306,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     r.newton = rep.iterations;
     r.control = arc ? "arc_length" : "displacement";
     r.arc_length = arc ? dl : 0.0;
+    r.fallbacks = rep.fallbacks;
     if (arc) {
       ++arc_steps;
       if (run.switch_step < 0) run.switch_step = step;

@@ -28,6 +28,7 @@ struct StepRecord {
   BandMeasure increment;   // the band of this step's shear-strain increment
   double seconds = 0;      // wall time of the step
   std::string control = "displacement";  // the control of this step: "displacement" | "arc_length"
+  int fallbacks = 0;       // arc length: corrector iterations on the linearised constraint
   double arc_length = 0;   // arc length of the step (weighted norm of the increment; 0 under Δ control)
 };
 
@@ -55,6 +56,16 @@ struct BiaxialRun {
 // its median: a detection threshold (the homogeneous specimen gives 1; the weak zone alone about
 // 1.1 before the bifurcation), not a verification tolerance.
 inline constexpr double kBandLocalisation = 3.0;
+
+// The specimen of a scene (FE.md §2): its materials, the Problem that refers to them (boundary
+// conditions, λ = Δ/H the top platen's load parameter, mesh, solver), σ⁰, and the choices made.
+struct BiaxialSpecimen {
+  std::vector<std::unique_ptr<MicromechanicalMaterial>> materials;
+  Problem problem;
+  double sigma0 = 0, D = 0;
+  std::vector<std::string> notes;
+};
+BiaxialSpecimen biaxial_specimen(const FeScene& sc);
 
 // Runs the scene. out_dir empty: no files. on_step (optional) sees every converged step.
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
