@@ -40,6 +40,10 @@ TEST_CASE("FE scene errors name the key, the value and the range", "[cli]") {
   CHECK(range.find("bad.toml, line 2") != std::string::npos);
   const std::string choice = message("[loading]\nsolver = \"cg\"\n");
   CHECK(choice.find("\"mumps\", \"gmres_amg\"") != std::string::npos);
+  const std::string control = message("[loading]\ncontrol = \"arc\"\n");
+  CHECK(control.find("control = arc") != std::string::npos);
+  CHECK(control.find("\"displacement\", \"auto\", \"arc_length\"") != std::string::npos);
+  CHECK(message("[loading]\narc_steps_max = 0\n").find("arc_steps_max = 0") != std::string::npos);
   const std::string model = message("[model]\nnu0 = 0.9\n");  // the `run` parser's message
   CHECK(model.find("nu0") != std::string::npos);
   CHECK(model.find("bad.toml, line 2") != std::string::npos);
