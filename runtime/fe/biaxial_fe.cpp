@@ -110,7 +110,7 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
     const double cx = sp.weak_x * D, cy = sp.weak_y * D, r = sp.weak_radius * D;
     material_of = [=](double x, double y) { return std::hypot(x - cx, y - cy) <= r ? 1 : 0; };
     notes.push_back("imperfection: nu0 + " + num(sp.weak_dnu0) + " in the cells whose centre is within " +
-                        num(sp.weak_radius) + " diameters of (" + num(sp.weak_x) + ", " + num(sp.weak_y) + ") diameters");
+                    num(sp.weak_radius) + " diameters of (" + num(sp.weak_x) + ", " + num(sp.weak_y) + ") diameters");
   } else if (sp.imperfection == "random") {
     for (int k = 1; k <= sp.random_levels; ++k) add_material(sp.weak_dnu0 * k / sp.random_levels);
     const int nx = std::max(1, static_cast<int>(std::lround(sp.W / sp.h)));
@@ -125,7 +125,7 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
       return (*field)[static_cast<size_t>(j * nx + i)];
     };
     notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
-                        " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
+                    " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
   } else {
     notes.push_back("imperfection: none (the specimen stays homogeneous)");
   }
@@ -161,15 +161,15 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
   pb.newton_max = ld.newton_max;
   pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
   notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
-                      std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
-                      std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
-  notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (displacement control); u1 = 0 at the "
-                      "bottom-left corner only (smooth platens)");
+                  std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
+                  std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
+  notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (Delta prescribed, or found by the arc-length "
+                  "constraint: control below); u1 = 0 at the bottom-left corner only (smooth platens)");
   notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
   notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
-                                            : "rotation: free, m = 0 on every side");
+                                        : "rotation: free, m = 0 on every side");
   notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
-                      (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
+                  (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
   notes.push_back(
       ld.control == "displacement"
           ? std::string("control: displacement (Delta prescribed; the run stops when a step fails after its halvings)")
@@ -183,7 +183,7 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
                 "full strain_step (arc_length))");
   notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
   notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
-                                                                                       : "GMRES + BoomerAMG"));
+                                                                                   : "GMRES + BoomerAMG"));
 
   return out;
 }
