@@ -178,9 +178,9 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
                 "every dof, Delta the unknown load parameter, bordered Newton system with dR/dDelta exact, secant "
                 "predictor; " +
                 (ld.control == "auto" ? "entered when a Delta step fails after its halvings" : "from step 2") +
-                "; the arc length is the last converged increment's, halved on non-convergence and doubled back "
-                "after a converged step up to a ceiling: 2^max_cuts times the first (auto) or the first step's scaled to a "
-                "full strain_step (arc_length))");
+                "; the arc length starts at the last converged increment's norm times 2^-max_cuts (auto) or at the "
+                "first step's norm (arc_length), is halved on non-convergence and doubled after a converged step up to "
+                "2^max_cuts times that norm (auto) or that norm scaled to a full strain_step (arc_length))");
   notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
   notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
                                                                                    : "GMRES + BoomerAMG"));
@@ -250,8 +250,10 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
 
   double strain = 0, ds = ld.strain_step;
   int step = 0, cuts = 0, after_band = -1;
-  // Arc length: active or not, its length, its ceiling (auto: 2^max_cuts times the entry length,
-  // what the last Δ step was before its halvings; arc_length: the first step's at a full Δ step).
+  // Arc length: active or not, its length and its ceiling. auto: the last converged increment's
+  // norm scaled as the Δ attempts were, 2^-max_cuts (the smallest Δ step that failed, relative
+  // to it), growing to at most 2^max_cuts times it; arc_length: the first step's norm, growing to
+  // at most that norm scaled to a full Δ step.
   const bool may_arc = ld.control != "displacement";
   bool arc = false;
   double dl = 0, dl_max = 0;
@@ -281,8 +283,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       if (cuts > ld.max_cuts) {
         if (!arc && may_arc && step >= 1) {  // Δ control is exhausted here: arc length from the last increment
           arc = true;
-          dl = fe.last_increment_norm();
-          dl_max = std::ldexp(dl, ld.max_cuts);
+          dl_max = std::ldexp(fe.last_increment_norm(), ld.max_cuts);
+          dl = std::ldexp(fe.last_increment_norm(), -ld.max_cuts);
           cuts = 0;
           if (root && progress)
             std::cerr << "  step " << step + 1 << ": switching to arc-length control, arc length " << dl << "\n";
