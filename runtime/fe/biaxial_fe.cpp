@@ -405,7 +405,11 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
          "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
          "maximum across it\"},\n";
+    int arc_count = 0, fallbacks = 0;
+    for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
     j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
+      << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
+      << ", \"linearised_constraint_iterations\": " << fallbacks
       << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
       << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
       << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
