@@ -12,8 +12,8 @@
 //     increment has the step's arc length to 1e-9 (rounding of the quadratic's root; a step on
 //     the linearised fallback is exempt and counted); Δ went back (the snap-back passed) and
 //     the force fell at least 10 % below its peak: 250× the 0.04 % that displacement control
-//     reached past the peak on h = 1 (verification/FE.md finding 6). Cost: 15–17 s on 2 ranks at
-//     load average 4–6 (the arc-length run 38 steps, the Δ re-solves 28).
+//     reached past the peak on h = 1 (verification/FE.md finding 6). Cost: 9 s on 2 ranks at load
+//     average 3, 15–17 s at 4–6 (the arc-length run 38 steps, the Δ re-solves 28).
 #include <mpi.h>
 
 #include <catch2/catch.hpp>
