@@ -13,7 +13,8 @@
 //     the linearised fallback is exempt and counted); Δ went back (the snap-back passed) and
 //     the force fell at least 10 % below its peak: 250× the 0.04 % that displacement control
 //     reached past the peak on h = 1 (verification/FE.md finding 6). Cost: 9 s on 2 ranks at load
-//     average 3, 15–17 s at 4–6 (the arc-length run 38 steps, the Δ re-solves 28).
+//     average 3, 15–17 s at 4–6 (the arc-length run 38 steps, the Δ re-solves 28); with the auto
+//     case below the ctest test fe_arc_length takes 30 s at load average 3.
 #include <mpi.h>
 
 #include <catch2/catch.hpp>
@@ -99,4 +100,27 @@ TEST_CASE("FE arc length follows displacement control before the peak and passes
   CHECK(last.strain < top.strain - 0.005);       // Δ went back by more than one nominal step: the snap-back
   CHECK(last.force <= 0.9 * top.force);          // ≥ 10 % below the peak
   CHECK(run.status.rfind("step_cut_limit", 0) != 0);  // Δ control's stop was not reached
+}
+
+// control = "auto": Δ control until a step fails after its halvings (at the snap-back), then arc
+// length; the same ≥ 10 % past the peak. Cost: about 20 s on 2 ranks at load average 3 (63
+// steps, many of them halved Δ attempts near the snap-back).
+TEST_CASE("FE auto control switches to arc length where displacement control stops", "[arc]") {
+  using namespace gt::fe;
+  const auto run = run_biaxial(coarse_scene("auto"), "", MPI_COMM_WORLD, false);
+  REQUIRE(run.switch_step > 1);
+  const auto first_arc = static_cast<size_t>(run.switch_step - 1);
+  REQUIRE(run.steps.size() > first_arc + 5);
+  bool displacement_before = true, arc_after = true;
+  for (size_t i = 0; i < run.steps.size(); ++i) {
+    if (i < first_arc) displacement_before &= run.steps[i].control == "displacement";
+    else arc_after &= run.steps[i].control == "arc_length";
+  }
+  CHECK(displacement_before);
+  CHECK(arc_after);
+  std::printf("auto: switch at step %d (Delta/H %.6f), peak %.6g N/m at %.6f, last %.6g N/m at %.6f (%.2f %% below), %s\n",
+              run.switch_step, run.steps[first_arc - 1].strain, run.force_peak, run.strain_at_peak, run.steps.back().force,
+              run.steps.back().strain, 100 * (1 - run.steps.back().force / run.force_peak), run.status.c_str());
+  CHECK(run.steps.back().force <= 0.9 * run.force_peak);
+  CHECK(run.steps.back().strain < run.strain_at_peak - 0.005);
 }
