@@ -84,21 +84,17 @@ std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
 
 }  // namespace
 
-BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
-                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
-  const auto t_start = Clock::now();
-  BiaxialRun run;
-  MPI_Comm_size(comm, &run.ranks);
-  const bool root = rank_of(comm) == 0;
+BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
+  BiaxialSpecimen out;
   const SpecimenSpec& sp = sc.specimen;
   const LoadingSpec& ld = sc.loading;
   const ModelParams& p0 = sc.base.model;
-  run.D = 2.0 * p0.R;
-  const double D = run.D, Wm = sp.W * D, Hm = sp.H * D;
-
+  out.D = 2.0 * p0.R;
+  const double D = out.D, Wm = sp.W * D, Hm = sp.H * D;
+  auto& mats = out.materials;
+  std::vector<std::string>& notes = out.notes;
   // Materials: the base ν₀, and the imperfection's raised ν₀ (one material per distinct value).
-  std::vector<std::unique_ptr<MicromechanicalMaterial>> mats;
-  auto add_material = [&](double dnu) {
+    auto add_material = [&](double dnu) {
     ModelParams p = p0;
     p.nu0 = p0.nu0 + dnu;
     p.void_ratio_limit = ld.void_ratio_limit == "clamp"         ? VoidRatioLimit::clamp
@@ -113,8 +109,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     add_material(sp.weak_dnu0);
     const double cx = sp.weak_x * D, cy = sp.weak_y * D, r = sp.weak_radius * D;
     material_of = [=](double x, double y) { return std::hypot(x - cx, y - cy) <= r ? 1 : 0; };
-    run.notes.push_back("imperfection: nu0 + " + num(sp.weak_dnu0) + " in the cells whose centre is within " +
-                        num(sp.weak_radius) + " diameters of (" + num(sp.weak_x) + ", " + num(sp.weak_y) + ") diameters");
+    notes.push_back("imperfection: nu0 + " + num(sp.weak_dnu0) + " in the cells whose centre is within " +
+                    num(sp.weak_radius) + " diameters of (" + num(sp.weak_x) + ", " + num(sp.weak_y) + ") diameters");
   } else if (sp.imperfection == "random") {
     for (int k = 1; k <= sp.random_levels; ++k) add_material(sp.weak_dnu0 * k / sp.random_levels);
     const int nx = std::max(1, static_cast<int>(std::lround(sp.W / sp.h)));
@@ -128,10 +124,10 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       const int i = std::clamp(static_cast<int>(x / hx), 0, nx - 1), j = std::clamp(static_cast<int>(y / hy), 0, ny - 1);
       return (*field)[static_cast<size_t>(j * nx + i)];
     };
-    run.notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
-                        " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
+    notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
+                    " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
   } else {
-    run.notes.push_back("imperfection: none (the specimen stays homogeneous)");
+    notes.push_back("imperfection: none (the specimen stays homogeneous)");
   }
 
   // σ⁰: the model's stress at q = 0 (isotropic; FE.md §2).
@@ -140,11 +136,11 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     double s[6];
     if (mats[0]->evaluate(q, s, nullptr, nullptr) != Status::ok)
       throw std::runtime_error("the model cannot be evaluated at q = 0");
-    run.sigma0 = s[0];
+    out.sigma0 = s[0];
   }
-  const double s11 = run.sigma0;
+  const double s11 = out.sigma0;
 
-  Problem pb;
+  Problem& pb = out.problem;
   pb.mesh = {0.0, 0.0, Wm, Hm, std::max(1, static_cast<int>(std::lround(sp.W / sp.h))),
              std::max(1, static_cast<int>(std::lround(sp.H / sp.h)))};
   pb.u_degree = sp.u_degree;
@@ -163,19 +159,49 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   pb.solver = ld.solver == "gmres_amg" ? LinearSolver::gmres_amg : LinearSolver::mumps;
   pb.newton_rtol = ld.newton_rtol;
   pb.newton_max = ld.newton_max;
-  run.notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
-                      std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
-                      std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
-  run.notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (displacement control); u1 = 0 at the "
-                      "bottom-left corner only (smooth platens)");
-  run.notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
-  run.notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
-                                            : "rotation: free, m = 0 on every side");
-  run.notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
-                      (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
-  run.notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
-  run.notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
-                                                                                       : "GMRES + BoomerAMG"));
+  pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
+  notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
+                  std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
+                  std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
+  notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (Delta prescribed, or found by the arc-length "
+                  "constraint: control below); u1 = 0 at the bottom-left corner only (smooth platens)");
+  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
+  notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
+                                        : "rotation: free, m = 0 on every side");
+  notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
+                  (ld.void_ratio_limit == "stop" ? " (a point there fails its Newton step)" : " (N past / at 6 on the dense side)"));
+  notes.push_back(
+      ld.control == "displacement"
+          ? std::string("control: displacement (Delta prescribed; the run stops when a step fails after its halvings)")
+          : std::string("control: ") + ld.control +
+                " (arc length, Crisfield's cylindrical constraint on the step's increment of (u1/D, u2/D, omega) over "
+                "every dof, Delta the unknown load parameter, bordered Newton system with dR/dDelta exact, secant "
+                "predictor; " +
+                (ld.control == "auto" ? "entered when a Delta step fails after its halvings" : "from step 2") +
+                "; the arc length starts at the last converged increment's norm times 2^-max_cuts (auto) or at the "
+                "first step's norm (arc_length), is halved on non-convergence and doubled after a converged step up to "
+                "2^max_cuts times that norm (auto) or that norm scaled to a full strain_step (arc_length))");
+  notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
+  notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
+                                                                                   : "GMRES + BoomerAMG"));
+
+  return out;
+}
+
+BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
+                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
+  const auto t_start = Clock::now();
+  BiaxialRun run;
+  MPI_Comm_size(comm, &run.ranks);
+  const bool root = rank_of(comm) == 0;
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  const BiaxialSpecimen spec = biaxial_specimen(sc);
+  run.D = spec.D;
+  run.sigma0 = spec.sigma0;
+  run.notes = spec.notes;
+  const double D = run.D, Wm = sp.W * D, Hm = sp.H * D, s11 = run.sigma0;
+  const Problem& pb = spec.problem;
 
   CosseratFE fe(pb, comm);
   run.dofs = fe.n_dofs();
@@ -188,7 +214,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   const bool write = !out_dir.empty();
   std::ostringstream curve;
   curve << "step,strain,delta_m,force_N_per_m,mean_sigma22_Pa,gamma_mean,omega_max,newton,cuts,residual,"
-           "localisation,band_inclination_deg,band_thickness_diameters\n";
+           "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length\n";
   std::vector<CellData> prev = gather(fe.cell_data(), comm), before = prev;
   std::vector<int> field_steps;
   auto write_fields = [&](int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
@@ -224,11 +250,24 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
 
   double strain = 0, ds = ld.strain_step;
   int step = 0, cuts = 0, after_band = -1;
+  // Arc length: active or not, its length and its ceiling. auto: the last converged increment's
+  // norm scaled as the Δ attempts were, 2^-max_cuts (the smallest Δ step that failed, relative
+  // to it), growing to at most 2^max_cuts times it; arc_length: the first step's norm, growing to
+  // at most that norm scaled to a full Δ step.
+  const bool may_arc = ld.control != "displacement";
+  bool arc = false;
+  double dl = 0, dl_max = 0;
+  int arc_steps = 0;
   run.status = "strain_max";
-  while (strain < ld.strain_max * (1 - 1e-12)) {
+  while (arc || strain < ld.strain_max * (1 - 1e-12)) {
+    if (arc && arc_steps >= ld.arc_steps_max) {
+      run.status = "arc_step_limit";
+      break;
+    }
     const auto t0 = Clock::now();
-    const double target = std::min(strain + ds, ld.strain_max);
-    const NewtonReport rep = fe.solve(target);
+    const double target_asked = std::min(strain + ds, ld.strain_max);
+    const NewtonReport rep = arc ? fe.solve_arc_length(dl) : fe.solve(target_asked);
+    const double target = rep.lambda;
     run.t_assembly += rep.t_assembly;
     run.t_material += rep.t_material;
     run.t_solve += rep.t_solve;
@@ -238,14 +277,26 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       ++cuts;
       ++run.cuts_total;
       if (root && progress)
-        std::cerr << "  step " << step + 1 << ": strain " << target << " " << newton_status_name(rep.status)
-                  << (rep.message.empty() ? "" : " (" + rep.message + ")") << ", halving the step\n";
+        std::cerr << "  step " << step + 1 << (arc ? " [arc length " + num(dl) + "]" : "") << ": strain " << target << " "
+                  << newton_status_name(rep.status) << (rep.message.empty() ? "" : " (" + rep.message + ")")
+                  << ", halving the " << (arc ? "arc length" : "step") << "\n";
       if (cuts > ld.max_cuts) {
-        run.status = std::string("step_cut_limit: ") + newton_status_name(rep.status) + " at strain " + num(target) +
-                     " after " + std::to_string(ld.max_cuts) + " halvings" + (rep.message.empty() ? "" : " (" + rep.message + ")");
+        if (!arc && may_arc && step >= 1) {  // Δ control is exhausted here: arc length from the last increment
+          arc = true;
+          dl_max = std::ldexp(fe.last_increment_norm(), ld.max_cuts);
+          dl = std::ldexp(fe.last_increment_norm(), -ld.max_cuts);
+          cuts = 0;
+          if (root && progress)
+            std::cerr << "  step " << step + 1 << ": switching to arc-length control, arc length " << dl << "\n";
+          continue;
+        }
+        run.status = std::string(arc ? "arc_length_cut_limit: " : "step_cut_limit: ") + newton_status_name(rep.status) +
+                     " at strain " + num(target) + " after " + std::to_string(ld.max_cuts) + " halvings" +
+                     (rep.message.empty() ? "" : " (" + rep.message + ")");
         break;
       }
-      ds *= 0.5;
+      if (arc) dl *= 0.5;
+      else ds *= 0.5;
       continue;
     }
     ++step;
@@ -255,6 +306,13 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     r.delta = target * Hm;
     r.cuts = cuts;
     r.newton = rep.iterations;
+    r.control = arc ? "arc_length" : "displacement";
+    r.arc_length = arc ? dl : 0.0;
+    r.fallbacks = rep.fallbacks;
+    if (arc) {
+      ++arc_steps;
+      if (run.switch_step < 0) run.switch_step = step;
+    }
     r.residual = rep.residual;
     r.force = fe.reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
     r.force = -r.force;
@@ -286,11 +344,15 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     curve << step << "," << num(r.strain) << "," << num(r.delta) << "," << num(r.force) << "," << num(r.mean_sigma22) << ","
           << num(r.gamma_mean) << "," << num(r.omega_max) << "," << r.newton << "," << r.cuts << "," << num(r.residual) << ","
           << num(r.increment.localisation) << "," << num(r.increment.inclination_deg) << ","
-          << num(r.increment.thickness) << "\n";
+          << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << "\n";
+    if (r.force > run.force_peak) run.force_peak = r.force, run.strain_at_peak = r.strain;
     if (root && progress)
-      std::fprintf(stderr, "  step %d: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
-                   step, target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation, r.seconds);
-    const bool last = (ld.stop_after_band && after_band >= ld.steps_after_band) || target >= ld.strain_max * (1 - 1e-12);
+      std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
+                   step, arc ? " [arc length]" : "", target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation,
+                   r.seconds);
+    const bool unloaded = arc && target <= 0;
+    const bool last = (ld.stop_after_band && after_band >= ld.steps_after_band) || target >= ld.strain_max * (1 - 1e-12) || unloaded;
+    if (unloaded) run.status = "arc_length_unloaded";
     if (last) {
       if (after_band >= ld.steps_after_band && ld.stop_after_band) run.status = "band_formed";
       run.band = r.increment;
@@ -308,7 +370,14 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     prev = now;
     strain = target;
     ds = std::min(ld.strain_step, 2 * ds);  // grows back after a cut
+    if (arc) dl = std::min(dl_max, 2 * dl);
     cuts = 0;
+    // "arc_length": from the second step on (the first Δ step's increment gives the arc length).
+    if (!arc && ld.control == "arc_length") {
+      arc = true;
+      dl = fe.last_increment_norm();
+      dl_max = dl * ld.strain_step / target;  // the first step scaled to a full Δ step
+    }
   }
   // A run stopped by the step cuts: the last converged state's fields too (prev and before hold it).
   if (!run.steps.empty() && (field_steps.empty() || field_steps.back() != step)) {
@@ -336,6 +405,14 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
          "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
          "maximum across it\"},\n";
+    int arc_count = 0, fallbacks = 0;
+    for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
+    j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
+      << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
+      << ", \"linearised_constraint_iterations\": " << fallbacks
+      << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
+      << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
+      << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
     j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
       << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
     j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)

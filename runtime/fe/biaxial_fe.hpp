@@ -27,11 +27,18 @@ struct StepRecord {
   double residual = 0;
   BandMeasure increment;   // the band of this step's shear-strain increment
   double seconds = 0;      // wall time of the step
+  std::string control = "displacement";  // the control of this step: "displacement" | "arc_length"
+  int fallbacks = 0;       // arc length: corrector iterations on the linearised constraint
+  double arc_length = 0;   // arc length of the step (weighted norm of the increment; 0 under Δ control)
 };
 
 struct BiaxialRun {
   std::vector<StepRecord> steps;
-  std::string status;      // "strain_max" | "band_formed" (stopped after it) | "step_cut_limit: ..."
+  // "strain_max" | "band_formed" (stopped after it) | "step_cut_limit: ..." (Δ control) |
+  // "arc_length_cut_limit: ..." | "arc_step_limit" | "arc_length_unloaded" (the path came back to Δ ≤ 0)
+  std::string status;
+  int switch_step = -1;    // the first arc-length step (-1: none)
+  double force_peak = 0, strain_at_peak = 0;  // the largest platen force and its Δ/H
   bool band_formed = false;
   int band_step = -1;      // first step with a localised increment (localisation ≥ kBandLocalisation)
   double band_strain = 0, band_gamma = 0;
@@ -49,6 +56,16 @@ struct BiaxialRun {
 // its median: a detection threshold (the homogeneous specimen gives 1; the weak zone alone about
 // 1.1 before the bifurcation), not a verification tolerance.
 inline constexpr double kBandLocalisation = 3.0;
+
+// The specimen of a scene (FE.md §2): its materials, the Problem that refers to them (boundary
+// conditions, λ = Δ/H the top platen's load parameter, mesh, solver), σ⁰, and the choices made.
+struct BiaxialSpecimen {
+  std::vector<std::unique_ptr<MicromechanicalMaterial>> materials;
+  Problem problem;
+  double sigma0 = 0, D = 0;
+  std::vector<std::string> notes;
+};
+BiaxialSpecimen biaxial_specimen(const FeScene& sc);
 
 // Runs the scene. out_dir empty: no files. on_step (optional) sees every converged step.
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
