@@ -1,44 +1,140 @@
 // bench_fe: time per Newton iteration of shearband-fe, split into assembly (without the material
-// evaluation), the material evaluation (Model::evaluate_point with tangent at every Gauss point),
-// and the linear solve, at several mesh sizes, on 1 rank and on all ranks of the run, measured
-// side by side in one run: rank 0 alone first (the other ranks wait in a barrier), then all.
-// The specimen is the default scene without imperfection (homogeneous: the same Newton work at
-// every mesh size), a few load steps. A benchmark, not a test: it checks nothing.
-//   OMPI_MCA_mpi_yield_when_idle=1 mpirun -np 2 bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg]
+// evaluation), the material evaluation (CosseratMaterial::evaluate with tangent at every Gauss
+// point) and the linear solve; one VTU write (write_vtu: the cell fields, DataOut, the files)
+// timed separately; the peak resident memory per rank; at several mesh sizes, on 1 rank and on
+// all ranks of the run, measured side by side in one run: rank 0 alone first (the other ranks
+// wait in a barrier), then all. The specimen is the default scene without imperfection
+// (homogeneous: the same Newton work at every mesh size), a few load steps. A benchmark, not a
+// test: it checks nothing.
 #include <deal.II/base/mpi.h>
 #include <mpi.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "bench/fe/process_memory.hpp"
 #include "runtime/fe/biaxial_fe.hpp"
 
 namespace {
 
+constexpr const char* kHelp =
+    "bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg] [--no-solo]\n"
+    "  Time per Newton iteration of the default specimen (10 x 20 diameters, imperfection none, Q2/Q2:\n"
+    "  3(2nx+1)(2ny+1) unknowns, nx = round(10/h), ny = round(20/h)) at element sizes h [diameters]\n"
+    "  (default 1 0.5 0.25), N load steps (default 3) of Delta = 0.05 h each (Delta/H = 0.0025 h, see\n"
+    "  below), on rank 0 alone and then on all ranks of mpirun (--no-solo: all ranks only).\n"
+    "  Columns, per Newton iteration (= per linear solve; the assembly includes each step's final\n"
+    "  residual check), the slowest rank:\n"
+    "    assembly_ms (without the material), material_ms, solve_ms, iter_ms (their sum);\n"
+    "    lin_its: GMRES iterations per solve (0: MUMPS); out_ms: one write_vtu at the last step\n"
+    "    (cell fields, DataOut, files; MiB written in vtu_MiB); setup_s: mesh, dofs, sparsity;\n"
+    "    run_s: the whole run_biaxial; rss_MiB: peak resident memory (VmHWM, reset before each run)\n"
+    "    summed over ranks; above_MiB: that peak less each rank's RSS before the run; B/unknown:\n"
+    "    above_MiB per unknown; load: /proc/loadavg (1 min) before -> after the run.\n"
+    "  Then the speedup per phase from 1 rank to all ranks.\n"
+    "  The step: the first Newton iterate puts the platen's Delta into the top row of cells (strain\n"
+    "  ~ Delta/h there) and the model's void ratio leaves its range there above Delta/h ~ 0.05;\n"
+    "  shearband-fe's default Delta/H = 0.005 gets below it by halving at h >= 0.25 and fails at\n"
+    "  h <= 0.125 (3 halvings allowed).\n"
+    "  Threads: MUMPS/OpenBLAS/OpenMP use what OMP_NUM_THREADS and OPENBLAS_NUM_THREADS allow\n"
+    "  (printed); set both to 1 for a 1-core rank.\n"
+    "  Example: OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 OMPI_MCA_mpi_yield_when_idle=1 \\\n"
+    "           mpirun -np 2 bench_fe 0.5 0.125 --steps 2\n";
+
+using Clock = std::chrono::steady_clock;
+
+// Δ per load step over h (see kHelp): measured, Δ/h = 0.1 fails at the first iterate (h = 1, 0.5,
+// 0.25 alike), 0.05 converges.
+constexpr double kDeltaOverH = 0.05;
+
 struct Row {
   unsigned long dofs = 0;
-  int ranks = 0, newton = 0;
-  double assembly = 0, material = 0, solve = 0, total = 0;  // per Newton iteration [ms]; total: run
+  int ranks = 0, newton = 0, cuts = 0, linear = 0;
+  std::string status;
+  double assembly = 0, material = 0, solve = 0;  // per Newton iteration [ms], slowest rank
+  double output = 0, vtu_mib = 0;                // one write_vtu [ms], slowest rank; its files [MiB]
+  double setup = 0, total = 0;                   // [s]
+  double rss = 0, rss_above = 0, rss_max = 0;    // [MiB]: peak summed over ranks, less the start; largest rank's
+  double load0 = 0, load1 = 0;
+  double iteration() const { return assembly + material + solve; }
 };
 
-Row measure(const gt::fe::FeScene& sc, MPI_Comm comm) {
-  const auto run = gt::fe::run_biaxial(sc, "", comm, false);
-  // The slowest rank's phase times: the phases end in collective operations.
-  double t[4] = {run.t_assembly - run.t_material, run.t_material, run.t_solve, run.t_total}, tm[4];
-  MPI_Allreduce(t, tm, 4, MPI_DOUBLE, MPI_MAX, comm);
+double loadavg() {
+  std::ifstream f("/proc/loadavg");
+  double l = -1;
+  f >> l;
+  return l;
+}
+
+double dir_mib(const std::string& dir) {
+  double b = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file()) b += static_cast<double>(e.file_size());
+  return b / (1024.0 * 1024.0);
+}
+
+// One run on comm; vtu_dir is empty afterwards.
+Row measure(const gt::fe::FeScene& sc, MPI_Comm comm, const std::string& vtu_dir) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   Row r;
+  r.load0 = loadavg();
+  MPI_Barrier(comm);
+  gt::bench::reset_peak();
+  const double rss0 = gt::bench::status_mib("VmRSS");
+  double t_out = 0;
+  // The last step's state, written once as shearband-fe writes it (a collective call).
+  const double last = sc.loading.strain_max * (1 - 1e-12);
+  auto on_step = [&](const gt::fe::StepRecord& s, const gt::fe::CosseratFE& fe) {
+    if (s.strain < last) return;
+    MPI_Barrier(comm);
+    const auto t0 = Clock::now();
+    fe.write_vtu(vtu_dir, "bench", static_cast<unsigned>(s.step));
+    t_out = std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const auto run = gt::fe::run_biaxial(sc, "", comm, false, on_step);
+  const double peak = gt::bench::status_mib("VmHWM");
+  // The slowest rank's phase times: the phases end in collective operations.
+  double t[5] = {run.t_assembly - run.t_material, run.t_material, run.t_solve, t_out, run.t_total}, tm[5];
+  MPI_Allreduce(t, tm, 5, MPI_DOUBLE, MPI_MAX, comm);
+  double m[2] = {peak, peak - rss0}, ms[2], mx = 0;
+  MPI_Allreduce(m, ms, 2, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(&peak, &mx, 1, MPI_DOUBLE, MPI_MAX, comm);
+  MPI_Barrier(comm);
+  if (rank == 0) {
+    r.vtu_mib = dir_mib(vtu_dir);
+    for (const auto& e : std::filesystem::directory_iterator(vtu_dir)) std::filesystem::remove(e.path());
+  }
   r.dofs = run.dofs;
   r.ranks = run.ranks;
   r.newton = run.newton_total;
+  r.cuts = run.cuts_total;
+  r.linear = run.linear_total;
+  r.status = run.status;
   const double n = run.newton_total > 0 ? run.newton_total : 1;
   r.assembly = 1e3 * tm[0] / n;
   r.material = 1e3 * tm[1] / n;
   r.solve = 1e3 * tm[2] / n;
-  r.total = tm[3];
+  r.output = 1e3 * tm[3];
+  r.total = tm[4];
+  r.setup = run.t_setup;
+  r.rss = ms[0];
+  r.rss_above = ms[1];
+  r.rss_max = mx;
+  r.load1 = loadavg();
   return r;
+}
+
+const char* env_or(const char* k, const char* dflt) {
+  const char* v = std::getenv(k);
+  return v ? v : dflt;
 }
 
 }  // namespace
@@ -50,56 +146,103 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::vector<double> hs;
   int steps = 3;
+  bool solo_too = true;
   std::string solver = "mumps";
   for (int i = 1; i < argc; ++i) {
+    char* end = nullptr;
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) {
-      steps = std::atoi(argv[++i]);
+      steps = static_cast<int>(std::strtol(argv[++i], &end, 10));
+      if (*end || steps < 1 || steps > 1000) {
+        if (rank == 0) std::fprintf(stderr, "bench_fe: --steps %s: an integer in [1, 1000]\n", argv[i]);
+        return 2;
+      }
     } else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) {
       solver = argv[++i];
+      if (solver != "mumps" && solver != "gmres_amg") {
+        if (rank == 0) std::fprintf(stderr, "bench_fe: --solver %s: mumps or gmres_amg\n", solver.c_str());
+        return 2;
+      }
+    } else if (!std::strcmp(argv[i], "--no-solo")) {
+      solo_too = false;
     } else if (!std::strcmp(argv[i], "--help")) {
-      if (rank == 0)
-        std::printf("bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg]: time per Newton iteration of the "
-                    "default specimen (no imperfection) at element sizes h [diameters] (default 1 0.5 0.25), on 1 rank "
-                    "and on all ranks of mpirun\n");
+      if (rank == 0) std::fputs(kHelp, stdout);
       return 0;
     } else {
-      hs.push_back(std::atof(argv[i]));
+      const double h = std::strtod(argv[i], &end);
+      if (*end || !(h >= 0.02 && h <= 10)) {
+        if (rank == 0)
+          std::fprintf(stderr, "bench_fe: %s: an element size h in [0.02, 10] diameters (or an option, see --help)\n", argv[i]);
+        return 2;
+      }
+      hs.push_back(h);
     }
   }
   if (hs.empty()) hs = {1.0, 0.5, 0.25};
+  // The VTU files go to a fresh directory of rank 0's, removed at the end (one machine, or a
+  // shared file system on a cluster).
+  std::string vtu_dir;
+  {
+    char buf[4096] = {0};
+    if (rank == 0) {
+      const std::string tmpl = (std::filesystem::temp_directory_path() / "bench_fe.XXXXXX").string();
+      std::snprintf(buf, sizeof buf, "%s", tmpl.c_str());
+      if (!mkdtemp(buf)) buf[0] = 0;
+    }
+    MPI_Bcast(buf, sizeof buf, MPI_CHAR, 0, MPI_COMM_WORLD);
+    vtu_dir = buf;
+    if (vtu_dir.empty()) {
+      if (rank == 0) std::fprintf(stderr, "bench_fe: cannot create a directory for the VTU files in %s\n",
+                                  std::filesystem::temp_directory_path().c_str());
+      return 1;
+    }
+  }
   MPI_Comm solo;  // rank 0 alone
   MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
-  if (rank == 0)
-    std::printf("bench_fe: default scene, imperfection none, %d steps of Delta/H = 0.005, solver %s; times per Newton "
-                "iteration, slowest rank\n%8s %9s %5s %6s %12s %12s %12s %12s %9s\n",
-                steps, solver.c_str(), "h", "unknowns", "ranks", "newton", "assembly_ms", "material_ms", "solve_ms",
-                "iter_ms", "run_s");
+  if (rank == 0) {
+    char host[256] = {0};
+    gethostname(host, sizeof host - 1);
+    std::printf("bench_fe: default scene, imperfection none, %d steps of Delta = %.3g h, solver %s, %d rank(s) on %s; "
+                "OMP_NUM_THREADS=%s OPENBLAS_NUM_THREADS=%s OMPI_MCA_mpi_yield_when_idle=%s; peak memory reset: %s\n",
+                steps, kDeltaOverH, solver.c_str(), size, host, env_or("OMP_NUM_THREADS", "unset"),
+                env_or("OPENBLAS_NUM_THREADS", "unset"), env_or("OMPI_MCA_mpi_yield_when_idle", "unset"),
+                gt::bench::reset_peak() ? "yes" : "NO (peaks cover the whole process)");
+    std::printf("%6s %8s %5s %6s %4s %7s %11s %11s %10s %10s %8s %8s %7s %7s %8s %9s %9s %9s %11s %s\n", "h",
+                "unknowns", "ranks", "newton", "cuts", "lin_its", "assembly_ms", "material_ms", "solve_ms", "iter_ms",
+                "out_ms", "vtu_MiB", "setup_s", "run_s", "rss_MiB", "above_MiB", "rank_max", "B/unknown", "load",
+                "status");
+  }
   for (double h : hs) {
     gt::fe::FeScene sc = gt::fe::fe_default_scene();
     sc.specimen.h = h;
     sc.specimen.imperfection = "none";
-    sc.loading.strain_step = 0.005;
-    sc.loading.strain_max = 0.005 * steps;
+    sc.loading.strain_step = kDeltaOverH * h / sc.specimen.H;
+    sc.loading.strain_max = sc.loading.strain_step * steps;
     sc.loading.solver = solver;
     std::vector<Row> rows;
-    if (size > 1) {
-      if (rank == 0) rows.push_back(measure(sc, solo));
+    if (size > 1 && solo_too) {
+      if (rank == 0) rows.push_back(measure(sc, solo, vtu_dir));
       MPI_Barrier(MPI_COMM_WORLD);
     }
-    rows.push_back(measure(sc, MPI_COMM_WORLD));
+    rows.push_back(measure(sc, MPI_COMM_WORLD, vtu_dir));
     if (rank == 0) {
       for (const Row& r : rows)
-        std::printf("%8.3g %9lu %5d %6d %12.1f %12.1f %12.1f %12.1f %9.2f\n", h, r.dofs, r.ranks, r.newton, r.assembly,
-                    r.material, r.solve, r.assembly + r.material + r.solve, r.total);
+        std::printf("%6.3g %8lu %5d %6d %4d %7.1f %11.1f %11.1f %10.1f %10.1f %8.1f %8.1f %7.2f %7.1f %8.0f %9.0f %9.0f "
+                    "%9.0f %5.2f->%5.2f %s\n",
+                    h, r.dofs, r.ranks, r.newton, r.cuts, r.newton > 0 ? static_cast<double>(r.linear) / r.newton : 0.0,
+                    r.assembly, r.material, r.solve, r.iteration(), r.output, r.vtu_mib, r.setup, r.total, r.rss,
+                    r.rss_above, r.rss_max, r.rss_above * 1024.0 * 1024.0 / static_cast<double>(r.dofs), r.load0,
+                    r.load1, r.status.c_str());
       if (rows.size() == 2) {
         const Row &a = rows[0], &b = rows[1];
-        std::printf("%8.3g speedup 1 -> %d ranks: assembly %.2fx, material %.2fx, solve %.2fx, iteration %.2fx\n", h,
-                    b.ranks, a.assembly / b.assembly, a.material / b.material, a.solve / b.solve,
-                    (a.assembly + a.material + a.solve) / (b.assembly + b.material + b.solve));
+        std::printf("%6.3g speedup 1 -> %d ranks: assembly %.2fx, material %.2fx, solve %.2fx, iteration %.2fx, "
+                    "output %.2fx, run %.2fx\n",
+                    h, b.ranks, a.assembly / b.assembly, a.material / b.material, a.solve / b.solve,
+                    a.iteration() / b.iteration(), a.output / b.output, a.total / b.total);
       }
       std::fflush(stdout);
     }
   }
   if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
+  if (rank == 0) std::filesystem::remove_all(vtu_dir);
   return 0;
 }
