@@ -8,6 +8,7 @@
 // test: it checks nothing.
 #include <deal.II/base/mpi.h>
 #include <mpi.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -37,8 +38,13 @@ constexpr const char* kHelp =
     "    (cell fields, DataOut, files; MiB written in vtu_MiB); setup_s: mesh, dofs, sparsity;\n"
     "    run_s: the whole run_biaxial; rss_MiB: peak resident memory (VmHWM, reset before each run)\n"
     "    summed over ranks; above_MiB: that peak less each rank's RSS before the run; B/unknown:\n"
-    "    above_MiB per unknown; load: /proc/loadavg (1 min) before -> after the run.\n"
-    "  Then the speedup per phase from 1 rank to all ranks.\n"
+    "    above_MiB per unknown; cpu: the least over ranks of CPU time / wall time of the run (< 1:\n"
+    "    a rank did not have its core all the time; waiting ranks poll, so near 1 need not mean\n"
+    "    work); load: /proc/loadavg (1 min) before -> after the run.\n"
+    "  Then the speedup per phase from 1 rank to all ranks (wall time), and the CPU times of the\n"
+    "  runs (largest rank): on a machine shared by other sessions (autogroup scheduling gives each\n"
+    "  session an equal share, whatever its nice), the CPU-time ratio is the speedup that dedicated\n"
+    "  cores would show, less memory-bandwidth effects; waiting ranks poll, so waits count as CPU.\n"
     "  The step: the first Newton iterate puts the platen's Delta into the top row of cells (strain\n"
     "  ~ Delta/h there) and the model's void ratio leaves its range there above Delta/h ~ 0.05;\n"
     "  shearband-fe's default Delta/H = 0.005 gets below it by halving at h >= 0.25 and fails at\n"
@@ -63,6 +69,8 @@ struct Row {
   double setup = 0, total = 0;                   // [s]
   double rss = 0, rss_above = 0, rss_max = 0;    // [MiB]: peak summed over ranks, less the start; largest rank's
   double load0 = 0, load1 = 0;
+  double cpu_share = 0;                          // least over ranks of (user + system CPU) / wall
+  double cpu = 0;                                // the largest rank's CPU time of the run [s]
   double iteration() const { return assembly + material + solve; }
 };
 
@@ -71,6 +79,13 @@ double loadavg() {
   double l = -1;
   f >> l;
   return l;
+}
+
+// This process's user + system CPU time [s].
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double dir_mib(const std::string& dir) {
@@ -89,6 +104,8 @@ Row measure(const gt::fe::FeScene& sc, MPI_Comm comm, const std::string& vtu_dir
   MPI_Barrier(comm);
   gt::bench::reset_peak();
   const double rss0 = gt::bench::status_mib("VmRSS");
+  const double cpu0 = cpu_seconds();
+  const auto wall0 = Clock::now();
   double t_out = 0;
   // The last step's state, written once as shearband-fe writes it (a collective call).
   const double last = sc.loading.strain_max * (1 - 1e-12);
@@ -101,6 +118,10 @@ Row measure(const gt::fe::FeScene& sc, MPI_Comm comm, const std::string& vtu_dir
   };
   const auto run = gt::fe::run_biaxial(sc, "", comm, false, on_step);
   const double peak = gt::bench::status_mib("VmHWM");
+  const double cpu = cpu_seconds() - cpu0;
+  const double share = cpu / std::chrono::duration<double>(Clock::now() - wall0).count();
+  MPI_Allreduce(&share, &r.cpu_share, 1, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(&cpu, &r.cpu, 1, MPI_DOUBLE, MPI_MAX, comm);
   // The slowest rank's phase times: the phases end in collective operations.
   double t[5] = {run.t_assembly - run.t_material, run.t_material, run.t_solve, t_out, run.t_total}, tm[5];
   MPI_Allreduce(t, tm, 5, MPI_DOUBLE, MPI_MAX, comm);
@@ -130,6 +151,18 @@ Row measure(const gt::fe::FeScene& sc, MPI_Comm comm, const std::string& vtu_dir
   r.rss_max = mx;
   r.load1 = loadavg();
   return r;
+}
+
+// A barrier whose waiting ranks sleep: MPI_Barrier polls (even with yield_when_idle), and a
+// polling rank 1 takes CPU from rank 0's solo run on a shared machine.
+void sleeping_barrier(MPI_Comm comm) {
+  MPI_Request req;
+  MPI_Ibarrier(comm, &req);
+  for (int done = 0;;) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    usleep(10000);
+  }
 }
 
 const char* env_or(const char* k, const char* dflt) {
@@ -206,9 +239,9 @@ int main(int argc, char** argv) {
                 steps, kDeltaOverH, solver.c_str(), size, host, env_or("OMP_NUM_THREADS", "unset"),
                 env_or("OPENBLAS_NUM_THREADS", "unset"), env_or("OMPI_MCA_mpi_yield_when_idle", "unset"),
                 gt::bench::reset_peak() ? "yes" : "NO (peaks cover the whole process)");
-    std::printf("%6s %8s %5s %6s %4s %7s %11s %11s %10s %10s %8s %8s %7s %7s %8s %9s %9s %9s %11s %s\n", "h",
+    std::printf("%6s %8s %5s %6s %4s %7s %11s %11s %10s %10s %8s %8s %7s %7s %8s %9s %9s %9s %5s %11s %s\n", "h",
                 "unknowns", "ranks", "newton", "cuts", "lin_its", "assembly_ms", "material_ms", "solve_ms", "iter_ms",
-                "out_ms", "vtu_MiB", "setup_s", "run_s", "rss_MiB", "above_MiB", "rank_max", "B/unknown", "load",
+                "out_ms", "vtu_MiB", "setup_s", "run_s", "rss_MiB", "above_MiB", "rank_max", "B/unknown", "cpu", "load",
                 "status");
   }
   for (double h : hs) {
@@ -221,23 +254,24 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     if (size > 1 && solo_too) {
       if (rank == 0) rows.push_back(measure(sc, solo, vtu_dir));
-      MPI_Barrier(MPI_COMM_WORLD);
+      sleeping_barrier(MPI_COMM_WORLD);
     }
     rows.push_back(measure(sc, MPI_COMM_WORLD, vtu_dir));
     if (rank == 0) {
       for (const Row& r : rows)
         std::printf("%6.3g %8lu %5d %6d %4d %7.1f %11.1f %11.1f %10.1f %10.1f %8.1f %8.1f %7.2f %7.1f %8.0f %9.0f %9.0f "
-                    "%9.0f %5.2f->%5.2f %s\n",
+                    "%9.0f %5.2f %5.2f->%5.2f %s\n",
                     h, r.dofs, r.ranks, r.newton, r.cuts, r.newton > 0 ? static_cast<double>(r.linear) / r.newton : 0.0,
                     r.assembly, r.material, r.solve, r.iteration(), r.output, r.vtu_mib, r.setup, r.total, r.rss,
-                    r.rss_above, r.rss_max, r.rss_above * 1024.0 * 1024.0 / static_cast<double>(r.dofs), r.load0,
+                    r.rss_above, r.rss_max, r.rss_above * 1024.0 * 1024.0 / static_cast<double>(r.dofs), r.cpu_share, r.load0,
                     r.load1, r.status.c_str());
       if (rows.size() == 2) {
         const Row &a = rows[0], &b = rows[1];
         std::printf("%6.3g speedup 1 -> %d ranks: assembly %.2fx, material %.2fx, solve %.2fx, iteration %.2fx, "
-                    "output %.2fx, run %.2fx\n",
+                    "output %.2fx, run %.2fx; CPU time of the run (largest rank) %.1f s -> %.1f s: %.2fx\n",
                     h, b.ranks, a.assembly / b.assembly, a.material / b.material, a.solve / b.solve,
-                    a.iteration() / b.iteration(), a.output / b.output, a.total / b.total);
+                    a.iteration() / b.iteration(), a.output / b.output, a.total / b.total, a.cpu, b.cpu,
+                    a.cpu / b.cpu);
       }
       std::fflush(stdout);
     }
