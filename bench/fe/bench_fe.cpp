@@ -26,11 +26,13 @@
 namespace {
 
 constexpr const char* kHelp =
-    "bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg] [--no-solo]\n"
+    "bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg] [--no-solo] [--wait poll|sleep]\n"
     "  Time per Newton iteration of the default specimen (10 x 20 diameters, imperfection none, Q2/Q2:\n"
     "  3(2nx+1)(2ny+1) unknowns, nx = round(10/h), ny = round(20/h)) at element sizes h [diameters]\n"
     "  (default 1 0.5 0.25), N load steps (default 3) of Delta = 0.05 h each (Delta/H = 0.0025 h, see\n"
-    "  below), on rank 0 alone and then on all ranks of mpirun (--no-solo: all ranks only).\n"
+    "  below), on rank 0 alone and then on all ranks of mpirun (--no-solo: all ranks only); during\n"
+    "  the solo run the other ranks wait in MPI_Barrier (--wait poll, the default) or sleep\n"
+    "  (--wait sleep; see sleeping_barrier in the source for which is fair where).\n"
     "  Columns, per Newton iteration (= per linear solve; the assembly includes each step's final\n"
     "  residual check), the slowest rank:\n"
     "    assembly_ms (without the material), material_ms, solve_ms, iter_ms (their sum);\n"
@@ -153,8 +155,11 @@ Row measure(const gt::fe::FeScene& sc, MPI_Comm comm, const std::string& vtu_dir
   return r;
 }
 
-// A barrier whose waiting ranks sleep: MPI_Barrier polls (even with yield_when_idle), and a
-// polling rank 1 takes CPU from rank 0's solo run on a shared machine.
+// A barrier whose waiting ranks sleep (MPI_Barrier polls, even with yield_when_idle). Which wait
+// is fair depends on the machine: on dedicated cores either; under autogroup scheduling a session's
+// share is split among its runnable processes, so a polling rank 1 keeps the per-process share of
+// the solo run equal to that of the 2-rank run (--wait poll, the default), a sleeping one gives
+// the solo rank the whole share (--wait sleep).
 void sleeping_barrier(MPI_Comm comm) {
   MPI_Request req;
   MPI_Ibarrier(comm, &req);
@@ -179,7 +184,7 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::vector<double> hs;
   int steps = 3;
-  bool solo_too = true;
+  bool solo_too = true, sleep_wait = false;
   std::string solver = "mumps";
   for (int i = 1; i < argc; ++i) {
     char* end = nullptr;
@@ -195,6 +200,13 @@ int main(int argc, char** argv) {
         if (rank == 0) std::fprintf(stderr, "bench_fe: --solver %s: mumps or gmres_amg\n", solver.c_str());
         return 2;
       }
+    } else if (!std::strcmp(argv[i], "--wait") && i + 1 < argc) {
+      const std::string w = argv[++i];
+      if (w != "poll" && w != "sleep") {
+        if (rank == 0) std::fprintf(stderr, "bench_fe: --wait %s: poll or sleep\n", w.c_str());
+        return 2;
+      }
+      sleep_wait = w == "sleep";
     } else if (!std::strcmp(argv[i], "--no-solo")) {
       solo_too = false;
     } else if (!std::strcmp(argv[i], "--help")) {
@@ -235,9 +247,9 @@ int main(int argc, char** argv) {
     char host[256] = {0};
     gethostname(host, sizeof host - 1);
     std::printf("bench_fe: default scene, imperfection none, %d steps of Delta = %.3g h, solver %s, %d rank(s) on %s; "
-                "OMP_NUM_THREADS=%s OPENBLAS_NUM_THREADS=%s OMPI_MCA_mpi_yield_when_idle=%s; peak memory reset: %s\n",
+                "OMP_NUM_THREADS=%s OPENBLAS_NUM_THREADS=%s OMPI_MCA_mpi_yield_when_idle=%s; solo wait %s; peak memory reset: %s\n",
                 steps, kDeltaOverH, solver.c_str(), size, host, env_or("OMP_NUM_THREADS", "unset"),
-                env_or("OPENBLAS_NUM_THREADS", "unset"), env_or("OMPI_MCA_mpi_yield_when_idle", "unset"),
+                env_or("OPENBLAS_NUM_THREADS", "unset"), env_or("OMPI_MCA_mpi_yield_when_idle", "unset"), sleep_wait ? "sleep" : "poll",
                 gt::bench::reset_peak() ? "yes" : "NO (peaks cover the whole process)");
     std::printf("%6s %8s %5s %6s %4s %7s %11s %11s %10s %10s %8s %8s %7s %7s %8s %9s %9s %9s %5s %11s %s\n", "h",
                 "unknowns", "ranks", "newton", "cuts", "lin_its", "assembly_ms", "material_ms", "solve_ms", "iter_ms",
@@ -254,7 +266,8 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     if (size > 1 && solo_too) {
       if (rank == 0) rows.push_back(measure(sc, solo, vtu_dir));
-      sleeping_barrier(MPI_COMM_WORLD);
+      if (sleep_wait) sleeping_barrier(MPI_COMM_WORLD);
+      else MPI_Barrier(MPI_COMM_WORLD);
     }
     rows.push_back(measure(sc, MPI_COMM_WORLD, vtu_dir));
     if (rank == 0) {
