@@ -209,6 +209,7 @@ add_subdirectory(python)
 include(cmake/package.cmake)
 if(GT_BUILD_TESTS)
   include(cmake/bindings_tests.cmake)
+  include(cmake/dem.cmake)  # after python/: it reuses Python3_EXECUTABLE
 endif()
 
 # ---------------------------------------------------------------- install: the program

@@ -3,16 +3,17 @@
 # and says what it installs. Safe to run repeatedly.
 #   ./scripts/setup.sh                 the base profile: what `shearband run` and its tests need
 #   ./scripts/setup.sh --profile fe    base + deal.II (libdeal.ii-dev, ~2 min): shearband-fe, its tests
-#   ./scripts/setup.sh --profile test  everything the whole test suite builds (= fe for now)
-#   ./scripts/setup.sh --profile all   every optional dependency (fe; the DEM profile goes here)
+#   ./scripts/setup.sh --profile dem   base + YADE (yade, ~1 min): the DEM validation (verification/dem)
+#   ./scripts/setup.sh --profile test  everything the whole test suite runs (= fe + dem)
+#   ./scripts/setup.sh --profile all   every optional dependency (fe + dem)
 set -euo pipefail
 profile=base
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) profile="${2:-}"; shift 2 || { echo "setup: --profile needs a value" >&2; exit 2; } ;;
     --profile=*) profile="${1#--profile=}"; shift ;;
-    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "setup: unknown argument '$1' (allowed: --profile base|fe|test|all)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup: unknown argument '$1' (allowed: --profile base|fe|dem|test|all)" >&2; exit 2 ;;
   esac
 done
 # clang and libclang-rt-dev (libFuzzer, the sanitizer runtimes of clang): the fuzz preset only.
@@ -22,12 +23,14 @@ pkgs=(g++ cmake pkg-config libginac-dev libcln-dev libeigen3-dev libboost-dev
       clang libclang-rt-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 # Optional profiles. fe: deal.II 9.4 with MPI, p4est, PETSc (MUMPS) and Trilinos (runtime/fe).
 fe_pkgs=(libdeal.ii-dev)
-dem_pkgs=()  # the DEM issue adds yade here (not installed yet)
+# dem: YADE 2023.02a (discrete elements, run as `yade -n -x`; its python is /usr/bin/python3).
+dem_pkgs=(yade)
 case "$profile" in
   base) ;;
-  fe|test) pkgs+=("${fe_pkgs[@]}") ;;
-  all) pkgs+=("${fe_pkgs[@]}" "${dem_pkgs[@]}") ;;
-  *) echo "setup: unknown profile '$profile' (allowed: base, fe, test, all)" >&2; exit 2 ;;
+  fe) pkgs+=("${fe_pkgs[@]}") ;;
+  dem) pkgs+=("${dem_pkgs[@]}") ;;
+  test|all) pkgs+=("${fe_pkgs[@]}" "${dem_pkgs[@]}") ;;
+  *) echo "setup: unknown profile '$profile' (allowed: base, fe, dem, test, all)" >&2; exit 2 ;;
 esac
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+# DEM smoke test (ctest dem_smoke, label dem): runs verification/dem/periodic_biaxial.py end to
+# end on 200 discs (about 20k preparation steps and 6k test steps) and checks
+#  1. the stiffnesses YADE uses, read back from every interaction, against the mapping of
+#     MODEL.md §5 onto CohFrictMat (dem_common.py): K_n = k_n, K_t = k_t, K_r = k_r 2R1R2/(R1²+R2²),
+#     tan φ = μ of the test;
+#  2. that run.json, series.csv and sliding_bins.csv are written and well formed;
+#  3. that bad input is refused with a message naming the value, non-zero exit, no output.
+# Standard library only. Usage: smoke.py --yade YADE --script periodic_biaxial.py --out DIR
+import argparse, csv, json, math, os, shutil, subprocess, sys
+
+ap = argparse.ArgumentParser()
+ap.add_argument('--yade', required=True)
+ap.add_argument('--script', required=True)
+ap.add_argument('--out', required=True)
+a = ap.parse_args()
+
+failures = []
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print('FAIL:', what)
+
+# Parameters of the run (the paper's stiffnesses, MODEL.md §2; a non-default μ so that the
+# friction read back is the test's and not the default's).
+k_n, k_t, k_r, mu, n, strain, outputs = 4e7, 3e7, 7e2, 0.4, 200, 0.01, 4
+p0 = 1.38e5
+# Double rounding: K_r is the longest formula in YADE's Ip2 (about 12 roundings of 2^-53 each,
+# ≈ 1.3e-15) and the expected value here adds about 6 more; 1e-14 leaves a margin of ~5.
+tol_stiff = 1e-14
+tol_mu = 4 * 2.0 ** -52    # tan(atan(μ)) in double: a few ulps
+env = dict(os.environ, OMP_NUM_THREADS='1')
+shutil.rmtree(a.out, ignore_errors=True)
+run = os.path.join(a.out, 'run')
+cmd = [a.yade, '-n', '-x', a.script, '--out', run, '--n', str(n), '--seed', '7', '--k_n', str(k_n),
+       '--k_t', str(k_t), '--k_r', str(k_r), '--mu', str(mu), '--p0', str(p0),
+       '--strain', str(strain), '--outputs', str(outputs)]
+print('smoke:', ' '.join(cmd))
+res = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=280)
+check(res.returncode == 0, 'the DEM run exits with 0 (got %d): %s' % (res.returncode, res.stderr[-2000:]))
+
+# 1. the stiffnesses YADE uses
+rows = list(csv.DictReader(open(os.path.join(run, 'interactions.csv'))))
+check(len(rows) >= n, 'at least one contact per disc on average (Z >= 2): %d interactions' % len(rows))
+worst = {'kn': 0.0, 'ks': 0.0, 'kr': 0.0, 'mu': 0.0}
+for r in rows:
+    r1, r2 = float(r['r1']), float(r['r2'])
+    worst['kn'] = max(worst['kn'], abs(float(r['kn']) / k_n - 1))
+    worst['ks'] = max(worst['ks'], abs(float(r['ks']) / k_t - 1))
+    worst['kr'] = max(worst['kr'], abs(float(r['kr']) / (k_r * 2 * r1 * r2 / (r1 * r1 + r2 * r2)) - 1))
+    worst['mu'] = max(worst['mu'], abs(float(r['tan_phi']) / mu - 1))
+print('smoke: largest relative stiffness errors', worst)
+for k in ('kn', 'ks', 'kr'):
+    check(worst[k] <= tol_stiff, '%s per interaction matches the mapping to %g (got %g)' % (k, tol_stiff, worst[k]))
+check(worst['mu'] <= tol_mu, 'tan(friction angle) = mu of the test (got rel. error %g)' % worst['mu'])
+
+# 2. outputs well formed
+meta = json.load(open(os.path.join(run, 'run.json')))
+for key in ('args', 'versions', 'n_discs', 'dt', 'rate', 'stiffness_check', 'initial_state', 'mapping'):
+    check(key in meta, 'run.json has %s' % key)
+check(meta.get('args', {}).get('seed') == 7, 'run.json records the seed')
+check('2023' in meta.get('versions', {}).get('yade', '') or meta.get('versions', {}).get('yade', '').startswith('Yade'),
+      'run.json records the yade version (%s)' % meta.get('versions'))
+check(meta.get('n_discs') == n, 'run.json: n_discs = %d' % n)
+series = list(csv.DictReader(open(os.path.join(run, 'series.csv'))))
+cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 's11', 's12', 's21', 's22', 'stress_ratio', 'sin_phi',
+        'void_ratio', 'Z', 'Z_mech', 'n_contacts', 'n_rattlers', 'fn_mean', 'a_c', 'theta_c', 'a_n',
+        'theta_n', 'a_t', 'theta_t', 'sliding_fraction', 'unbalanced']
+check(series and list(series[0].keys()) == cols, 'series.csv has the documented columns')
+check(outputs + 1 <= len(series) <= outputs + 2, 'series.csv has %d..%d rows (got %d)' % (outputs + 1, outputs + 2, len(series)))
+vals = [{c: float(r[c]) for c in cols} for r in series]
+check(all(math.isfinite(v) for r in vals for v in r.values()), 'every value in series.csv is finite')
+e22 = [r['eps22'] for r in vals]
+check(all(b < a for a, b in zip(e22, e22[1:])), 'eps22 decreases monotonically')
+# the last step ends within one step's strain increment of the target
+# (velGrad is set every 5 steps from the current cell, a relative drift of <= 5 rate dt ~ 1e-5)
+check(abs(e22[-1] + strain) <= meta['rate'] * meta['dt'] * 1.01 + 1e-4 * strain, 'final eps22 = -%g (got %g)' % (strain, e22[-1]))
+# sigma11 held: the servo corrects 30 % of the error every 5 steps; its lag at the test rate is
+# ~0.5 % of p0 in the runs measured, dynamic fluctuations of a 200-disc cell add about as much;
+# 2 % is that with a margin of 2 (a lost servo gives tens of per cent).
+check(all(abs(r['s11'] + p0) <= 0.02 * p0 for r in vals), 'sigma11 = -p0 within 2 %% (worst %g)'
+      % max(abs(r['s11'] + p0) / p0 for r in vals))
+check(all(0 < r['void_ratio'] < 1 for r in vals), 'void ratio in (0, 1)')
+check(all(2 <= r['Z'] <= 6 for r in vals), 'coordination number in [2, 6] (a jammed disc packing)')
+check(all(0 <= r['sliding_fraction'] <= 1 and 0 <= r['a_c'] <= 2 for r in vals), 'fractions and anisotropies in range')
+check(vals[-1]['s22'] < vals[0]['s22'], 'compression along X2 raises |sigma22|')
+bins = list(csv.DictReader(open(os.path.join(run, 'sliding_bins.csv'))))
+by_step = {}
+for b in bins:
+    by_step.setdefault(int(b['step']), []).append(b)
+check(sorted(by_step) == [int(r['step']) for r in vals], 'sliding_bins.csv has the steps of series.csv')
+for r in vals:
+    bs = by_step.get(int(r['step']), [])
+    check(len(bs) == 18, '18 direction bins at step %d' % r['step'])
+    check(sum(int(b['n']) for b in bs) == int(r['n_contacts']), 'bins hold every contact at step %d' % r['step'])
+    check(all(0 <= float(b['sliding_plus']) + float(b['sliding_minus']) <= 1 for b in bs), 'bin fractions in [0, 1]')
+
+# 3. bad input
+bad_out = os.path.join(a.out, 'bad')
+res = subprocess.run([a.yade, '-n', '-x', a.script, '--out', bad_out, '--spread', '0.7'],
+                     capture_output=True, text=True, env=env, timeout=120)
+check(res.returncode != 0, 'spread 0.7 is refused with a non-zero exit')
+check('--spread' in res.stderr and '0.7' in res.stderr and 'allowed' in res.stderr,
+      'the message names --spread, its value and the allowed range')
+check(not os.path.exists(bad_out), 'no output directory for refused input')
+
+print('smoke: %d interactions checked; %s' % (len(rows), 'FAILED' if failures else 'passed'))
+sys.exit(1 if failures else 0)

@@ -1,0 +1,197 @@
+# Shared by the YADE scripts of verification/dem (run inside `yade -n -x`): the mapping of the
+# model's contact laws (MODEL.md §5) onto YADE's CohFrictMat, the 2D measurements, and the
+# run record. Only the YADE python API and the standard library (yade's python has no numpy
+# guarantee beyond its own needs).
+import json, math, os, subprocess, sys, tempfile
+
+# ---------------------------------------------------------------- the contact-law mapping
+# Per particle i: young = k_n/R_i, poisson = k_t/k_n, alphaKr = k_r/(k_t R_i^2). YADE's Ip2
+# (Ip2_CohFrictMat_CohFrictMat_CohFrictPhys) builds, for the pair (1, 2),
+#   K_n = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2)           = k_n       (every pair)
+#   K_t = 2 E1 R1 v1 E2 R2 v2 / (E1 R1 v1 + E2 R2 v2) = k_t       (every pair)
+#   K_r = R1 R2 K_t * 2 a1 a2 / (a1 + a2)            = k_r * 2 R1 R2 / (R1^2 + R2^2)
+# so k_n and k_t are exact and K_r equals k_r for equal radii and is at most a few per cent
+# smaller for unequal ones (0.956 k_r at the extreme ratio 0.85/1.15 of a ±15 % spread).
+# Restriction: the law has one rolling stiffness for sliding and non-sliding contacts, so the
+# DEM realises k_s = k_ns = k_r only (MODEL.md (3.4)-(3.5) with k_s != k_ns is not covered).
+
+
+def expected_kr(k_r, r1, r2):
+    """The rolling stiffness YADE's Ip2 gives the pair under the mapping above."""
+    return k_r * 2.0 * r1 * r2 / (r1 * r1 + r2 * r2)
+
+
+def make_material(yade_ns, k_n, k_t, k_r, mu, r, density):
+    """One CohFrictMat per particle (young and alphaKr depend on R_i)."""
+    return yade_ns['CohFrictMat'](
+        young=k_n / r, poisson=k_t / k_n, alphaKr=k_r / (k_t * r * r), alphaKtw=0.0,
+        frictionAngle=math.atan(mu), etaRoll=-1.0, etaTwist=-1.0, momentRotationLaw=True,
+        isCohesive=False, normalCohesion=0.0, shearCohesion=0.0, density=density)
+
+
+# ---------------------------------------------------------------- 2D measurements
+# Discs are spheres in the plane z = const with blockedDOFs 'zXY'. Stresses are 2D (force per
+# length): sigma = -(1/A) sum_c F_c (x) l_c, F_c the force on body 2, l_c the branch vector
+# 1 -> 2 (tension positive, MODEL.md §1); YADE's getStress(A) computes the same sum.
+# Contact direction theta from the branch normal n (1 -> 2), t = n turned by +90 degrees;
+# seen from body 1 (neighbour at n) the force is -F: f_n = -F.n < 0 in compression and
+# f_t = -F.t; the same values hold at theta + pi for body 2, so directions are taken mod pi.
+
+
+def contacts(O):
+    """Real contacts as (id1, id2, nx, ny, f_n, f_t, lx, ly, mu_c) with f_n < 0 compressive."""
+    out = []
+    H = O.cell.hSize
+    for i in O.interactions:
+        if not i.isReal or i.geom.penetrationDepth <= 0:
+            continue
+        n = i.geom.normal
+        F = i.phys.normalForce + i.phys.shearForce
+        nx, ny = n[0], n[1]
+        f_n = -(F[0] * nx + F[1] * ny)
+        f_t = -(-F[0] * ny + F[1] * nx)
+        p1 = O.bodies[i.id1].state.pos
+        p2 = O.bodies[i.id2].state.pos + H * i.cellDist
+        out.append((i.id1, i.id2, nx, ny, f_n, f_t, p2[0] - p1[0], p2[1] - p1[1],
+                    i.phys.tangensOfFrictionAngle))
+    return out
+
+
+def harmonic2(values):
+    """Second Fourier harmonic of samples (theta, w): (amplitude a, direction in degrees) of
+    w(theta) ~ w0 (1 + a cos 2(theta - theta_a)), a = 2 |sum w e^{2i theta}| / sum w."""
+    sw = sum(w for _, w in values)
+    if sw == 0:
+        return 0.0, 0.0
+    c = sum(w * math.cos(2 * t) for t, w in values)
+    s = sum(w * math.sin(2 * t) for t, w in values)
+    return 2.0 * math.hypot(c, s) / sw, math.degrees(0.5 * math.atan2(s, c)) % 180.0
+
+
+def measure(O, area_solid, n_bins=18, slide_tol=1e-6):
+    """Everything the CSV records at one state. Returns (row dict, bins list)."""
+    H = O.cell.hSize
+    A = H[0, 0] * H[1, 1] - H[0, 1] * H[1, 0]
+    cs = contacts(O)
+    s11 = s12 = s21 = s22 = 0.0
+    deg = {}
+    for (a, b, nx, ny, f_n, f_t, lx, ly, _m) in cs:
+        # the force on body 2 is F = -(f_n n + f_t t)
+        Fx = -(f_n * nx - f_t * ny)
+        Fy = -(f_n * ny + f_t * nx)
+        s11 -= Fx * lx; s12 -= Fx * ly; s21 -= Fy * lx; s22 -= Fy * ly
+        deg[a] = deg.get(a, 0) + 1
+        deg[b] = deg.get(b, 0) + 1
+    s11 /= A; s12 /= A; s21 /= A; s22 /= A
+    n_p = len(O.bodies)
+    n_c = len(cs)
+    # mechanical coordination number: particles with at least 2 contacts (rattlers removed once)
+    mech = [k for k, v in deg.items() if v >= 2]
+    n_c_mech = sum(1 for c in cs if deg[c[0]] >= 2 and deg[c[1]] >= 2)
+    Z = 2.0 * n_c / n_p
+    Z_mech = 2.0 * n_c_mech / len(mech) if mech else 0.0
+    # directions mod pi; fabric from counts, force anisotropies from bin means (independent of
+    # the contact density), sliding per bin by sign of f_t (Delta u_t > 0 <=> f_t > 0).
+    th = [math.atan2(c[3], c[2]) % math.pi for c in cs]
+    a_c, th_c = harmonic2([(t, 1.0) for t in th])
+    bins = [{'n': 0, 'fn': 0.0, 'ft': 0.0, 'plus': 0, 'minus': 0} for _ in range(n_bins)]
+    n_slide = 0
+    for t, c in zip(th, cs):
+        k = min(int(t / math.pi * n_bins), n_bins - 1)
+        bk = bins[k]
+        bk['n'] += 1
+        bk['fn'] += c[4]
+        bk['ft'] += c[5]
+        if abs(c[5]) >= c[8] * abs(c[4]) * (1 - slide_tol) and c[4] < 0:
+            n_slide += 1
+            if c[5] > 0:
+                bk['plus'] += 1
+            else:
+                bk['minus'] += 1
+    centres = [(k + 0.5) * math.pi / n_bins for k in range(n_bins)]
+    fn_bar = [(centres[k], -b['fn'] / b['n']) for k, b in enumerate(bins) if b['n'] > 0]
+    a_n, th_n = harmonic2(fn_bar)
+    # normal: |f_n|(theta) ~ f0 (1 + a_n cos 2(theta - theta_n)) from bin means (above);
+    # tangential: f_t(theta) ~ -f0 a_t sin 2(theta - theta_t) with f0 the mean |f_n|
+    f0 = sum(abs(c[4]) for c in cs) / n_c if n_c else 0.0
+    st = sum(b['ft'] / b['n'] * math.sin(2 * centres[k]) for k, b in enumerate(bins) if b['n'])
+    ct = sum(b['ft'] / b['n'] * math.cos(2 * centres[k]) for k, b in enumerate(bins) if b['n'])
+    nb = sum(1 for b in bins if b['n'])
+    a_t = 2.0 * math.hypot(st, ct) / (nb * f0) if f0 > 0 and nb else 0.0
+    th_t = math.degrees(0.5 * math.atan2(ct, -st)) % 180.0 if a_t > 0 else 0.0
+    void = (A - area_solid) / area_solid
+    row = {'s11': s11, 's12': s12, 's21': s21, 's22': s22, 'void_ratio': void,
+           'Z': Z, 'Z_mech': Z_mech, 'n_contacts': n_c, 'n_rattlers': n_p - len(mech),
+           'fn_mean': -f0, 'a_c': a_c, 'theta_c': th_c, 'a_n': a_n, 'theta_n': th_n,
+           'a_t': a_t, 'theta_t': th_t, 'sliding_fraction': n_slide / n_c if n_c else 0.0}
+    out_bins = [{'theta_deg': math.degrees(centres[k]), 'n': b['n'],
+                 'sliding_plus': b['plus'] / b['n'] if b['n'] else 0.0,
+                 'sliding_minus': b['minus'] / b['n'] if b['n'] else 0.0}
+                for k, b in enumerate(bins)]
+    return row, out_bins
+
+
+def stiffness_record(O, k_n, k_t, k_r):
+    """Stiffnesses YADE uses, read back from every interaction, against the mapping."""
+    kn = []; kt = []; kr_rel = []
+    for i in O.interactions:
+        if not i.isReal:
+            continue
+        r1 = O.bodies[i.id1].shape.radius
+        r2 = O.bodies[i.id2].shape.radius
+        kn.append(i.phys.kn / k_n - 1.0)
+        kt.append(i.phys.ks / k_t - 1.0)
+        kr_rel.append(i.phys.kr / expected_kr(k_r, r1, r2) - 1.0)
+    kr_abs = [i.phys.kr / k_r for i in O.interactions if i.isReal]
+    return {'n_interactions': len(kn),
+            'max_rel_err_kn': max(abs(x) for x in kn) if kn else None,
+            'max_rel_err_kt': max(abs(x) for x in kt) if kt else None,
+            'max_rel_err_kr_vs_pair_formula': max(abs(x) for x in kr_rel) if kr_rel else None,
+            'kr_over_k_r_min': min(kr_abs) if kr_abs else None,
+            'kr_over_k_r_mean': sum(kr_abs) / len(kr_abs) if kr_abs else None,
+            'kr_over_k_r_max': max(kr_abs) if kr_abs else None}
+
+
+def interactions_text(O):
+    """Every real interaction: radii, k_n, k_t, k_r and tan(friction) as YADE holds them."""
+    lines = ['id1,id2,r1,r2,kn,ks,kr,tan_phi']
+    for i in O.interactions:
+        if i.isReal:
+            lines.append('%d,%d,%r,%r,%r,%r,%r,%r' % (
+                i.id1, i.id2, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius,
+                i.phys.kn, i.phys.ks, i.phys.kr, i.phys.tangensOfFrictionAngle))
+    return '\n'.join(lines) + '\n'
+
+
+# ---------------------------------------------------------------- records and files
+
+
+def versions():
+    v = {'python': sys.version.split()[0]}
+    try:
+        out = subprocess.run(['yade', '--version'], capture_output=True, text=True, timeout=120)
+        v['yade'] = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else '?'
+    except Exception as e:  # recorded, not fatal: the record says why it is missing
+        v['yade'] = 'unknown (%s)' % e
+    return v
+
+
+def write_atomic(path, text):
+    """Write to a temporary file beside path, then rename: no half-written output."""
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=d, prefix='.tmp_')
+    with os.fdopen(fd, 'w') as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def csv_text(rows, cols):
+    lines = [','.join(cols)]
+    for r in rows:
+        lines.append(','.join(repr(float(r[c])) if isinstance(r[c], float) else str(r[c])
+                              for c in cols))
+    return '\n'.join(lines) + '\n'
+
+
+def write_json(path, obj):
+    write_atomic(path, json.dumps(obj, indent=2, sort_keys=True) + '\n')
