@@ -136,6 +136,7 @@ def settle(max_steps, tag):
 # ---------------------------------------------------------------- preparation
 state['rmax'] = 20.0            # fast isotropic compression (1/s), then the servo settles it
 prep_steps = settle(args.prep_max_steps, 'preparation (mu_prep)')
+print('periodic_biaxial: prepared in %d steps, %.0f s' % (prep_steps, time.time() - t_start), flush=True)
 state['rmax'] = 2.0
 for m in O.materials:
     m.frictionAngle = math.atan(args.mu)
@@ -186,6 +187,9 @@ while step < steps_total:
     O.run(n, True)
     step += n
     record(step)
+    if len(rows) % 10 == 1:
+        print('periodic_biaxial: step %d of %d, gamma %.4f, sigma22/sigma11 %.3f, %.0f s'
+              % (step, steps_total, rows[-1]['gamma'], rows[-1]['stress_ratio'], time.time() - t_test), flush=True)
 t_end = time.time()
 
 meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
