@@ -475,12 +475,44 @@ def findings(cases):
                   m_pk["a_c"], pk["a_c"], dverdict(m_pk["theta_c"], pk["theta_c"]) if m_pk["a_c"] > 1e-6 else "(the model has none yet)",
                   m_pk["a_n"], pk["a_n"], verdict(m_pk["a_n"], pk["a_n"]), dverdict(m_pk["theta_n"], pk["theta_n"]),
                   m_pk["a_t"], pk["a_t"], verdict(m_pk["a_t"], pk["a_t"]), dverdict(m_pk["theta_t"], pk["theta_t"])),
-              "5. **Sliding.** Fraction of contacts sliding at the DEM's peak: DEM %.3f, model %.3f; at the end DEM %.3f, "
+              "5. **Stiffness.** Secant dσ22/dε22 over the first output interval (γ ≤ %.4f): DEM %.4g N/m, model (b) "
+              "%.4g N/m: %s. The model's tangent at the start is %.4g N/m (`shearband path`)." % (
+                  ser[1]["gamma"], (ser[1]["s22"] - ser[0]["s22"]) / (ser[1]["eps22"] - ser[0]["eps22"]),
+                  (interp(c["models"]["b"]["path"], "sigma22", ser[1]["gamma"]) - c["models"]["b"]["path"][0]["sigma22"])
+                  / (interp(c["models"]["b"]["path"], "e22", ser[1]["gamma"])),
+                  verdict((interp(c["models"]["b"]["path"], "sigma22", ser[1]["gamma"]) - c["models"]["b"]["path"][0]["sigma22"])
+                          / (interp(c["models"]["b"]["path"], "e22", ser[1]["gamma"])),
+                          (ser[1]["s22"] - ser[0]["s22"]) / (ser[1]["eps22"] - ser[0]["eps22"])),
+                  c["models"]["b"]["path"][0]["dsigma22/de22"]),
+              "6. **Sliding.** Fraction of contacts sliding at the DEM's peak: DEM %.3f, model %.3f; at the end DEM %.3f, "
               "model %.3f. Sliding by direction: see the figure and the bins listed above; the model's sliding "
               "regions are exact mode regions (fraction 0 or 1 in each direction), the DEM's sliding is a fraction "
               "of the contacts of each direction." % (
                   pk["sliding_fraction"], m_pk["sliding_fraction"], end["sliding_fraction"], m_end["sliding_fraction"]),
               ""]
+    cost = max(c["meta"]["cost_us_per_particle_step"] for c in cases)
+    L += ["### Where the model agrees, where not, and the likely cause", "",
+          "The directions agree: the model and the DEM put the contact-normal and normal-force anisotropy along",
+          "the compression (X2) and the tangential-force anisotropy at 0°/180° (four lobes of f_t), and the signs",
+          "of sliding by direction agree (sliding − where 0° < θ < 90°, + where 90° < θ < 180°). The magnitudes",
+          "do not: the model is much stiffer and stronger than the discs, it compacts where they dilate, and",
+          "most of its contact directions slide where a small fraction of the DEM's contacts do. The likely",
+          "cause is the affine assumption (3.14)–(3.16): every contact follows the mean strain, so the normal",
+          "force along the compression grows as k_n·2R·ε22 without bound and the relative tangential displacement",
+          "of every contact is the mean one. The discs instead rearrange (non-affine displacements and rolling):",
+          "the secant stiffness is already smaller at the first output, the stress ratio is capped by force-chain",
+          "buckling, and rearrangement opens the packing (dilatancy), which the model's volume change (3.25), tied",
+          "to the affine strain, cannot produce. (3.23) gives the right order of magnitude for the starting",
+          "coordination number, but in the DEM Z is not a function of ν alone: it falls while ν changes little.",
+          "Not fitted, not tuned: the model runs once per mapping at the DEM's parameters.", "",
+          "### Not done", "",
+          "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",
+          "  machine (load above), %.1f µs per disc-step at 2000 discs; a clean band needs 7,000–20,000 discs" % cost,
+          "  (issue 13) and, at the quasi-static rate used here (I = 2·10⁻⁴), about 10⁵–10⁶ steps: hours per run,",
+          "  more than this session had. Onset, inclination, thickness and rotation in the band are therefore not",
+          "  compared with the analysis, the layer or the FE.",
+          "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
+          "  confinements or void ratios than the runs above.", ""]
     return L
 
 

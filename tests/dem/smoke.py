@@ -62,6 +62,10 @@ check(meta.get('args', {}).get('seed') == 7, 'run.json records the seed')
 check('2023' in meta.get('versions', {}).get('yade', '') or meta.get('versions', {}).get('yade', '').startswith('Yade'),
       'run.json records the yade version (%s)' % meta.get('versions'))
 check(meta.get('n_discs') == n, 'run.json: n_discs = %d' % n)
+# the report's 2D stress (1/A) sum f (x) l against YADE's getStress(A) at the last state: the same
+# sum in another order, so rounding only (a few hundred terms of ~1e-16 relative each): 1e-12 of p0
+check(meta.get('stress_vs_yade_getStress_rel_p0', 1.0) <= 1e-12,
+      'stress = YADE getStress(A) to rounding (got %r)' % meta.get('stress_vs_yade_getStress_rel_p0'))
 series = list(csv.DictReader(open(os.path.join(run, 'series.csv'))))
 cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 's11', 's12', 's21', 's22', 'stress_ratio', 'sin_phi',
         'void_ratio', 'Z', 'Z_mech', 'n_contacts', 'n_rattlers', 'fn_mean', 'a_c', 'theta_c', 'a_n',

@@ -191,6 +191,12 @@ while step < steps_total:
         print('periodic_biaxial: step %d of %d, gamma %.4f, sigma22/sigma11 %.3f, %.0f s'
               % (step, steps_total, rows[-1]['gamma'], rows[-1]['stress_ratio'], time.time() - t_test), flush=True)
 t_end = time.time()
+# the 2D stress of dem_common.measure against YADE's own sum (getStress with the cell area)
+H = O.cell.hSize
+ys = utils.getStress(H[0, 0] * H[1, 1])
+mine = rows[-1]
+stress_check = max(abs(mine[k] - ys[a, b]) for k, a, b in
+                   (('s11', 0, 0), ('s12', 0, 1), ('s21', 1, 0), ('s22', 1, 1))) / args.p0
 
 meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
         'versions': dc.versions(), 'n_discs': len(O.bodies),
@@ -204,6 +210,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
                     'law': 'CohFrictMat + Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment',
                     'restriction': 'one rolling stiffness: k_s = k_ns = k_r; K_r = k_r 2 R1 R2/(R1^2+R2^2) per pair'},
         'stiffness_check': stiff, 'initial_state': init_row,
+        'stress_vs_yade_getStress_rel_p0': stress_check,
         'sliding_tolerance': '|f_t| >= mu |f_n| (1 - 1e-6): the law rescales sliding contacts to mu f_n',
         'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},
         'cost_us_per_particle_step': 1e6 * (t_end - t_test) / (steps_total * len(O.bodies))}
