@@ -55,11 +55,32 @@ def sets(p):
     return out
 
 
-def model_path(exe, p, gamma_max, steps=300):
+def run_path(exe, p, gamma_max, steps):
     cmd = [exe, "path", "--gamma-max", repr(gamma_max), "--steps", str(steps)] + sets(p)
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    return cmd, subprocess.run(cmd, capture_output=True, text=True)
+
+
+def model_path(exe, p, gamma_max, steps=300):
+    """The model's homogeneous path to gamma_max; where the model's void ratio (3.25) leaves the
+    range of (3.23) first, the path to the largest gamma it reaches (bisection to 1e-3 of gamma_max),
+    with a note saying so."""
+    cmd, r = run_path(exe, p, gamma_max, steps)
+    stop = ""
     if r.returncode != 0:
-        die("model path failed: %s\n%s" % (" ".join(cmd), r.stderr))
+        if "outside" not in r.stderr:
+            die("model path failed: %s\n%s" % (" ".join(cmd), r.stderr))
+        lo, hi = 0.0, gamma_max
+        while hi - lo > 1e-3 * gamma_max:
+            mid = 0.5 * (lo + hi)
+            if run_path(exe, p, mid, 10)[1].returncode == 0:
+                lo = mid
+            else:
+                hi = mid
+        stop = ("the model's path stops at γ = %.4f: its void ratio (3.25) leaves the range of (3.23) "
+                "(shearband: %s)" % (lo, r.stderr.strip().splitlines()[-1].replace("shearband: error: ", "")))
+        cmd, r = run_path(exe, p, lo, steps)
+        if r.returncode != 0:
+            die("model path failed: %s\n%s" % (" ".join(cmd), r.stderr))
     rows, head, note = [], None, []
     for line in r.stdout.splitlines():
         if line.startswith("#"):
@@ -72,7 +93,7 @@ def model_path(exe, p, gamma_max, steps=300):
             head = f
             continue
         rows.append({k: float(v) for k, v in zip(head, f)})
-    return rows, note, r.stderr.strip()
+    return rows, note, stop
 
 
 def interp(rows, key, g):
@@ -239,8 +260,8 @@ def plots(case, plotdir):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     nus = [0.1027 + i * (0.4417 - 0.1027) / 100 for i in range(101)]
     ax.plot(nus, [N_of_nu(x) for x in nus], "0.6", label="(3.23) N(ν)")
-    ax.plot([r["void_ratio"] for r in ser], [r["Z"] for r in ser], "k.-", label="DEM Z (all discs)")
-    ax.plot([r["void_ratio"] for r in ser], [r["Z_mech"] for r in ser], "k^-", ms=3, mfc="none", label="DEM Z (rattlers removed)")
+    ax.plot([r["void_ratio"] for r in ser], [r["Z"] for r in ser], "k.-", ms=2, lw=0.8, label="DEM Z (all discs)")
+    ax.plot([r["void_ratio"] for r in ser], [r["Z_mech"] for r in ser], "k^-", ms=2, lw=0.8, mfc="none", label="DEM Z (rattlers removed)")
     for k, m in models.items():
         col, ls, lab = STYLE[k]
         ax.plot([x["nu"] for x in m["micro"]], [x["N_eff"] for x in m["micro"]], color=col, ls=ls,
@@ -291,6 +312,20 @@ def plots(case, plotdir):
     return files
 
 
+def sign_agreement(bins, step):
+    """Of the DEM's sliding contacts at step, the fraction whose sign is the model's for its
+    direction (sliding - for 0 < theta < 90 deg, + for 90 < theta < 180 deg, as in every model
+    state here); 0.5 = no preference."""
+    good = tot = 0.0
+    for b in bins:
+        if int(b["step"]) != int(step):
+            continue
+        plus, minus = b["sliding_plus"] * b["n"], b["sliding_minus"] * b["n"]
+        good += minus if b["theta_deg"] < 90 else plus
+        tot += plus + minus
+    return good / tot if tot else float("nan")
+
+
 def at_gamma(micro, g):
     return min(micro, key=lambda x: abs(x["gamma"] - g)) if micro else None
 
@@ -339,6 +374,12 @@ def write_report(cases, report, plotdir, started):
             c["name"], m["n_discs"], a["seed"], 100 * a["spread"], a["mu_prep"], a["mu"], ini["void_ratio"],
             ini["Z"], ini["Z_mech"], ini["fn_mean"], a["p0"], m["dt"], m["steps_test"], a["inertial"],
             m["wall_seconds"]["preparation"], m["wall_seconds"]["test"], m["cost_us_per_particle_step"]))
+    loads = ["%s: %s → %s" % (c["name"], "/".join(c["meta"]["load_average"]["start"]), "/".join(c["meta"]["load_average"]["end"]))
+             for c in cases if "load_average" in c["meta"]]
+    L += ["", "Machine load (1/5/15-min load averages, 2 cores; the DEM ran under `nice -n 10` beside other jobs): " + (
+        "; ".join(loads) if loads else
+        "not recorded by the script version of these runs; `uptime` read 6.7–10.3 (1-min) throughout them "
+        "(another helper's jobs and a build shared the cores), so the wall times are upper bounds.")]
     L += ["", "Stiffnesses read back from every interaction at the end of each run (relative errors against the mapping):", "",
           "| run | interactions | max err K_n | max err K_t | max err K_r vs k_r·2R₁R₂/(R₁²+R₂²) | K_r/k_r min, mean, max |",
           "|---|---|---|---|---|---|"]
@@ -444,6 +485,8 @@ def findings(cases):
         m_pk, m_end = at_gamma(mb, pk["gamma"]), at_gamma(mb, end["gamma"])
         n_dem, n_323 = ini["Z"], N_of_nu(ini["void_ratio"])
         def verdict(model, dem):
+            if not math.isfinite(model):
+                return "no model value (its path stopped earlier)"
             if dem == 0:
                 return "differs"
             r = model / dem
@@ -454,9 +497,12 @@ def findings(cases):
         L += ["### %s (ν₀ = %.4f, Z = %.3f)" % (c["name"], ini["void_ratio"], n_dem), "",
               "1. **Coordination number at the start** (3.23): N(ν₀ = %.4f) = %.3f against the DEM's Z = %.3f "
               "(%.3f without rattlers): %s. Along the test the DEM's Z goes from %.3f to %.3f while its void ratio "
-              "goes from %.4f to %.4f; (3.23) would give %.3f at the final void ratio." % (
+              "goes from %.4f to %.4f; (3.23) would give %.3f at the final void ratio (%s)." % (
                   ini["void_ratio"], n_323, n_dem, ini["Z_mech"], verdict(n_323, n_dem), ser[0]["Z"], end["Z"],
-                  ser[0]["void_ratio"], end["void_ratio"], N_of_nu(end["void_ratio"])),
+                  ser[0]["void_ratio"], end["void_ratio"], N_of_nu(end["void_ratio"]),
+                  "against the DEM's %.3f: %s" % (end["Z"], verdict(N_of_nu(end["void_ratio"]), end["Z"])))
+              + (" Z and ν move the same way, against (3.23)'s slope." if (end["Z"] - ser[0]["Z"]) * (end["void_ratio"] - ser[0]["void_ratio"]) > 0
+                 else " Z and ν move in opposite directions, as (3.23)'s slope says."),
               "2. **Stress ratio.** The DEM peaks at σ22/σ11 = %.3f at γ = %.4f and ends at %.3f (γ = %.4f). "
               "The model: %.3f (a) / %.3f (b) at the DEM's peak strain and %.3f / %.3f at the end: "
               "%s at the peak, %s at the end. %s" % (
@@ -487,14 +533,24 @@ def findings(cases):
               "6. **Sliding.** Fraction of contacts sliding at the DEM's peak: DEM %.3f, model %.3f; at the end DEM %.3f, "
               "model %.3f. Sliding by direction: see the figure and the bins listed above; the model's sliding "
               "regions are exact mode regions (fraction 0 or 1 in each direction), the DEM's sliding is a fraction "
-              "of the contacts of each direction." % (
-                  pk["sliding_fraction"], m_pk["sliding_fraction"], end["sliding_fraction"], m_end["sliding_fraction"]),
+              "of the contacts of each direction. Of the DEM's sliding contacts, the fraction with the model's sign "
+              "for their direction (− below 90°, + above; 0.5 = no preference): %s." % (
+                  pk["sliding_fraction"], m_pk["sliding_fraction"], end["sliding_fraction"], m_end["sliding_fraction"],
+                  ", ".join("%.2f at γ = %.4f" % (sign_agreement(c["bins"], ser[i]["step"]), ser[i]["gamma"])
+                            for i in c["picks"])),
               ""]
     cost = max(c["meta"]["cost_us_per_particle_step"] for c in cases)
+    sg = [sign_agreement(c["bins"], c["series"][i]["step"]) for c in cases for i in c["picks"]]
+    zr = [N_of_nu(r["void_ratio"]) / r["Z"] for c in cases for r in (c["series"][0], c["series"][-1])]
+    nu_m = [c["models"]["b"]["micro"][-1]["nu"] for c in cases]
+    nu_d = [c["series"][-1]["void_ratio"] for c in cases]
     L += ["### Where the model agrees, where not, and the likely cause", "",
-          "The directions agree: the model and the DEM put the contact-normal and normal-force anisotropy along",
-          "the compression (X2) and the tangential-force anisotropy at 0°/180° (four lobes of f_t), and the signs",
-          "of sliding by direction agree (sliding − where 0° < θ < 90°, + where 90° < θ < 180°). The magnitudes",
+          "The directions agree (item 4 of each run): the model and the DEM put the contact-normal and normal-force",
+          "anisotropy along the compression (X2) and the tangential-force anisotropy at 0°/180° (four lobes of f_t).",
+          "The sign of sliding by direction (item 6) has the model's pattern in %.0f–%.0f %% of the DEM's sliding" % (100 * min(sg), 100 * max(sg)),
+          "contacts (0.5 = no preference): a preference, strongest at small strain, but the DEM's sliding is",
+          "spread over all directions, including the lateral ones where the model has lost its contacts.",
+          "The magnitudes",
           "do not: the model is much stiffer and stronger than the discs, it compacts where they dilate, and",
           "most of its contact directions slide where a small fraction of the DEM's contacts do. The likely",
           "cause is the affine assumption (3.14)–(3.16): every contact follows the mean strain, so the normal",
@@ -502,8 +558,10 @@ def findings(cases):
           "of every contact is the mean one. The discs instead rearrange (non-affine displacements and rolling):",
           "the secant stiffness is already smaller at the first output, the stress ratio is capped by force-chain",
           "buckling, and rearrangement opens the packing (dilatancy), which the model's volume change (3.25), tied",
-          "to the affine strain, cannot produce. (3.23) gives the right order of magnitude for the starting",
-          "coordination number, but in the DEM Z is not a function of ν alone: it falls while ν changes little.",
+          "to the affine strain, cannot produce. (3.23) at the DEM's own void ratio gives %.2f–%.2f times the" % (min(zr), max(zr)),
+          "DEM's Z at the start and the end of the runs (item 1): an overestimate within the 20 % rule; but the",
+          "model's void ratio itself, tied to the affine strain by (3.25), falls to %s at the end where the" % ", ".join("%.3f" % x for x in nu_m),
+          "DEM's is %s." % ", ".join("%.3f" % x for x in nu_d),
           "Not fitted, not tuned: the model runs once per mapping at the DEM's parameters.", "",
           "### Not done", "",
           "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",

@@ -45,6 +45,7 @@ if not (0 <= args.damping < 1): bad('--damping', args.damping, '0 <= damping < 1
 if args.outputs < 2: bad('--outputs', args.outputs, '>= 2')
 os.makedirs(args.out, exist_ok=True)
 t_start = time.time()
+load_start = open('/proc/loadavg').read().split()[:3]
 
 # ---------------------------------------------------------------- the assembly
 R, sp_ = args.R, args.spread
@@ -213,6 +214,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
         'stress_vs_yade_getStress_rel_p0': stress_check,
         'sliding_tolerance': '|f_t| >= mu |f_n| (1 - 1e-6): the law rescales sliding contacts to mu f_n',
         'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},
+        'load_average': {'start': load_start, 'end': open('/proc/loadavg').read().split()[:3]},
         'cost_us_per_particle_step': 1e6 * (t_end - t_test) / (steps_total * len(O.bodies))}
 dc.write_atomic(os.path.join(args.out, 'series.csv'), dc.csv_text(rows, cols))
 dc.write_atomic(os.path.join(args.out, 'sliding_bins.csv'),
