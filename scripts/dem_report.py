@@ -567,8 +567,10 @@ def findings(cases):
           "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",
           "  machine (load above), %.1f µs per disc-step at 2000 discs; a clean band needs 7,000–20,000 discs" % cost,
           "  (issue 13) and, at the quasi-static rate used here (I = 2·10⁻⁴), about 10⁵–10⁶ steps: hours per run,",
-          "  more than this session had. Onset, inclination, thickness and rotation in the band are therefore not",
-          "  compared with the analysis, the layer or the FE.",
+          "  more than this session had. A first walled script (frictionless box walls, the lateral wall servoed on",
+          "  its force per height) did not finish its preparation on 200 discs within 10 minutes here (its wall",
+          "  servo did not settle; not committed). Onset, inclination, thickness and rotation in the band are",
+          "  therefore not compared with the analysis, the layer or the FE.",
           "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
           "  confinements or void ratios than the runs above.", ""]
     return L
