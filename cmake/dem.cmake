@@ -22,7 +22,8 @@ else()
   find_program(GT_DEM_PYTHON NAMES python3 REQUIRED)
 endif()
 message(STATUS "DEM tests: on, yade ${GT_YADE} (label dem)")
-# dem_smoke: 200 discs, ~20k preparation + ~6k test steps; 15-40 s measured (idle / loaded).
+# dem_smoke: 200 discs, ~20k preparation + ~6k test steps; measured 12 s at load 3 and 38 s at
+# load 8 on the 2-core development machine.
 add_test(NAME dem_smoke
   COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/smoke.py
           --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
