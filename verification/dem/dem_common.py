@@ -131,18 +131,19 @@ def measure(O, area_solid, n_bins=18, slide_tol=1e-6):
     return row, out_bins
 
 
-def stiffness_record(O, k_n, k_t, k_r):
-    """Stiffnesses YADE uses, read back from every interaction, against the mapping."""
-    kn = []; kt = []; kr_rel = []
+def stiffness_record(O, k_n, k_t, k_r, ids=None):
+    """Stiffnesses YADE uses, read back from every interaction (between the bodies ids only, when
+    given: not the walls), against the mapping."""
+    kn = []; kt = []; kr_rel = []; kr_abs = []
     for i in O.interactions:
-        if not i.isReal:
+        if not i.isReal or (ids is not None and (i.id1 not in ids or i.id2 not in ids)):
             continue
+        kr_abs.append(i.phys.kr / k_r)
         r1 = O.bodies[i.id1].shape.radius
         r2 = O.bodies[i.id2].shape.radius
         kn.append(i.phys.kn / k_n - 1.0)
         kt.append(i.phys.ks / k_t - 1.0)
         kr_rel.append(i.phys.kr / expected_kr(k_r, r1, r2) - 1.0)
-    kr_abs = [i.phys.kr / k_r for i in O.interactions if i.isReal]
     return {'n_interactions': len(kn),
             'max_rel_err_kn': max(abs(x) for x in kn) if kn else None,
             'max_rel_err_kt': max(abs(x) for x in kt) if kt else None,

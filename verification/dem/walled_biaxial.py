@@ -1,0 +1,200 @@
+# Biaxial test of a disc assembly between rigid frictionless walls (the band geometry), YADE.
+#   yade -n -x verification/dem/walled_biaxial.py --out DIR [--n 1000 --seed 3 ...]
+# Same discs and contact-law mapping as periodic_biaxial.py (dem_common.py). Preparation as there
+# (isotropic, small mu_prep, then the test's mu); then the top wall moves down at a constant
+# engineering strain rate while the right wall holds sigma11 (force per height). Writes
+# DIR/run.json, DIR/series.csv (global response) and DIR/particles_<k>.csv at a few states
+# (x, y, radius, displacement and rotation about z since the start of the test).
+import argparse, math, os, sys, time
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade sets __file__ to itself
+import dem_common as dc
+from yade import pack, utils
+
+ap = argparse.ArgumentParser(prog='walled_biaxial.py')
+ap.add_argument('--out', required=True)
+ap.add_argument('--n', type=int, default=1000, help='number of discs (makeCloud may place a few fewer)')
+ap.add_argument('--seed', type=int, default=3)
+ap.add_argument('--aspect', type=float, default=2.0, help='height / width')
+ap.add_argument('--R', type=float, default=0.005)
+ap.add_argument('--spread', type=float, default=0.15)
+ap.add_argument('--k_n', type=float, default=4e7)
+ap.add_argument('--k_t', type=float, default=4e7)
+ap.add_argument('--k_r', type=float, default=7e2)
+ap.add_argument('--mu', type=float, default=0.5)
+ap.add_argument('--mu_prep', type=float, default=0.1)
+ap.add_argument('--p0', type=float, default=1.38e5, help='confinement [N/m]')
+ap.add_argument('--strain', type=float, default=0.12, help='final axial strain -eps22')
+ap.add_argument('--inertial', type=float, default=5e-4)
+ap.add_argument('--density', type=float, default=2650.0)
+ap.add_argument('--damping', type=float, default=0.1)
+ap.add_argument('--snapshots', type=int, default=6, help='particle snapshots over the test')
+ap.add_argument('--outputs', type=int, default=60)
+args = ap.parse_args(sys.argv[1:])
+for nm in ('R', 'p0', 'strain', 'inertial', 'density', 'aspect', 'k_n', 'k_t'):
+    if not getattr(args, nm) > 0:
+        sys.stderr.write('walled_biaxial: --%s = %r is out of range (allowed: > 0)\n' % (nm, getattr(args, nm)))
+        sys.exit(2)
+if args.n < 50 or not (0 < args.spread < 0.5):
+    sys.stderr.write('walled_biaxial: --n = %d / --spread = %r out of range (allowed: n >= 50, 0 < spread < 0.5)\n'
+                     % (args.n, args.spread))
+    sys.exit(2)
+os.makedirs(args.out, exist_ok=True)
+t_start = time.time()
+load_start = open('/proc/loadavg').read().split()[:3]
+
+R, sp_ = args.R, args.spread
+area_est = args.n * math.pi * R * R * (1 + sp_ * sp_ / 3)
+W0 = math.sqrt(area_est / 0.45 / args.aspect)
+H0 = args.aspect * W0
+zc = 0.0
+cloud = pack.SpherePack()
+cloud.makeCloud((R * 1.2, R * 1.2, zc), (W0 - R * 1.2, H0 - R * 1.2, zc), rMean=R, rRelFuzz=sp_,
+                num=args.n, seed=args.seed)
+for c, r in cloud:
+    mid = O.materials.append(dc.make_material(globals(), args.k_n, args.k_t, args.k_r, args.mu_prep, r, args.density))
+    O.bodies.append(utils.sphere(c, r, material=mid))
+for b in O.bodies:
+    b.state.blockedDOFs = 'zXY'
+discs = [b.id for b in O.bodies]
+disc_set = set(discs)
+area_solid = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
+# walls: frictionless boxes, fixed (moved by their velocity)
+wmat = O.materials.append(dc.make_material(globals(), args.k_n, args.k_t, 0.0, 0.0, R, args.density))
+th = 5 * R       # half thickness of a wall box
+Lz = 10 * R
+walls = {}
+for name, centre, half in (('left', (-th, H0 / 2, zc), (th, 2 * H0, Lz)), ('right', (W0 + th, H0 / 2, zc), (th, 2 * H0, Lz)),
+                           ('bottom', (W0 / 2, -th, zc), (2 * W0, th, Lz)), ('top', (W0 / 2, H0 + th, zc), (2 * W0, th, Lz))):
+    walls[name] = O.bodies.append(utils.box(center=centre, extents=half, fixed=True, material=wmat))
+
+newton = NewtonIntegrator(damping=0.2)
+O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
+             InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D(), Ig2_Box_Sphere_ScGeom6D()],
+                             [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys()],
+                             [Law2_ScGeom6D_CohFrictPhys_CohesionMoment()]), newton]
+O.dt = 0.4 * utils.PWaveTimeStep()
+
+def box():
+    x0 = O.bodies[walls['left']].state.pos[0] + th
+    x1 = O.bodies[walls['right']].state.pos[0] - th
+    y0 = O.bodies[walls['bottom']].state.pos[1] + th
+    y1 = O.bodies[walls['top']].state.pos[1] - th
+    return x1 - x0, y1 - y0
+
+def wall_stress():
+    """sigma11, sigma22 (tension positive) from the right and top walls' forces per length
+    (the discs push the right wall to +x and the top wall to +y when compressed)."""
+    w, h = box()
+    return -O.forces.f(walls['right'])[0] / h, -O.forces.f(walls['top'])[1] / w
+
+state = {'mode': 'iso', 'v_top': 0.0, 'rmax': 20.0, 'gain': 0.05}
+SERVO_PERIOD = 5
+K_EST = args.k_n * 0.5   # d sigma / d eps of the packing, order k_n (chains of contacts in series)
+
+def servo():
+    w, h = box()
+    s11, s22 = wall_stress()
+    def v_for(s, L):
+        r = -state['gain'] * (s + args.p0) / (K_EST * O.dt * SERVO_PERIOD) if s != 0 else -state["rmax"]
+        return max(-state['rmax'], min(state['rmax'], r)) * L
+    O.bodies[walls['right']].state.vel = Vector3(v_for(s11, w), 0, 0)
+    if state['mode'] == 'iso':
+        O.bodies[walls['top']].state.vel = Vector3(0, v_for(s22, h), 0)
+    else:
+        O.bodies[walls['top']].state.vel = Vector3(0, state['v_top'], 0)
+
+O.engines = O.engines + [PyRunner(command='servo()', iterPeriod=SERVO_PERIOD)]
+
+def settle(max_steps, tag):
+    done = 0
+    while done < max_steps:
+        O.run(2000, True)
+        done += 2000
+        s11, s22 = wall_stress()
+        # walls see few contacts: 1 % of p0 and an unbalanced force of 2e-3 (the periodic cell: 0.5 %, 1e-3)
+        if utils.unbalancedForce() < 2e-3 and abs(s11 + args.p0) < 1e-2 * args.p0 and abs(s22 + args.p0) < 1e-2 * args.p0:
+            return done
+    sys.stderr.write('walled_biaxial: %s did not settle in %d steps (stresses %r, unbalanced %g)\n'
+                     % (tag, max_steps, wall_stress(), utils.unbalancedForce()))
+    sys.exit(1)
+
+prep = settle(300000, 'preparation')
+state['rmax'] = 2.0
+for m in [O.materials[k] for k in range(len(discs))]:   # one material per disc, the wall last
+    m.frictionAngle = math.atan(args.mu)
+for i in O.interactions:
+    if i.isReal and i.id1 in disc_set and i.id2 in disc_set:
+        i.phys.tangensOfFrictionAngle = args.mu
+newton.damping = args.damping
+prep += settle(300000, 'equilibrium at the test friction')
+print('walled_biaxial: prepared in %d steps, %.0f s' % (prep, time.time() - t_start), flush=True)
+
+rho2 = 4.0 / 3.0 * R * args.density
+rate = args.inertial / (2 * R * math.sqrt(rho2 / args.p0))
+w0, h0 = box()
+state['mode'] = 'test'
+state['rmax'] = 5 * rate             # the lateral wall may follow the test (as in the periodic cell)
+state['gain'] = 0.15
+state['v_top'] = -rate * h0          # constant engineering strain rate of the height
+servo()
+steps_total = int(math.ceil(args.strain / (rate * O.dt)))
+every = max(1, steps_total // args.outputs)
+snap_every = max(1, steps_total // args.snapshots)
+pos0 = {i: Vector3(O.bodies[i].state.pos) for i in discs}
+rows = []
+# accumulated rotation about z: integrated from the angular velocity (no wrap at pi)
+rot = {i: 0.0 for i in discs}
+
+def integrate_rot():
+    for i in discs:
+        rot[i] += O.bodies[i].state.angVel[2] * O.dt * ROT_PERIOD
+
+ROT_PERIOD = 5
+O.engines = O.engines + [PyRunner(command='integrate_rot()', iterPeriod=ROT_PERIOD)]
+
+def record(step):
+    w, h = box()
+    s11, s22 = wall_stress()
+    rows.append({'step': step, 'eps11': w / w0 - 1, 'eps22': h / h0 - 1, 'gamma': (w / w0 - 1) - (h / h0 - 1),
+                 'eps_v': (w / w0 - 1) + (h / h0 - 1), 's11': s11, 's22': s22, 'stress_ratio': s22 / s11,
+                 'void_ratio': (w * h - area_solid) / area_solid})
+
+snaps = []
+def snapshot(k, step):
+    lines = ['id,x,y,r,ux,uy,rot']
+    for i in discs:
+        b = O.bodies[i]
+        u = b.state.pos - pos0[i]
+        lines.append('%d,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e' % (i, b.state.pos[0], b.state.pos[1], b.shape.radius,
+                                                            u[0], u[1], rot[i]))
+    name = 'particles_%d.csv' % k
+    dc.write_atomic(os.path.join(args.out, name), '\n'.join(lines) + '\n')
+    snaps.append({'file': name, 'step': step, 'gamma': rows[-1]['gamma'], 'eps22': rows[-1]['eps22']})
+
+t_test = time.time()
+record(0)
+step, k = 0, 0
+while step < steps_total:
+    n = min(every, steps_total - step)
+    O.run(n, True)
+    step += n
+    record(step)
+    if step // snap_every > k or step == steps_total:
+        k += 1
+        snapshot(k, step)
+        print('walled_biaxial: step %d of %d, gamma %.4f, ratio %.3f, %.0f s' % (
+            step, steps_total, rows[-1]['gamma'], rows[-1]['stress_ratio'], time.time() - t_test), flush=True)
+t_end = time.time()
+cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 's11', 's22', 'stress_ratio', 'void_ratio']
+dc.write_atomic(os.path.join(args.out, 'series.csv'), dc.csv_text(rows, cols))
+dc.write_json(os.path.join(args.out, 'run.json'), {
+    'program': 'verification/dem/walled_biaxial.py', 'args': vars(args), 'versions': dc.versions(),
+    'n_discs': len(discs), 'width0': w0, 'height0': h0, 'dt': O.dt, 'rate': rate, 'steps_test': steps_total,
+    'steps_preparation': prep, 'snapshots': snaps, 'initial_void_ratio': rows[0]['void_ratio'],
+    'stiffness_check': dc.stiffness_record(O, args.k_n, args.k_t, args.k_r, disc_set),
+    'walls': 'frictionless boxes; left and bottom fixed, right holds sigma11, top moves at the rate',
+    'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},
+    'load_average': {'start': load_start, 'end': open('/proc/loadavg').read().split()[:3]},
+    'cost_us_per_particle_step': 1e6 * (t_end - t_test) / (steps_total * len(discs))})
+print('walled_biaxial: %d discs, %d test steps, %.0f s; wrote %s' % (len(discs), steps_total, t_end - t_start, args.out))
+sys.exit(0)
