@@ -2,11 +2,13 @@
 # The DEM validation (issue 13): YADE periodic biaxial runs and the model side by side at matched
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
-# Usage: scripts/dem.sh [--report-only] [OUTDIR]      (default OUTDIR: out/dem)
+# Usage: scripts/dem.sh [--report-only] [--walled] [OUTDIR]      (default OUTDIR: out/dem)
 #   1. runs verification/dem/periodic_biaxial.py under `nice -n 10 yade -n -x` for each case
 #      below into OUTDIR/<case> (run.json, series.csv, sliding_bins.csv, interactions.csv);
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
+#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled);
+#      the report includes it whenever verification/dem/runs/walled exists;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
 #      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
@@ -18,7 +20,14 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 report_only=0
-if [ "${1:-}" = "--report-only" ]; then report_only=1; shift; fi
+walled=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --report-only) report_only=1; shift ;;
+    --walled) walled=1; shift ;;
+    *) break ;;
+  esac
+done
 outdir="${1:-out/dem}"
 bin="${SHEARBAND:-build/release/shearband}"
 yade="${YADE:-yade}"
@@ -55,4 +64,18 @@ for c in "${cases[@]}"; do
   fi
   runs+=("verification/dem/runs/$name")
 done
+# the walled specimen: 3000 discs to 15 % axial strain (smaller than a clean band needs)
+if [ "$report_only" = 0 ] && [ "$walled" = 1 ]; then
+  echo "dem: case walled: yade walled_biaxial.py --n 3000 --seed 3 --strain 0.15"
+  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n 3000 --seed 3 \
+       --strain 0.15 --snapshots 6 --outputs 60 > "$outdir.walled.log" 2>&1; then
+    tail -n 20 "$outdir.walled.log" >&2; echo "dem: case walled failed" >&2; exit 2
+  fi
+fi
+if [ -f "$outdir/walled/run.json" ]; then   # particle snapshots gzipped (about 0.2 MB each)
+  mkdir -p verification/dem/runs/walled
+  cp "$outdir/walled/run.json" "$outdir/walled/series.csv" verification/dem/runs/walled/
+  for f in "$outdir"/walled/particles_*.csv; do gzip -9 -n -c "$f" > "verification/dem/runs/walled/$(basename "$f").gz"; done
+fi
+if [ -f verification/dem/runs/walled/run.json ]; then runs+=("verification/dem/runs/walled"); fi
 "$py" scripts/dem_report.py "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2

@@ -473,7 +473,7 @@ def monotone(path):
     return "The model's ratio peaks at %.3f at γ = %.4f." % (r[i], path[i]["gamma"])
 
 
-def findings(cases):
+def findings(cases, walled=False):
     """The comparison in words; every number from the runs, each verdict from the stated rule."""
     L = ["## Findings", "",
          "Rules used for the words below: *agrees* when the model is within 20 % of the DEM (a scalar) or",
@@ -563,7 +563,14 @@ def findings(cases):
           "model's void ratio itself, tied to the affine strain by (3.25), falls to %s at the end where the" % ", ".join("%.3f" % x for x in nu_m),
           "DEM's is %s." % ", ".join("%.3f" % x for x in nu_d),
           "Not fitted, not tuned: the model runs once per mapping at the DEM's parameters.", "",
-          "### Not done", "",
+          "### Not done", ""]
+    if walled:
+        L += ["- A clean band: the walled specimen below has fewer discs than a clean band needs (7,000–20,000,",
+              "  issue 13), run once; its band measures are indicative only.",
+              "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
+              "  confinements or void ratios than the runs above.", ""]
+        return L
+    L += [
           "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",
           "  machine (load above), %.1f µs per disc-step at 2000 discs; a clean band needs 7,000–20,000 discs" % cost,
           "  (issue 13) and, at the quasi-static rate used here (I = 2·10⁻⁴), about 10⁵–10⁶ steps: hours per run,",
@@ -579,6 +586,10 @@ def findings(cases):
 
 
 def read_particles(path):
+    import gzip
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        with gzip.open(path + ".gz", "rt", newline="") as f:
+            return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
     with open(path, newline="") as f:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
@@ -643,7 +654,21 @@ def find_band(parts, value, dbar):
     return best
 
 
-def walled_section(c, plotdir, rel):
+def model_band(exe, p):
+    """`shearband run` (bifurcation, onset, band evolution; SHEARBAND.md) at the parameters p."""
+    d = tempfile.mkdtemp(prefix="dem_band_")
+    scene = os.path.join(d, "scene.toml")
+    with open(scene, "w") as f:
+        f.write('description = "DEM walled specimen, matched parameters"\n[model]\n')
+        for k, v in p.items():
+            f.write("%s = %r\n" % (k, v))
+    r = subprocess.run([exe, "run", scene, "--out", os.path.join(d, "out"), "--no-plots"], capture_output=True, text=True)
+    if r.returncode != 0:
+        die("shearband run failed: %s" % r.stderr)
+    return json.load(open(os.path.join(d, "out", "summary.json")))
+
+
+def walled_section(c, plotdir, rel, exe=None, ref=None):
     meta, ser, d = c["meta"], c["series"], c["dir"]
     snaps = meta["snapshots"]
     P = [read_particles(os.path.join(d, s["file"])) for s in snaps]
@@ -719,6 +744,16 @@ def walled_section(c, plotdir, rel):
     fn = "%s_band.png" % c["name"]
     fig.savefig(os.path.join(plotdir, fn), dpi=110); plt.close(fig)
     L += ["", "![walled specimen](%s/%s)" % (rel, fn), ""]
+    if ref is not None:
+        sm = model_band(exe, ref["models"]["b"]["params"])
+        on, bd = sm["onset"], sm["band"]
+        L += ["The analysis at matched parameters (`shearband run`; the walled specimen was prepared like the",
+              "periodic run %s, so its mapping (b) is used: ν₀ = %.4f, f_initial = %.1f N): onset at γ = %.4f, "
+              "inclination %.1f° (crossing %s), thickness %.1f diameters at onset and %.2f at γ = %.2f, "
+              "micro-rotation at the band centre %.4f rad at the end." % (
+                  ref["name"], ref["models"]["b"]["params"]["nu0"], ref["models"]["b"]["params"]["f_initial"],
+                  on["shear_strain"], on["inclination_deg"], on["crossing"], bd["thickness_diameters_initial"],
+                  bd["thickness_diameters_final"], bd["final_shear_strain"], bd["omega_centre_final"]), ""]
     c["walled"] = res
     return L
 
@@ -734,12 +769,13 @@ def main():
     walled = [r for r in runs if json.load(open(os.path.join(r, "run.json")))["program"].endswith("walled_biaxial.py")]
     cases = [analyse(exe, r) for r in runs if r not in walled]
     L = write_report(cases, report, plotdir, started)
-    L += findings(cases)
+    L += findings(cases, bool(walled))
     rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
     for r in walled:
         L += walled_section({"meta": json.load(open(os.path.join(r, "run.json"))), "dir": r,
                              "name": os.path.basename(os.path.normpath(r)),
-                             "series": read_csv(os.path.join(r, "series.csv"))}, plotdir, rel)
+                             "series": read_csv(os.path.join(r, "series.csv"))}, plotdir, rel, exe,
+                             next((c for c in cases if c["name"] == "dense"), None))
     d = os.path.dirname(os.path.abspath(report))
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp_")
     with os.fdopen(fd, "w") as f:
