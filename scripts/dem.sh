@@ -64,10 +64,11 @@ for c in "${cases[@]}"; do
   fi
   runs+=("verification/dem/runs/$name")
 done
-# the walled specimen: 3000 discs to 15 % axial strain (smaller than a clean band needs)
+# the walled specimen: 1500 discs to 15 % axial strain (smaller than a clean band needs; 3000 did
+# not finish its preparation in 8 minutes on the loaded development machine)
 if [ "$report_only" = 0 ] && [ "$walled" = 1 ]; then
-  echo "dem: case walled: yade walled_biaxial.py --n 3000 --seed 3 --strain 0.15"
-  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n 3000 --seed 3 \
+  echo "dem: case walled: yade walled_biaxial.py --n 1500 --seed 3 --strain 0.15"
+  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n 1500 --seed 3 \
        --strain 0.15 --snapshots 6 --outputs 60 > "$outdir.walled.log" 2>&1; then
     tail -n 20 "$outdir.walled.log" >&2; echo "dem: case walled failed" >&2; exit 2
   fi
