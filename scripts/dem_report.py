@@ -574,10 +574,13 @@ def findings(cases, walled=False):
           "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",
           "  machine (load above), %.1f µs per disc-step at 2000 discs; a clean band needs 7,000–20,000 discs" % cost,
           "  (issue 13) and, at the quasi-static rate used here (I = 2·10⁻⁴), about 10⁵–10⁶ steps: hours per run,",
-          "  more than this session had. A first walled script (frictionless box walls, the lateral wall servoed on",
-          "  its force per height) did not finish its preparation on 200 discs within 10 minutes here (its wall",
-          "  servo did not settle; not committed). Onset, inclination, thickness and rotation in the band are",
-          "  therefore not compared with the analysis, the layer or the FE.",
+          "  more than this session had. The walled script (verification/dem/walled_biaxial.py: frictionless box",
+          "  walls, the right wall holding σ11, rotations integrated from the angular velocities, particle",
+          "  snapshots; the band detection is in scripts/dem_report.py) runs end to end on 200 and 400 discs (400",
+          "  discs to γ = 0.13 in 27 s), which show no band worth the name; at 1500 and 3000 discs its",
+          "  preparation (wall servo until the unbalanced force < 2·10⁻³ and both wall stresses within 1 % of p₀)",
+          "  had not settled after 5–8 CPU-minutes, and the session ended first. Onset, inclination, thickness",
+          "  and rotation in the band are therefore not compared with the analysis, the layer or the FE.",
           "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
           "  confinements or void ratios than the runs above.", ""]
     return L
