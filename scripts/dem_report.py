@@ -579,7 +579,9 @@ def findings(cases, walled=False):
           "  snapshots; the band detection is in scripts/dem_report.py) runs end to end on 200 and 400 discs (400",
           "  discs to γ = 0.13 in 27 s), which show no band worth the name; at 1500 and 3000 discs its",
           "  preparation (wall servo until the unbalanced force < 2·10⁻³ and both wall stresses within 1 % of p₀)",
-          "  had not settled after 5–8 CPU-minutes, and the session ended first. Onset, inclination, thickness",
+          "  had not settled after 5–8 CPU-minutes (300k steps at 1500 discs; relaxed to 2 % and 5·10⁻³ it still",
+          "  failed: the right wall's stress converged to p₀ while the top wall's stayed 3.4 % above it, a servo",
+          "  defect not found in the session), and the session ended first. Onset, inclination, thickness",
           "  and rotation in the band are therefore not compared with the analysis, the layer or the FE.",
           "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
           "  confinements or void ratios than the runs above.", ""]
