@@ -7,7 +7,8 @@
 #      below into OUTDIR/<case> (run.json, series.csv, sliding_bins.csv, interactions.csv);
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
-#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled);
+#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled;
+#      experimental: at 1500 discs its preparation did not settle, see verification/DEM.md);
 #      the report includes it whenever verification/dem/runs/walled exists;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
 #      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
