@@ -47,10 +47,9 @@ constexpr const char* kHelp =
     "  runs (largest rank): on a machine shared by other sessions (autogroup scheduling gives each\n"
     "  session an equal share, whatever its nice), the CPU-time ratio is the speedup that dedicated\n"
     "  cores would show, less memory-bandwidth effects; waiting ranks poll, so waits count as CPU.\n"
-    "  The step: the first Newton iterate puts the platen's Delta into the top row of cells (strain\n"
-    "  ~ Delta/h there) and the model's void ratio leaves its range there above Delta/h ~ 0.05;\n"
-    "  shearband-fe's default Delta/H = 0.005 gets below it by halving at h >= 0.25 and fails at\n"
-    "  h <= 0.125 (3 halvings allowed).\n"
+    "  The step: Delta = 0.05 h keeps the rows comparable with the runs before CosseratFE's first-step\n"
+    "  tangent predictor (before it the first iterate put Delta into the top row of cells and the\n"
+    "  void ratio left (3.23) there above Delta/h ~ 0.05; shearband-fe stopped at h <= 0.125).\n"
     "  Threads: MUMPS/OpenBLAS/OpenMP use what OMP_NUM_THREADS and OPENBLAS_NUM_THREADS allow\n"
     "  (printed); set both to 1 for a 1-core rank.\n"
     "  Example: OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 OMPI_MCA_mpi_yield_when_idle=1 \\\n"
@@ -58,8 +57,8 @@ constexpr const char* kHelp =
 
 using Clock = std::chrono::steady_clock;
 
-// Δ per load step over h (see kHelp): measured, Δ/h = 0.1 fails at the first iterate (h = 1, 0.5,
-// 0.25 alike), 0.05 converges.
+// Δ per load step over h (see kHelp): before the first-step tangent predictor Δ/h = 0.1 failed at
+// the first iterate (h = 1, 0.5, 0.25 alike) and 0.05 converged; kept for comparable rows.
 constexpr double kDeltaOverH = 0.05;
 
 struct Row {

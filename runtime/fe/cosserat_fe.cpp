@@ -30,6 +30,8 @@
 
 #include <petscksp.h>
 
+#include "runtime/fe/mumps_solver.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -110,6 +112,7 @@ struct CosseratFE::Impl {
   PETScWrappers::MPI::Vector g, dRdl, wsq, a_vec, b_vec;  // owned
   PETScWrappers::MPI::Vector g_ghost;                      // relevant
   std::vector<Workspace> ws;  // per active cell × quadrature point (warm starts)
+  MumpsSolver mumps;          // one symbolic factorisation per run
   QGauss<2> quad;
   QGauss<1> face_quad;
 
@@ -324,10 +327,11 @@ struct CosseratFE::Impl {
   bool linear_solve(NewtonReport& rep) {
     try {
       if (p.solver == LinearSolver::mumps) {
-        SolverControl sc;
-        PETScWrappers::SparseDirectMUMPS solver(sc, comm);
-        solver.set_symmetric_mode(false);
-        solver.solve(K, du, R);
+        std::string what;
+        if (mumps.factor(K.petsc_matrix(), comm) || mumps.solve(R, du, what)) {
+          rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
+          return false;
+        }
       } else {
         SolverControl sc(static_cast<unsigned>(p.gmres_max), p.gmres_rtol * R.l2_norm());
         PETScWrappers::SolverGMRES solver(sc, comm, PETScWrappers::SolverGMRES::AdditionalData(200));
@@ -350,11 +354,14 @@ struct CosseratFE::Impl {
     NewtonReport rep;
     PETScWrappers::MPI::Vector u_saved(u);
     const std::vector<Workspace> ws_saved = ws;
-    // Predictor: linear extrapolation from the last two converged states.
+    // Predictor: linear extrapolation from the last two converged states; without them (the
+    // first step) the tangent one.
     if (have_prev && lam != lam_prev) {
       du = u;
       du -= u_prev;
       u.add((lambda - lam) / (lam - lam_prev), du);
+    } else if (!have_prev && lambda != lam) {
+      tangent_predictor(lambda, rep);
     }
     impose(u, lambda);
     double res0 = -1;
@@ -397,6 +404,35 @@ struct CosseratFE::Impl {
     return rep;
   }
 
+  // The first step's predictor: u + a + Δλ b with K a = R, K b = dR/dλ at the current state,
+  // the linearised response to the whole load step. Without it the first iterate moves only the
+  // prescribed values, so the row of cells next to the platen takes the whole step (strain
+  // Δ/h: at h <= 0.125 the void ratio left (3.23) there for every halving allowed). Skipped
+  // (u unchanged) where the Dirichlet data are not affine in λ or a solve fails.
+  void tangent_predictor(double lambda, NewtonReport& rep) {
+    try {
+      setup_arc();
+    } catch (const std::invalid_argument&) {
+      return;
+    }
+    u_ghost = u;
+    auto t0 = Clock::now();
+    double tm = 0;
+    std::string msg;
+    const Status st = assemble(true, tm, msg, true);
+    rep.t_assembly += seconds_since(t0);
+    rep.t_material += tm;
+    if (st != Status::ok) return;
+    t0 = Clock::now();
+    NewtonReport lin;
+    const bool ok = linear_solve_two(lin);
+    rep.t_solve += seconds_since(t0);
+    rep.linear_iterations += lin.linear_iterations;
+    if (!ok) return;
+    u += a_vec;
+    u.add(lambda - lam, b_vec);
+  }
+
   // The pattern g, checked affine (g(2) = 2 g(1) − g(0) to rounding), and the weights.
   void setup_arc() {
     if (arc_ready) return;
@@ -433,28 +469,13 @@ struct CosseratFE::Impl {
     return t * y;
   }
 
-  // K a = R and K b = dRdl with one factorisation (MUMPS through PETSc's KSP, as deal.II's
-  // SparseDirectMUMPS does, kept for the second right-hand side), or GMRES + AMG twice.
+  // K a = R and K b = dRdl with one factorisation (MumpsSolver), or GMRES + AMG twice.
   bool linear_solve_two(NewtonReport& rep) {
     try {
       if (p.solver == LinearSolver::mumps) {
-        KSP ksp;
-        PC pc;
-        PetscErrorCode e = KSPCreate(comm, &ksp);
-        if (!e) e = KSPSetOperators(ksp, K.petsc_matrix(), K.petsc_matrix());
-        if (!e) e = KSPSetType(ksp, KSPPREONLY);
-        if (!e) e = KSPGetPC(ksp, &pc);
-        if (!e) e = PCSetType(pc, PCLU);
-        if (!e) e = PCFactorSetMatSolverType(pc, MATSOLVERMUMPS);
-        if (!e) e = KSPSetUp(ksp);
-        if (!e) e = KSPSolve(ksp, R, a_vec);
-        if (!e) e = KSPSolve(ksp, dRdl, b_vec);
-        KSPConvergedReason why = KSP_CONVERGED_ITS;
-        if (!e) e = KSPGetConvergedReason(ksp, &why);
-        KSPDestroy(&ksp);
-        if (e || why < 0) {
-          rep.message = "linear solver: MUMPS (PETSc error " + std::to_string(static_cast<int>(e)) + ", reason " +
-                        std::to_string(static_cast<int>(why)) + ")";
+        std::string what;
+        if (mumps.factor(K.petsc_matrix(), comm) || mumps.solve(R, a_vec, what) || mumps.solve(dRdl, b_vec, what)) {
+          rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
           return false;
         }
       } else {

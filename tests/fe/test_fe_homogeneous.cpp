@@ -46,3 +46,32 @@ TEST_CASE("FE specimen without imperfection equals the homogeneous path", "[homo
   CHECK(worst_w <= 1e-8);
   CHECK(worst_s <= 1e-8);
 }
+
+// The first load step with the platen's whole Δ at once: Δ/h = 0.8 (the default Δ/H = 0.005 on
+// a mesh of h = 0.125 diameters). Moving only the prescribed values would put a strain of 0.8
+// into the row of cells at the platen, far outside (3.23) (the void ratio leaves it there above
+// Δ/h ≈ 0.05, so no halving allowed could save it); the tangent predictor of CosseratFE::solve
+// spreads the step over the specimen, and Newton converges to the homogeneous state.
+TEST_CASE("FE first load step of Delta/h = 0.8 converges to the homogeneous path without cuts", "[homogeneous]") {
+  using namespace gt::fe;
+  FeScene sc = fe_default_scene();
+  sc.specimen.W = 1.25, sc.specimen.H = 2.5, sc.specimen.h = 0.125;
+  sc.specimen.imperfection = "none";
+  sc.loading.strain_step = 0.04;  // Δ = 0.1 diameters = 0.8 h
+  sc.loading.strain_max = 0.04;
+  sc.loading.newton_rtol = 1e-13;
+  const gt::Model model(sc.base.model);
+  const gt::BiaxialPath path(model);
+  double worst = 0;
+  const auto run = run_biaxial(sc, "", MPI_COMM_WORLD, false, [&](const StepRecord& r, const CosseratFE& fe) {
+    const gt::PathState ps = path.at_e22(-r.strain, 0.0);
+    const double es = std::max(std::abs(ps.e11), std::abs(ps.e22));
+    for (const auto& c : fe.cell_data())
+      worst = std::max({worst, std::abs(c.q[0] - ps.e11) / es, std::abs(c.q[3] - ps.e22) / es});
+  });
+  std::printf("first step Delta/h = 0.8: %s, cuts %d, Newton %d, max relative strain error %.2e\n", run.status.c_str(),
+              run.cuts_total, run.newton_total, worst);
+  CHECK(run.status == "strain_max");
+  CHECK(run.cuts_total == 0);
+  CHECK(worst <= 1e-8);  // as the test above: Newton's error only
+}
