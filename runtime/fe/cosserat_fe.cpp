@@ -145,8 +145,16 @@ struct CosseratFE::Impl {
       tria.set_manifold(0, PolarManifold<2>(Point<2>(0, 0)));
       size = an.b;
     } else {
-      GridGenerator::subdivided_hyper_rectangle(tria, {static_cast<unsigned>(m.nx), static_cast<unsigned>(m.ny)},
-                                                Point<2>(m.x0, m.y0), Point<2>(m.x0 + m.W, m.y0 + m.H), true);
+      // p4est keeps the coarse mesh on every rank, so the nx × ny mesh is built as the coarsest
+      // grid whose k-fold global refinement it is (k as large as both counts allow): a rank then
+      // stores its own part of the fine mesh, not all of it (with the material workspaces
+      // below, sized by the cells a rank knows).
+      int k = 0;
+      while (k < 12 && m.nx % (2 << k) == 0 && m.ny % (2 << k) == 0) ++k;
+      GridGenerator::subdivided_hyper_rectangle(
+          tria, {static_cast<unsigned>(m.nx >> k), static_cast<unsigned>(m.ny >> k)}, Point<2>(m.x0, m.y0),
+          Point<2>(m.x0 + m.W, m.y0 + m.H), true);
+      tria.refine_global(static_cast<unsigned>(k));
     }
     dof.reinit(tria);
     dof.distribute_dofs(fe);
