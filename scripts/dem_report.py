@@ -20,6 +20,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+# The anisotropy measure is the DEM scripts' own (stdlib only), so both sides use one definition.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "dem"))
+from dem_common import harmonic2  # noqa: E402
+
 SQ3 = math.sqrt(3.0)
 N_BINS = 18
 
@@ -150,15 +154,6 @@ def model_micro(p, e11, e22, regions, n=3600):
     if mismatch:
         die("the model's contact modes computed here disagree with shearband eval at %d directions" % mismatch)
     return samples
-
-
-def harmonic2(values):
-    sw = sum(w for _, w in values)
-    if sw == 0:
-        return 0.0, 0.0
-    c = sum(w * math.cos(2 * t) for t, w in values)
-    s = sum(w * math.sin(2 * t) for t, w in values)
-    return 2.0 * math.hypot(c, s) / sw, math.degrees(0.5 * math.atan2(s, c)) % 180.0
 
 
 def micro_stats(samples):

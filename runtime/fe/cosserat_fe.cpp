@@ -358,6 +358,31 @@ struct CosseratFE::Impl {
     return true;
   }
 
+  // The head of a Newton iteration, shared by Δ and arc-length control: assembles K and R (and
+  // dR/dλ), then tests convergence and the loop's bounds. True when rep.status is final
+  // (converged, or why it stopped); false: solve and go on.
+  bool assess(NewtonReport& rep, int it, double& res0, bool with_dRdl) {
+    u_ghost = u;
+    const auto t0 = Clock::now();
+    double tm = 0;
+    const Status st = assemble(true, tm, rep.message, with_dRdl);
+    rep.t_assembly += seconds_since(t0);
+    rep.t_material += tm;
+    if (st != Status::ok) { rep.status = NewtonStatus::material_failure; return true; }
+    rep.residual = R.linfty_norm();
+    rep.residual_scale = f_int.linfty_norm();
+    if (!std::isfinite(rep.residual)) { rep.status = NewtonStatus::diverged; rep.message = "non-finite residual"; return true; }
+    if (res0 < 0) res0 = rep.residual;
+    if (rep.residual <= p.newton_rtol * rep.residual_scale || rep.residual <= p.newton_atol) {
+      rep.status = NewtonStatus::converged;
+      rep.iterations = it;
+      return true;
+    }
+    if (it >= p.newton_max) { rep.status = NewtonStatus::iteration_limit; rep.iterations = it; return true; }
+    if (it > 3 && rep.residual > 1e8 * res0) { rep.status = NewtonStatus::diverged; rep.message = "residual grew 1e8-fold"; return true; }
+    return false;
+  }
+
   NewtonReport solve(double lambda) {
     NewtonReport rep;
     PETScWrappers::MPI::Vector u_saved(u);
@@ -374,25 +399,8 @@ struct CosseratFE::Impl {
     impose(u, lambda);
     double res0 = -1;
     for (int it = 0;; ++it) {
-      u_ghost = u;
-      auto t0 = Clock::now();
-      double tm = 0;
-      const Status st = assemble(true, tm, rep.message);
-      rep.t_assembly += seconds_since(t0);
-      rep.t_material += tm;
-      if (st != Status::ok) { rep.status = NewtonStatus::material_failure; break; }
-      rep.residual = R.linfty_norm();
-      rep.residual_scale = f_int.linfty_norm();
-      if (!std::isfinite(rep.residual)) { rep.status = NewtonStatus::diverged; rep.message = "non-finite residual"; break; }
-      if (res0 < 0) res0 = rep.residual;
-      if (rep.residual <= p.newton_rtol * rep.residual_scale || rep.residual <= p.newton_atol) {
-        rep.status = NewtonStatus::converged;
-        rep.iterations = it;
-        break;
-      }
-      if (it >= p.newton_max) { rep.status = NewtonStatus::iteration_limit; rep.iterations = it; break; }
-      if (it > 3 && rep.residual > 1e8 * res0) { rep.status = NewtonStatus::diverged; rep.message = "residual grew 1e8-fold"; break; }
-      t0 = Clock::now();
+      if (assess(rep, it, res0, false)) break;
+      const auto t0 = Clock::now();
       const bool ok = linear_solve(rep);
       rep.t_solve += seconds_since(t0);
       if (!ok) { rep.status = NewtonStatus::solver_failure; break; }
@@ -535,25 +543,8 @@ struct CosseratFE::Impl {
     impose(u, lambda);
     double res0 = -1;
     for (int it = 0;; ++it) {
-      u_ghost = u;
-      auto t0 = Clock::now();
-      double tm = 0;
-      const Status st = assemble(true, tm, rep.message, true);
-      rep.t_assembly += seconds_since(t0);
-      rep.t_material += tm;
-      if (st != Status::ok) { rep.status = NewtonStatus::material_failure; break; }
-      rep.residual = R.linfty_norm();
-      rep.residual_scale = f_int.linfty_norm();
-      if (!std::isfinite(rep.residual)) { rep.status = NewtonStatus::diverged; rep.message = "non-finite residual"; break; }
-      if (res0 < 0) res0 = rep.residual;
-      if (rep.residual <= p.newton_rtol * rep.residual_scale || rep.residual <= p.newton_atol) {
-        rep.status = NewtonStatus::converged;
-        rep.iterations = it;
-        break;
-      }
-      if (it >= p.newton_max) { rep.status = NewtonStatus::iteration_limit; rep.iterations = it; break; }
-      if (it > 3 && rep.residual > 1e8 * res0) { rep.status = NewtonStatus::diverged; rep.message = "residual grew 1e8-fold"; break; }
-      t0 = Clock::now();
+      if (assess(rep, it, res0, true)) break;
+      const auto t0 = Clock::now();
       const bool ok = linear_solve_two(rep);
       rep.t_solve += seconds_since(t0);
       if (!ok) { rep.status = NewtonStatus::solver_failure; break; }
