@@ -94,7 +94,7 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
   auto& mats = out.materials;
   std::vector<std::string>& notes = out.notes;
   // Materials: the base ν₀, and the imperfection's raised ν₀ (one material per distinct value).
-    auto add_material = [&](double dnu) {
+  auto add_material = [&](double dnu) {
     ModelParams p = p0;
     p.nu0 = p0.nu0 + dnu;
     p.void_ratio_limit = ld.void_ratio_limit == "clamp"         ? VoidRatioLimit::clamp

@@ -33,6 +33,7 @@
 #include "runtime/fe/mumps_solver.hpp"
 
 #include <chrono>
+#include <initializer_list>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -332,43 +333,78 @@ struct CosseratFE::Impl {
     return status;
   }
 
-  bool linear_solve(NewtonReport& rep) {
+  // K x = b for each (b, x): one MUMPS factorisation (MumpsSolver) for all, or one AMG
+  // preconditioner and a GMRES solve each; the constrained entries of x from the constraints.
+  bool linear_solve(std::initializer_list<std::pair<const PETScWrappers::MPI::Vector*, PETScWrappers::MPI::Vector*>> rhs,
+                    NewtonReport& rep) {
     try {
       if (p.solver == LinearSolver::mumps) {
         std::string what;
-        if (mumps.factor(K.petsc_matrix(), comm) || mumps.solve(R, du, what)) {
+        bool failed = mumps.factor(K.petsc_matrix(), comm) != 0;
+        for (auto it = rhs.begin(); !failed && it != rhs.end(); ++it) failed = mumps.solve(*it->first, *it->second, what) != 0;
+        if (failed) {
           rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
           return false;
         }
       } else {
-        SolverControl sc(static_cast<unsigned>(p.gmres_max), p.gmres_rtol * R.l2_norm());
-        PETScWrappers::SolverGMRES solver(sc, comm, PETScWrappers::SolverGMRES::AdditionalData(200));
         PETScWrappers::PreconditionBoomerAMG::AdditionalData ad;
         ad.symmetric_operator = false;
         PETScWrappers::PreconditionBoomerAMG amg(K, ad);
-        du = 0;
-        solver.solve(K, du, R, amg);
-        rep.linear_iterations += static_cast<int>(sc.last_step());
+        for (auto [b, x] : rhs) {
+          SolverControl sc(static_cast<unsigned>(p.gmres_max), p.gmres_rtol * std::max(b->l2_norm(), 1e-300));
+          PETScWrappers::SolverGMRES solver(sc, comm, PETScWrappers::SolverGMRES::AdditionalData(200));
+          *x = 0;
+          solver.solve(K, *x, *b, amg);
+          rep.linear_iterations += static_cast<int>(sc.last_step());
+        }
       }
     } catch (const std::exception& e) {
       rep.message = std::string("linear solver: ") + e.what();
       return false;
     }
-    constraints.distribute(du);
+    for (const auto& bx : rhs) constraints.distribute(*bx.second);
     return true;
+  }
+
+  // K a = R and K b = dRdl (the bordered systems of arc length and of the tangent predictor).
+  bool linear_solve_two(NewtonReport& rep) { return linear_solve({{&R, &a_vec}, {&dRdl, &b_vec}}, rep); }
+
+  // Assembles at the current u (ghosts refreshed), timing it into rep.
+  Status timed_assemble(NewtonReport& rep, bool with_dRdl, std::string& message) {
+    u_ghost = u;
+    const auto t0 = Clock::now();
+    double tm = 0;
+    const Status st = assemble(true, tm, message, with_dRdl);
+    rep.t_assembly += seconds_since(t0);
+    rep.t_material += tm;
+    return st;
+  }
+
+  // A step's end: a converged state becomes the last one (the previous kept for the predictors),
+  // anything else restores the state from before the step.
+  void conclude(NewtonReport& rep, const PETScWrappers::MPI::Vector& u_saved, const std::vector<Workspace>& ws_saved,
+                double lambda) {
+    if (rep.status == NewtonStatus::converged) {
+      u_prev = u_saved;
+      lam_prev = lam;
+      lam = lambda;
+      have_prev = true;
+    } else {
+      u = u_saved;
+      ws = ws_saved;
+    }
+    rep.lambda = lambda;
+    u_ghost = u;
   }
 
   // The head of a Newton iteration, shared by Δ and arc-length control: assembles K and R (and
   // dR/dλ), then tests convergence and the loop's bounds. True when rep.status is final
   // (converged, or why it stopped); false: solve and go on.
   bool assess(NewtonReport& rep, int it, double& res0, bool with_dRdl) {
-    u_ghost = u;
-    const auto t0 = Clock::now();
-    double tm = 0;
-    const Status st = assemble(true, tm, rep.message, with_dRdl);
-    rep.t_assembly += seconds_since(t0);
-    rep.t_material += tm;
-    if (st != Status::ok) { rep.status = NewtonStatus::material_failure; return true; }
+    if (timed_assemble(rep, with_dRdl, rep.message) != Status::ok) {
+      rep.status = NewtonStatus::material_failure;
+      return true;
+    }
     rep.residual = R.linfty_norm();
     rep.residual_scale = f_int.linfty_norm();
     if (!std::isfinite(rep.residual)) { rep.status = NewtonStatus::diverged; rep.message = "non-finite residual"; return true; }
@@ -401,22 +437,13 @@ struct CosseratFE::Impl {
     for (int it = 0;; ++it) {
       if (assess(rep, it, res0, false)) break;
       const auto t0 = Clock::now();
-      const bool ok = linear_solve(rep);
+      const bool ok = linear_solve({{&R, &du}}, rep);
       rep.t_solve += seconds_since(t0);
       if (!ok) { rep.status = NewtonStatus::solver_failure; break; }
       u += du;
       rep.iterations = it + 1;
     }
-    if (rep.status == NewtonStatus::converged) {
-      u_prev = u_saved;
-      lam_prev = lam;
-      lam = lambda;
-      have_prev = true;
-    } else {
-      u = u_saved;
-      ws = ws_saved;
-    }
-    u_ghost = u;
+    conclude(rep, u_saved, ws_saved, lambda);
     return rep;
   }
 
@@ -431,15 +458,9 @@ struct CosseratFE::Impl {
     } catch (const std::invalid_argument&) {
       return;
     }
-    u_ghost = u;
-    auto t0 = Clock::now();
-    double tm = 0;
     std::string msg;
-    const Status st = assemble(true, tm, msg, true);
-    rep.t_assembly += seconds_since(t0);
-    rep.t_material += tm;
-    if (st != Status::ok) return;
-    t0 = Clock::now();
+    if (timed_assemble(rep, true, msg) != Status::ok) return;
+    const auto t0 = Clock::now();
     NewtonReport lin;
     const bool ok = linear_solve_two(lin);
     rep.t_solve += seconds_since(t0);
@@ -483,36 +504,6 @@ struct CosseratFE::Impl {
     PETScWrappers::MPI::Vector t(x);
     t.scale(wsq);
     return t * y;
-  }
-
-  // K a = R and K b = dRdl with one factorisation (MumpsSolver), or GMRES + AMG twice.
-  bool linear_solve_two(NewtonReport& rep) {
-    try {
-      if (p.solver == LinearSolver::mumps) {
-        std::string what;
-        if (mumps.factor(K.petsc_matrix(), comm) || mumps.solve(R, a_vec, what) || mumps.solve(dRdl, b_vec, what)) {
-          rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
-          return false;
-        }
-      } else {
-        PETScWrappers::PreconditionBoomerAMG::AdditionalData ad;
-        ad.symmetric_operator = false;
-        PETScWrappers::PreconditionBoomerAMG amg(K, ad);
-        for (auto [rhs, x] : {std::pair{&R, &a_vec}, std::pair{&dRdl, &b_vec}}) {
-          SolverControl sc(static_cast<unsigned>(p.gmres_max), p.gmres_rtol * std::max(rhs->l2_norm(), 1e-300));
-          PETScWrappers::SolverGMRES solver(sc, comm, PETScWrappers::SolverGMRES::AdditionalData(200));
-          *x = 0;
-          solver.solve(K, *x, *rhs, amg);
-          rep.linear_iterations += static_cast<int>(sc.last_step());
-        }
-      }
-    } catch (const std::exception& e) {
-      rep.message = std::string("linear solver: ") + e.what();
-      return false;
-    }
-    constraints.distribute(a_vec);
-    constraints.distribute(b_vec);
-    return true;
   }
 
   double last_increment_norm() {
@@ -579,18 +570,7 @@ struct CosseratFE::Impl {
       impose(u, lambda);
       rep.iterations = it + 1;
     }
-    if (rep.status == NewtonStatus::converged) {
-      u_prev = u_saved;
-      lam_prev = lam;
-      lam = lambda;
-      have_prev = true;
-      rep.lambda = lambda;
-    } else {
-      u = u_saved;
-      ws = ws_saved;
-      rep.lambda = lambda;
-    }
-    u_ghost = u;
+    conclude(rep, u_saved, ws_saved, lambda);
     return rep;
   }
 };
@@ -601,11 +581,7 @@ CosseratFE::CosseratFE(Problem p, MPI_Comm comm) : impl_(std::make_unique<Impl>(
 }
 CosseratFE::~CosseratFE() = default;
 
-NewtonReport CosseratFE::solve(double lambda) {
-  NewtonReport r = impl_->solve(lambda);
-  r.lambda = lambda;
-  return r;
-}
+NewtonReport CosseratFE::solve(double lambda) { return impl_->solve(lambda); }
 NewtonReport CosseratFE::solve_arc_length(double length) { return impl_->solve_arc_length(length); }
 double CosseratFE::last_increment_norm() const { return impl_->last_increment_norm(); }
 double CosseratFE::lambda() const { return impl_->lam; }
