@@ -29,3 +29,17 @@ add_test(NAME dem_smoke
           --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
           --out ${CMAKE_BINARY_DIR}/dem_smoke)
 set_tests_properties(dem_smoke PROPERTIES LABELS dem TIMEOUT 300)
+# dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps) and the
+# band measure on its snapshots; measured 12-15 s at load 2. dem_band_measure: the band measure on
+# synthetic fields, no YADE (numpy; ~3 s). Both need numpy in GT_DEM_PYTHON (yade depends on it).
+execute_process(COMMAND ${GT_DEM_PYTHON} -c "import numpy" RESULT_VARIABLE _gt_dem_numpy OUTPUT_QUIET ERROR_QUIET)
+if(_gt_dem_numpy EQUAL 0)
+  add_test(NAME dem_walled_smoke
+    COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/walled_smoke.py --yade ${GT_YADE}
+            --python ${GT_DEM_PYTHON} --root ${CMAKE_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/dem_walled_smoke)
+  set_tests_properties(dem_walled_smoke PROPERTIES LABELS dem TIMEOUT 300)
+  add_test(NAME dem_band_measure COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_band.py)
+  set_tests_properties(dem_band_measure PROPERTIES LABELS dem TIMEOUT 120)
+else()
+  message(STATUS "DEM tests: ${GT_DEM_PYTHON} has no numpy: dem_walled_smoke and dem_band_measure are off")
+endif()

@@ -2,30 +2,34 @@
 # The DEM validation (issue 13): YADE periodic biaxial runs and the model side by side at matched
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
-# Usage: scripts/dem.sh [--report-only] [--walled] [OUTDIR]      (default OUTDIR: out/dem)
+# Usage: scripts/dem.sh [--report-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
 #   1. runs verification/dem/periodic_biaxial.py under `nice -n 10 yade -n -x` for each case
 #      below into OUTDIR/<case> (run.json, series.csv, sliding_bins.csv, interactions.csv);
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
-#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled;
-#      experimental: at 1500 discs its preparation did not settle, see verification/DEM.md);
-#      the report includes it whenever verification/dem/runs/walled exists;
+#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled,
+#      WALLED_N discs, default 12000), measures its band (scripts/dem_band.py) and runs the FE at
+#      its geometry (shearband-fe, SHEARBAND_FE); the report includes it whenever
+#      verification/dem/runs/walled exists (the band measures and the FE results are kept there);
+#      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
 #      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
 # Environment: SHEARBAND (default build/release/shearband), YADE (default yade),
 # GT_REPORT_PYTHON (default /usr/bin/python3, needs matplotlib).
-# Cost: about 2000 discs per case; see the wall times recorded in verification/DEM.md.
+# Cost: the periodic cases 2000 discs each, the walled one 12000 discs; the wall times are in verification/DEM.md.
 # Exit status: 0 written; 1 a missing program; 2 a run or the report failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 report_only=0
 walled=0
+periodic=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --report-only) report_only=1; shift ;;
     --walled) walled=1; shift ;;
+    --walled-only) walled=1; periodic=0; shift ;;
     *) break ;;
   esac
 done
@@ -48,7 +52,7 @@ mkdir -p "$outdir"
 runs=()
 for c in "${cases[@]}"; do
   name="${c%%:*}"; args="${c#*:}"
-  if [ "$report_only" = 0 ]; then
+  if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
     echo "dem: case $name: yade periodic_biaxial.py $args"
     # shellcheck disable=SC2086
     if ! nice -n 10 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
@@ -65,19 +69,33 @@ for c in "${cases[@]}"; do
   fi
   runs+=("verification/dem/runs/$name")
 done
-# the walled specimen: 1500 discs to 15 % axial strain (smaller than a clean band needs; 3000 did
-# not finish its preparation in 8 minutes on the loaded development machine)
+# the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, then the band
+# measure (scripts/dem_band.py) on its snapshots and the FE at the same geometry and matched
+# parameters (shearband-fe, 2 ranks); the raw snapshots stay in OUTDIR, the measures go to
+# verification/dem/runs/walled (small).
 if [ "$report_only" = 0 ] && [ "$walled" = 1 ]; then
-  echo "dem: case walled: yade walled_biaxial.py --n 1500 --seed 3 --strain 0.15"
-  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n 1500 --seed 3 \
-       --strain 0.15 --snapshots 6 --outputs 60 > "$outdir.walled.log" 2>&1; then
+  wn="${WALLED_N:-12000}"
+  echo "dem: case walled: yade walled_biaxial.py --n $wn --seed 3 --strain 0.15"
+  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n "$wn" --seed 3 \
+       --strain 0.15 > "$outdir.walled.log" 2>&1; then
     tail -n 20 "$outdir.walled.log" >&2; echo "dem: case walled failed" >&2; exit 2
   fi
 fi
-if [ -f "$outdir/walled/run.json" ]; then   # particle snapshots gzipped (about 0.2 MB each)
-  mkdir -p verification/dem/runs/walled
-  cp "$outdir/walled/run.json" "$outdir/walled/series.csv" verification/dem/runs/walled/
-  for f in "$outdir"/walled/particles_*.csv; do gzip -9 -n -c "$f" > "verification/dem/runs/walled/$(basename "$f").gz"; done
+if [ "$walled" = 1 ] && [ -f "$outdir/walled/run.json" ]; then
+  w=verification/dem/runs/walled
+  mkdir -p "$w/fe"
+  cp "$outdir/walled/run.json" "$outdir/walled/series.csv" "$w/"
+  "$py" scripts/dem_band.py "$outdir/walled" "$w" || exit 2
+  fe="${SHEARBAND_FE:-$(dirname "$bin")/runtime/fe/shearband-fe}"
+  if [ ! -x "$fe" ]; then echo "dem: $fe is not built (the FE comparison needs it)" >&2; exit 1; fi
+  "$py" scripts/dem_walled_report.py fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
+  echo "dem: FE at the walled specimen's geometry: mpirun -np 2 $fe $outdir/walled_fe.toml"
+  if ! OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "$fe" "$outdir/walled_fe.toml" \
+       --out "$outdir/walled_fe" --no-plots > "$outdir.walled_fe.log" 2>&1; then
+    tail -n 20 "$outdir.walled_fe.log" >&2; echo "dem: the FE run failed" >&2; exit 2
+  fi
+  cp "$outdir/walled_fe/summary.json" "$outdir/walled_fe/load_displacement.csv" "$outdir/walled_fe.toml" "$w/fe/"
+  "$py" scripts/dem_walled_report.py fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
 fi
 if [ -f verification/dem/runs/walled/run.json ]; then runs+=("verification/dem/runs/walled"); fi
 "$py" scripts/dem_report.py "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2

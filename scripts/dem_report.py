@@ -14,7 +14,7 @@ model's contact regions at DEM states come from `shearband eval`; its contact fo
 regions `shearband eval` prints. Every number in REPORT is read from those runs. PNGs go to PLOTDIR.
 Needs matplotlib (Debian's /usr/bin/python3). Exit status 0 written, 2 bad usage or a failed run.
 """
-import csv, json, math, os, random, subprocess, sys, tempfile, time
+import csv, json, math, os, subprocess, sys, tempfile, time
 
 import matplotlib
 matplotlib.use("Agg")
@@ -22,23 +22,14 @@ import matplotlib.pyplot as plt
 
 # The anisotropy measure is the DEM scripts' own (stdlib only), so both sides use one definition.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "dem"))
-from dem_common import harmonic2  # noqa: E402
+from dem_common import N_of_nu, harmonic2, nu_of_N  # noqa: E402
 
-SQ3 = math.sqrt(3.0)
 N_BINS = 18
 
 
 def die(msg):
     sys.stderr.write("dem_report: %s\n" % msg)
     sys.exit(2)
-
-
-def N_of_nu(nu):  # (3.23)
-    return (36 - 4 * math.pi * SQ3 - math.pi ** 2 * (1 + nu)) / (6 - math.pi * SQ3)
-
-
-def nu_of_N(N):  # (3.23) inverted
-    return (36 - 4 * math.pi * SQ3 - N * (6 - math.pi * SQ3)) / math.pi ** 2 - 1
 
 
 def read_csv(path):
@@ -534,7 +525,6 @@ def findings(cases, walled=False):
                   ", ".join("%.2f at γ = %.4f" % (sign_agreement(c["bins"], ser[i]["step"]), ser[i]["gamma"])
                             for i in c["picks"])),
               ""]
-    cost = max(c["meta"]["cost_us_per_particle_step"] for c in cases)
     sg = [sign_agreement(c["bins"], c["series"][i]["step"]) for c in cases for i in c["picks"]]
     zr = [N_of_nu(r["void_ratio"]) / r["Z"] for c in cases for r in (c["series"][0], c["series"][-1])]
     nu_m = [c["models"]["b"]["micro"][-1]["nu"] for c in cases]
@@ -560,201 +550,14 @@ def findings(cases, walled=False):
           "Not fitted, not tuned: the model runs once per mapping at the DEM's parameters.", "",
           "### Not done", ""]
     if walled:
-        L += ["- A clean band: the walled specimen below has fewer discs than a clean band needs (7,000–20,000,",
-              "  issue 13), run once; its band measures are indicative only.",
+        L += ["- The walled specimen below is one run (one seed, one size, the dense preparation); its band",
+              "  measures carry the scatter of a single realisation.",
               "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
               "  confinements or void ratios than the runs above.", ""]
         return L
-    L += [
-          "- The walled specimen (the band, issue 13's second geometry): not run. Measured cost here, on a shared",
-          "  machine (load above), %.1f µs per disc-step at 2000 discs; a clean band needs 7,000–20,000 discs" % cost,
-          "  (issue 13) and, at the quasi-static rate used here (I = 2·10⁻⁴), about 10⁵–10⁶ steps: hours per run,",
-          "  more than this session had. The walled script (verification/dem/walled_biaxial.py: frictionless box",
-          "  walls, the right wall holding σ11, rotations integrated from the angular velocities, particle",
-          "  snapshots; the band detection is in scripts/dem_report.py) runs end to end on 200 and 400 discs (400",
-          "  discs to γ = 0.13 in 27 s), which show no band worth the name; at 1500 and 3000 discs its",
-          "  preparation (wall servo until the unbalanced force < 2·10⁻³ and both wall stresses within 1 % of p₀)",
-          "  had not settled after 5–8 CPU-minutes (300k steps at 1500 discs; relaxed to 2 % and 5·10⁻³ it still",
-          "  failed: the right wall's stress converged to p₀ while the top wall's stayed 3.4 % above it, a servo",
-          "  defect not found in the session), and the session ended first. Onset, inclination, thickness",
-          "  and rotation in the band are therefore not compared with the analysis, the layer or the FE.",
+    L += ["- The walled specimen (the band): no run in verification/dem/runs/walled (`scripts/dem.sh --walled-only`).",
           "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
           "  confinements or void ratios than the runs above.", ""]
-    return L
-
-# ---------------------------------------------------------------- the walled specimen (the band)
-
-
-def read_particles(path):
-    import gzip
-    if not os.path.exists(path) and os.path.exists(path + ".gz"):
-        with gzip.open(path + ".gz", "rt", newline="") as f:
-            return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
-def smooth(parts, key, radius):
-    """Mean of p[key] over each disc and its neighbours within radius (centre distance): damps the
-    free spinning of rattlers and single discs."""
-    cell = {}
-    for j, p in enumerate(parts):
-        cell.setdefault((int(p["x"] // radius), int(p["y"] // radius)), []).append(j)
-    out = []
-    for p in parts:
-        cx, cy = int(p["x"] // radius), int(p["y"] // radius)
-        acc = []
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                for j in cell.get((cx + dx, cy + dy), []):
-                    q = parts[j]
-                    if (q["x"] - p["x"]) ** 2 + (q["y"] - p["y"]) ** 2 <= radius * radius:
-                        acc.append(q[key])
-        out.append(sum(acc) / len(acc))
-    return out
-
-
-def band_profile(parts, value, dbar, phi_deg):
-    """Mean of value(p) in slices of width dbar across a band of direction phi (degrees from X1)."""
-    ph = math.radians(phi_deg)
-    cx = sum(p["x"] for p in parts) / len(parts)
-    cy = sum(p["y"] for p in parts) / len(parts)
-    bins = {}
-    for p in parts:
-        yb = -(p["x"] - cx) * math.sin(ph) + (p["y"] - cy) * math.cos(ph)
-        bins.setdefault(int(math.floor(yb / dbar)), []).append(value(p))
-    counts = sorted(len(v) for v in bins.values())
-    cmin = 0.5 * counts[len(counts) // 2]
-    prof = sorted((k, sum(v) / len(v)) for k, v in bins.items() if len(v) >= cmin)
-    return prof
-
-
-def find_band(parts, value, dbar):
-    """The band direction maximising the contrast (largest slice mean - median slice mean) of
-    value across it, scanned in 1 degree steps; its thickness = the contiguous slices around the
-    peak above median + half the contrast, in diameters."""
-    best = None
-    for phi in range(0, 180):
-        prof = band_profile(parts, value, dbar, phi)
-        vals = sorted(v for _, v in prof)
-        med = vals[len(vals) // 2]
-        k_pk, v_pk = max(prof, key=lambda kv: kv[1])
-        if best is None or v_pk - med > best["contrast"]:
-            best = {"phi": phi, "contrast": v_pk - med, "median": med, "peak": v_pk, "prof": prof, "k_pk": k_pk}
-    prof, thr = dict(best["prof"]), best["median"] + 0.5 * best["contrast"]
-    k, n = best["k_pk"], 0
-    while prof.get(k, -1e300) > thr:
-        k -= 1
-    k += 1
-    while prof.get(k, -1e300) > thr:
-        n += 1
-        k += 1
-    best["thickness_diameters"] = n * 1.0
-    best["inclination"] = best["phi"] if best["phi"] <= 90 else 180 - best["phi"]
-    return best
-
-
-def model_band(exe, p):
-    """`shearband run` (bifurcation, onset, band evolution; SHEARBAND.md) at the parameters p."""
-    d = tempfile.mkdtemp(prefix="dem_band_")
-    scene = os.path.join(d, "scene.toml")
-    with open(scene, "w") as f:
-        f.write('description = "DEM walled specimen, matched parameters"\n[model]\n')
-        for k, v in p.items():
-            f.write("%s = %r\n" % (k, v))
-    r = subprocess.run([exe, "run", scene, "--out", os.path.join(d, "out"), "--no-plots"], capture_output=True, text=True)
-    if r.returncode != 0:
-        die("shearband run failed: %s" % r.stderr)
-    return json.load(open(os.path.join(d, "out", "summary.json")))
-
-
-def walled_section(c, plotdir, rel, exe=None, ref=None):
-    meta, ser, d = c["meta"], c["series"], c["dir"]
-    snaps = meta["snapshots"]
-    P = [read_particles(os.path.join(d, s["file"])) for s in snaps]
-    dbar = 2 * sum(p["r"] for p in P[0]) / len(P[0])
-    L = ["## Walled specimen %s (the band; smaller than a clean band needs)" % c["name"], "",
-         "%d discs (issue 13: a clean band needs 7,000–20,000), %.3f m × %.3f m (%.0f × %.0f mean diameters), "
-         "frictionless box walls, the top wall driven at a constant rate (I = %.0e), the right wall holding "
-         "σ11 = −p₀; seed %d; preparation as in the periodic runs (μ_prep = %g). Initial void ratio %.4f. "
-         "Wall time %.0f s preparation + %.0f s test (%.2f µs per disc-step; load %s → %s)." % (
-             meta["n_discs"], meta["width0"], meta["height0"], meta["width0"] / dbar, meta["height0"] / dbar,
-             meta["args"]["inertial"], meta["args"]["seed"], meta["args"]["mu_prep"], meta["initial_void_ratio"],
-             meta["wall_seconds"]["preparation"], meta["wall_seconds"]["test"], meta["cost_us_per_particle_step"],
-             "/".join(meta["load_average"]["start"]), "/".join(meta["load_average"]["end"])), "",
-         "Band detection (scripts/dem_report.py `find_band`): for each direction φ in 1° steps, the discs are binned",
-         "in slices one mean diameter wide across φ and the slice means of |Δω| (the rotation increment between",
-         "snapshots, integrated from the angular velocity, averaged over each disc's neighbours within 1.5",
-         "diameters) are compared; the band is the φ with the largest",
-         "contrast (largest slice mean − median slice mean), its thickness the contiguous slices above median +",
-         "half the contrast. The localisation index is the largest slice mean / median; beside it, the same",
-         "detection on the field shuffled among the discs (no band by construction: what noise alone gives).",
-         "Inclination is given from X1 (lateral) in (0°, 90°].", "",
-         "| snapshot interval | γ (global) from → to | band direction φ | inclination | thickness [diameters] | localisation index | mean Δω in the band / outside [rad] |",
-         "|---|---|---|---|---|---|---|"]
-    res = []
-    prev = {int(p["id"]): 0.0 for p in P[0]}
-    g_prev = 0.0
-    rng = random.Random(0)
-    for s, parts in zip(snaps, P):
-        for p in parts:
-            p["d_rot"] = p["rot"] - prev[int(p["id"])]
-            p["abs_d_rot"] = abs(p["d_rot"])
-        for p, v in zip(parts, smooth(parts, "abs_d_rot", 1.5 * dbar)):
-            p["field"] = v
-        b = find_band(parts, lambda p: p["field"], dbar)
-        # the same detection on the field shuffled among the discs: the index of no band at all
-        vals = [p["field"] for p in parts]
-        rng.shuffle(vals)
-        for p, v in zip(parts, vals):
-            p["shuffled"] = v
-        b0 = find_band(parts, lambda p: p["shuffled"], dbar)
-        ph = math.radians(b["phi"])
-        cx = sum(p["x"] for p in parts) / len(parts); cy = sum(p["y"] for p in parts) / len(parts)
-        thr = b["median"] + 0.5 * b["contrast"]
-        prof = dict(b["prof"])
-        flag = [prof.get(int(math.floor((-(p["x"] - cx) * math.sin(ph) + (p["y"] - cy) * math.cos(ph)) / dbar)), -1e300) > thr
-                for p in parts]
-        inside = [p["d_rot"] for p, f in zip(parts, flag) if f]
-        outside_ = [p["d_rot"] for p, f in zip(parts, flag) if not f]
-        mi = sum(inside) / len(inside) if inside else float("nan")
-        mo = sum(outside_) / len(outside_) if outside_ else float("nan")
-        idx = b["peak"] / b["median"] if b["median"] > 0 else float("nan")
-        idx0 = b0["peak"] / b0["median"] if b0["median"] > 0 else float("nan")
-        res.append((s, b, idx, idx0))
-        L.append("| %s | %.4f → %.4f | %d° | %d° | %.0f | %.2f (shuffled: %.2f) | %+.4f / %+.4f |" % (
-            s["file"], g_prev, s["gamma"], b["phi"], b["inclination"], b["thickness_diameters"], idx, idx0, mi, mo))
-        prev = {int(p["id"]): p["rot"] for p in parts}
-        g_prev = s["gamma"]
-    # figure: the rotation increment field of the last interval, the global response
-    fig, ax = plt.subplots(1, 3, figsize=(13, 5), gridspec_kw={"width_ratios": [1, 1, 1.4]})
-    for j, (k, title) in enumerate(((len(P) // 2, "mid test"), (len(P) - 1, "last interval"))):
-        parts = P[k]
-        prevr = {int(p["id"]): p["rot"] for p in P[k - 1]} if k > 0 else {int(p["id"]): 0.0 for p in parts}
-        dr = [p["rot"] - prevr[int(p["id"])] for p in parts]
-        lim = sorted(abs(x) for x in dr)[int(0.98 * len(dr))] or 1e-9
-        sc = ax[j].scatter([p["x"] for p in parts], [p["y"] for p in parts], c=dr, s=max(2, 12000 / len(parts)), cmap="coolwarm", vmin=-lim, vmax=lim)
-        ax[j].set_aspect("equal"); ax[j].set_title("Δω, %s (γ %.3f→%.3f)" % (title, snaps[k - 1]["gamma"] if k else 0, snaps[k]["gamma"]), fontsize=8)
-        fig.colorbar(sc, ax=ax[j], shrink=0.6)
-    ax[2].plot([r["gamma"] for r in ser], [r["stress_ratio"] for r in ser], "k-", label="σ22/σ11")
-    ax2 = ax[2].twinx()
-    ax2.plot([r["gamma"] for r in ser], [r["eps_v"] for r in ser], "C0--", label="ε_v")
-    ax[2].set_xlabel("γ (global)"); ax[2].set_ylabel("σ22/σ11"); ax2.set_ylabel("ε_v", color="C0")
-    fig.tight_layout()
-    fn = "%s_band.png" % c["name"]
-    fig.savefig(os.path.join(plotdir, fn), dpi=110); plt.close(fig)
-    L += ["", "![walled specimen](%s/%s)" % (rel, fn), ""]
-    if ref is not None:
-        sm = model_band(exe, ref["models"]["b"]["params"])
-        on, bd = sm["onset"], sm["band"]
-        L += ["The analysis at matched parameters (`shearband run`; the walled specimen was prepared like the",
-              "periodic run %s, so its mapping (b) is used: ν₀ = %.4f, f_initial = %.1f N): onset at γ = %.4f, "
-              "inclination %.1f° (crossing %s), thickness %.1f diameters at onset and %.2f at γ = %.2f, "
-              "micro-rotation at the band centre %.4f rad at the end." % (
-                  ref["name"], ref["models"]["b"]["params"]["nu0"], ref["models"]["b"]["params"]["f_initial"],
-                  on["shear_strain"], on["inclination_deg"], on["crossing"], bd["thickness_diameters_initial"],
-                  bd["thickness_diameters_final"], bd["final_shear_strain"], bd["omega_centre_final"]), ""]
-    c["walled"] = res
     return L
 
 
@@ -772,10 +575,8 @@ def main():
     L += findings(cases, bool(walled))
     rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
     for r in walled:
-        L += walled_section({"meta": json.load(open(os.path.join(r, "run.json"))), "dir": r,
-                             "name": os.path.basename(os.path.normpath(r)),
-                             "series": read_csv(os.path.join(r, "series.csv"))}, plotdir, rel, exe,
-                             next((c for c in cases if c["name"] == "dense"), None))
+        import dem_walled_report  # the band: scripts/dem_walled_report.py
+        L += dem_walled_report.section(r, plotdir, rel, exe)[0]
     d = os.path.dirname(os.path.abspath(report))
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp_")
     with os.fdopen(fd, "w") as f:

@@ -29,6 +29,18 @@ def make_material(yade_ns, k_n, k_t, k_r, mu, r, density):
         isCohesive=False, normalCohesion=0.0, shearCohesion=0.0, density=density)
 
 
+def N_of_nu(nu):
+    """Coordination number of the void ratio, MODEL.md (3.23)."""
+    sq3 = math.sqrt(3.0)
+    return (36 - 4 * math.pi * sq3 - math.pi ** 2 * (1 + nu)) / (6 - math.pi * sq3)
+
+
+def nu_of_N(N):
+    """(3.23) inverted: the void ratio whose coordination number is N."""
+    sq3 = math.sqrt(3.0)
+    return (36 - 4 * math.pi * sq3 - N * (6 - math.pi * sq3)) / math.pi ** 2 - 1
+
+
 # ---------------------------------------------------------------- 2D measurements
 # Discs are spheres in the plane z = const with blockedDOFs 'zXY'. Stresses are 2D (force per
 # length): sigma = -(1/A) sum_c F_c (x) l_c, F_c the force on body 2, l_c the branch vector

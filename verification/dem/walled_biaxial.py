@@ -14,7 +14,7 @@ ap = argparse.ArgumentParser(prog='walled_biaxial.py')
 ap.add_argument('--out', required=True)
 ap.add_argument('--n', type=int, default=1000, help='number of discs (makeCloud may place a few fewer)')
 ap.add_argument('--seed', type=int, default=3)
-ap.add_argument('--aspect', type=float, default=2.0, help='height / width')
+ap.add_argument('--aspect', type=float, default=1.6, help='height / width of the initial cloud (about 2 once prepared)')
 ap.add_argument('--R', type=float, default=0.005)
 ap.add_argument('--spread', type=float, default=0.15)
 ap.add_argument('--k_n', type=float, default=4e7)
@@ -24,16 +24,20 @@ ap.add_argument('--mu', type=float, default=0.5)
 ap.add_argument('--mu_prep', type=float, default=0.1)
 ap.add_argument('--p0', type=float, default=1.38e5, help='confinement [N/m]')
 ap.add_argument('--strain', type=float, default=0.12, help='final axial strain -eps22')
-ap.add_argument('--inertial', type=float, default=5e-4)
+ap.add_argument('--inertial', type=float, default=2.5e-4, help='inertial number I of the test (sets the rate)')
 ap.add_argument('--density', type=float, default=2650.0)
 ap.add_argument('--damping', type=float, default=0.1)
-ap.add_argument('--snapshots', type=int, default=6, help='particle snapshots over the test')
-ap.add_argument('--outputs', type=int, default=60)
+ap.add_argument('--snapshots', type=int, default=30, help='particle snapshots over the test')
+ap.add_argument('--outputs', type=int, default=150, help='output states (rotations are unwrapped at each)')
 args = ap.parse_args(sys.argv[1:])
 for nm in ('R', 'p0', 'strain', 'inertial', 'density', 'aspect', 'k_n', 'k_t'):
     if not getattr(args, nm) > 0:
         sys.stderr.write('walled_biaxial: --%s = %r is out of range (allowed: > 0)\n' % (nm, getattr(args, nm)))
         sys.exit(2)
+if not (1 <= args.snapshots <= args.outputs):
+    sys.stderr.write('walled_biaxial: --snapshots = %d is out of range (allowed: 1 <= snapshots <= --outputs = %d)\n'
+                     % (args.snapshots, args.outputs))
+    sys.exit(2)
 if args.n < 50 or not (0 < args.spread < 0.5):
     sys.stderr.write('walled_biaxial: --n = %d / --spread = %r out of range (allowed: n >= 50, 0 < spread < 0.5)\n'
                      % (args.n, args.spread))
@@ -87,19 +91,45 @@ def wall_stress():
     w, h = box()
     return -O.forces.f(walls['right'])[0] / h, -O.forces.f(walls['top'])[1] / w
 
-state = {'mode': 'iso', 'v_top': 0.0, 'rmax': 20.0, 'gain': 0.05}
+state = {'mode': 'iso', 'v_top': 0.0, 'rmax': 20.0, 'gain': 0.3, 'I': {'right': 0.0, 'top': 0.0}}
 SERVO_PERIOD = 5
-K_EST = args.k_n * 0.5   # d sigma / d eps of the packing, order k_n (chains of contacts in series)
+INTEGRAL = 0.05   # per servo period: an integral time of 20 periods against the proportional ~3
+
+def wall_stiffness(wid):
+    """sum of K_n over the wall's contacts: the stiffness the wall feels over a few steps
+    (the packing behind them only softens it, so a gain < 1 on it under-corrects: stable)."""
+    k = 0.0
+    for i in O.interactions.withBody(wid):
+        if i.isReal:
+            k += i.phys.kn
+    return k
 
 def servo():
+    """Proportional-integral control of each servoed wall. The proportional part moves the wall,
+    over the next SERVO_PERIOD steps, by gain times the displacement that would cancel its force
+    error on its own contacts (a gain on a packing-scale stiffness instead chattered: the wall
+    contacts are h/2R times stiffer). The integral part learns the velocity the packing needs
+    (the lateral expansion in the test): without it the error is that velocity over the
+    proportional gain, tens of per cent of p0 at the test rate. It is not accumulated while the
+    velocity is at its bound rmax (strain per unit time), so no wind-up during compaction."""
     w, h = box()
-    s11, s22 = wall_stress()
-    def v_for(s, L):
-        r = -state['gain'] * (s + args.p0) / (K_EST * O.dt * SERVO_PERIOD) if s != 0 else -state["rmax"]
-        return max(-state['rmax'], min(state['rmax'], r)) * L
-    O.bodies[walls['right']].state.vel = Vector3(v_for(s11, w), 0, 0)
+    def v_for(name, axis, length, span):
+        wid = walls[name]
+        f = O.forces.f(wid)[axis]          # the discs push the right/top wall to +x/+y
+        err = f - args.p0 * span           # > 0: too much compression, move out
+        k = wall_stiffness(wid)
+        vmax = state['rmax'] * length
+        if k <= 0:
+            state['I'][name] = 0.0
+            return -vmax                   # no contact yet: close in
+        vp = state['gain'] * err / (k * O.dt * SERVO_PERIOD)
+        v = vp + state['I'][name]
+        if abs(v) < vmax:
+            state['I'][name] += INTEGRAL * vp
+        return max(-vmax, min(vmax, v))
+    O.bodies[walls['right']].state.vel = Vector3(v_for('right', 0, w, h), 0, 0)
     if state['mode'] == 'iso':
-        O.bodies[walls['top']].state.vel = Vector3(0, v_for(s22, h), 0)
+        O.bodies[walls['top']].state.vel = Vector3(0, v_for('top', 1, h, w), 0)
     else:
         O.bodies[walls['top']].state.vel = Vector3(0, state['v_top'], 0)
 
@@ -111,6 +141,9 @@ def settle(max_steps, tag):
         O.run(2000, True)
         done += 2000
         s11, s22 = wall_stress()
+        if done % 20000 == 0:
+            print('walled_biaxial: %s step %d: sigma11/p0 %.4f, sigma22/p0 %.4f, unbalanced %.2e, box %.4f x %.4f m' % (
+                (tag, done, -s11 / args.p0, -s22 / args.p0, utils.unbalancedForce()) + box()), flush=True)
         # walls see few contacts: 1 % of p0 and an unbalanced force of 2e-3 (the periodic cell: 0.5 %, 1e-3)
         if utils.unbalancedForce() < 2e-3 and abs(s11 + args.p0) < 1e-2 * args.p0 and abs(s22 + args.p0) < 1e-2 * args.p0:
             return done
@@ -129,30 +162,52 @@ newton.damping = args.damping
 prep += settle(300000, 'equilibrium at the test friction')
 print('walled_biaxial: prepared in %d steps, %.0f s' % (prep, time.time() - t_start), flush=True)
 
+def contact_state():
+    """Disc-disc contacts after preparation: coordination number Z = 2 contacts / discs and the
+    mean normal force (negative in compression, as f_initial), for the model's mapping."""
+    fn = []
+    for i in O.interactions:
+        if i.isReal and i.id1 in disc_set and i.id2 in disc_set and i.geom.penetrationDepth > 0:
+            fn.append(-i.phys.normalForce.norm())
+    return {'Z': 2.0 * len(fn) / len(discs), 'fn_mean': sum(fn) / len(fn) if fn else 0.0, 'contacts': len(fn)}
+
+initial_contacts = contact_state()
 rho2 = 4.0 / 3.0 * R * args.density
 rate = args.inertial / (2 * R * math.sqrt(rho2 / args.p0))
 w0, h0 = box()
 state['mode'] = 'test'
 state['rmax'] = 5 * rate             # the lateral wall may follow the test (as in the periodic cell)
-state['gain'] = 0.15
 state['v_top'] = -rate * h0          # constant engineering strain rate of the height
 servo()
 steps_total = int(math.ceil(args.strain / (rate * O.dt)))
 every = max(1, steps_total // args.outputs)
-snap_every = max(1, steps_total // args.snapshots)
+n_out = -(-steps_total // every)   # output states after the start
+# snapshot k (1..snapshots) at the output closest to k/snapshots of the test, the last at its end
+snap_at = [max(1, round(n_out * (k + 1) / args.snapshots)) for k in range(args.snapshots)]
 pos0 = {i: Vector3(O.bodies[i].state.pos) for i in discs}
 rows = []
-# accumulated rotation about z: integrated from the angular velocity (no wrap at pi)
+# accumulated rotation about z: the orientation's angle, unwrapped at every output state (a disc
+# turns far less than pi between two outputs; no per-step python)
 rot = {i: 0.0 for i in discs}
+ang_last = {i: 0.0 for i in discs}
 
-def integrate_rot():
+def z_angle(i):
+    q = O.bodies[i].state.ori             # (x, y, z, w); the axis is +-z for a disc
+    return 2.0 * math.atan2(q[2], q[3])
+
+for i in discs:
+    ang_last[i] = z_angle(i)
+
+def track_rot():
     for i in discs:
-        rot[i] += O.bodies[i].state.angVel[2] * O.dt * ROT_PERIOD
-
-ROT_PERIOD = 5
-O.engines = O.engines + [PyRunner(command='integrate_rot()', iterPeriod=ROT_PERIOD)]
+        a = z_angle(i)
+        d = a - ang_last[i]
+        d -= 2.0 * math.pi * math.floor((d + math.pi) / (2.0 * math.pi))
+        rot[i] += d
+        ang_last[i] = a
 
 def record(step):
+    track_rot()
     w, h = box()
     s11, s22 = wall_stress()
     rows.append({'step': step, 'eps11': w / w0 - 1, 'eps22': h / h0 - 1, 'gamma': (w / w0 - 1) - (h / h0 - 1),
@@ -173,13 +228,14 @@ def snapshot(k, step):
 
 t_test = time.time()
 record(0)
-step, k = 0, 0
+step, k, j = 0, 0, 0
 while step < steps_total:
     n = min(every, steps_total - step)
     O.run(n, True)
     step += n
+    j += 1
     record(step)
-    if step // snap_every > k or step == steps_total:
+    if k < args.snapshots and j >= snap_at[k]:
         k += 1
         snapshot(k, step)
         print('walled_biaxial: step %d of %d, gamma %.4f, ratio %.3f, %.0f s' % (
@@ -191,6 +247,8 @@ dc.write_json(os.path.join(args.out, 'run.json'), {
     'program': 'verification/dem/walled_biaxial.py', 'args': vars(args), 'versions': dc.versions(),
     'n_discs': len(discs), 'width0': w0, 'height0': h0, 'dt': O.dt, 'rate': rate, 'steps_test': steps_total,
     'steps_preparation': prep, 'snapshots': snaps, 'initial_void_ratio': rows[0]['void_ratio'],
+    'initial_state': dict(initial_contacts, void_ratio=rows[0]['void_ratio']),
+    'radius_mean': sum(O.bodies[i].shape.radius for i in discs) / len(discs),
     'stiffness_check': dc.stiffness_record(O, args.k_n, args.k_t, args.k_r, disc_set),
     'walls': 'frictionless boxes; left and bottom fixed, right holds sigma11, top moves at the rate',
     'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},

@@ -1,0 +1,347 @@
+#!/usr/bin/env python3
+"""The walled DEM specimen against the analysis, the layer and the 2D FE (issue 13): the section
+"Walled specimen" of verification/DEM.md, imported by scripts/dem_report.py.
+
+    dem_walled_report.py fe-scene RUNDIR            the FE scene at the DEM's geometry and mapping (stdout)
+    dem_walled_report.py fe-band FE_OUT OUT.json    ω, Ω and γ inside the FE's band (its last field)
+
+RUNDIR holds the walled run (run.json, series.csv) and what scripts/dem_band.py made of it
+(band.csv, band_profiles.csv, band_fields.csv.gz, band_resolution.json); RUNDIR/fe the FE run at
+the same geometry and parameters (summary.json, load_displacement.csv, fe_band.json). The model
+side runs `shearband run` and `shearband layer` at the matched parameters. The mapping is the
+periodic runs' (b): ν₀ = N⁻¹(Z of the prepared specimen) by (3.23), f_initial = its mean normal
+contact force; nothing is fitted.
+"""
+import csv, gzip, json, math, os, subprocess, sys, tempfile
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "verification", "dem"))
+sys.path.insert(0, HERE)
+from dem_common import nu_of_N  # noqa: E402
+import dem_band  # noqa: E402
+
+# The DEM onset rule, fixed before the run was looked at: the first interval from which, in it and
+# every later one, the band's contrast (index - 1) is at least 3 times that of the shuffled field
+# and the band direction stays within 10° of the last interval's.
+ONSET_CONTRAST = 3.0
+ONSET_DIRECTION_DEG = 10.0
+
+
+def die(msg):
+    sys.stderr.write("dem_walled_report: %s\n" % msg)
+    sys.exit(2)
+
+
+def read_csv(path):
+    """Rows of numbers (a column of words, like the FE's control, stays text)."""
+    def num(v):
+        try:
+            return float(v)
+        except ValueError:
+            return v
+    with open(path, newline="") as f:
+        return [{k: num(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def matched_params(meta):
+    a, ini = meta["args"], meta["initial_state"]
+    return {"R": meta["radius_mean"], "k_n": a["k_n"], "k_t": a["k_t"], "k_s": a["k_r"], "k_ns": a["k_r"],
+            "mu": a["mu"], "nu0": nu_of_N(ini["Z"]), "f_initial": ini["fn_mean"]}
+
+
+def model_table(p):
+    return "[model]\n" + "".join("%s = %r\n" % kv for kv in p.items())
+
+
+def geometry(meta):
+    d = 2.0 * meta["radius_mean"]
+    return max(4, round(meta["width0"] / d)), max(8, round(meta["height0"] / d))
+
+
+def fe_scene(meta):
+    W, H = geometry(meta)
+    return ('description = "FE at the walled DEM specimen\'s geometry (%d x %d diameters) and matched parameters"\n'
+            % (W, H) + model_table(matched_params(meta)) +
+            "[specimen]\nW = %.1f\nH = %.1f\nh = 1.0\nweak_y = %.1f\n" % (W, H, 0.5 * H) +
+            "[loading]\nstrain_max = 0.3\n[output]\nname = \"fe_walled\"\nplots = false\nvtu_every = 100000\n")
+
+
+def fe_band(fe_out, out_json):
+    """Rotation inside the FE's band at its last field: the cells whose last step increment of γ
+    is above half its contrast (median + (max − median)/2, the FWHM level of the FE's own band
+    measure, applied cell by cell); there the mean |ω|, |Ω| (Ω = ω − (ε12 − ε21)/2), ω/Ω and
+    the mean γ (totals since the start).
+    The band's line, inclination and thickness are the FE's own (summary.json)."""
+    summ = json.load(open(os.path.join(fe_out, "summary.json")))
+    steps = sorted(f for f in os.listdir(fe_out) if f.startswith("fields_") and f.endswith(".csv"))
+    if not steps:
+        die("%s has no fields_<step>.csv" % fe_out)
+    rows = read_csv(os.path.join(fe_out, steps[-1]))
+    col = lambda k: np.array([r[k] for r in rows])
+    dg, om, g = col("dgamma"), col("omega"), col("gamma")
+    Om = om - 0.5 * (col("eps12") - col("eps21"))
+    med = float(np.median(dg))
+    inb = dg > med + 0.5 * (float(np.max(dg)) - med)
+    # the two arms of a chevron turn opposite ways: magnitudes, and ω/Ω as the least-squares slope
+    res = {"fields": steps[-1], "cells": len(rows), "cells_in_band": int(np.sum(inb)),
+           "omega_abs_band": float(np.mean(np.abs(om[inb]))), "Omega_abs_band": float(np.mean(np.abs(Om[inb]))),
+           "omega_over_Omega": float(np.sum(om[inb] * Om[inb]) / np.sum(Om[inb] ** 2)),
+           "gamma_band": float(np.mean(g[inb])), "omega_abs_outside": float(np.mean(np.abs(om[~inb]))),
+           "Omega_abs_outside": float(np.mean(np.abs(Om[~inb]))), "gamma_outside": float(np.mean(g[~inb])),
+           "band_summary": summ.get("band"), "status": summ.get("status")}
+    with open(out_json + ".tmp", "w") as f:
+        json.dump(res, f, indent=1)
+    os.replace(out_json + ".tmp", out_json)
+
+
+def run_model(exe, sub, text):
+    d = tempfile.mkdtemp(prefix="dem_walled_")
+    scene = os.path.join(d, "scene.toml")
+    with open(scene, "w") as f:
+        f.write(text)
+    r = subprocess.run([exe, sub, scene, "--out", os.path.join(d, "out"), "--no-plots"], capture_output=True, text=True)
+    if r.returncode != 0:
+        die("shearband %s failed: %s" % (sub, r.stderr))
+    return json.load(open(os.path.join(d, "out", "summary.json"))), os.path.join(d, "out")
+
+
+def layer_centre(outdir):
+    """The layer's last profile at its centre: γ (profile's centre shear strain), ω, Ω."""
+    rows = read_csv(os.path.join(outdir, "layer_profiles.csv"))
+    last = max(r["profile"] for r in rows)
+    c = min((r for r in rows if r["profile"] == last), key=lambda r: abs(r["y"]))
+    return {"gamma": c["gamma"], "omega": c["omega"], "Omega": c["omega"] - 0.5 * (c["e12"] - c["e21"])}
+
+
+def dem_onset(band):
+    last_phi = band[-1]["phi_deg"]
+    ok = [((r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
+           and abs((r["phi_deg"] - last_phi + 90) % 180 - 90) <= ONSET_DIRECTION_DEG) for r in band]
+    k = len(ok)
+    while k > 0 and ok[k - 1]:
+        k -= 1
+    return k if k < len(ok) else None
+
+
+def resolution_corrected(t, slip):
+    """Thickness less the measure's own width in quadrature (the synthetic bands of
+    band_resolution.json follow sqrt(t^2 + slip^2) within 5 % for t >= 1)."""
+    return math.sqrt(max(t * t - slip * slip, 0.0))
+
+
+def figures(rundir, plotdir, band, ser, onset, marks):
+    fields = {}
+    with gzip.open(os.path.join(rundir, "band_fields.csv.gz"), "rt") as f:
+        for r in csv.DictReader(f):
+            fields.setdefault(int(r["interval"]), []).append((float(r["x"]), float(r["y"]), float(r["dgamma"])))
+    fig, ax = plt.subplots(1, len(fields), figsize=(4 * len(fields), 6))
+    for a, (k, pts) in zip(np.atleast_1d(ax), sorted(fields.items())):
+        x, y, v = (np.array(t) for t in zip(*pts))
+        lim = np.percentile(v, 98)
+        sc = a.scatter(x, y, c=v, s=4, cmap="viridis", vmin=0, vmax=lim)
+        r = band[k - 1]
+        a.set_aspect("equal")
+        a.set_title("Δγ, interval %d (γ %.3f → %.3f)\nband φ = %d°, %.1f d" % (
+            k, r["gamma_from"], r["gamma_to"], r["phi_deg"], r["thickness_diameters"]), fontsize=8)
+        fig.colorbar(sc, ax=a, shrink=0.5)
+    fig.tight_layout()
+    fig.savefig(os.path.join(plotdir, "walled_fields.png"), dpi=100); plt.close(fig)
+
+    g = [0.5 * (r["gamma_from"] + r["gamma_to"]) for r in band]
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    ax[0].plot(g, [r["index"] for r in band], "k.-", label="localisation index (DEM)")
+    ax[0].plot(g, [r["index_shuffled"] for r in band], "k:", label="same, field shuffled")
+    a2 = ax[0].twinx()
+    a2.plot([r["gamma"] for r in ser], [r["stress_ratio"] for r in ser], "C0-", lw=1)
+    a2.set_ylabel("σ22/σ11 (DEM)", color="C0")
+    for (lab, gv, st) in marks:
+        if gv is not None and math.isfinite(gv):
+            ax[0].axvline(gv, ls=st, color="C3" if "DEM" in lab else "C2", lw=1)
+            ax[0].text(gv, ax[0].get_ylim()[1], lab, rotation=90, va="top", fontsize=7)
+    ax[0].set_xlabel("γ (global)"); ax[0].set_ylabel("index"); ax[0].legend(fontsize=7, loc="center right")
+    ax[1].plot(g, [r["thickness_diameters"] for r in band], "k.-", label="DEM thickness [d]")
+    ax[1].plot(g, [r["inclination_deg"] / 10 for r in band], "C1.-", label="DEM inclination / 10 [°]")
+    if onset is not None:
+        ax[1].axvline(band[onset]["gamma_from"], color="C3", lw=1)
+    ax[1].set_xlabel("γ (global)"); ax[1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(plotdir, "walled_evolution.png"), dpi=100); plt.close(fig)
+
+
+def section(rundir, plotdir, rel, exe):
+    meta = json.load(open(os.path.join(rundir, "run.json")))
+    ser = read_csv(os.path.join(rundir, "series.csv"))
+    band = read_csv(os.path.join(rundir, "band.csv"))
+    resol = json.load(open(os.path.join(rundir, "band_resolution.json")))
+    slip = resol["synthetic"][0]["measured_thickness"]
+    p = matched_params(meta)
+    an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(p))
+    ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(p))
+    lc = layer_centre(ly_out)
+    fe_dir = os.path.join(rundir, "fe")
+    fe = fe_b = fe_ld = None
+    if os.path.exists(os.path.join(fe_dir, "fe_band.json")):
+        fe = json.load(open(os.path.join(fe_dir, "summary.json")))
+        fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
+        fe_ld = read_csv(os.path.join(fe_dir, "load_displacement.csv"))
+    ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
+    k_on = dem_onset(band)
+    post = band[k_on:] if k_on is not None else []
+    W, H = geometry(meta)
+    fe_gamma = None
+    if fe and fe["band"].get("formed"):
+        fe_gamma = fe["band"]["gamma"]
+    marks = [("DEM onset", band[k_on]["gamma_from"] if k_on is not None else None, "-"),
+             ("DEM peak", ser[ipk]["gamma"], "--"), ("analysis onset", an["onset"]["shear_strain"], "-."),
+             ("layer onset", ly["onset"]["gamma"], ":"), ("FE band", fe_gamma, "-")]
+    figures(rundir, plotdir, band, ser, k_on, marks)
+    ini = meta["initial_state"]
+    L = ["## Walled specimen: the band", "",
+         "%d discs in a box of %.3f m × %.3f m (%d × %d mean diameters) between frictionless rigid walls: the top wall "
+         "moves down at a constant rate (inertial number %.1e), the right wall holds σ11 = −p₀ = %.3g N/m (servo on the "
+         "stiffness of its own contacts), left and bottom are fixed. Seed %d, μ_prep = %g, μ = %g. After preparation: void "
+         "ratio %.4f, Z = %.3f (disc–disc contacts), mean f_n = %.1f N. Preparation %d steps, test %d steps of %.3g s; "
+         "wall time %.0f s + %.0f s (%.2f µs per disc-step; load average %s → %s). %d particle snapshots; the raw "
+         "snapshots are not committed (`scripts/dem.sh --walled` regenerates them, and everything below, in one command)." % (
+             meta["n_discs"], meta["width0"], meta["height0"], W, H, meta["args"]["inertial"], meta["args"]["p0"],
+             meta["args"]["seed"], meta["args"]["mu_prep"], meta["args"]["mu"], ini["void_ratio"], ini["Z"], ini["fn_mean"],
+             meta["steps_preparation"], meta["steps_test"], meta["dt"], meta["wall_seconds"]["preparation"],
+             meta["wall_seconds"]["test"], meta["cost_us_per_particle_step"], "/".join(meta["load_average"]["start"]),
+             "/".join(meta["load_average"]["end"]), len(meta["snapshots"])), "",
+         "Matched model parameters (mapping (b) of the periodic runs, from this specimen's own state): ν₀ = N⁻¹(Z) = %.4f, "
+         "f_initial = %.1f N, k_n = %g, k_t = %g, k_s = k_ns = %g, μ = %g, R = %.5g m. The analysis (`shearband run`) and "
+         "the layer (`shearband layer`, its default options) run at these; the FE (`shearband-fe`, scene from "
+         "`dem_walled_report.py fe-scene`) on a %d × %d diameter specimen with h = 1 diameter, smooth platens, σ11 held and "
+         "its default weak zone at mid-height of the left side; the FE's band is its own measure (summary.json), the rotation "
+         "in it the mean over the cells above half the contrast of the last step's Δγ (`fe-band`)." % (
+             p["nu0"], p["f_initial"], p["k_n"], p["k_t"], p["k_s"], p["mu"], p["R"], W, H), "",
+         "**How the DEM's band is measured** (scripts/dem_band.py): per interval between snapshots, each disc's incremental "
+         "displacement gradient is a least-squares plane through the increments of the discs within %.1f mean diameters; "
+         "Δγ = √((G11−G22)² + (G12+G21)²), averaged over the same neighbours; the band is the straight line of largest "
+         "contrast of Δγ's slice medians (slices %.1f diameter wide, direction scanned in 1° steps), its thickness the "
+         "full width at half contrast. The localisation index is the largest slice median over the median slice; the same "
+         "measure on the field shuffled among the discs gives the index of noise. Onset rule (fixed before the run was "
+         "looked at): the first interval from which the contrast (index − 1) is at least %g times the shuffled field's "
+         "and the band direction within %g° of the last interval's, in it and every later one." % (
+             dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG), "",
+         "**Resolution** (the measure on synthetic Gaussian shear bands at 60° on this specimen's discs): true thickness → "
+         "measured: %s diameters. A slip line reads as %.2f diameters; the measured thickness behaves as √(t² + %.2f²), so "
+         "the table also gives t = √(measured² − %.2f²)." % (
+             ", ".join("%g → %.2f" % (r["true_thickness"], r["measured_thickness"]) for r in resol["synthetic"]),
+             slip, slip, slip), "",
+         "| interval | γ from → to | band φ | inclination | thickness measured [d] | t corrected [d] | index (shuffled) | Δγ in band / outside | Δω in band | ΔΩ in band |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in band:
+        L.append("| %d%s | %.4f → %.4f | %d° | %d° | %.2f | %.2f | %.2f (%.2f) | %.4f / %.4f | %+.4f | %+.4f |" % (
+            r["interval"], " (onset)" if k_on is not None and r["interval"] - 1 == k_on else "", r["gamma_from"],
+            r["gamma_to"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
+            resolution_corrected(r["thickness_diameters"], slip), r["index"], r["index_shuffled"], r["dgamma_band"],
+            r["dgamma_outside"], r["domega_band"], r["dOmega_band"]))
+    L += ["", "![Δγ fields](%s/walled_fields.png)" % rel, "", "![band evolution](%s/walled_evolution.png)" % rel, ""]
+    # the comparison
+    def mean(key, rows):
+        return sum(r[key] for r in rows) / len(rows) if rows else float("nan")
+    if post:
+        om, Om, gb = (sum(r[k] for r in post) for k in ("domega_band", "dOmega_band", "dgamma_band"))
+        dem_on = band[k_on]["gamma_from"]
+        dem_incl = mean("inclination_deg", post)
+        dem_t = mean("thickness_diameters", post)
+        dem_rot = "Σ Δω = %+.4f, Σ ΔΩ = %+.4f rad over a band shear Σ Δγ = %.4f: ω/Ω = %.2f, |Ω|/γ = %.2f" % (
+            om, Om, gb, om / Om if Om else float("nan"), abs(Om) / gb if gb else float("nan"))
+    else:
+        dem_on = dem_incl = dem_t = float("nan")
+        dem_rot = "no band by the onset rule"
+    L += ["### DEM against the model", "",
+          "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
+          "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
+              "%.4f" % dem_on if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
+              an["onset"]["crossing"], ly["onset"]["gamma"],
+              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (fe_gamma, fe["band"]["step"], fe["band"]["strain"])) if fe_gamma else "—"),
+          "| inclination from X1 [°] | %s | %.2f | %.2f (imposed) | %s |" % (
+              "%.1f (mean after onset)" % dem_incl if math.isfinite(dem_incl) else "—", an["onset"]["inclination_deg"],
+              ly["layer"]["inclination_deg"],
+              ("%.1f (folded)" % fe["band"]["inclination_folded_deg"]) if fe_gamma else "—"),
+          "| thickness [diameters] | %s | %.2f at onset, %.2f at γ = %.2f (π/β) | %.2f (half peak, γ_c = %.2f) | %s |" % (
+              ("%.2f measured, %.2f corrected (mean after onset)" % (dem_t, resolution_corrected(dem_t, slip))) if math.isfinite(dem_t) else "—",
+              an["band"]["thickness_diameters_initial"], an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
+              ly["band"]["thickness_diameters_final"]["half_peak"], ly["band"]["gamma_final"],
+              ("%.2f (FWHM of the step increment, ±h/2)" % fe["band"]["thickness_diameters"]) if fe_gamma else "—"),
+          "| rotation in the band | %s | ω at the centre %.4f rad at γ = %.2f | ω = %+.4f, Ω = %+.4f at γ_c = %.3f: ω/Ω = %.2f | %s |" % (
+              dem_rot, an["band"]["omega_centre_final"], an["band"]["final_shear_strain"], lc["omega"], lc["Omega"],
+              lc["gamma"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
+              ("mean \\|ω\\| = %.4f, \\|Ω\\| = %.4f at γ = %.3f in the band (%d cells): ω/Ω = %.2f" % (
+                  fe_b["omega_abs_band"], fe_b["Omega_abs_band"], fe_b["gamma_band"], fe_b["cells_in_band"],
+                  fe_b["omega_over_Omega"])) if fe else "—"), ""]
+    res = {"dem_onset": dem_on, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
+               "fe": fe, "fe_band": fe_b, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
+    return L + findings(res), res
+
+
+def verdict(model, dem):
+    """The periodic findings' rule: agrees within 20 % (a scalar)."""
+    if not (math.isfinite(model) and math.isfinite(dem)) or dem == 0:
+        return "no comparison"
+    r = model / dem
+    return "agrees" if abs(r - 1) <= 0.2 else "differs (model/DEM = %.2f)" % r
+
+
+def findings(r):
+    """The band comparison in words, every number from section()'s results, verdicts by rule
+    (20 % for a scalar, 15° for a direction)."""
+    an, ly, fe, lc, fb = r["analysis"], r["layer"], r["fe"], r["layer_centre"], r["fe_band"]
+    L = ["### Findings: the band", "",
+         "Rules as above: a scalar *agrees* within 20 %, a direction within 15°.", ""]
+    if not math.isfinite(r["dem_onset"]):
+        L += ["- The DEM specimen shows no persistent band by the onset rule over the test; nothing to compare.", ""]
+        return L
+    fe_on = fe["band"]["gamma"] if fe and fe["band"].get("formed") else float("nan")
+    def ddeg(a, b):
+        d = abs(a - b)
+        return "agrees (%.1f° apart)" % d if d <= 15 else "differs (%.1f° apart)" % d
+    t_dem = resolution_corrected(r["dem_t"], r["slip"])
+    L += ["1. **Onset.** The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis predicts %.4f: %s; "
+          "the layer %.4f: %s; the FE's band forms at a mean γ of %s: %s." % (
+              r["dem_onset"], r["dem_peak"], an["onset"]["shear_strain"], verdict(an["onset"]["shear_strain"], r["dem_onset"]),
+              ly["onset"]["gamma"], verdict(ly["onset"]["gamma"], r["dem_onset"]),
+              "%.4f" % fe_on if math.isfinite(fe_on) else "— (no band)", verdict(fe_on, r["dem_onset"])),
+          "2. **Inclination** from X1 (the lateral direction): DEM %.1f° (mean after onset), analysis %.2f°: %s; "
+          "FE %s." % (
+              r["dem_incl"], an["onset"]["inclination_deg"], ddeg(an["onset"]["inclination_deg"], r["dem_incl"]),
+              ("%.1f°: %s" % (fe["band"]["inclination_folded_deg"], ddeg(fe["band"]["inclination_folded_deg"], r["dem_incl"])))
+              if math.isfinite(fe_on) else "—"),
+          "3. **Thickness.** DEM %.2f diameters measured, %.2f after the measure's own width is taken out. The layer's "
+          "half-peak width at γ_c = %.2f is %.2f: %s; the analysis's π/β %.2f at onset and %.2f at γ = %.2f; the FE %s "
+          "(its mesh h = 1 diameter bounds it from below)." % (
+              r["dem_t"], t_dem, ly["band"]["gamma_final"], ly["band"]["thickness_diameters_final"]["half_peak"],
+              verdict(ly["band"]["thickness_diameters_final"]["half_peak"], t_dem), an["band"]["thickness_diameters_initial"],
+              an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
+              ("%.2f: %s" % (fe["band"]["thickness_diameters"], verdict(fe["band"]["thickness_diameters"], t_dem)))
+              if math.isfinite(fe_on) else "—")]
+    post = r["post"]
+    om, Om = sum(x["domega_band"] for x in post), sum(x["dOmega_band"] for x in post)
+    dem_ratio = om / Om if Om else float("nan")
+    L += ["4. **Rotation in the band.** The DEM's discs in the band turn by %.2f times the continuum rotation Ω of "
+          "their neighbourhood after onset (ω − Ω = %+.4f rad over a band shear of %.4f). The layer's centre: ω/Ω = "
+          "%.2f: %s; the FE's band: ω/Ω = %s." % (
+              dem_ratio, om - Om, sum(x["dgamma_band"] for x in post), lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
+              verdict(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), dem_ratio),
+              ("%.2f: %s" % (fb["omega_over_Omega"], verdict(fb["omega_over_Omega"], dem_ratio))) if fb else "—"), ""]
+    return L
+
+
+def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "fe-scene":
+        sys.stdout.write(fe_scene(json.load(open(os.path.join(sys.argv[2], "run.json")))))
+    elif len(sys.argv) == 4 and sys.argv[1] == "fe-band":
+        fe_band(sys.argv[2], sys.argv[3])
+    else:
+        die("usage: dem_walled_report.py fe-scene RUNDIR | fe-band FE_OUT OUT.json")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+# ctest dem_band_measure (label dem): scripts/dem_band.py's band measure on synthetic fields on a
+# jittered triangular lattice of unit spacing (50 x 115 "discs", dbar = 1), no YADE:
+#  1. the least-squares displacement gradient is exact on an affine field;
+#  2. a Gaussian shear band is found at its inclination, and its measured thickness follows the
+#     resolution model the report uses, sqrt(t^2 + s^2) with s the measured width of a slip line.
+# numpy only; about 3 s.
+import math, os, sys
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts'))
+import dem_band as db  # noqa: E402
+
+failures = []
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print('FAIL:', what)
+
+rng = np.random.default_rng(1)
+pts = [(i + 0.5 * (j % 2) + rng.uniform(-0.15, 0.15), j * math.sqrt(3) / 2 + rng.uniform(-0.15, 0.15))
+       for j in range(115) for i in range(50)]
+x, y = np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
+I, J = db.pairs_within(x, y, db.FIT_RADIUS)
+c = (float(np.mean(x)), float(np.mean(y)))
+
+# 1. affine: u = G x + const. Centred moments over ~10 neighbours at coordinates up to 100:
+# rounding ~1e-14 of |G|; 1e-12 leaves a margin of 100.
+G = np.array([[0.01, -0.003], [0.007, -0.02]])
+g = db.gradients(x, y, G[0, 0] * x + G[0, 1] * y + 0.3, G[1, 0] * x + G[1, 1] * y - 0.1, I, J)
+err = max(float(np.max(np.abs(g[a] - G.flat[a]))) for a in range(4))
+check(err <= 1e-12 * 0.02, 'affine gradient recovered to rounding (max error %g)' % err)
+
+# 2. Gaussian bands (strain profile FWHM t) at three inclinations
+def measure(incl, t):
+    ph = math.radians(incl)
+    tx, ty = math.cos(ph), math.sin(ph)
+    d = -(x - c[0]) * ty + (y - c[1]) * tx
+    if t == 0:
+        r = np.where(d > 0, 1.0, 0.0)
+    else:
+        sig = t / (2 * math.sqrt(2 * math.log(2)))
+        r = 0.5 * (1 + np.array([math.erf(q / (math.sqrt(2) * sig)) for q in d]))
+    gg = db.gradients(x, y, 0.01 * r * tx, 0.01 * r * ty, I, J)
+    return db.find_band(x, y, db.smooth(np.sqrt((gg[0] - gg[3]) ** 2 + (gg[1] + gg[2]) ** 2), I, J), 1.0, c)
+
+for incl in (30, 60, 120):
+    s = measure(incl, 0.0)["thickness"]
+    check(1.0 <= s <= 3.0, '%d°: a slip line reads as 1-3 diameters (the fit radius %.1f each side; got %.2f)'
+          % (incl, db.FIT_RADIUS, s))
+    for t in (4.0, 8.0):
+        b = measure(incl, t)
+        # the scan is in 1° steps: the found direction within 1° of the band's
+        check(abs((b["phi"] - incl + 90) % 180 - 90) <= 1, '%d°, t = %g: direction found %d°' % (incl, t, b["phi"]))
+        model = math.sqrt(t * t + s * s)
+        # the quadrature rule is exact for Gaussians convolved with a Gaussian kernel; the fit's
+        # kernel is not one: the report states 10 %
+        check(abs(b["thickness"] / model - 1) <= 0.10, '%d°, t = %g: measured %.3f against sqrt(t² + s²) = %.3f'
+              % (incl, t, b["thickness"], model))
+print('dem_band_measure: %s' % ('FAILED' if failures else 'passed'))
+sys.exit(1 if failures else 0)

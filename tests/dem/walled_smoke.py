@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+# Walled-specimen smoke test (ctest dem_walled_smoke, label dem): runs
+# verification/dem/walled_biaxial.py end to end on 300 discs (about 25k preparation and 5k test
+# steps, 10-15 s) and scripts/dem_band.py on its snapshots, and checks
+#  1. the run record: run.json with the initial contact state the model's mapping needs
+#     (Z, mean normal force), the snapshots asked for, series.csv well formed;
+#  2. the servo: the right wall holds sigma11 = -p0 through the test, the top wall moves at the
+#     prescribed rate;
+#  3. dem_band.py writes one row per interval with finite values;
+#  4. bad input is refused with a message naming the value, a non-zero exit and no output.
+# Usage: walled_smoke.py --yade YADE --python PY --root SOURCE_DIR --out DIR
+import argparse, csv, json, math, os, shutil, subprocess, sys
+
+ap = argparse.ArgumentParser()
+ap.add_argument('--yade', required=True)
+ap.add_argument('--python', required=True, help='python with numpy (for dem_band.py)')
+ap.add_argument('--root', required=True)
+ap.add_argument('--out', required=True)
+a = ap.parse_args()
+
+failures = []
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print('FAIL:', what)
+
+n, strain, snapshots, p0 = 300, 0.01, 5, 1.38e5
+script = os.path.join(a.root, 'verification', 'dem', 'walled_biaxial.py')
+env = dict(os.environ, OMP_NUM_THREADS='1')
+shutil.rmtree(a.out, ignore_errors=True)
+run = os.path.join(a.out, 'run')
+cmd = [a.yade, '-n', '-x', script, '--out', run, '--n', str(n), '--seed', '5', '--strain', str(strain),
+       '--snapshots', str(snapshots), '--outputs', '20', '--p0', str(p0)]
+print('walled_smoke:', ' '.join(cmd))
+res = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=280)
+check(res.returncode == 0, 'the walled run exits with 0 (got %d): %s' % (res.returncode, res.stderr[-2000:]))
+
+# 1. the run record
+meta = json.load(open(os.path.join(run, 'run.json')))
+ini = meta.get('initial_state', {})
+check(2.0 <= ini.get('Z', 0) <= 6.0, 'initial Z of a jammed disc packing, in [2, 6] (got %r)' % ini.get('Z'))
+check(ini.get('fn_mean', 0) < 0, 'mean normal force negative (compression), as f_initial (got %r)' % ini.get('fn_mean'))
+check(0 < ini.get('void_ratio', -1) < 1, 'initial void ratio in (0, 1)')
+check(len(meta.get('snapshots', [])) == snapshots, '%d snapshots recorded (got %d)' % (snapshots, len(meta.get('snapshots', []))))
+for s in meta.get('snapshots', []):
+    check(os.path.exists(os.path.join(run, s['file'])), 'snapshot %s written' % s['file'])
+rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(run, 'series.csv')))]
+check(len(rows) >= 20, 'series.csv has the output states (got %d)' % len(rows))
+
+# 2. the servo. sigma11: the preparation settles to 1 % of p0; during the test a wall of ~15
+# contacts fluctuates by a few per cent; 3 % bounds every state (the proportional servo without
+# its integral part lagged 6-7 % at this rate, so this fails for a lost or lagging servo).
+worst = max(abs(r['s11'] + p0) / p0 for r in rows)
+check(worst <= 0.03, 'sigma11 = -p0 within 3 %% at every output (worst %.4f)' % worst)
+# eps22: the top wall moves at rate * h0 (engineering strain), so the last state is -strain to
+# within one output interval's rounding of the step count (1 step of rate dt)
+check(abs(rows[-1]['eps22'] + strain) <= meta['rate'] * meta['dt'] * 1.01 + 1e-9,
+      'final eps22 = -%g (got %.6g)' % (strain, rows[-1]['eps22']))
+check(all(b['eps22'] < a_['eps22'] for a_, b in zip(rows, rows[1:])), 'eps22 decreases monotonically')
+
+# 3. the band measure runs on the snapshots
+bd = os.path.join(a.out, 'band')
+res = subprocess.run([a.python, os.path.join(a.root, 'scripts', 'dem_band.py'), run, bd], capture_output=True, text=True, timeout=120)
+check(res.returncode == 0, 'dem_band.py exits with 0: %s' % res.stderr[-2000:])
+if res.returncode == 0:
+    band = list(csv.DictReader(open(os.path.join(bd, 'band.csv'))))
+    check(len(band) == snapshots, 'band.csv: one row per interval (%d, got %d)' % (snapshots, len(band)))
+    check(all(math.isfinite(float(v)) for r in band for v in r.values()), 'band.csv values finite')
+    for f in ('band_profiles.csv', 'band_fields.csv.gz', 'band_resolution.json'):
+        check(os.path.exists(os.path.join(bd, f)), 'dem_band.py wrote %s' % f)
+
+# 4. bad input
+bad_out = os.path.join(a.out, 'bad')
+res = subprocess.run([a.yade, '-n', '-x', script, '--out', bad_out, '--strain', '-0.1'], capture_output=True,
+                     text=True, env=env, timeout=120)
+check(res.returncode != 0, 'strain -0.1 is refused with a non-zero exit')
+check('--strain' in res.stderr and '-0.1' in res.stderr and 'allowed' in res.stderr,
+      'the message names --strain, its value and the allowed range')
+check(not os.path.exists(bad_out), 'no output directory for refused input')
+
+print('walled_smoke: sigma11 worst %.4f of p0; %s' % (worst, 'FAILED' if failures else 'passed'))
+sys.exit(1 if failures else 0)
