@@ -3,7 +3,7 @@
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
 # Usage: scripts/dem.sh [--report-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
-#   1. runs verification/dem/periodic_biaxial.py under `nice -n 10 yade -n -x` for each case
+#   1. runs verification/dem/periodic_biaxial.py under `nice -n 10 yade -n -x` for each case (side by side)
 #      below into OUTDIR/<case> (run.json, series.csv, sliding_bins.csv, interactions.csv);
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
@@ -50,16 +50,30 @@ cases=("dense:--n 2000 --seed 1 --mu_prep 0.1"
        "loose:--n 2000 --seed 2 --mu_prep 0.5")
 mkdir -p "$outdir"
 runs=()
-for c in "${cases[@]}"; do
-  name="${c%%:*}"; args="${c#*:}"
-  if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
+# the periodic cases run side by side, one core each (issue 13: both in <= 20 minutes on 2 cores)
+pids=()
+if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
+  for c in "${cases[@]}"; do
+    name="${c%%:*}"; args="${c#*:}"
     echo "dem: case $name: yade periodic_biaxial.py $args"
     # shellcheck disable=SC2086
-    if ! nice -n 10 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
-         > "$outdir.$name.log" 2>&1; then
+    nice -n 10 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
+      > "$outdir.$name.log" 2>&1 &
+    pids+=("$!")
+  done
+  t0=$(date +%s)
+  k=0
+  for c in "${cases[@]}"; do
+    name="${c%%:*}"
+    if ! wait "${pids[$k]}"; then
       tail -n 20 "$outdir.$name.log" >&2; echo "dem: case $name failed" >&2; exit 2
     fi
-  fi
+    k=$((k + 1))
+  done
+  echo "dem: the periodic cases took $(( $(date +%s) - t0 )) s side by side"
+fi
+for c in "${cases[@]}"; do
+  name="${c%%:*}"
   src="$outdir/$name"
   if [ ! -f "$src/run.json" ]; then src="verification/dem/runs/$name"; fi
   if [ ! -f "$src/run.json" ]; then echo "dem: no run for case $name in $outdir or verification/dem/runs" >&2; exit 2; fi

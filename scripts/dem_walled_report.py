@@ -256,6 +256,23 @@ def section(rundir, plotdir, rel, exe):
     else:
         dem_on = dem_incl = dem_t = float("nan")
         dem_rot = "no band by the onset rule"
+    # after the stress peak, persistent or not: the dominant line of each interval
+    pk = [r for r in band if r["gamma_from"] >= ser[ipk]["gamma"]]
+    pks = {}
+    if pk:
+        inc = [r["inclination_deg"] for r in pk]
+        sw = sum(r["dOmega_band"] ** 2 for r in pk)
+        pks = {"n": len(pk), "incl": sum(inc) / len(inc),
+               "incl_sd": math.sqrt(sum((x - sum(inc) / len(inc)) ** 2 for x in inc) / max(1, len(inc) - 1)),
+               "t": float(np.median([r["thickness_diameters"] for r in pk])),
+               "ratio": sum(r["domega_band"] * r["dOmega_band"] for r in pk) / sw if sw else float("nan"),
+               "Om_per_g": sum(abs(r["dOmega_band"]) for r in pk) / sum(r["dgamma_band"] for r in pk)}
+        L += ["After the stress peak (γ ≥ %.4f, %d intervals), persistent or not, the dominant line of each interval: "
+              "inclination %.1f° ± %.1f° (mean ± standard deviation), thickness %.2f diameters measured (median), %.2f "
+              "corrected; in it the discs turn by %.2f times the continuum rotation (least-squares slope of Δω on ΔΩ over "
+              "the intervals; sign-free), and |ΔΩ| / Δγ = %.2f (simple shear: 0.5)." % (
+                  ser[ipk]["gamma"], pks["n"], pks["incl"], pks["incl_sd"], pks["t"],
+                  resolution_corrected(pks["t"], slip), pks["ratio"], pks["Om_per_g"]), ""]
     L += ["### DEM against the model", "",
           "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
           "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
@@ -278,7 +295,7 @@ def section(rundir, plotdir, rel, exe):
                   fe_b["omega_abs_band"], fe_b["Omega_abs_band"], fe_b["gamma_band"], fe_b["cells_in_band"],
                   fe_b["omega_over_Omega"])) if fe else "—"), ""]
     res = {"dem_onset": dem_on, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
-               "fe": fe, "fe_band": fe_b, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
+               "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
     return L + findings(res), res
 
 
@@ -297,7 +314,21 @@ def findings(r):
     L = ["### Findings: the band", "",
          "Rules as above: a scalar *agrees* within 20 %, a direction within 15°.", ""]
     if not math.isfinite(r["dem_onset"]):
-        L += ["- The DEM specimen shows no persistent band by the onset rule over the test; nothing to compare.", ""]
+        pk = r["post_peak"]
+        L += ["- **No persistent band** by the onset rule over the test: the dominant line changes direction from "
+              "interval to interval (transient micro-bands, see the table). So there is no onset to compare."]
+        if pk:
+            L += ["- **The transient bands after the stress peak** against the model: inclination %.1f° ± %.1f° against the "
+                  "analysis's %.2f° (%s); thickness %.2f diameters (corrected) against the layer's half-peak %.2f (%s) and the "
+                  "FE's %s; disc rotation / continuum rotation %.2f against the layer's %.2f (%s)." % (
+                      pk["incl"], pk["incl_sd"], an["onset"]["inclination_deg"],
+                      "agrees" if abs(pk["incl"] - an["onset"]["inclination_deg"]) <= 15 else "differs",
+                      resolution_corrected(pk["t"], r["slip"]), ly["band"]["thickness_diameters_final"]["half_peak"],
+                      verdict(ly["band"]["thickness_diameters_final"]["half_peak"], resolution_corrected(pk["t"], r["slip"])),
+                      ("%.2f" % fe["band"]["thickness_diameters"]) if fe and fe["band"].get("formed") else "—",
+                      pk["ratio"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
+                      verdict(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), pk["ratio"]))]
+        L += [""]
         return L
     fe_on = fe["band"]["gamma"] if fe and fe["band"].get("formed") else float("nan")
     def ddeg(a, b):

@@ -8,7 +8,9 @@
 #   study_solver       onset and inclination against the solver's settings
 #   bench_material     the material-point API: cold against warm start, batch (path-like states)
 #   bench_python.py    the Python module's batch against the C++ batch (when the module is built)
-# and scripts/performance_report.py (tables, plots, machine, compiler flags).
+# and scripts/performance_report.py (tables, plots, machine, compiler flags). Everything of the
+# old PERFORMANCE.md from the line '<!-- hand-written below (scripts/performance.sh keeps it) -->'
+# on is kept after the generated part.
 # --quick: a small state set (a smoke run; the report says so).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -43,5 +45,16 @@ if ls "$bin"/python/gtshearband*.so >/dev/null 2>&1; then
   PYTHONPATH="$bin/python" taskset -c 0 "$python" bench/bench_python.py "${py_args[@]}" > "$out/bench_python.txt"
 fi
 echo "performance: report" >&2
-"$python" scripts/performance_report.py --dir "$out" --build "$bin" --quick "$quick" > verification/PERFORMANCE.md
-echo "performance: wrote verification/PERFORMANCE.md and $out/" >&2
+# The hand-written part of PERFORMANCE.md (bench_fe's study and the dated session notes, measured
+# by other programs) starts at the marker line and is kept: appended to the generated report.
+marker='<!-- hand-written below (scripts/performance.sh keeps it) -->'
+report=verification/PERFORMANCE.md
+tmp="$(mktemp "$report.XXXXXX")"
+trap 'rm -f "$tmp"' EXIT
+"$python" scripts/performance_report.py --dir "$out" --build "$bin" --quick "$quick" > "$tmp"
+if [ -f "$report" ] && grep -qxF "$marker" "$report"; then
+  { echo; awk -v m="$marker" 'kept || $0 == m { kept = 1; print }' "$report"; } >> "$tmp"
+fi
+mv "$tmp" "$report"
+trap - EXIT
+echo "performance: wrote $report and $out/" >&2
