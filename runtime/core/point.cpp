@@ -115,40 +115,59 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
       clear = clear && std::abs(v) > 4.0 * 0x1p-52 * (std::abs(u[0]) + std::abs(u[1]) + std::abs(u[3]));
       owners.neg0[f] = v < 0;
     }
-    from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
-  }
-  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
-  if (regions.n == 1) {  // one region covering the period: its exact basis
-    basis = ModeBasis{};
-    if (regions.r[0].mode != Mode::none) {
-      double Bv[NB];
-      full_period_basis(period, Bv);
-      basis.add(regions.r[0].mode, Bv);
+    if (clear && nc == 0) {
+      // No cut: find_regions' one region with mode_at(B, 0), whose three values at θ = 0 are
+      // these v bit for bit (sin 0 = 0, cos 0 = 1), their signs trusted above the same bound.
+      regions.r[0] = {0.0, period, mode_from_signs(owners.neg0)};
+      regions.n = 1;
+      from_signs = true;
+    } else {
+      from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
     }
   }
+  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
   double raw[6] = {0}, rawJ[36], leibniz[36];
-  if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0), std::fill(leibniz, leibniz + 36, 0.0);
-  // One region covering the period (all contacts in one mode, the common case): the mean
-  // kernel, which reads B[0] only.
-  const generated::MeanKernels* mean = regions.n == 1 ? mean_kernels(law_) : nullptr;
-  for (int m = 1; m < 4; ++m) {
-    if (!basis.used[m]) continue;
-    double s_r[6], ds_r[36];
-    const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[m]
-                                 : (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
-    kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
-    for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
-    if (with_tangent)
-      for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+  if (with_tangent) std::fill(leibniz, leibniz + 36, 0.0);
+  if (regions.n == 1) {
+    // One region covering the period (all contacts in one mode, the common case): its exact
+    // basis and the mean kernel, which reads B[0] only (the region kernel for kernels given
+    // explicitly). Written to raw, rawJ directly: no basis per mode to clear and sum.
+    const Mode m = regions.r[0].mode;
+    if (m == Mode::none) {
+      if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0);
+    } else {
+      double Bv[NB];
+      full_period_basis(period, Bv);
+      const generated::MeanKernels* mean = mean_kernels(law_);
+      const int k = static_cast<int>(m);
+      const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[k]
+                                   : (reduced ? law_->region_kappa0_chi0 : law_->region)[k];
+      kernel(cp_, q, Bv, raw, with_tangent ? rawJ : nullptr);
+    }
+  } else {
+    // The first mode's kernel writes raw, rawJ; the others add to them.
+    bool first = true;
+    for (int m = 1; m < 4; ++m) {
+      if (!basis.used[m]) continue;
+      const RegionFn kernel = (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
+      if (first) {
+        kernel(cp_, q, basis.B[m], raw, with_tangent ? rawJ : nullptr);
+        first = false;
+        continue;
+      }
+      double s_r[6], ds_r[36];
+      kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
+      for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
+      if (with_tangent)
+        for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+    }
+    if (first && with_tangent) std::fill(rawJ, rawJ + 36, 0.0);  // every region out of contact
   }
   // The compensated path replaces s, its q-derivatives and the Leibniz terms.
   const bool compensated = compensate && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
                                                               with_tangent ? rawJ : nullptr, leibniz);
-  if (reduced) {
-    for (double& v : raw) v *= 2.0;
-    if (with_tangent)
-      for (double& v : rawJ) v *= 2.0;
-  }
+  if (reduced)
+    for (double& v : raw) v *= 2.0;  // rawJ's factor 2 is applied where J is assembled (exact)
 
   double Jl[36];
   if (with_tangent) {
@@ -181,12 +200,15 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
     }
     const double dP_dnu =
         (coordination_number_dnu(nu, p_.void_ratio_limit) * (1.0 + nu) - N) / (2.0 * pi * pi * p_.R * (1.0 + nu) * (1.0 + nu));
+    // ν depends on q through ε11 + ε22 (3.25): the column factors (dP/dν)(dν/dq_j), as
+    // dP_dnu * dnu * raw[i] rounds them.
+    const double dnu = 1.0 + p_.nu0;
+    const double dPj[6] = {dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0, dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0};
+    const double g = reduced ? 2.0 : 1.0;  // the κ = 0 kernels' half period (exact)
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
-        // ν depends on q through ε11 + ε22 (3.25)
-        const double dnu = (j == 0 || j == 3) ? (1.0 + p_.nu0) : 0.0;
         Jl[6 * i + j] = P * leibniz[6 * i + j];
-        J[6 * i + j] = P * (rawJ[6 * i + j] + leibniz[6 * i + j]) + dP_dnu * dnu * raw[i];
+        J[6 * i + j] = P * (g * rawJ[6 * i + j] + leibniz[6 * i + j]) + dPj[j] * raw[i];
       }
     if (J_leibniz) std::copy(Jl, Jl + 36, J_leibniz);
   }

@@ -669,7 +669,12 @@ int half_period_roots(const TrigPoly2& c, double* out) {
 
 }  // namespace
 
-TrigAngle::TrigAngle(double t) : theta(t), S(std::sin(t)), C(std::cos(t)) {
+TrigAngle::TrigAngle(double t) : theta(t) {
+  if (t == 0.0) {  // θ = 0 (one region, the mode at 0): sin ±0 = ±0, cos 0 = 1 exactly, no call
+    S = t, C = 1.0;
+  } else {
+    S = std::sin(t), C = std::cos(t);
+  }
   S2 = 2.0 * S * C;
   C2 = (C - S) * (C + S);
 }
