@@ -174,17 +174,31 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
     // Leibniz terms: a boundary θ_b between modes L (before) and R (after) contributes
     // (w_L − w_R)(θ_b) ⊗ dθ_b/dq, with dθ_b/dq = −(∂h/∂q)/(∂h/∂θ) for the h that changes sign.
     auto boundary_term = [&](const Region& L, const Region& R) {
-      const TrigAngle theta(std::fmod(L.to, kTwoPi));
+      // fmod(L.to, 2π) for L.to in [0, 4π): exact either way, so the same double
+      const TrigAngle theta(L.to >= kTwoPi ? L.to - kTwoPi : L.to);
       const int f = owner(L.mode, R.mode);
       const double dh_dtheta = trig_deriv(B.poly(f), theta);
       // The integrands w_L, w_R at θ_b, from the generated pointwise integrands.
       double wl[6] = {0}, wr[6] = {0};
       if (L.mode != Mode::none) law_->integrand[static_cast<int>(L.mode)](cp_, q, theta.C, theta.S, wl);
       if (R.mode != Mode::none) law_->integrand[static_cast<int>(R.mode)](cp_, q, theta.C, theta.S, wr);
+      double dw[6];
+      for (int k = 0; k < 6; ++k) dw[k] = wl[k] - wr[k];
+      // ∂h/∂q_j at θ_b for the six j at once (dh_dq holds them side by side), each as
+      // trig_eval sums it; where it is below trig_eval's rounding bound (or not finite),
+      // trig_eval itself (its double-double sign): the same values bit for bit.
+      const double* d = B.dh_dq + 5 * f * 6;
+      double v[6], bound[6];
       for (int j = 0; j < 6; ++j) {
-        const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
+        v[j] = d[j] + d[6 + j] * theta.C + d[12 + j] * theta.S + d[18 + j] * theta.C2 + d[24 + j] * theta.S2;
+        bound[j] = 4.0 * 0x1p-52 *
+                   (std::abs(d[j]) + std::abs(d[6 + j]) + std::abs(d[12 + j]) + std::abs(d[18 + j]) + std::abs(d[24 + j]));
+      }
+      for (int j = 0; j < 6; ++j) {
+        const double dq = (std::abs(v[j]) > bound[j] && std::isfinite(v[j])) ? v[j] : trig_eval(B.dpoly(f, j), theta);
+        const double dtheta = -dq / dh_dtheta;
         if (dtheta == 0.0) continue;
-        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += (wl[k] - wr[k]) * dtheta;
+        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += dw[k] * dtheta;
       }
     };
     const int n = regions.n;
@@ -205,11 +219,15 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
     const double dnu = 1.0 + p_.nu0;
     const double dPj[6] = {dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0, dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0};
     const double g = reduced ? 2.0 : 1.0;  // the κ = 0 kernels' half period (exact)
+    // In local arrays, one flat loop (vectorised; J itself might alias for the compiler).
+    double col[36], Jv[36];
     for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        Jl[6 * i + j] = P * leibniz[6 * i + j];
-        J[6 * i + j] = P * (g * rawJ[6 * i + j] + leibniz[6 * i + j]) + dPj[j] * raw[i];
-      }
+      for (int j = 0; j < 6; ++j) col[6 * i + j] = dPj[j] * raw[i];
+    for (int k = 0; k < 36; ++k) {
+      Jl[k] = P * leibniz[k];
+      Jv[k] = P * (g * rawJ[k] + leibniz[k]) + col[k];
+    }
+    std::copy(Jv, Jv + 36, J);
     if (J_leibniz) std::copy(Jl, Jl + 36, J_leibniz);
   }
   for (int i = 0; i < 6; ++i) s[i] = P * raw[i];

@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kTwoPiHi = 0x1.921fb54442d18p+2;  // fl(2π)
-constexpr double kPiHi = 0x1.921fb54442d18p+1;     // fl(π)
 constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;  // 2π − fl(2π)
 constexpr int kMaxAnchored = 4;  // a trigonometric polynomial of degree <= 2 has <= 4 roots
 
@@ -22,7 +21,7 @@ enum : int {
   kKind = 0, kExp = 1, kCount = 2, kCoef = 3, kL1 = 8, kM = 9, kRoot = 10, kW = 14, kD = 18, kSlope = 22,
   kPrev = 26,   // the roots found by the last call
   kPrev2 = 30,  // and by the call before (for a linear extrapolation along a path)
-  kDeg1 = 34,   // 1: degree 1 (the closed-form certificate; kPrev[0, 1]: the falling, rising root)
+  kDeg1 = 34,   // 1: degree 1 (the closed-form certificate of warm_degree1)
 };
 static_assert(kDeg1 < kSlot);
 
@@ -53,15 +52,9 @@ void anchor(double* slot, Kind kind, int e, const TrigPoly2& Q, const double* r,
   slot[kDeg1] = 0;
   if (n > kMaxAnchored || n % 2 != 0) return;
   if (Q[3] == 0.0 && Q[4] == 0.0) {
-    // Degree 1: the closed-form certificate of warm_degree1 needs no window, only the last
-    // roots as starting points, sorted by the arc they are on (h falling, rising).
+    // Degree 1: the closed-form certificate of warm_degree1 needs no window (and its roots
+    // no starting points: the cold root finder's closed-form start).
     if (n != 0 && n != 2) return;
-    for (int j = 0; j < 2; ++j) slot[kPrev + j] = slot[kPrev2 + j] = std::numeric_limits<double>::quiet_NaN();
-    for (int j = 0; j < n; ++j) {
-      const double d1 = Q[2] * std::cos(r[j]) - Q[1] * std::sin(r[j]);
-      const int arc = d1 < 0 ? 0 : 1;
-      slot[kPrev + arc] = slot[kPrev2 + arc] = r[j];
-    }
     slot[kExp] = e;
     slot[kDeg1] = 1;
     slot[kKind] = kind;
@@ -123,17 +116,6 @@ int doubled_output(const double* half, int m, double (&out)[kMaxTrigRoots]) {
   return static_cast<int>(std::unique(out, out + k) - out);
 }
 
-// The start for Halley on (lo, hi): the last two roots extrapolated, shifted by whole turns into
-// (lo, hi); else the last root so shifted; else the middle.
-double start(double prev, double prev2, double lo, double hi) {
-  for (double x : {2.0 * prev - prev2, prev}) {
-    if (!std::isfinite(x)) continue;
-    x += kTwoPiHi * std::nearbyint((0.5 * (lo + hi) - x) / kTwoPiHi);
-    if (x > lo && x < hi) return x;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // A root found on a real interval, to [0, 2π) as trig_roots returns it.
 double to_circle(double x) {
   if (x >= kTwoPiHi) x = (x - kTwoPiHi) - kTwoPiLo;
@@ -141,38 +123,27 @@ double to_circle(double x) {
   return x;
 }
 
-// Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π (the cold path's split
-// points, to an ulp), so exactly 2 roots when ρ − |c0| clears the margin (one on each
-// arc between them, where Q is monotone) and none when |c0| − ρ does; otherwise -1 (cold). The
-// margin as in warm_roots.hpp keeps Q clear of trig_roots' tolerances; a root with |Q'| =
+// Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π, so exactly 2 roots
+// when ρ − |c0| clears the margin (one on each arc between them, where Q is monotone) and none
+// when |c0| − ρ does; otherwise -1 (cold). The margin as in warm_roots.hpp keeps Q clear of
+// trig_roots' tolerances (no tangency, no double-double at the extrema); a root with |Q'| =
 // sqrt(ρ² − c0²) below Σ|c|/16 (polished in double-double by the cold path) also goes cold.
-int warm_degree1(const TrigPoly2& Q, double* slot, double* r) {
+// The two roots are then the cold root finder's own (trig_solve_normalised on Q, a power-of-two
+// multiple of the cold path's polynomial: every step of it is invariant under that scaling, bit
+// for bit): its start is the closed form (acos between the extrema), the root to rounding, so
+// its Halley iteration stops after one evaluation, where a start extrapolated from the last
+// calls needed two or three; and warm and cold return the same roots, not roots an ulp or two
+// apart (the boundary terms of J amplify those: verification/PERFORMANCE.md, 2026-12-20 (2)).
+int warm_degree1(const TrigPoly2& Q, double* r) {
   const double rho = std::sqrt(Q[1] * Q[1] + Q[2] * Q[2]), a0 = std::abs(Q[0]);
   const double L1 = l1(Q), margin = 0x1p23 * kEps * L1;
   if (!(rho > 0)) return -1;
   if (a0 - rho * (1.0 + 16.0 * kEps) > margin) return 0;
   if (!(rho * (1.0 - 16.0 * kEps) - a0 > margin)) return -1;
   if (!(std::sqrt((rho - a0) * (rho + a0)) > 1.01 * 0.0625 * L1)) return -1;
-  if (detail::trig_zero_at_0(Q)) return -1;  // the cold path returns such a root as exactly 0
-  // The minimum as amax ∓ π, not a second atan2 (3% of a warm κ = 0 call): it is within an ulp
-  // of the cold path's atan2(−c2, −c1), and the arcs only bracket Halley (each root is >= 1/16
-  // rad from them, |Q'| = ρ |sin(x − α)| >= Σ|c|/16 there), so the roots do not depend on it.
-  const double amax = std::atan2(Q[2], Q[1]);
-  const double amin = amax > 0 ? amax - kPiHi : amax + kPiHi;
-  const double lo[2] = {amax, amin};
-  const double hi[2] = {amin > amax ? amin : amin + kTwoPiHi, amax > amin ? amax : amax + kTwoPiHi};
-  double raw[2];
-  for (int j = 0; j < 2; ++j) {  // j = 0: Q falls from its maximum (Q(lo) > 0); j = 1: rises
-    const double x0 = start(slot[kPrev + j], slot[kPrev2 + j], lo[j], hi[j]);
-    raw[j] = detail::trig_refine_root(Q, lo[j], hi[j], j == 0, x0);
-    if (!(raw[j] >= lo[j] && raw[j] <= hi[j])) return -1;
-  }
-  for (int j = 0; j < 2; ++j) {
-    slot[kPrev2 + j] = slot[kPrev + j];
-    slot[kPrev + j] = raw[j];
-    r[j] = to_circle(raw[j]);
-  }
-  if (r[1] < r[0]) std::swap(r[0], r[1]);
+  double out[kMaxTrigRoots];
+  if (detail::trig_solve_normalised(Q, out) != 2) return -1;  // (not expected: cold decides)
+  r[0] = out[0], r[1] = out[1];
   return 2;
 }
 
@@ -252,7 +223,7 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   int n = 0;
   if (slot[kDeg1] == 1) {
     if (Q[3] != 0.0 || Q[4] != 0.0) return -1;  // no longer of degree 1
-    n = warm_degree1(Q, slot, r);
+    n = warm_degree1(Q, r);
     if (n < 0) return -1;
     return finish(kind, r, n, out);
   }
