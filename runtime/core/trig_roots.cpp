@@ -761,8 +761,6 @@ int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots], doub
   return r;
 }
 
-int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots]) { return Solver(n).run(false, out); }
-
 double trig_refine_root(const TrigPoly2& n, double lo, double hi, bool pos_lo, double x0) {
   return Solver(n).refine(lo, hi, pos_lo, x0);
 }

@@ -64,9 +64,6 @@ bool trig_no_roots(const TrigPoly2& n);
 // its bounded list of split points overflowed (a root may then be missing).
 int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots], double* split_x, double* split_v,
                           int& nsplit, bool& dropped);
-// The same root finder without the split points (the warm path's degree-1 functions: the
-// cold path's own closed-form start, hence its roots bit for bit).
-int trig_solve_normalised(const TrigPoly2& n, double (&out)[kMaxTrigRoots]);
 // Its safeguarded Halley iteration for the root in [lo, hi] (h(lo) > 0 iff pos_lo), from x0.
 double trig_refine_root(const TrigPoly2& n, double lo, double hi, bool pos_lo, double x0);
 double trig_add_pi(double x);         // x + π rounded once as trig_roots does (0 when it reaches 2π)

@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kTwoPiHi = 0x1.921fb54442d18p+2;  // fl(2π)
+constexpr double kPiHi = 0x1.921fb54442d18p+1;     // fl(π)
 constexpr double kTwoPiLo = 0x1.1a62633145c07p-52;  // 2π − fl(2π)
 constexpr int kMaxAnchored = 4;  // a trigonometric polynomial of degree <= 2 has <= 4 roots
 
@@ -52,8 +53,8 @@ void anchor(double* slot, Kind kind, int e, const TrigPoly2& Q, const double* r,
   slot[kDeg1] = 0;
   if (n > kMaxAnchored || n % 2 != 0) return;
   if (Q[3] == 0.0 && Q[4] == 0.0) {
-    // Degree 1: the closed-form certificate of warm_degree1 needs no window (and its roots
-    // no starting points: the cold root finder's closed-form start).
+    // Degree 1: the closed-form certificate of warm_degree1 needs no window, and its roots no
+    // starting points (their closed form is the start).
     if (n != 0 && n != 2) return;
     slot[kExp] = e;
     slot[kDeg1] = 1;
@@ -123,17 +124,11 @@ double to_circle(double x) {
   return x;
 }
 
-// Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π, so exactly 2 roots
-// when ρ − |c0| clears the margin (one on each arc between them, where Q is monotone) and none
-// when |c0| − ρ does; otherwise -1 (cold). The margin as in warm_roots.hpp keeps Q clear of
-// trig_roots' tolerances (no tangency, no double-double at the extrema); a root with |Q'| =
+// Degree 1, Q = c0 + ρ cos(x − α): the maximum at α, the minimum at α + π (the cold path's split
+// points, to an ulp), so exactly 2 roots when ρ − |c0| clears the margin (one on each
+// arc between them, where Q is monotone) and none when |c0| − ρ does; otherwise -1 (cold). The
+// margin as in warm_roots.hpp keeps Q clear of trig_roots' tolerances; a root with |Q'| =
 // sqrt(ρ² − c0²) below Σ|c|/16 (polished in double-double by the cold path) also goes cold.
-// The two roots are then the cold root finder's own (trig_solve_normalised on Q, a power-of-two
-// multiple of the cold path's polynomial: every step of it is invariant under that scaling, bit
-// for bit): its start is the closed form (acos between the extrema), the root to rounding, so
-// its Halley iteration stops after one evaluation, where a start extrapolated from the last
-// calls needed two or three; and warm and cold return the same roots, not roots an ulp or two
-// apart (the boundary terms of J amplify those: verification/PERFORMANCE.md, 2026-12-20 (2)).
 int warm_degree1(const TrigPoly2& Q, double* r) {
   const double rho = std::sqrt(Q[1] * Q[1] + Q[2] * Q[2]), a0 = std::abs(Q[0]);
   const double L1 = l1(Q), margin = 0x1p23 * kEps * L1;
@@ -141,9 +136,30 @@ int warm_degree1(const TrigPoly2& Q, double* r) {
   if (a0 - rho * (1.0 + 16.0 * kEps) > margin) return 0;
   if (!(rho * (1.0 - 16.0 * kEps) - a0 > margin)) return -1;
   if (!(std::sqrt((rho - a0) * (rho + a0)) > 1.01 * 0.0625 * L1)) return -1;
-  double out[kMaxTrigRoots];
-  if (detail::trig_solve_normalised(Q, out) != 2) return -1;  // (not expected: cold decides)
-  r[0] = out[0], r[1] = out[1];
+  if (detail::trig_zero_at_0(Q)) return -1;  // the cold path returns such a root as exactly 0
+  // The minimum as amax ∓ π, not a second atan2 (3% of a warm κ = 0 call): it is within an ulp
+  // of the cold path's atan2(−c2, −c1), and the arcs only bracket Halley (each root is >= 1/16
+  // rad from them, |Q'| = ρ |sin(x − α)| >= Σ|c|/16 there), so the roots do not depend on it.
+  const double amax = std::atan2(Q[2], Q[1]);
+  const double amin = amax > 0 ? amax - kPiHi : amax + kPiHi;
+  const double lo[2] = {amax, amin};
+  const double hi[2] = {amin > amax ? amin : amin + kTwoPiHi, amax > amin ? amax : amax + kTwoPiHi};
+  // Halley starts from the closed form, Q = 0 at x = α ± β with β = acos(−c0/ρ) (as the cold
+  // path's start on these arcs): within a few ulp of the root (|Q'| >= Σ|c|/16 bounds the
+  // conditioning of acos here), so one evaluation ends the iteration, where a start
+  // extrapolated from the last calls' roots took two or three (the roots move like 1/t on a
+  // path from q = 0: extrapolation errors of 1e-5 rad and more).
+  const double beta = std::acos(std::clamp(-Q[0] / rho, -1.0, 1.0));
+  double raw[2];
+  for (int j = 0; j < 2; ++j) {  // j = 0: Q falls from its maximum (Q(lo) > 0); j = 1: rises
+    double x0 = j == 0 ? amax + beta : amax - beta;
+    x0 += kTwoPiHi * std::nearbyint((0.5 * (lo[j] + hi[j]) - x0) / kTwoPiHi);  // into (lo, hi)
+    if (!(x0 > lo[j] && x0 < hi[j])) x0 = 0.5 * (lo[j] + hi[j]);
+    raw[j] = detail::trig_refine_root(Q, lo[j], hi[j], j == 0, x0);
+    if (!(raw[j] >= lo[j] && raw[j] <= hi[j])) return -1;
+  }
+  for (int j = 0; j < 2; ++j) r[j] = to_circle(raw[j]);
+  if (r[1] < r[0]) std::swap(r[0], r[1]);
   return 2;
 }
 

@@ -16,9 +16,7 @@
 // clear of every tolerance of trig_roots (tangency 8 eps Σ|c|, double-double below
 // 2^22 eps Σ|c|), so the cold path would take the same, double, Halley route to each root;
 // the warm path runs that same Halley iteration, started from the last two calls' roots
-// extrapolated linearly (inside the window; else the last root). A function of degree 1 in
-// its search variable has a closed-form certificate instead (warm_degree1), and its roots are
-// the cold root finder's own, bit for bit (its start is the closed form).
+// extrapolated linearly (inside the window; else the last root).
 #pragma once
 #include "runtime/core/trig_roots.hpp"
 
