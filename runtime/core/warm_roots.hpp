@@ -16,7 +16,9 @@
 // clear of every tolerance of trig_roots (tangency 8 eps Σ|c|, double-double below
 // 2^22 eps Σ|c|), so the cold path would take the same, double, Halley route to each root;
 // the warm path runs that same Halley iteration, started from the last two calls' roots
-// extrapolated linearly (inside the window; else the last root).
+// extrapolated linearly (inside the window; else the last root). A function of degree 1 in its
+// search variable has a closed-form certificate instead (warm_degree1), and Halley starts from
+// its roots' closed form, α ± acos(−c0/ρ).
 #pragma once
 #include "runtime/core/trig_roots.hpp"
 

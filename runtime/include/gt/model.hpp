@@ -80,7 +80,8 @@ struct RegionBuffer {
 // A call whose boundary function is close enough to the anchor that no root can have been
 // born or lost refines the last roots in their windows (Halley, as the cold search does); a
 // function of degree 1 in its search variable (every one at κ = 0, χ = 0) has its root count
-// certified in closed form instead; otherwise that function is searched cold and re-anchored.
+// certified in closed form instead (and its roots refined from their closed form); otherwise
+// that function is searched cold and re-anchored.
 // Results equal the cold path's: the same regions, boundaries to rounding (~2 ulp), s and J
 // to the rounding that moves with them (a few eps of their scale). One workspace may
 // follow any state sequence and any Model: the certificate is checked against the polynomial
