@@ -230,6 +230,18 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   if (!(e >= -1000 && e <= 1000)) return -1;
   // 2^-e from its bit pattern (exact); c_k · 2^-e rounds only where it is subnormal, as ldexp.
   const double f = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);
+  if (kind == kHalf && slot[kDeg1] == 1) {
+    // The common κ = 0 call without roots, written out: Q = (c0, c3, c4) · 2^-e, and the values
+    // and decisions of the general path below and of warm_degree1 (c1 = c2 = 0 here, so their
+    // terms are zeros that change no maximum and no sum); anything else takes that path.
+    const double q0 = c[0] * f, q1 = c[3] * f, q2 = c[4] * f;
+    const double a0 = std::abs(q0);
+    const double mx = std::max(std::max(a0, std::abs(q1)), std::abs(q2));
+    if (!(mx >= 0x1p-8 && mx <= 0x1p8)) return -1;
+    const double rho = std::sqrt(q1 * q1 + q2 * q2);
+    const double margin = 0x1p23 * kEps * ((a0 + std::abs(q1)) + std::abs(q2));
+    if (rho > 0 && a0 - rho * (1.0 + 16.0 * kEps) > margin) return 0;
+  }
   TrigPoly2 nn;
   double mx = 0;
   for (int k = 0; k < 5; ++k) mx = std::max(mx, std::abs(nn[k] = c[k] * f));
