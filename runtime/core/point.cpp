@@ -115,57 +115,90 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
       clear = clear && std::abs(v) > 4.0 * 0x1p-52 * (std::abs(u[0]) + std::abs(u[1]) + std::abs(u[3]));
       owners.neg0[f] = v < 0;
     }
-    from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
-  }
-  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
-  if (regions.n == 1) {  // one region covering the period: its exact basis
-    basis = ModeBasis{};
-    if (regions.r[0].mode != Mode::none) {
-      double Bv[NB];
-      full_period_basis(period, Bv);
-      basis.add(regions.r[0].mode, Bv);
+    if (clear && nc == 0) {
+      // No cut: find_regions' one region with mode_at(B, 0), whose three values at θ = 0 are
+      // these v bit for bit (sin 0 = 0, cos 0 = 1), their signs trusted above the same bound.
+      regions.r[0] = {0.0, period, mode_from_signs(owners.neg0)};
+      regions.n = 1;
+      from_signs = true;
+    } else {
+      from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
     }
   }
+  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
   double raw[6] = {0}, rawJ[36], leibniz[36];
-  if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0), std::fill(leibniz, leibniz + 36, 0.0);
-  // One region covering the period (all contacts in one mode, the common case): the mean
-  // kernel, which reads B[0] only.
-  const generated::MeanKernels* mean = regions.n == 1 ? mean_kernels(law_) : nullptr;
-  for (int m = 1; m < 4; ++m) {
-    if (!basis.used[m]) continue;
-    double s_r[6], ds_r[36];
-    const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[m]
-                                 : (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
-    kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
-    for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
-    if (with_tangent)
-      for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+  if (with_tangent) std::fill(leibniz, leibniz + 36, 0.0);
+  if (regions.n == 1) {
+    // One region covering the period (all contacts in one mode, the common case): its exact
+    // basis and the mean kernel, which reads B[0] only (the region kernel for kernels given
+    // explicitly). Written to raw, rawJ directly: no basis per mode to clear and sum.
+    const Mode m = regions.r[0].mode;
+    if (m == Mode::none) {
+      if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0);
+    } else {
+      double Bv[NB];
+      full_period_basis(period, Bv);
+      const generated::MeanKernels* mean = mean_kernels(law_);
+      const int k = static_cast<int>(m);
+      const RegionFn kernel = mean ? (reduced ? mean->kappa0_chi0 : mean->full)[k]
+                                   : (reduced ? law_->region_kappa0_chi0 : law_->region)[k];
+      kernel(cp_, q, Bv, raw, with_tangent ? rawJ : nullptr);
+    }
+  } else {
+    // The first mode's kernel writes raw, rawJ; the others add to them.
+    bool first = true;
+    for (int m = 1; m < 4; ++m) {
+      if (!basis.used[m]) continue;
+      const RegionFn kernel = (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
+      if (first) {
+        kernel(cp_, q, basis.B[m], raw, with_tangent ? rawJ : nullptr);
+        first = false;
+        continue;
+      }
+      double s_r[6], ds_r[36];
+      kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
+      for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
+      if (with_tangent)
+        for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+    }
+    if (first && with_tangent) std::fill(rawJ, rawJ + 36, 0.0);  // every region out of contact
   }
   // The compensated path replaces s, its q-derivatives and the Leibniz terms.
   const bool compensated = compensate && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
                                                               with_tangent ? rawJ : nullptr, leibniz);
-  if (reduced) {
-    for (double& v : raw) v *= 2.0;
-    if (with_tangent)
-      for (double& v : rawJ) v *= 2.0;
-  }
+  if (reduced)
+    for (double& v : raw) v *= 2.0;  // rawJ's factor 2 is applied where J is assembled (exact)
 
   double Jl[36];
   if (with_tangent) {
     // Leibniz terms: a boundary θ_b between modes L (before) and R (after) contributes
     // (w_L − w_R)(θ_b) ⊗ dθ_b/dq, with dθ_b/dq = −(∂h/∂q)/(∂h/∂θ) for the h that changes sign.
     auto boundary_term = [&](const Region& L, const Region& R) {
-      const TrigAngle theta(std::fmod(L.to, kTwoPi));
+      // fmod(L.to, 2π) for L.to in [0, 4π): exact either way, so the same double
+      const TrigAngle theta(L.to >= kTwoPi ? L.to - kTwoPi : L.to);
       const int f = owner(L.mode, R.mode);
       const double dh_dtheta = trig_deriv(B.poly(f), theta);
       // The integrands w_L, w_R at θ_b, from the generated pointwise integrands.
       double wl[6] = {0}, wr[6] = {0};
       if (L.mode != Mode::none) law_->integrand[static_cast<int>(L.mode)](cp_, q, theta.C, theta.S, wl);
       if (R.mode != Mode::none) law_->integrand[static_cast<int>(R.mode)](cp_, q, theta.C, theta.S, wr);
+      double dw[6];
+      for (int k = 0; k < 6; ++k) dw[k] = wl[k] - wr[k];
+      // ∂h/∂q_j at θ_b for the six j at once (dh_dq holds them side by side), each as
+      // trig_eval sums it; where it is below trig_eval's rounding bound (or not finite),
+      // trig_eval itself (its double-double sign): the same values bit for bit.
+      const double* d = B.dh_dq + 5 * f * 6;
+      double v[6], bound[6];
       for (int j = 0; j < 6; ++j) {
-        const double dtheta = -trig_eval(B.dpoly(f, j), theta) / dh_dtheta;
+        v[j] = d[j] + d[6 + j] * theta.C + d[12 + j] * theta.S + d[18 + j] * theta.C2 + d[24 + j] * theta.S2;
+        bound[j] = 4.0 * 0x1p-52 *
+                   (std::abs(d[j]) + std::abs(d[6 + j]) + std::abs(d[12 + j]) + std::abs(d[18 + j]) + std::abs(d[24 + j]));
+      }
+      for (int j = 0; j < 6; ++j) {
+        const double dq = (std::abs(v[j]) > bound[j] && std::isfinite(v[j])) ? v[j] : trig_eval(B.dpoly(f, j), theta);
+        const double dtheta = -dq / dh_dtheta;
         if (dtheta == 0.0) continue;
-        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += (wl[k] - wr[k]) * dtheta;
+        for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += dw[k] * dtheta;
       }
     };
     const int n = regions.n;
@@ -181,13 +214,20 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
     }
     const double dP_dnu =
         (coordination_number_dnu(nu, p_.void_ratio_limit) * (1.0 + nu) - N) / (2.0 * pi * pi * p_.R * (1.0 + nu) * (1.0 + nu));
+    // ν depends on q through ε11 + ε22 (3.25): the column factors (dP/dν)(dν/dq_j), as
+    // dP_dnu * dnu * raw[i] rounds them.
+    const double dnu = 1.0 + p_.nu0;
+    const double dPj[6] = {dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0, dP_dnu * dnu, dP_dnu * 0.0, dP_dnu * 0.0};
+    const double g = reduced ? 2.0 : 1.0;  // the κ = 0 kernels' half period (exact)
+    // In local arrays, one flat loop (vectorised; J itself might alias for the compiler).
+    double col[36], Jv[36];
     for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        // ν depends on q through ε11 + ε22 (3.25)
-        const double dnu = (j == 0 || j == 3) ? (1.0 + p_.nu0) : 0.0;
-        Jl[6 * i + j] = P * leibniz[6 * i + j];
-        J[6 * i + j] = P * (rawJ[6 * i + j] + leibniz[6 * i + j]) + dP_dnu * dnu * raw[i];
-      }
+      for (int j = 0; j < 6; ++j) col[6 * i + j] = dPj[j] * raw[i];
+    for (int k = 0; k < 36; ++k) {
+      Jl[k] = P * leibniz[k];
+      Jv[k] = P * (g * rawJ[k] + leibniz[k]) + col[k];
+    }
+    std::copy(Jv, Jv + 36, J);
     if (J_leibniz) std::copy(Jl, Jl + 36, J_leibniz);
   }
   for (int i = 0; i < 6; ++i) s[i] = P * raw[i];

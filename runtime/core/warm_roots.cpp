@@ -22,7 +22,7 @@ enum : int {
   kKind = 0, kExp = 1, kCount = 2, kCoef = 3, kL1 = 8, kM = 9, kRoot = 10, kW = 14, kD = 18, kSlope = 22,
   kPrev = 26,   // the roots found by the last call
   kPrev2 = 30,  // and by the call before (for a linear extrapolation along a path)
-  kDeg1 = 34,   // 1: degree 1 (the closed-form certificate; kPrev[0, 1]: the falling, rising root)
+  kDeg1 = 34,   // 1: degree 1 (the closed-form certificate of warm_degree1)
 };
 static_assert(kDeg1 < kSlot);
 
@@ -53,15 +53,9 @@ void anchor(double* slot, Kind kind, int e, const TrigPoly2& Q, const double* r,
   slot[kDeg1] = 0;
   if (n > kMaxAnchored || n % 2 != 0) return;
   if (Q[3] == 0.0 && Q[4] == 0.0) {
-    // Degree 1: the closed-form certificate of warm_degree1 needs no window, only the last
-    // roots as starting points, sorted by the arc they are on (h falling, rising).
+    // Degree 1: the closed-form certificate of warm_degree1 needs no window, and its roots no
+    // starting points (their closed form is the start).
     if (n != 0 && n != 2) return;
-    for (int j = 0; j < 2; ++j) slot[kPrev + j] = slot[kPrev2 + j] = std::numeric_limits<double>::quiet_NaN();
-    for (int j = 0; j < n; ++j) {
-      const double d1 = Q[2] * std::cos(r[j]) - Q[1] * std::sin(r[j]);
-      const int arc = d1 < 0 ? 0 : 1;
-      slot[kPrev + arc] = slot[kPrev2 + arc] = r[j];
-    }
     slot[kExp] = e;
     slot[kDeg1] = 1;
     slot[kKind] = kind;
@@ -123,17 +117,6 @@ int doubled_output(const double* half, int m, double (&out)[kMaxTrigRoots]) {
   return static_cast<int>(std::unique(out, out + k) - out);
 }
 
-// The start for Halley on (lo, hi): the last two roots extrapolated, shifted by whole turns into
-// (lo, hi); else the last root so shifted; else the middle.
-double start(double prev, double prev2, double lo, double hi) {
-  for (double x : {2.0 * prev - prev2, prev}) {
-    if (!std::isfinite(x)) continue;
-    x += kTwoPiHi * std::nearbyint((0.5 * (lo + hi) - x) / kTwoPiHi);
-    if (x > lo && x < hi) return x;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // A root found on a real interval, to [0, 2π) as trig_roots returns it.
 double to_circle(double x) {
   if (x >= kTwoPiHi) x = (x - kTwoPiHi) - kTwoPiLo;
@@ -146,7 +129,7 @@ double to_circle(double x) {
 // arc between them, where Q is monotone) and none when |c0| − ρ does; otherwise -1 (cold). The
 // margin as in warm_roots.hpp keeps Q clear of trig_roots' tolerances; a root with |Q'| =
 // sqrt(ρ² − c0²) below Σ|c|/16 (polished in double-double by the cold path) also goes cold.
-int warm_degree1(const TrigPoly2& Q, double* slot, double* r) {
+int warm_degree1(const TrigPoly2& Q, double* r) {
   const double rho = std::sqrt(Q[1] * Q[1] + Q[2] * Q[2]), a0 = std::abs(Q[0]);
   const double L1 = l1(Q), margin = 0x1p23 * kEps * L1;
   if (!(rho > 0)) return -1;
@@ -161,17 +144,21 @@ int warm_degree1(const TrigPoly2& Q, double* slot, double* r) {
   const double amin = amax > 0 ? amax - kPiHi : amax + kPiHi;
   const double lo[2] = {amax, amin};
   const double hi[2] = {amin > amax ? amin : amin + kTwoPiHi, amax > amin ? amax : amax + kTwoPiHi};
+  // Halley starts from the closed form, Q = 0 at x = α ± β with β = acos(−c0/ρ) (as the cold
+  // path's start on these arcs): within a few ulp of the root (|Q'| >= Σ|c|/16 bounds the
+  // conditioning of acos here), so one evaluation ends the iteration, where a start
+  // extrapolated from the last calls' roots took two or three (the roots move like 1/t on a
+  // path from q = 0: extrapolation errors of 1e-5 rad and more).
+  const double beta = std::acos(std::clamp(-Q[0] / rho, -1.0, 1.0));
   double raw[2];
   for (int j = 0; j < 2; ++j) {  // j = 0: Q falls from its maximum (Q(lo) > 0); j = 1: rises
-    const double x0 = start(slot[kPrev + j], slot[kPrev2 + j], lo[j], hi[j]);
+    double x0 = j == 0 ? amax + beta : amax - beta;
+    x0 += kTwoPiHi * std::nearbyint((0.5 * (lo[j] + hi[j]) - x0) / kTwoPiHi);  // into (lo, hi)
+    if (!(x0 > lo[j] && x0 < hi[j])) x0 = 0.5 * (lo[j] + hi[j]);
     raw[j] = detail::trig_refine_root(Q, lo[j], hi[j], j == 0, x0);
     if (!(raw[j] >= lo[j] && raw[j] <= hi[j])) return -1;
   }
-  for (int j = 0; j < 2; ++j) {
-    slot[kPrev2 + j] = slot[kPrev + j];
-    slot[kPrev + j] = raw[j];
-    r[j] = to_circle(raw[j]);
-  }
+  for (int j = 0; j < 2; ++j) r[j] = to_circle(raw[j]);
   if (r[1] < r[0]) std::swap(r[0], r[1]);
   return 2;
 }
@@ -243,6 +230,18 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   if (!(e >= -1000 && e <= 1000)) return -1;
   // 2^-e from its bit pattern (exact); c_k · 2^-e rounds only where it is subnormal, as ldexp.
   const double f = std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);
+  if (kind == kHalf && slot[kDeg1] == 1) {
+    // The common κ = 0 call without roots, written out: Q = (c0, c3, c4) · 2^-e, and the values
+    // and decisions of the general path below and of warm_degree1 (c1 = c2 = 0 here, so their
+    // terms are zeros that change no maximum and no sum); anything else takes that path.
+    const double q0 = c[0] * f, q1 = c[3] * f, q2 = c[4] * f;
+    const double a0 = std::abs(q0);
+    const double mx = std::max(std::max(a0, std::abs(q1)), std::abs(q2));
+    if (!(mx >= 0x1p-8 && mx <= 0x1p8)) return -1;
+    const double rho = std::sqrt(q1 * q1 + q2 * q2);
+    const double margin = 0x1p23 * kEps * ((a0 + std::abs(q1)) + std::abs(q2));
+    if (rho > 0 && a0 - rho * (1.0 + 16.0 * kEps) > margin) return 0;
+  }
   TrigPoly2 nn;
   double mx = 0;
   for (int k = 0; k < 5; ++k) mx = std::max(mx, std::abs(nn[k] = c[k] * f));
@@ -252,7 +251,7 @@ int warm_roots(const TrigPoly2& c, bool half_period, double (&out)[kMaxTrigRoots
   int n = 0;
   if (slot[kDeg1] == 1) {
     if (Q[3] != 0.0 || Q[4] != 0.0) return -1;  // no longer of degree 1
-    n = warm_degree1(Q, slot, r);
+    n = warm_degree1(Q, r);
     if (n < 0) return -1;
     return finish(kind, r, n, out);
   }
