@@ -91,9 +91,11 @@ std::array<int, 3> root_counts(const gt::Model& m, const gt::State& q, bool redu
 //    (The brief's target is 4 ulp; the test WARNs the largest difference met.)
 //  - J: 64 eps of its block scale, widened by the factor of s's bound over its 64 eps (the
 //    boundary terms of J scale with the same jumps).
-WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, bool tangent) {
+WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, bool tangent,
+                            bool strict = false) {
   WarmStats st;
   gt::Workspace ws{};
+  ws.strict = strict;
   size_t prev_regions = 0;
   std::array<int, 3> prev_counts{};
   bool prev_reduced = false, first = true;
@@ -358,6 +360,33 @@ TEST_CASE("warm start: equals the cold path along loading paths", "[material][wa
     WARN("warm fraction: biaxial " << a.warm << "/" << a.states << ", general (chi) " << b.warm << "/" << b.states
                                    << ", general " << c.warm << "/" << c.states);
   }
+}
+
+TEST_CASE("warm start, strict: s and J within 4 eps of the cold path's (the issue's reading)", "[material][warm]") {
+  // Workspace::strict searches cold the functions whose boundaries carry a jump of the couple
+  // integrand, where J moves at first order with a boundary 1-2 ulp off; what is left moves J
+  // only through the rounding of kernels at boundaries an ulp apart (measured <= 3.1 eps,
+  // verification/PERFORMANCE.md 2026-12-20 (2)). The bound is the issue's: 4 eps of the scale.
+  // Default (not strict) measured 6.1 eps for J on the fabric path.
+  gt::ModelParams prm;
+  const gt::Model paper(prm);
+  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
+  const gt::Model fabric(prm);
+  auto biaxial = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 400);
+  auto general = path({-1e-3, 1e-4, -2e-4, -1e-3, 0.05, -0.02}, {1e-3, 2e-3, 1.5e-3, -3e-3, 0.3, 0.2}, 400);
+  const auto a = warm_against_cold(paper, biaxial, true, true);
+  const auto b = warm_against_cold(fabric, general, true, true);
+  const auto c = warm_against_cold(paper, general, true, true);
+  for (const auto* st : {&a, &b, &c}) {
+    CHECK(st->s_ulps <= 4.0);
+    CHECK(st->J_ulps <= 4.0);
+  }
+  // κ = 0 on the biaxial path: M = 0, nothing jumps, strict stays warm there
+  CHECK(a.warm > a.states / 2);
+  WARN("strict: largest warm-cold differences s " << std::max({a.s_ulps, b.s_ulps, c.s_ulps}) << " eps, J "
+                                                << std::max({a.J_ulps, b.J_ulps, c.J_ulps}) << " eps; warm "
+                                                << a.warm << "/" << a.states << ", " << b.warm << "/" << b.states
+                                                << ", " << c.warm << "/" << c.states);
 }
 
 TEST_CASE("warm start: modes from the order of the cuts equal the mode rule as roots pass each other",

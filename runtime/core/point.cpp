@@ -84,10 +84,14 @@ Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_lei
   CutOwners owners;
   int nc = 0, cold = 0;
   double* slots = workspace_slots(ws);
+  // Workspace::strict: with J, a function whose roots carry a jump of M (κ ≠ 0: h_c always,
+  // h_± when k_s ≠ k_ns) goes cold, so that J equals the cold path's to rounding.
+  const bool m_jumps = ws && ws->strict && with_tangent && (q[4] != 0.0 || q[5] != 0.0);
   for (int f = 0; f < 3; ++f) {
     double r[kMaxTrigRoots];
     double* slot = slots ? slots + f * warm::kSlot : nullptr;
-    int n = slot ? warm::warm_roots(B.poly(f), reduced, r, slot) : -1;
+    const bool go_cold = m_jumps && (f == 0 || p_.k_s != p_.k_ns);
+    int n = slot && !go_cold ? warm::warm_roots(B.poly(f), reduced, r, slot) : -1;
     if (n < 0) {
       bool dropped = false;
       n = warm::cold_roots(B.poly(f), reduced, r, slot, dropped);

@@ -86,8 +86,15 @@ struct RegionBuffer {
 // to the rounding that moves with them (a few eps of their scale). One workspace may
 // follow any state sequence and any Model: the certificate is checked against the polynomial
 // itself, so a stale or foreign workspace only costs a cold search.
+// strict (off by default): J to 4 ulp of the cold path's, the reading. Where the couple
+// integrand jumps at a boundary (M = k Δω, Δω = 2R κ_a n_a ≠ 0 where κ ≠ 0: to 0 at contact
+// loss, and k_ns Δω ↔ k_s Δω at a slip boundary when k_s ≠ k_ns), J's Leibniz term moves by
+// O(1) of J's scale per radian of the boundary, so boundaries 1-2 ulp apart give J up to ~6 eps
+// apart (verification/PERFORMANCE.md, 2026-12-20 (2)). strict searches those functions cold when
+// J is asked; the others are continuous there and J is stationary in their boundaries.
 struct Workspace {
   bool valid = false;
+  bool strict = false;
   double data[120] = {};  // the model's own bookkeeping (previous roots and their certificate)
 };
 
