@@ -75,9 +75,20 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::printf("usage: bench_material [points = 256] [steps = 100] [rounds = 15]\n"
+                "  cold against warm evaluate_point and evaluate_batch on path-like sequences (biaxial and\n"
+                "  general), s and s and J, the median round in µs per state; pin it (taskset -c 0).\n");
+    return 0;
+  }
   const int P = argc > 1 ? std::atoi(argv[1]) : 256;
   const int K = argc > 2 ? std::atoi(argv[2]) : 100;
   const int rounds = argc > 3 ? std::atoi(argv[3]) : 15;
+  if (P < 1 || K < 1 || rounds < 1) {
+    std::fprintf(stderr, "bench_material: points = %d, steps = %d, rounds = %d: each must be an integer >= 1\n", P, K,
+                 rounds);
+    return 2;
+  }
   gt::ModelParams biax;
   gt::ModelParams gen;
   gen.chi = 0.3, gen.k_s = 300, gen.k_ns = 900;
