@@ -337,19 +337,27 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
 
 // ---------------------------------------------------------------- warm start
 
-TEST_CASE("warm start: equals the cold path along loading paths", "[material][warm]") {
-  gt::ModelParams prm;
-  const gt::Model paper(prm);
-  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
-  const gt::Model fabric(prm);
+// The loading paths of the warm-start tests: the paper's model and one with k_s != k_ns and fabric.
+struct WarmPaths {
+  gt::Model paper{gt::ModelParams{}};
+  gt::Model fabric{[] {
+    gt::ModelParams prm;
+    prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
+    return prm;
+  }()};
   // biaxial compression (κ = 0: the π-periodic kernels) into sliding, small increments
-  auto biaxial = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 400);
+  std::vector<gt::State> biaxial = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 400);
   // a non-symmetric shear path with curvature (general kernels, degree-2 boundary functions)
-  auto general = path({-1e-3, 1e-4, -2e-4, -1e-3, 0.05, -0.02}, {1e-3, 2e-3, 1.5e-3, -3e-3, 0.3, 0.2}, 400);
+  std::vector<gt::State> general =
+      path({-1e-3, 1e-4, -2e-4, -1e-3, 0.05, -0.02}, {1e-3, 2e-3, 1.5e-3, -3e-3, 0.3, 0.2}, 400);
+};
+
+TEST_CASE("warm start: equals the cold path along loading paths", "[material][warm]") {
+  const WarmPaths w;
   for (bool tangent : {false, true}) {
-    const auto a = warm_against_cold(paper, biaxial, tangent);
-    const auto b = warm_against_cold(fabric, general, tangent);
-    const auto c = warm_against_cold(paper, general, tangent);
+    const auto a = warm_against_cold(w.paper, w.biaxial, tangent);
+    const auto b = warm_against_cold(w.fabric, w.general, tangent);
+    const auto c = warm_against_cold(w.paper, w.general, tangent);
     // The certificate must hold on most steps of such paths (else the warm start is useless).
     CHECK(a.warm > a.states / 2);
     CHECK(b.warm > b.states / 2);
@@ -368,15 +376,10 @@ TEST_CASE("warm start, strict: s and J within 4 eps of the cold path's (the issu
   // only through the rounding of kernels at boundaries an ulp apart (measured <= 3.1 eps,
   // verification/PERFORMANCE.md 2026-12-20 (2)). The bound is the issue's: 4 eps of the scale.
   // Default (not strict) measured 6.1 eps for J on the fabric path.
-  gt::ModelParams prm;
-  const gt::Model paper(prm);
-  prm.k_s = 300, prm.k_ns = 900, prm.chi = 0.3;
-  const gt::Model fabric(prm);
-  auto biaxial = path({0, 0, 0, 0, 0, 0}, {2e-3, 0, 0, -4e-3, 0, 0}, 400);
-  auto general = path({-1e-3, 1e-4, -2e-4, -1e-3, 0.05, -0.02}, {1e-3, 2e-3, 1.5e-3, -3e-3, 0.3, 0.2}, 400);
-  const auto a = warm_against_cold(paper, biaxial, true, true);
-  const auto b = warm_against_cold(fabric, general, true, true);
-  const auto c = warm_against_cold(paper, general, true, true);
+  const WarmPaths w;
+  const auto a = warm_against_cold(w.paper, w.biaxial, true, true);
+  const auto b = warm_against_cold(w.fabric, w.general, true, true);
+  const auto c = warm_against_cold(w.paper, w.general, true, true);
   for (const auto* st : {&a, &b, &c}) {
     CHECK(st->s_ulps <= 4.0);
     CHECK(st->J_ulps <= 4.0);
