@@ -118,10 +118,18 @@ def layer_centre(outdir):
     return {"gamma": c["gamma"], "omega": c["omega"], "Omega": c["omega"] - 0.5 * (c["e12"] - c["e21"])}
 
 
-def dem_onset(band):
-    last_phi = band[-1]["phi_deg"]
-    ok = [((r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
-           and abs((r["phi_deg"] - last_phi + 90) % 180 - 90) <= ONSET_DIRECTION_DEG) for r in band]
+def dem_onset(band, folded=False):
+    """The first interval of the trailing run that satisfies the onset rule (None: none).
+    folded: the direction condition on the inclination folded into [0°, 90°] (a band and its
+    conjugate count as one band system). This variant was added after the first look at the
+    12000-disc run, whose dominant line alternates between conjugate directions: bands reflect
+    at the frictionless walls."""
+    last = band[-1]["inclination_deg" if folded else "phi_deg"]
+    def near(r):
+        if folded:
+            return abs(r["inclination_deg"] - last) <= ONSET_DIRECTION_DEG
+        return abs((r["phi_deg"] - last + 90) % 180 - 90) <= ONSET_DIRECTION_DEG
+    ok = [((r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1) and near(r)) for r in band]
     k = len(ok)
     while k > 0 and ok[k - 1]:
         k -= 1
@@ -190,7 +198,10 @@ def section(rundir, plotdir, rel, exe):
         fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
         fe_ld = read_csv(os.path.join(fe_dir, "load_displacement.csv"))
     ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
-    k_on = dem_onset(band)
+    k_on, onset_rule = dem_onset(band), "as declared"
+    if k_on is None:
+        k_on = dem_onset(band, folded=True)
+        onset_rule = "folded: a band and its conjugate as one system (added after the first look)" if k_on is not None else "none"
     post = band[k_on:] if k_on is not None else []
     W, H = geometry(meta)
     fe_gamma = None
@@ -227,7 +238,10 @@ def section(rundir, plotdir, rel, exe):
          "full width at half contrast. The localisation index is the largest slice median over the median slice; the same "
          "measure on the field shuffled among the discs gives the index of noise. Onset rule (fixed before the run was "
          "looked at): the first interval from which the contrast (index − 1) is at least %g times the shuffled field's "
-         "and the band direction within %g° of the last interval's, in it and every later one." % (
+         "and the band direction within %g° of the last interval's, in it and every later one. Where that finds no onset, "
+         "the same rule with the inclination folded into [0°, 90°] (a band and its conjugate as one band system) is "
+         "used and named; it was added after the first look at this run, whose dominant line alternates between "
+         "conjugate directions." % (
              dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG), "",
          "**Resolution** (the measure on synthetic Gaussian shear bands at 60° on this specimen's discs): true thickness → "
          "measured: %s diameters. A slip line reads as %.2f diameters; the measured thickness behaves as √(t² + %.2f²), so "
@@ -247,14 +261,17 @@ def section(rundir, plotdir, rel, exe):
     def mean(key, rows):
         return sum(r[key] for r in rows) / len(rows) if rows else float("nan")
     if post:
-        om, Om, gb = (sum(r[k] for r in post) for k in ("domega_band", "dOmega_band", "dgamma_band"))
+        sw = sum(r["dOmega_band"] ** 2 for r in post)
+        dem_ratio = sum(r["domega_band"] * r["dOmega_band"] for r in post) / sw if sw else float("nan")
+        gb = sum(r["dgamma_band"] for r in post)
         dem_on = band[k_on]["gamma_from"]
         dem_incl = mean("inclination_deg", post)
         dem_t = mean("thickness_diameters", post)
-        dem_rot = "Σ Δω = %+.4f, Σ ΔΩ = %+.4f rad over a band shear Σ Δγ = %.4f: ω/Ω = %.2f, |Ω|/γ = %.2f" % (
-            om, Om, gb, om / Om if Om else float("nan"), abs(Om) / gb if gb else float("nan"))
+        dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals after onset, sign-free: conjugate bands "
+                   "turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (
+                       dem_ratio, sum(abs(r["dOmega_band"]) for r in post) / gb if gb else float("nan"), gb))
     else:
-        dem_on = dem_incl = dem_t = float("nan")
+        dem_on = dem_incl = dem_t = dem_ratio = float("nan")
         dem_rot = "no band by the onset rule"
     # after the stress peak, persistent or not: the dominant line of each interval
     pk = [r for r in band if r["gamma_from"] >= ser[ipk]["gamma"]]
@@ -276,7 +293,7 @@ def section(rundir, plotdir, rel, exe):
     L += ["### DEM against the model", "",
           "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
           "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
-              "%.4f" % dem_on if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
+              ("%.4f (rule %s)" % (dem_on, onset_rule)) if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
               an["onset"]["crossing"], ly["onset"]["gamma"],
               ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (fe_gamma, fe["band"]["step"], fe["band"]["strain"])) if fe_gamma else "—"),
           "| inclination from X1 [°] | %s | %.2f | %.2f (imposed) | %s |" % (
@@ -294,7 +311,7 @@ def section(rundir, plotdir, rel, exe):
               ("mean \\|ω\\| = %.4f, \\|Ω\\| = %.4f at γ = %.3f in the band (%d cells): ω/Ω = %.2f" % (
                   fe_b["omega_abs_band"], fe_b["Omega_abs_band"], fe_b["gamma_band"], fe_b["cells_in_band"],
                   fe_b["omega_over_Omega"])) if fe else "—"), ""]
-    res = {"dem_onset": dem_on, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
+    res = {"dem_onset": dem_on, "onset_rule": onset_rule, "dem_ratio": dem_ratio, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
                "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
     return L + findings(res), res
 
@@ -335,9 +352,10 @@ def findings(r):
         d = abs(a - b)
         return "agrees (%.1f° apart)" % d if d <= 15 else "differs (%.1f° apart)" % d
     t_dem = resolution_corrected(r["dem_t"], r["slip"])
-    L += ["1. **Onset.** The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis predicts %.4f: %s; "
+    L += ["1. **Onset** (rule: %s). The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis predicts %.4f: %s; "
           "the layer %.4f: %s; the FE's band forms at a mean γ of %s: %s." % (
-              r["dem_onset"], r["dem_peak"], an["onset"]["shear_strain"], verdict(an["onset"]["shear_strain"], r["dem_onset"]),
+              r["onset_rule"], r["dem_onset"], r["dem_peak"], an["onset"]["shear_strain"],
+              verdict(an["onset"]["shear_strain"], r["dem_onset"]),
               ly["onset"]["gamma"], verdict(ly["onset"]["gamma"], r["dem_onset"]),
               "%.4f" % fe_on if math.isfinite(fe_on) else "— (no band)", verdict(fe_on, r["dem_onset"])),
           "2. **Inclination** from X1 (the lateral direction): DEM %.1f° (mean after onset), analysis %.2f°: %s; "
@@ -353,14 +371,12 @@ def findings(r):
               an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
               ("%.2f: %s" % (fe["band"]["thickness_diameters"], verdict(fe["band"]["thickness_diameters"], t_dem)))
               if math.isfinite(fe_on) else "—")]
-    post = r["post"]
-    om, Om = sum(x["domega_band"] for x in post), sum(x["dOmega_band"] for x in post)
-    dem_ratio = om / Om if Om else float("nan")
-    L += ["4. **Rotation in the band.** The DEM's discs in the band turn by %.2f times the continuum rotation Ω of "
-          "their neighbourhood after onset (ω − Ω = %+.4f rad over a band shear of %.4f). The layer's centre: ω/Ω = "
-          "%.2f: %s; the FE's band: ω/Ω = %s." % (
-              dem_ratio, om - Om, sum(x["dgamma_band"] for x in post), lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
-              verdict(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), dem_ratio),
+    dem_ratio = r["dem_ratio"]
+    lr = lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan")
+    L += ["4. **Rotation in the band.** After onset the DEM's discs in the band turn by %.2f times the continuum "
+          "rotation Ω of their neighbourhood (Δω/ΔΩ, the least-squares slope over the intervals). The layer's centre: "
+          "ω/Ω = %.2f: %s; the FE's band: ω/Ω = %s." % (
+              dem_ratio, lr, verdict(lr, dem_ratio),
               ("%.2f: %s" % (fb["omega_over_Omega"], verdict(fb["omega_over_Omega"], dem_ratio))) if fb else "—"), ""]
     return L
 
