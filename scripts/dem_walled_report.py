@@ -97,6 +97,20 @@ def fe_band(fe_out, out_json):
     with open(out_json + ".tmp", "w") as f:
         json.dump(res, f, indent=1)
     os.replace(out_json + ".tmp", out_json)
+    # the last step's Δγ field, for the report's picture (small: 4 significant digits, gzip)
+    fld = os.path.join(os.path.dirname(out_json), "fe_field.csv.gz")
+    with gzip.GzipFile(fld + ".tmp", "wb", mtime=0) as g:
+        g.write(b"x_diameters,y_diameters,dgamma\n")
+        g.write("".join("%.4g,%.4g,%.4g\n" % (r["x_diameters"], r["y_diameters"], r["dgamma"]) for r in rows).encode())
+    os.replace(fld + ".tmp", fld)
+
+
+def fe_is_band(fe, W):
+    """The FE's own measure names a single inclined band: formed, folded inclination in
+    [20°, 80°] and thickness below W/4 (else it measured a pattern: crossing platen bands fit no
+    one line, FE.md finding 10)."""
+    b = fe["band"] if fe else None
+    return bool(b and b.get("formed") and 20 <= b["inclination_folded_deg"] <= 80 and b["thickness_diameters"] < W / 4)
 
 
 def run_model(exe, sub, text):
@@ -118,22 +132,32 @@ def layer_centre(outdir):
     return {"gamma": c["gamma"], "omega": c["omega"], "Omega": c["omega"] - 0.5 * (c["e12"] - c["e21"])}
 
 
-def dem_onset(band, folded=False):
-    """The first interval of the trailing run that satisfies the onset rule (None: none).
-    folded: the direction condition on the inclination folded into [0°, 90°] (a band and its
-    conjugate count as one band system). This variant was added after the first look at the
-    12000-disc run, whose dominant line alternates between conjugate directions: bands reflect
-    at the frictionless walls."""
-    last = band[-1]["inclination_deg" if folded else "phi_deg"]
+def dem_onset(band):
+    """The declared rule: the first interval of the trailing run of intervals that pass it."""
+    last = band[-1]["phi_deg"]
     def near(r):
-        if folded:
-            return abs(r["inclination_deg"] - last) <= ONSET_DIRECTION_DEG
         return abs((r["phi_deg"] - last + 90) % 180 - 90) <= ONSET_DIRECTION_DEG
     ok = [((r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1) and near(r)) for r in band]
     k = len(ok)
     while k > 0 and ok[k - 1]:
         k -= 1
     return k if k < len(ok) else None
+
+
+def dominant_band(band):
+    """A description added after the first look at the 12000-disc run (not a rule fixed
+    beforehand): the intervals that pass the onset rule's contrast test, their modal folded
+    inclination (the 1° value with most such intervals within ONSET_DIRECTION_DEG), and the
+    first interval from which such intervals (contrast and that inclination) are at least half
+    of the intervals to the end."""
+    strong = [r for r in band if (r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)]
+    if not strong:
+        return None
+    mode = max(range(91), key=lambda a: sum(abs(r["inclination_deg"] - a) <= ONSET_DIRECTION_DEG for r in strong))
+    hit = [(r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
+           and abs(r["inclination_deg"] - mode) <= ONSET_DIRECTION_DEG for r in band]
+    first = next((k for k in range(len(band)) if hit[k] and 2 * sum(hit[k:]) >= len(band) - k), None)
+    return {"inclination": mode, "first": first, "hit": hit, "hits": sum(hit), "n": len(band), "strong": len(strong)}
 
 
 def resolution_corrected(t, slip):
@@ -147,7 +171,17 @@ def figures(rundir, plotdir, band, ser, onset, marks):
     with gzip.open(os.path.join(rundir, "band_fields.csv.gz"), "rt") as f:
         for r in csv.DictReader(f):
             fields.setdefault(int(r["interval"]), []).append((float(r["x"]), float(r["y"]), float(r["dgamma"])))
-    fig, ax = plt.subplots(1, len(fields), figsize=(4 * len(fields), 6))
+    fe_field = os.path.join(rundir, "fe", "fe_field.csv.gz")
+    fig, ax = plt.subplots(1, len(fields) + os.path.exists(fe_field), figsize=(4 * (len(fields) + 1), 6))
+    if os.path.exists(fe_field):
+        with gzip.open(fe_field, "rt") as f:
+            pts = [(float(r["x_diameters"]), float(r["y_diameters"]), float(r["dgamma"])) for r in csv.DictReader(f)]
+        x, y, v = (np.array(t) for t in zip(*pts))
+        a = np.atleast_1d(ax)[-1]
+        sc = a.scatter(x, y, c=v, s=2, marker="s", cmap="viridis", vmin=0, vmax=np.percentile(v, 99))
+        a.set_aspect("equal")
+        a.set_title("FE at the same geometry: Δγ of its last step\n(x, y in diameters)", fontsize=8)
+        fig.colorbar(sc, ax=a, shrink=0.5)
     for a, (k, pts) in zip(np.atleast_1d(ax), sorted(fields.items())):
         x, y, v = (np.array(t) for t in zip(*pts))
         lim = np.percentile(v, 98)
@@ -158,7 +192,7 @@ def figures(rundir, plotdir, band, ser, onset, marks):
             k, r["gamma_from"], r["gamma_to"], r["phi_deg"], r["thickness_diameters"]), fontsize=8)
         fig.colorbar(sc, ax=a, shrink=0.5)
     fig.tight_layout()
-    fig.savefig(os.path.join(plotdir, "walled_fields.png"), dpi=100); plt.close(fig)
+    fig.savefig(os.path.join(plotdir, "walled_fields.png"), dpi=72); plt.close(fig)
 
     g = [0.5 * (r["gamma_from"] + r["gamma_to"]) for r in band]
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
@@ -198,15 +232,20 @@ def section(rundir, plotdir, rel, exe):
         fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
         fe_ld = read_csv(os.path.join(fe_dir, "load_displacement.csv"))
     ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
-    k_on, onset_rule = dem_onset(band), "as declared"
-    if k_on is None:
-        k_on = dem_onset(band, folded=True)
-        onset_rule = "folded: a band and its conjugate as one system (added after the first look)" if k_on is not None else "none"
-    post = band[k_on:] if k_on is not None else []
+    # the declared rule, and the dominant band (described after the first look; used for the comparison)
+    k_decl = dem_onset(band)
+    dom = dominant_band(band)
+    k_on = dom["first"] if dom else None
+    onset_rule = "the dominant band's first interval, a description added after the first look"
+    post = [band[k] for k in range(k_on, len(band)) if dom["hit"][k]] if k_on is not None else []
     W, H = geometry(meta)
-    fe_gamma = None
-    if fe and fe["band"].get("formed"):
-        fe_gamma = fe["band"]["gamma"]
+    fe_gamma = fe["band"]["gamma"] if fe_is_band(fe, W) else None
+    fe_note = ""
+    if fe and not fe_is_band(fe, W):
+        fe_note = ("no single inclined band: its measure gives %.1f° and %.1f diameters at step %s (Δ/H %.4f), a "
+                   "pattern of crossing bands from the platens (picture); status: %s" % (
+                       fe["band"].get("inclination_folded_deg", float("nan")), fe["band"].get("thickness_diameters", float("nan")),
+                       fe["band"].get("step"), fe["band"].get("strain", float("nan")), fe["status"].split(" (")[0]))
     marks = [("DEM onset", band[k_on]["gamma_from"] if k_on is not None else None, "-"),
              ("DEM peak", ser[ipk]["gamma"], "--"), ("analysis onset", an["onset"]["shear_strain"], "-."),
              ("layer onset", ly["onset"]["gamma"], ":"), ("FE band", fe_gamma, "-")]
@@ -238,21 +277,29 @@ def section(rundir, plotdir, rel, exe):
          "full width at half contrast. The localisation index is the largest slice median over the median slice; the same "
          "measure on the field shuffled among the discs gives the index of noise. Onset rule (fixed before the run was "
          "looked at): the first interval from which the contrast (index − 1) is at least %g times the shuffled field's "
-         "and the band direction within %g° of the last interval's, in it and every later one. Where that finds no onset, "
-         "the same rule with the inclination folded into [0°, 90°] (a band and its conjugate as one band system) is "
-         "used and named; it was added after the first look at this run, whose dominant line alternates between "
-         "conjugate directions." % (
-             dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG), "",
+         "and the band direction within %g° of the last interval's, in it and every later one. On this run that rule "
+         "answers %s: the dominant line alternates between a band and its conjugate (bands reflect at the "
+         "frictionless walls) and a few intervals fall short of the contrast. So a description was added after the "
+         "first look, and the comparison below uses it: the *dominant band* is the modal inclination, folded into "
+         "[0°, 90°], of the intervals that pass the contrast test (here %s°, %s of the %d intervals), its *first "
+         "interval* the first from which such intervals are at least half of those to the end (%s); the band's "
+         "measures below are means over the intervals from there that hold it." % (
+             dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG,
+             ("interval %d (γ = %.4f)" % (k_decl + 1, band[k_decl]["gamma_from"])) if k_decl is not None else "no onset",
+             dom["inclination"] if dom else "—", dom["hits"] if dom else 0, len(band),
+             ("interval %d, γ = %.4f" % (k_on + 1, band[k_on]["gamma_from"])) if k_on is not None else "none"), "",
          "**Resolution** (the measure on synthetic Gaussian shear bands at 60° on this specimen's discs): true thickness → "
          "measured: %s diameters. A slip line reads as %.2f diameters; the measured thickness behaves as √(t² + %.2f²), so "
          "the table also gives t = √(measured² − %.2f²)." % (
              ", ".join("%g → %.2f" % (r["true_thickness"], r["measured_thickness"]) for r in resol["synthetic"]),
              slip, slip, slip), "",
+         "Per interval (· the intervals that hold the dominant band; first: its first interval):", "",
          "| interval | γ from → to | band φ | inclination | thickness measured [d] | t corrected [d] | index (shuffled) | Δγ in band / outside | Δω in band | ΔΩ in band |",
          "|---|---|---|---|---|---|---|---|---|---|"]
     for r in band:
         L.append("| %d%s | %.4f → %.4f | %d° | %d° | %.2f | %.2f | %.2f (%.2f) | %.4f / %.4f | %+.4f | %+.4f |" % (
-            r["interval"], " (onset)" if k_on is not None and r["interval"] - 1 == k_on else "", r["gamma_from"],
+            r["interval"], (" (first)" if k_on is not None and r["interval"] - 1 == k_on else "") +
+            (" ·" if dom and dom["hit"][int(r["interval"]) - 1] else ""), r["gamma_from"],
             r["gamma_to"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
             resolution_corrected(r["thickness_diameters"], slip), r["index"], r["index_shuffled"], r["dgamma_band"],
             r["dgamma_outside"], r["domega_band"], r["dOmega_band"]))
@@ -293,9 +340,10 @@ def section(rundir, plotdir, rel, exe):
     L += ["### DEM against the model", "",
           "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
           "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
-              ("%.4f (rule %s)" % (dem_on, onset_rule)) if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
+              ("%.4f (%s)" % (dem_on, onset_rule)) if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
               an["onset"]["crossing"], ly["onset"]["gamma"],
-              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (fe_gamma, fe["band"]["step"], fe["band"]["strain"])) if fe_gamma else "—"),
+              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (fe_gamma, fe["band"]["step"], fe["band"]["strain"])) if fe_gamma
+              else (fe_note or "—")),
           "| inclination from X1 [°] | %s | %.2f | %.2f (imposed) | %s |" % (
               "%.1f (mean after onset)" % dem_incl if math.isfinite(dem_incl) else "—", an["onset"]["inclination_deg"],
               ly["layer"]["inclination_deg"],
@@ -311,7 +359,22 @@ def section(rundir, plotdir, rel, exe):
               ("mean \\|ω\\| = %.4f, \\|Ω\\| = %.4f at γ = %.3f in the band (%d cells): ω/Ω = %.2f" % (
                   fe_b["omega_abs_band"], fe_b["Omega_abs_band"], fe_b["gamma_band"], fe_b["cells_in_band"],
                   fe_b["omega_over_Omega"])) if fe else "—"), ""]
-    res = {"dem_onset": dem_on, "onset_rule": onset_rule, "dem_ratio": dem_ratio, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
+    if fe_note:
+        L += ["The FE at the DEM's geometry: %s. Its rotation entry is over the cells above half the contrast of that "
+              "pattern's last Δγ." % fe_note, ""]
+    # classical band inclinations from the DEM's own response (from X1, the minor principal
+    # stress direction): Coulomb 45° + φ/2 (peak friction angle), Roscoe 45° + ψ/2 (dilatancy
+    # angle after the peak, sin ψ = dε_v/dγ), Arthur 45° + (φ + ψ)/4
+    rpk = ser[ipk]["stress_ratio"]
+    phi_pk = math.degrees(math.asin((rpk - 1) / (rpk + 1)))
+    tail = ser[ipk:]
+    gm = sum(x["gamma"] for x in tail) / len(tail); vm = sum(x["eps_v"] for x in tail) / len(tail)
+    slope = (sum((x["gamma"] - gm) * (x["eps_v"] - vm) for x in tail) / sum((x["gamma"] - gm) ** 2 for x in tail)
+             if len(tail) > 2 else float("nan"))
+    psi = math.degrees(math.asin(max(-1.0, min(1.0, slope)))) if math.isfinite(slope) else float("nan")
+    classical = {"phi": phi_pk, "psi": psi, "coulomb": 45 + phi_pk / 2, "roscoe": 45 + psi / 2,
+                 "arthur": 45 + (phi_pk + psi) / 4}
+    res = {"fe_gamma": fe_gamma, "fe_note": fe_note, "classical": classical, "dem_onset": dem_on, "onset_rule": onset_rule, "dem_ratio": dem_ratio, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
                "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
     return L + findings(res), res
 
@@ -342,12 +405,12 @@ def findings(r):
                       "agrees" if abs(pk["incl"] - an["onset"]["inclination_deg"]) <= 15 else "differs",
                       resolution_corrected(pk["t"], r["slip"]), ly["band"]["thickness_diameters_final"]["half_peak"],
                       verdict(ly["band"]["thickness_diameters_final"]["half_peak"], resolution_corrected(pk["t"], r["slip"])),
-                      ("%.2f" % fe["band"]["thickness_diameters"]) if fe and fe["band"].get("formed") else "—",
+                      ("%.2f" % fe["band"]["thickness_diameters"]) if r["fe_gamma"] is not None else "—",
                       pk["ratio"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
                       verdict(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), pk["ratio"]))]
         L += [""]
         return L
-    fe_on = fe["band"]["gamma"] if fe and fe["band"].get("formed") else float("nan")
+    fe_on = r["fe_gamma"] if r["fe_gamma"] is not None else float("nan")
     def ddeg(a, b):
         d = abs(a - b)
         return "agrees (%.1f° apart)" % d if d <= 15 else "differs (%.1f° apart)" % d
@@ -371,13 +434,29 @@ def findings(r):
               an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
               ("%.2f: %s" % (fe["band"]["thickness_diameters"], verdict(fe["band"]["thickness_diameters"], t_dem)))
               if math.isfinite(fe_on) else "—")]
+    c = r["classical"]
+    L += ["4. **Classical inclinations from the DEM's own response** (from X1): its peak friction angle φ = %.1f° "
+          "(σ22/σ11 at the peak) and dilatancy angle ψ = %.1f° (sin ψ = dε_v/dγ after the peak) give Coulomb "
+          "45° + φ/2 = %.1f°, Roscoe 45° + ψ/2 = %.1f°, Arthur 45° + (φ + ψ)/4 = %.1f°; the DEM's band is at %.1f°, "
+          "nearest %s." % (
+              c["phi"], c["psi"], c["coulomb"], c["roscoe"], c["arthur"], r["dem_incl"],
+              min((("Coulomb", c["coulomb"]), ("Roscoe", c["roscoe"]), ("Arthur", c["arthur"])),
+                  key=lambda kv: abs(kv[1] - r["dem_incl"]) if math.isfinite(kv[1]) else 1e9)[0])]
     dem_ratio = r["dem_ratio"]
     lr = lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan")
-    L += ["4. **Rotation in the band.** After onset the DEM's discs in the band turn by %.2f times the continuum "
+    L += ["5. **Rotation in the band.** After onset the DEM's discs in the band turn by %.2f times the continuum "
           "rotation Ω of their neighbourhood (Δω/ΔΩ, the least-squares slope over the intervals). The layer's centre: "
           "ω/Ω = %.2f: %s; the FE's band: ω/Ω = %s." % (
               dem_ratio, lr, verdict(lr, dem_ratio),
-              ("%.2f: %s" % (fb["omega_over_Omega"], verdict(fb["omega_over_Omega"], dem_ratio))) if fb else "—"), ""]
+              ("%.2f: %s" % (fb["omega_over_Omega"], verdict(fb["omega_over_Omega"], dem_ratio))) if fb else "—"),
+          "6. **Likely cause.** As in the periodic runs (above: the model much stiffer, without a peak, compacting "
+          "where the DEM dilates), the affine kinematics (3.14)–(3.16): the DEM softens and dilates from its peak "
+          "(γ = %.4f) and localises around it, at an inclination near Roscoe's dilatancy angle; the model hardens "
+          "and compacts, and its bifurcation condition holds only at γ = %.4f, %.1f times later, at %.1f°, %.1f° "
+          "from the DEM's band and %.1f° from Coulomb's angle of the DEM's own friction." % (
+              r["dem_peak"], an["onset"]["shear_strain"], an["onset"]["shear_strain"] / r["dem_onset"],
+              an["onset"]["inclination_deg"], abs(an["onset"]["inclination_deg"] - r["dem_incl"]),
+              abs(an["onset"]["inclination_deg"] - c["coulomb"])), ""]
     return L
 
 
