@@ -374,8 +374,9 @@ def write_report(cases, report, plotdir, started):
         L.append("| %s | %d | %.1e | %.1e | %.1e | %.4f, %.4f, %.4f |" % (
             c["name"], s["n_interactions"], s["max_rel_err_kn"], s["max_rel_err_kt"],
             s["max_rel_err_kr_vs_pair_formula"], s["kr_over_k_r_min"], s["kr_over_k_r_mean"], s["kr_over_k_r_max"]))
-    L += ["", "Regenerate: `scripts/dem.sh` (all runs, ~%d min here) or `scripts/dem.sh --report-only`." % max(1, round(sum(
-        c["meta"]["wall_seconds"]["preparation"] + c["meta"]["wall_seconds"]["test"] for c in cases) / 60)), ""]
+    L += ["", "Regenerate: `scripts/dem.sh` (the periodic runs side by side, one core each: ~%d min here, the longer "
+          "of the two) or `scripts/dem.sh --report-only`; the walled specimen: `scripts/dem.sh --walled-only`." % max(1, round(max(
+              c["meta"]["wall_seconds"]["preparation"] + c["meta"]["wall_seconds"]["test"] for c in cases) / 60)), ""]
     for c in cases:
         ser, ini, n = c["series"], c["meta"]["initial_state"], c["name"]
         files = plots(c, plotdir)
