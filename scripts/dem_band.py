@@ -135,15 +135,17 @@ def half_width(s, m, j, level):
 
 def find_band(x, y, v, dbar, centre, slice_=SLICE):
     """The band of the field v at (x, y): direction phi (degrees from X1), thickness (FWHM, in dbar),
-    offset of its centre line from centre, localisation index. slice_: the slice width in dbar
+    offset of its centre line from centre, localisation index, and every point's signed distance
+    from the line through centre at that direction (dist). slice_: the slice width in dbar
     (on a grid of cells, at least the cell size)."""
     best = None
     for phi in range(180):
-        s, m, _ = profile(x, y, v, phi, slice_ * dbar, centre)
+        s, m, d = profile(x, y, v, phi, slice_ * dbar, centre)
         med = float(np.median(m))
         j = int(np.argmax(m))
         if best is None or m[j] - med > best["contrast"]:
-            best = {"phi": phi, "contrast": float(m[j] - med), "median": med, "peak": float(m[j]), "s": s, "m": m, "j": j}
+            best = {"phi": phi, "contrast": float(m[j] - med), "median": med, "peak": float(m[j]), "s": s, "m": m, "j": j,
+                    "dist": d}
     w, mid = half_width(best["s"], best["m"], best["j"], best["median"] + 0.5 * best["contrast"])
     best["thickness"] = w / dbar
     best["offset"] = mid
@@ -204,8 +206,7 @@ def main():
         bd = find_band(x[inner], y[inner], dg[inner], dbar, centre)
         rng = np.random.default_rng(k)
         b0 = find_band(x[inner], y[inner], rng.permutation(dg[inner]), dbar, centre)
-        _, _, dist = profile(x[inner], y[inner], dg[inner], bd["phi"], SLICE * dbar, centre)
-        band = np.abs(dist - bd["offset"]) <= 0.5 * bd["thickness"] * dbar
+        band = np.abs(bd["dist"] - bd["offset"]) <= 0.5 * bd["thickness"] * dbar
         xi = {key: v[inner] for key, v in (("dg", dg), ("drot", drot), ("dOm", dOm))}
         def mean(v, sel):
             return float(np.mean(v[sel])) if np.any(sel) else float("nan")

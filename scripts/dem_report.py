@@ -14,7 +14,7 @@ model's contact regions at DEM states come from `shearband eval`; its contact fo
 regions `shearband eval` prints. Every number in REPORT is read from those runs. PNGs go to PLOTDIR.
 Needs matplotlib (Debian's /usr/bin/python3). Exit status 0 written, 2 bad usage or a failed run.
 """
-import csv, json, math, os, subprocess, sys, tempfile, time
+import json, math, os, subprocess, sys, tempfile, time
 
 import matplotlib
 matplotlib.use("Agg")
@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt
 
 # The anisotropy measure is the DEM scripts' own (stdlib only), so both sides use one definition.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "dem"))
-from dem_common import N_of_nu, harmonic2, nu_of_N  # noqa: E402
+from dem_common import N_of_nu, agreement, direction_agreement, harmonic2, nu_of_N, read_csv  # noqa: E402
 
 N_BINS = 18
 
@@ -30,11 +30,6 @@ N_BINS = 18
 def die(msg):
     sys.stderr.write("dem_report: %s\n" % msg)
     sys.exit(2)
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
 def model_params(meta, nu0, f_init):
@@ -472,15 +467,8 @@ def findings(cases, walled=False):
         m_pk, m_end = at_gamma(mb, pk["gamma"]), at_gamma(mb, end["gamma"])
         n_dem, n_323 = ini["Z"], N_of_nu(ini["void_ratio"])
         def verdict(model, dem):
-            if not math.isfinite(model):
-                return "no model value (its path stopped earlier)"
-            if dem == 0:
-                return "differs"
-            r = model / dem
-            return "agrees" if abs(r - 1) <= 0.2 else "differs (model/DEM = %.2f)" % r
-        def dverdict(a, b):
-            d = abs((a - b + 90) % 180 - 90)
-            return "agrees (%.0f° apart)" % d if d <= 15 else "differs (%.0f° apart)" % d
+            return agreement(model, dem, "no model value (its path stopped earlier)")
+        dverdict = direction_agreement
         L += ["### %s (ν₀ = %.4f, Z = %.3f)" % (c["name"], ini["void_ratio"], n_dem), "",
               "1. **Coordination number at the start** (3.23): N(ν₀ = %.4f) = %.3f against the DEM's Z = %.3f "
               "(%.3f without rattlers): %s. Along the test the DEM's Z goes from %.3f to %.3f while its void ratio "

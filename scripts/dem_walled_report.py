@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "verification", "dem"))
 sys.path.insert(0, HERE)
-from dem_common import nu_of_N  # noqa: E402
+from dem_common import agreement, direction_agreement, nu_of_N, read_csv  # noqa: E402
 import dem_band  # noqa: E402
 
 # The DEM onset rule, fixed before the run was looked at: the first interval from which, in it and
@@ -35,17 +35,6 @@ ONSET_DIRECTION_DEG = 10.0
 def die(msg):
     sys.stderr.write("dem_walled_report: %s\n" % msg)
     sys.exit(2)
-
-
-def read_csv(path):
-    """Rows of numbers (a column of words, like the FE's control, stays text)."""
-    def num(v):
-        try:
-            return float(v)
-        except ValueError:
-            return v
-    with open(path, newline="") as f:
-        return [{k: num(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
 def matched_params(meta):
@@ -113,8 +102,10 @@ def fe_is_band(fe, W):
     return bool(b and b.get("formed") and 20 <= b["inclination_folded_deg"] <= 80 and b["thickness_diameters"] < W / 4)
 
 
-def run_model(exe, sub, text):
-    d = tempfile.mkdtemp(prefix="dem_walled_")
+def run_model(exe, sub, text, workdir):
+    """`shearband SUB` on the scene text in workdir/SUB; its summary and output directory."""
+    d = os.path.join(workdir, sub)
+    os.makedirs(d)
     scene = os.path.join(d, "scene.toml")
     with open(scene, "w") as f:
         f.write(text)
@@ -132,12 +123,27 @@ def layer_centre(outdir):
     return {"gamma": c["gamma"], "omega": c["omega"], "Omega": c["omega"] - 0.5 * (c["e12"] - c["e21"])}
 
 
+def strong(r):
+    """The onset rule's contrast test: the band's contrast (index − 1) at least ONSET_CONTRAST
+    times the shuffled field's."""
+    return (r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
+
+
+def band_rotation(rows):
+    """Over intervals: Δω/ΔΩ in the band as the least-squares slope (sign-free: a band and its
+    conjugate turn opposite ways), Σ|ΔΩ|/ΣΔγ and the band shear ΣΔγ."""
+    sw = sum(r["dOmega_band"] ** 2 for r in rows)
+    gb = sum(r["dgamma_band"] for r in rows)
+    return (sum(r["domega_band"] * r["dOmega_band"] for r in rows) / sw if sw else float("nan"),
+            sum(abs(r["dOmega_band"]) for r in rows) / gb if gb else float("nan"), gb)
+
+
 def dem_onset(band):
     """The declared rule: the first interval of the trailing run of intervals that pass it."""
     last = band[-1]["phi_deg"]
     def near(r):
         return abs((r["phi_deg"] - last + 90) % 180 - 90) <= ONSET_DIRECTION_DEG
-    ok = [((r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1) and near(r)) for r in band]
+    ok = [strong(r) and near(r) for r in band]
     k = len(ok)
     while k > 0 and ok[k - 1]:
         k -= 1
@@ -150,14 +156,13 @@ def dominant_band(band):
     inclination (the 1° value with most such intervals within ONSET_DIRECTION_DEG), and the
     first interval from which such intervals (contrast and that inclination) are at least half
     of the intervals to the end."""
-    strong = [r for r in band if (r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)]
-    if not strong:
+    passing = [r for r in band if strong(r)]
+    if not passing:
         return None
-    mode = max(range(91), key=lambda a: sum(abs(r["inclination_deg"] - a) <= ONSET_DIRECTION_DEG for r in strong))
-    hit = [(r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
-           and abs(r["inclination_deg"] - mode) <= ONSET_DIRECTION_DEG for r in band]
+    mode = max(range(91), key=lambda a: sum(abs(r["inclination_deg"] - a) <= ONSET_DIRECTION_DEG for r in passing))
+    hit = [strong(r) and abs(r["inclination_deg"] - mode) <= ONSET_DIRECTION_DEG for r in band]
     first = next((k for k in range(len(band)) if hit[k] and 2 * sum(hit[k:]) >= len(band) - k), None)
-    return {"inclination": mode, "first": first, "hit": hit, "hits": sum(hit), "n": len(band), "strong": len(strong)}
+    return {"inclination": mode, "first": first, "hit": hit, "hits": sum(hit), "n": len(band), "strong": len(passing)}
 
 
 def resolution_corrected(t, slip):
@@ -222,15 +227,15 @@ def section(rundir, plotdir, rel, exe):
     resol = json.load(open(os.path.join(rundir, "band_resolution.json")))
     slip = resol["synthetic"][0]["measured_thickness"]
     p = matched_params(meta)
-    an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(p))
-    ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(p))
-    lc = layer_centre(ly_out)
+    with tempfile.TemporaryDirectory(prefix="dem_walled_") as work:
+        an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(p), work)
+        ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(p), work)
+        lc = layer_centre(ly_out)
     fe_dir = os.path.join(rundir, "fe")
-    fe = fe_b = fe_ld = None
+    fe = fe_b = None
     if os.path.exists(os.path.join(fe_dir, "fe_band.json")):
         fe = json.load(open(os.path.join(fe_dir, "summary.json")))
         fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
-        fe_ld = read_csv(os.path.join(fe_dir, "load_displacement.csv"))
     ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
     # the declared rule, and the dominant band (described after the first look; used for the comparison)
     k_decl = dem_onset(band)
@@ -308,15 +313,13 @@ def section(rundir, plotdir, rel, exe):
     def mean(key, rows):
         return sum(r[key] for r in rows) / len(rows) if rows else float("nan")
     if post:
-        sw = sum(r["dOmega_band"] ** 2 for r in post)
-        dem_ratio = sum(r["domega_band"] * r["dOmega_band"] for r in post) / sw if sw else float("nan")
-        gb = sum(r["dgamma_band"] for r in post)
+        dem_ratio, om_per_g, gb = band_rotation(post)
         dem_on = band[k_on]["gamma_from"]
         dem_incl = mean("inclination_deg", post)
         dem_t = mean("thickness_diameters", post)
         dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals after onset, sign-free: conjugate bands "
                    "turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (
-                       dem_ratio, sum(abs(r["dOmega_band"]) for r in post) / gb if gb else float("nan"), gb))
+                       dem_ratio, om_per_g, gb))
     else:
         dem_on = dem_incl = dem_t = dem_ratio = float("nan")
         dem_rot = "no band by the onset rule"
@@ -325,12 +328,11 @@ def section(rundir, plotdir, rel, exe):
     pks = {}
     if pk:
         inc = [r["inclination_deg"] for r in pk]
-        sw = sum(r["dOmega_band"] ** 2 for r in pk)
+        ratio, om_per_g, _ = band_rotation(pk)
         pks = {"n": len(pk), "incl": sum(inc) / len(inc),
                "incl_sd": math.sqrt(sum((x - sum(inc) / len(inc)) ** 2 for x in inc) / max(1, len(inc) - 1)),
                "t": float(np.median([r["thickness_diameters"] for r in pk])),
-               "ratio": sum(r["domega_band"] * r["dOmega_band"] for r in pk) / sw if sw else float("nan"),
-               "Om_per_g": sum(abs(r["dOmega_band"]) for r in pk) / sum(r["dgamma_band"] for r in pk)}
+               "ratio": ratio, "Om_per_g": om_per_g}
         L += ["After the stress peak (γ ≥ %.4f, %d intervals), persistent or not, the dominant line of each interval: "
               "inclination %.1f° ± %.1f° (mean ± standard deviation), thickness %.2f diameters measured (median), %.2f "
               "corrected; in it the discs turn by %.2f times the continuum rotation (least-squares slope of Δω on ΔΩ over "
@@ -375,16 +377,8 @@ def section(rundir, plotdir, rel, exe):
     classical = {"phi": phi_pk, "psi": psi, "coulomb": 45 + phi_pk / 2, "roscoe": 45 + psi / 2,
                  "arthur": 45 + (phi_pk + psi) / 4}
     res = {"fe_gamma": fe_gamma, "fe_note": fe_note, "classical": classical, "dem_onset": dem_on, "onset_rule": onset_rule, "dem_ratio": dem_ratio, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
-               "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post, "fe_ld": fe_ld}
+               "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post}
     return L + findings(res), res
-
-
-def verdict(model, dem):
-    """The periodic findings' rule: agrees within 20 % (a scalar)."""
-    if not (math.isfinite(model) and math.isfinite(dem)) or dem == 0:
-        return "no comparison"
-    r = model / dem
-    return "agrees" if abs(r - 1) <= 0.2 else "differs (model/DEM = %.2f)" % r
 
 
 def findings(r):
@@ -404,23 +398,22 @@ def findings(r):
                       pk["incl"], pk["incl_sd"], an["onset"]["inclination_deg"],
                       "agrees" if abs(pk["incl"] - an["onset"]["inclination_deg"]) <= 15 else "differs",
                       resolution_corrected(pk["t"], r["slip"]), ly["band"]["thickness_diameters_final"]["half_peak"],
-                      verdict(ly["band"]["thickness_diameters_final"]["half_peak"], resolution_corrected(pk["t"], r["slip"])),
+                      agreement(ly["band"]["thickness_diameters_final"]["half_peak"], resolution_corrected(pk["t"], r["slip"])),
                       ("%.2f" % fe["band"]["thickness_diameters"]) if r["fe_gamma"] is not None else "—",
                       pk["ratio"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
-                      verdict(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), pk["ratio"]))]
+                      agreement(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), pk["ratio"]))]
         L += [""]
         return L
     fe_on = r["fe_gamma"] if r["fe_gamma"] is not None else float("nan")
     def ddeg(a, b):
-        d = abs(a - b)
-        return "agrees (%.1f° apart)" % d if d <= 15 else "differs (%.1f° apart)" % d
+        return direction_agreement(a, b, 1)
     t_dem = resolution_corrected(r["dem_t"], r["slip"])
     L += ["1. **Onset** (rule: %s). The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis predicts %.4f: %s; "
           "the layer %.4f: %s; the FE's band forms at a mean γ of %s: %s." % (
               r["onset_rule"], r["dem_onset"], r["dem_peak"], an["onset"]["shear_strain"],
-              verdict(an["onset"]["shear_strain"], r["dem_onset"]),
-              ly["onset"]["gamma"], verdict(ly["onset"]["gamma"], r["dem_onset"]),
-              "%.4f" % fe_on if math.isfinite(fe_on) else "— (no band)", verdict(fe_on, r["dem_onset"])),
+              agreement(an["onset"]["shear_strain"], r["dem_onset"]),
+              ly["onset"]["gamma"], agreement(ly["onset"]["gamma"], r["dem_onset"]),
+              "%.4f" % fe_on if math.isfinite(fe_on) else "— (no band)", agreement(fe_on, r["dem_onset"])),
           "2. **Inclination** from X1 (the lateral direction): DEM %.1f° (mean after onset), analysis %.2f°: %s; "
           "FE %s." % (
               r["dem_incl"], an["onset"]["inclination_deg"], ddeg(an["onset"]["inclination_deg"], r["dem_incl"]),
@@ -430,9 +423,9 @@ def findings(r):
           "half-peak width at γ_c = %.2f is %.2f: %s; the analysis's π/β %.2f at onset and %.2f at γ = %.2f; the FE %s "
           "(its mesh h = 1 diameter bounds it from below)." % (
               r["dem_t"], t_dem, ly["band"]["gamma_final"], ly["band"]["thickness_diameters_final"]["half_peak"],
-              verdict(ly["band"]["thickness_diameters_final"]["half_peak"], t_dem), an["band"]["thickness_diameters_initial"],
+              agreement(ly["band"]["thickness_diameters_final"]["half_peak"], t_dem), an["band"]["thickness_diameters_initial"],
               an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
-              ("%.2f: %s" % (fe["band"]["thickness_diameters"], verdict(fe["band"]["thickness_diameters"], t_dem)))
+              ("%.2f: %s" % (fe["band"]["thickness_diameters"], agreement(fe["band"]["thickness_diameters"], t_dem)))
               if math.isfinite(fe_on) else "—")]
     c = r["classical"]
     L += ["4. **Classical inclinations from the DEM's own response** (from X1): its peak friction angle φ = %.1f° "
@@ -447,8 +440,8 @@ def findings(r):
     L += ["5. **Rotation in the band.** After onset the DEM's discs in the band turn by %.2f times the continuum "
           "rotation Ω of their neighbourhood (Δω/ΔΩ, the least-squares slope over the intervals). The layer's centre: "
           "ω/Ω = %.2f: %s; the FE's band: ω/Ω = %s." % (
-              dem_ratio, lr, verdict(lr, dem_ratio),
-              ("%.2f: %s" % (fb["omega_over_Omega"], verdict(fb["omega_over_Omega"], dem_ratio))) if fb else "—"),
+              dem_ratio, lr, agreement(lr, dem_ratio),
+              ("%.2f: %s" % (fb["omega_over_Omega"], agreement(fb["omega_over_Omega"], dem_ratio))) if fb else "—"),
           "6. **Likely cause.** As in the periodic runs (above: the model much stiffer, without a peak, compacting "
           "where the DEM dilates), the affine kinematics (3.14)–(3.16): the DEM softens and dilates from its peak "
           "(γ = %.4f) and localises around it, at an inclination near Roscoe's dilatancy angle; the model hardens "
