@@ -29,6 +29,33 @@ def make_material(yade_ns, k_n, k_t, k_r, mu, r, density):
         isCohesive=False, normalCohesion=0.0, shearCohesion=0.0, density=density)
 
 
+# What Law2_ScGeom6D_CohFrictPhys_CohesionMoment (YADE 2023.02a) does with these materials:
+# - its moment law runs only when phys.momentRotationLaw and (the contact is cohesive or the
+#   functor's always_use_moment_law): the contacts here are never cohesive (isCohesive=False,
+#   cohesionBroken stays True), so without always_use_moment_law no contact has a moment (issue 20);
+# - total form (useIncrementalForm False): moment_bending = kr * bending, bending the relative
+#   rotation since the contact's creation (ScGeom6D: the angle-axis vector of
+#   q1 q1_0^-1 q2_0 q2^-1, wrapped to (-pi, pi]); for discs turning about z, bending_z = th1 - th2;
+# - torque -moment_bending on body 1, +moment_bending on body 2; etaRoll < 0: no rolling limit.
+# So the model's M = k_r dw (3.4)-(3.5), dw = th2 - th1 seen from body 1 (MODEL.md §4), is
+# M = -moment_bending_z, the torque on body 1. The Ig2 (updateRotations, avoidGranularRatcheting
+# left at their defaults True) and the Ip2 of the mapping above complete the law.
+LAW_SETTINGS = {'always_use_moment_law': True, 'useIncrementalForm': False}
+
+
+def interaction_loop(yade_ns, walls=False, moment_law=True):
+    """The InteractionLoop of every DEM script and test: disc-disc (and disc-box with walls)
+    geometry, the Ip2 of the mapping and the Law2 with its moment law applied to every contact.
+    moment_law=False (YADE's default) only for the contact-law test to show what it catches."""
+    ig2 = [yade_ns['Ig2_Sphere_Sphere_ScGeom6D']()]
+    if walls:
+        ig2.append(yade_ns['Ig2_Box_Sphere_ScGeom6D']())
+    return yade_ns['InteractionLoop'](
+        ig2, [yade_ns['Ip2_CohFrictMat_CohFrictMat_CohFrictPhys']()],
+        [yade_ns['Law2_ScGeom6D_CohFrictPhys_CohesionMoment'](
+            **dict(LAW_SETTINGS, always_use_moment_law=moment_law))])
+
+
 def N_of_nu(nu):
     """Coordination number of the void ratio, MODEL.md (3.23)."""
     sq3 = math.sqrt(3.0)
@@ -196,14 +223,66 @@ def stiffness_record(O, k_n, k_t, k_r, ids=None):
             'kr_over_k_r_max': max(kr_abs) if kr_abs else None}
 
 
-def interactions_text(O):
-    """Every real interaction: radii, k_n, k_t, k_r and tan(friction) as YADE holds them."""
-    lines = ['id1,id2,r1,r2,kn,ks,kr,tan_phi']
+def z_angle(q):
+    """The rotation angle about +z of a disc's orientation quaternion (x, y, z, w)."""
+    return 2.0 * math.atan2(q[2], q[3])
+
+
+def wrap(a):
+    """An angle in (-pi, pi]."""
+    return a - 2.0 * math.pi * math.ceil((a - math.pi) / (2.0 * math.pi))
+
+
+def rolling(O, i):
+    """(m_roll, theta_roll) of a disc-disc interaction: the contact's moment on body 1 about +z
+    (N m, = -moment_bending_z, the model's M) and the relative rotation th2 - th1 accumulated
+    since the contact formed (rad, the model's dw), from the bodies' orientations and not from
+    YADE's bending. Read after O.run: NewtonIntegrator has turned each disc by angVel dt since
+    the law last ran, so that turn is taken off to get the orientations the moment was made of."""
+    def turned(k):
+        st = O.bodies[k].state
+        return z_angle(st.ori) - st.angVel[2] * O.dt
+    th = (turned(i.id2) - z_angle(i.geom.initialOrientation2)) - (turned(i.id1) - z_angle(i.geom.initialOrientation1))
+    return -i.phys.moment_bending[2], wrap(th)
+
+
+def rolling_check(O, k_r, ids=None):
+    """The rolling moment YADE applied at every disc-disc contact against the mapping:
+    max_rel_error = max |m_roll - K_r theta_roll| / max |m_roll| with K_r = expected_kr (None when
+    no contact has a moment: the moment law is off), mean_abs_moment_over_R_fn = mean over the
+    contacts of |m_roll| / (R |f_n|), R the pair's mean radius (how much the moments matter
+    against the forces: the moment law applied makes it > 0)."""
+    err = []; ratio = []; m_max = 0.0; th_abs = []
     for i in O.interactions:
-        if i.isReal:
-            lines.append('%d,%d,%r,%r,%r,%r,%r,%r' % (
-                i.id1, i.id2, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius,
-                i.phys.kn, i.phys.ks, i.phys.kr, i.phys.tangensOfFrictionAngle))
+        if not i.isReal or i.geom.penetrationDepth <= 0:
+            continue
+        if ids is not None and (i.id1 not in ids or i.id2 not in ids):
+            continue
+        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+        m, th = rolling(O, i)
+        err.append(abs(m - expected_kr(k_r, r1, r2) * th))
+        m_max = max(m_max, abs(m))
+        fn = i.phys.normalForce.norm()
+        ratio.append(abs(m) / (0.5 * (r1 + r2) * fn) if fn > 0 else 0.0)
+        th_abs.append(abs(th))
+    n = len(err)
+    return {'n_contacts': n, 'max_abs_moment': m_max,
+            'max_rel_error': max(err) / m_max if n and m_max > 0 else None,
+            'mean_abs_moment_over_R_fn': sum(ratio) / n if n else None,
+            'mean_abs_theta_roll': sum(th_abs) / n if n else None,
+            'law': dict(LAW_SETTINGS), 'when': 'the last output state'}
+
+
+def interactions_text(O, ids=None):
+    """Every real interaction (between the bodies ids only, when given: not the walls): radii,
+    k_n, k_t, k_r and tan(friction) as YADE holds them, and the rolling moment m_roll [N m] and
+    relative rotation theta_roll [rad] of rolling()."""
+    lines = ['id1,id2,r1,r2,kn,ks,kr,tan_phi,m_roll,theta_roll']
+    for i in O.interactions:
+        if i.isReal and (ids is None or (i.id1 in ids and i.id2 in ids)):
+            lines.append('%d,%d,%r,%r,%r,%r,%r,%r,%r,%r' % (
+                (i.id1, i.id2, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius,
+                 i.phys.kn, i.phys.ks, i.phys.kr, i.phys.tangensOfFrictionAngle) + rolling(O, i)))
     return '\n'.join(lines) + '\n'
 
 

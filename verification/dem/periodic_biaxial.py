@@ -70,9 +70,7 @@ area_solid = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
 
 newton = NewtonIntegrator(damping=0.2)
 O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-             InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D()], [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys()],
-                             [Law2_ScGeom6D_CohFrictPhys_CohesionMoment()]),
-             newton]
+             dc.interaction_loop(globals()), newton]
 # dt: 0.4 of the p-wave step of the smallest disc (the rotational modes with k_t and k_r at the
 # paper's values are within a factor 2 of the translational one)
 O.dt = 0.4 * utils.PWaveTimeStep()
@@ -209,6 +207,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
         'mapping': {'young': 'k_n/R_i', 'poisson': 'k_t/k_n', 'alphaKr': 'k_r/(k_t R_i^2)',
                     'frictionAngle': 'atan(mu)', 'etaRoll': -1, 'momentRotationLaw': True,
                     'law': 'CohFrictMat + Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment',
+                    'law_settings': dc.LAW_SETTINGS,
                     'restriction': 'one rolling stiffness: k_s = k_ns = k_r; K_r = k_r 2 R1 R2/(R1^2+R2^2) per pair'},
         'stiffness_check': stiff, 'initial_state': init_row,
         'stress_vs_yade_getStress_rel_p0': stress_check,

@@ -73,9 +73,7 @@ for name, centre, half in (('left', (-th, H0 / 2, zc), (th, 2 * H0, Lz)), ('righ
 
 newton = NewtonIntegrator(damping=0.2)
 O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
-             InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D(), Ig2_Box_Sphere_ScGeom6D()],
-                             [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys()],
-                             [Law2_ScGeom6D_CohFrictPhys_CohesionMoment()]), newton]
+             dc.interaction_loop(globals(), walls=True), newton]
 O.dt = 0.4 * utils.PWaveTimeStep()
 
 def box():
