@@ -22,6 +22,13 @@ else()
   find_program(GT_DEM_PYTHON NAMES python3 REQUIRED)
 endif()
 message(STATUS "DEM tests: on, yade ${GT_YADE} (label dem)")
+# dem_contact_law: what YADE applies at one contact built by dem_common.py (force, shear force
+# and rolling moment from prescribed kinematics, to 1e-12), and that it catches the moment law off;
+# a few hundred steps of two discs, ~4 s (mostly yade's start-up).
+add_test(NAME dem_contact_law
+  COMMAND ${GT_YADE} -n -x ${CMAKE_SOURCE_DIR}/tests/dem/contact_law.py ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(dem_contact_law PROPERTIES LABELS dem TIMEOUT 60)
 # dem_smoke: 200 discs, ~20k preparation + ~6k test steps; measured 12 s at load 3 and 38 s at
 # load 8 on the 2-core development machine.
 add_test(NAME dem_smoke
