@@ -4,7 +4,8 @@
 #  1. the stiffnesses YADE uses, read back from every interaction, against the mapping of
 #     MODEL.md §5 onto CohFrictMat (dem_common.py): K_n = k_n, K_t = k_t, K_r = k_r 2R1R2/(R1²+R2²),
 #     tan φ = μ of the test;
-#  2. that run.json, series.csv and sliding_bins.csv are written and well formed;
+#     and the rolling moment YADE applied at every contact, m_roll = K_r theta_roll (issue 20);
+#  2. that run.json (with its rolling_check), series.csv and sliding_bins.csv are written and well formed;
 #  3. that bad input is refused with a message naming the value, non-zero exit, no output.
 # Standard library only. Usage: smoke.py --yade YADE --script periodic_biaxial.py --out DIR
 import argparse, csv, json, math, os, shutil, subprocess, sys
@@ -54,11 +55,28 @@ for k in ('kn', 'ks', 'kr'):
     check(worst[k] <= tol_stiff, '%s per interaction matches the mapping to %g (got %g)' % (k, tol_stiff, worst[k]))
 check(worst['mu'] <= tol_mu, 'tan(friction angle) = mu of the test (got rel. error %g)' % worst['mu'])
 
+# 1b. the rolling moment YADE applied (issue 20), from interactions.csv: m_roll = K_r theta_roll
+# with K_r of the mapping. Both sides are made of the same orientation quaternions (YADE's bending,
+# dem_common.rolling's angles), angles within 2 pi rounded to ~1e-15 rad against relative rotations
+# of ~1e-3..1e-2 rad: 1e-12 of the largest moment leaves a margin of 10 (measured 4e-15); with the
+# moment law off every m_roll is 0 and this fails with the error 1.
+tol_roll = 1e-12
+err = [abs(float(r['m_roll']) - k_r * 2 * float(r['r1']) * float(r['r2']) / (float(r['r1']) ** 2 + float(r['r2']) ** 2)
+           * float(r['theta_roll'])) for r in rows]
+m_max = max(abs(float(r['m_roll'])) for r in rows)
+check(m_max > 0 and max(err) <= tol_roll * m_max, 'interactions.csv: m_roll = K_r theta_roll to %g of max |m_roll| '
+      '(max |m_roll| %g N m, worst %g)' % (tol_roll, m_max, max(err) / m_max if m_max > 0 else float('inf')))
+
 # 2. outputs well formed
 meta = json.load(open(os.path.join(run, 'run.json')))
 for key in ('args', 'versions', 'n_discs', 'dt', 'rate', 'stiffness_check', 'initial_state', 'mapping'):
     check(key in meta, 'run.json has %s' % key)
 check(meta.get('args', {}).get('seed') == 7, 'run.json records the seed')
+roll = meta.get('rolling_check', {})
+check(roll.get('max_rel_error') is not None and roll['max_rel_error'] <= tol_roll,
+      'run.json: rolling_check.max_rel_error <= %g (got %r)' % (tol_roll, roll.get('max_rel_error')))
+check((roll.get('mean_abs_moment_over_R_fn') or 0) > 0 and (roll.get('mean_abs_theta_roll') or 0) > 0,
+      'run.json: the contacts carry rolling moments, mean |m|/(R |f_n|) = %r > 0' % roll.get('mean_abs_moment_over_R_fn'))
 check('2023' in meta.get('versions', {}).get('yade', '') or meta.get('versions', {}).get('yade', '').startswith('Yade'),
       'run.json records the yade version (%s)' % meta.get('versions'))
 check(meta.get('n_discs') == n, 'run.json: n_discs = %d' % n)
@@ -67,7 +85,7 @@ check(meta.get('n_discs') == n, 'run.json: n_discs = %d' % n)
 check(meta.get('stress_vs_yade_getStress_rel_p0', 1.0) <= 1e-12,
       'stress = YADE getStress(A) to rounding (got %r)' % meta.get('stress_vs_yade_getStress_rel_p0'))
 series = list(csv.DictReader(open(os.path.join(run, 'series.csv'))))
-cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 's11', 's12', 's21', 's22', 'stress_ratio', 'sin_phi',
+cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 'eps_v_log', 's11', 's12', 's21', 's22', 'stress_ratio', 'sin_phi',
         'void_ratio', 'Z', 'Z_mech', 'n_contacts', 'n_rattlers', 'fn_mean', 'a_c', 'theta_c', 'a_n',
         'theta_n', 'a_t', 'theta_t', 'sliding_fraction', 'unbalanced']
 check(series and list(series[0].keys()) == cols, 'series.csv has the documented columns')

@@ -2,7 +2,8 @@
 #   yade -n -x verification/dem/periodic_biaxial.py --out DIR [--n 2000 --seed 1 ...]
 # Writes DIR/run.json (parameters, seed, versions, stiffnesses read back, initial state),
 # DIR/series.csv (one row per output state), DIR/sliding_bins.csv (sliding fraction by contact
-# direction) and DIR/interactions.csv (radii and the stiffnesses YADE uses, at the end). Compression along X2 at a constant rate, sigma11 held (SHEARBAND.md §1).
+# direction) and DIR/interactions.csv (radii, the stiffnesses YADE uses and the rolling moment and
+# relative rotation of every contact, at the end; run.json's rolling_check sums them up). Compression along X2 at a constant rate, sigma11 held (SHEARBAND.md §1).
 # Preparation: isotropic compression to the confinement with a small friction mu_prep (frictionless
 # preparation with rolling springs creeps without converging, issue 13), then the test's mu.
 import argparse, math, os, sys, time
@@ -158,7 +159,7 @@ H0 = Matrix3(O.cell.hSize)
 state['H0'] = (H0[0, 0], H0[1, 1])
 steps_total = int(math.ceil(args.strain / (rate * O.dt)))
 every = max(1, steps_total // args.outputs)
-cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 's11', 's12', 's21', 's22', 'stress_ratio',
+cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 'eps_v_log', 's11', 's12', 's21', 's22', 'stress_ratio',
         'sin_phi', 'void_ratio', 'Z', 'Z_mech', 'n_contacts', 'n_rattlers', 'fn_mean', 'a_c',
         'theta_c', 'a_n', 'theta_n', 'a_t', 'theta_t', 'sliding_fraction', 'unbalanced']
 rows, bin_rows = [], []
@@ -168,7 +169,10 @@ def record(step):
     e11 = H[0, 0] / H0[0, 0] - 1.0     # engineering strains (the model's eps is u_a,b)
     e22 = H[1, 1] / H0[1, 1] - 1.0
     r, bins = dc.measure(O, area_solid)
+    # eps_v_log = ln(A/A0): the volumetric strain at any strain (eps_v = e11 + e22 is the model's
+    # small-strain measure, (3.25))
     r.update({'step': step, 'eps11': e11, 'eps22': e22, 'gamma': e11 - e22, 'eps_v': e11 + e22,
+              'eps_v_log': math.log((1 + e11) * (1 + e22)),
               'stress_ratio': r['s22'] / r['s11'],
               'sin_phi': (r['s11'] - r['s22']) / -(r['s11'] + r['s22']),
               'unbalanced': utils.unbalancedForce()})
@@ -210,6 +214,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
                     'law_settings': dc.LAW_SETTINGS,
                     'restriction': 'one rolling stiffness: k_s = k_ns = k_r; K_r = k_r 2 R1 R2/(R1^2+R2^2) per pair'},
         'stiffness_check': stiff, 'initial_state': init_row,
+        'rolling_check': dc.rolling_check(O, args.k_r),
         'stress_vs_yade_getStress_rel_p0': stress_check,
         'sliding_tolerance': '|f_t| >= mu |f_n| (1 - 1e-6): the law rescales sliding contacts to mu f_n',
         'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},
