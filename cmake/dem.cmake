@@ -36,9 +36,10 @@ add_test(NAME dem_smoke
           --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
           --out ${CMAKE_BINARY_DIR}/dem_smoke)
 set_tests_properties(dem_smoke PROPERTIES LABELS dem TIMEOUT 300)
-# dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps) and the
-# band measure on its snapshots; measured 12-15 s at load 2. dem_band_measure: the band measure on
-# synthetic fields, no YADE (numpy; ~3 s). Both need numpy in GT_DEM_PYTHON (yade depends on it).
+# dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps), the same
+# run interrupted and resumed (the restart), and the band measure on its snapshots; measured 49 s
+# at load 15. dem_band_measure: the band measure on synthetic fields, no YADE (numpy; ~3 s). Both
+# need numpy in GT_DEM_PYTHON (yade depends on it).
 execute_process(COMMAND ${GT_DEM_PYTHON} -c "import numpy" RESULT_VARIABLE _gt_dem_numpy OUTPUT_QUIET ERROR_QUIET)
 if(_gt_dem_numpy EQUAL 0)
   add_test(NAME dem_walled_smoke

@@ -7,7 +7,11 @@
 #  2. the servo: the right wall holds sigma11 = -p0 through the test, the top wall moves at the
 #     prescribed rate;
 #  3. dem_band.py writes one row per interval with finite values;
-#  4. bad input is refused with a message naming the value, a non-zero exit and no output.
+#  4. bad input is refused with a message naming the value, a non-zero exit and no output;
+#  5. the rolling moment YADE applied at every disc-disc contact (interactions.csv, run.json's
+#     rolling_check), as in smoke.py;
+#  6. the restart: the same run stopped after snapshot 2 (--interrupt_after) and continued with
+#     --resume writes the same files, byte for byte, as the uninterrupted run.
 # Usage: walled_smoke.py --yade YADE --python PY --root SOURCE_DIR --out DIR
 import argparse, csv, json, math, os, shutil, subprocess, sys
 
@@ -46,6 +50,9 @@ for s in meta.get('snapshots', []):
     check(os.path.exists(os.path.join(run, s['file'])), 'snapshot %s written' % s['file'])
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(run, 'series.csv')))]
 check(len(rows) >= 20, 'series.csv has the output states (got %d)' % len(rows))
+# ln(A/A0) against the strains it is made of: the same two box lengths, rounding only
+check(all(abs(r['eps_v_log'] - math.log((1 + r['eps11']) * (1 + r['eps22']))) <= 1e-12 for r in rows),
+      'series.csv: eps_v_log = ln(A/A0)')
 
 # 2. the servo. sigma11: the preparation settles to 1 % of p0; during the test a wall of ~15
 # contacts fluctuates by a few per cent; 3 % bounds every state (the proportional servo without
@@ -77,6 +84,46 @@ check(res.returncode != 0, 'strain -0.1 is refused with a non-zero exit')
 check('--strain' in res.stderr and '-0.1' in res.stderr and 'allowed' in res.stderr,
       'the message names --strain, its value and the allowed range')
 check(not os.path.exists(bad_out), 'no output directory for refused input')
+
+# 5. the rolling moment (tolerance as in smoke.py: both sides from the same quaternions, 1e-12 of
+# the largest moment; 0 moments with the moment law off give the error 1)
+tol_roll = 1e-12
+k_r = meta.get('args', {}).get('k_r', 0.0)
+ints = list(csv.DictReader(open(os.path.join(run, 'interactions.csv'))))
+check(len(ints) >= n, 'interactions.csv: the disc-disc contacts (%d)' % len(ints))
+if ints:
+    m_max = max(abs(float(r['m_roll'])) for r in ints)
+    worst_roll = max(abs(float(r['m_roll']) - k_r * 2 * float(r['r1']) * float(r['r2'])
+                         / (float(r['r1']) ** 2 + float(r['r2']) ** 2) * float(r['theta_roll'])) for r in ints)
+    check(m_max > 0 and worst_roll <= tol_roll * m_max, 'interactions.csv: m_roll = K_r theta_roll to %g of max |m_roll| (got %g)'
+          % (tol_roll, worst_roll / m_max if m_max > 0 else float('inf')))
+roll = meta.get('rolling_check', {})
+check(roll.get('max_rel_error') is not None and roll['max_rel_error'] <= tol_roll,
+      'run.json: rolling_check.max_rel_error <= %g (got %r)' % (tol_roll, roll.get('max_rel_error')))
+check((roll.get('mean_abs_moment_over_R_fn') or 0) > 0, 'run.json: mean |m|/(R |f_n|) = %r > 0'
+      % roll.get('mean_abs_moment_over_R_fn'))
+
+# 6. the restart
+rerun = os.path.join(a.out, 'interrupted')
+res = subprocess.run(cmd[:cmd.index('--out')] + ['--out', rerun] + cmd[cmd.index('--out') + 2:] + ['--interrupt_after', '2'],
+                     capture_output=True, text=True, env=env, timeout=280)
+check(res.returncode == 3, 'the run stops after snapshot 2 with exit status 3 (got %d): %s' % (res.returncode, res.stderr[-1000:]))
+check(not os.path.exists(os.path.join(rerun, 'series.csv')), 'the interrupted run has not written its results')
+res = subprocess.run([a.yade, '-n', '-x', script, '--resume', rerun], capture_output=True, text=True, env=env, timeout=280)
+check(res.returncode == 0, '--resume continues it to the end (got %d): %s' % (res.returncode, res.stderr[-1000:]))
+for f in ['series.csv', 'interactions.csv'] + ['particles_%d.csv' % k for k in range(1, snapshots + 1)]:
+    same = (os.path.exists(os.path.join(rerun, f)) and
+            open(os.path.join(run, f), 'rb').read() == open(os.path.join(rerun, f), 'rb').read())
+    check(same, 'interrupted + resumed: %s identical to the uninterrupted run' % f)
+if os.path.exists(os.path.join(rerun, 'run.json')):
+    m2 = json.load(open(os.path.join(rerun, 'run.json')))
+    varying = ('wall_seconds', 'load_average', 'cost_us_per_particle_step', 'restart', 'versions')
+    check({k: v for k, v in meta.items() if k not in varying} == {k: v for k, v in m2.items() if k not in varying},
+          'interrupted + resumed: run.json identical but for the wall times, loads and sessions')
+    check(not any(f.startswith('state_') for f in os.listdir(rerun)), 'the finished run removed its saved states')
+res = subprocess.run([a.yade, '-n', '-x', script, '--resume', os.path.join(a.out, 'nothing')], capture_output=True,
+                     text=True, env=env, timeout=120)
+check(res.returncode != 0 and 'checkpoint.json' in res.stderr, '--resume of a directory without a saved state is refused')
 
 print('walled_smoke: sigma11 worst %.4f of p0; %s' % (worst, 'FAILED' if failures else 'passed'))
 sys.exit(1 if failures else 0)
