@@ -2,9 +2,10 @@
 # The DEM validation (issue 13): YADE periodic biaxial runs and the model side by side at matched
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
-# Usage: scripts/dem.sh [--report-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
-#   1. runs verification/dem/periodic_biaxial.py under `nice -n 10 yade -n -x` for each case (side by side)
-#      below into OUTDIR/<case> (run.json, series.csv, sliding_bins.csv, interactions.csv);
+# Usage: scripts/dem.sh [--report-only | --runs-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
+#   1. runs verification/dem/periodic_biaxial.py under `nice -n 5 yade -n -x` for each case below
+#      (dense and loose, seeds 1..3; two at a time, one core each) into OUTDIR/<case> (run.json,
+#      series.csv, sliding_bins.csv, interactions.csv); --runs-only stops after the runs and their copies;
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
 #      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled,
@@ -23,11 +24,13 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 report_only=0
+runs_only=0
 walled=0
 periodic=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --report-only) report_only=1; shift ;;
+    --runs-only) runs_only=1; shift ;;
     --walled) walled=1; shift ;;
     --walled-only) walled=1; periodic=0; shift ;;
     *) break ;;
@@ -37,7 +40,7 @@ outdir="${1:-out/dem}"
 bin="${SHEARBAND:-build/release/shearband}"
 yade="${YADE:-yade}"
 py="${GT_REPORT_PYTHON:-/usr/bin/python3}"
-if [ ! -x "$bin" ]; then
+if [ "$runs_only" = 0 ] && [ ! -x "$bin" ]; then
   echo "dem: $bin is not built (cmake --preset release && cmake --build --preset release)" >&2; exit 1
 fi
 if [ "$report_only" = 0 ] && ! command -v "$yade" > /dev/null; then
@@ -45,32 +48,37 @@ if [ "$report_only" = 0 ] && ! command -v "$yade" > /dev/null; then
 fi
 # case name and its arguments: the paper's stiffnesses and mu = 0.5 (MODEL.md §2), R = 5 mm ±15 %;
 # the confinement p0 (default of the script) is the model's isotropic stress at nu0 = 0.25 with
-# (3.2) as printed; the preparation friction sets the density.
-cases=("dense:--n 2000 --seed 1 --mu_prep 0.1"
-       "loose:--n 2000 --seed 2 --mu_prep 0.5")
+# (3.2) as printed; the preparation friction sets the density; 30 % axial strain, so that the
+# critical state can be looked for after the peak (with rolling resistance near gamma = 0.2, issue 20).
+cases=()
+for seed in 1 2 3; do
+  cases+=("dense_s$seed:--n 2000 --seed $seed --mu_prep 0.1 --strain 0.3"
+          "loose_s$seed:--n 2000 --seed $seed --mu_prep 0.5 --strain 0.3")
+done
 mkdir -p "$outdir"
 runs=()
-# the periodic cases run side by side, one core each (issue 13: both in <= 20 minutes on 2 cores)
-pids=()
+# the periodic cases two at a time, one core each (the machine has 2)
 if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
-  for c in "${cases[@]}"; do
-    name="${c%%:*}"; args="${c#*:}"
-    echo "dem: case $name: yade periodic_biaxial.py $args"
-    # shellcheck disable=SC2086
-    nice -n 10 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
-      > "$outdir.$name.log" 2>&1 &
-    pids+=("$!")
-  done
   t0=$(date +%s)
   k=0
-  for c in "${cases[@]}"; do
-    name="${c%%:*}"
-    if ! wait "${pids[$k]}"; then
-      tail -n 20 "$outdir.$name.log" >&2; echo "dem: case $name failed" >&2; exit 2
-    fi
-    k=$((k + 1))
+  while [ "$k" -lt "${#cases[@]}" ]; do
+    pids=(); names=()
+    for c in "${cases[@]:$k:2}"; do
+      name="${c%%:*}"; args="${c#*:}"
+      echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
+      # shellcheck disable=SC2086
+      nice -n 5 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
+        > "$outdir.$name.log" 2>&1 &
+      pids+=("$!"); names+=("$name")
+    done
+    for j in "${!pids[@]}"; do
+      if ! wait "${pids[$j]}"; then
+        tail -n 20 "$outdir.${names[$j]}.log" >&2; echo "dem: case ${names[$j]} failed" >&2; exit 2
+      fi
+    done
+    k=$((k + 2))
   done
-  echo "dem: the periodic cases took $(( $(date +%s) - t0 )) s side by side"
+  echo "dem: the periodic cases took $(( $(date +%s) - t0 )) s, two at a time (load $(cut -d' ' -f1-3 /proc/loadavg))"
 fi
 for c in "${cases[@]}"; do
   name="${c%%:*}"
@@ -83,6 +91,7 @@ for c in "${cases[@]}"; do
   fi
   runs+=("verification/dem/runs/$name")
 done
+if [ "$runs_only" = 1 ] && [ "$walled" = 0 ]; then exit 0; fi
 # the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, then the band
 # measure (scripts/dem_band.py) on its snapshots and the FE at the same geometry and matched
 # parameters (shearband-fe, 2 ranks); the raw snapshots stay in OUTDIR, the measures go to
