@@ -29,6 +29,9 @@ add_test(NAME dem_contact_law
   COMMAND ${GT_YADE} -n -x ${CMAKE_SOURCE_DIR}/tests/dem/contact_law.py ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(dem_contact_law PROPERTIES LABELS dem TIMEOUT 60)
+# dem_rules: the onset and critical-state rules of issue 20 on hand-made inputs (standard library).
+add_test(NAME dem_rules COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_rules.py)
+set_tests_properties(dem_rules PROPERTIES LABELS dem TIMEOUT 30)
 # dem_smoke: 200 discs, ~20k preparation + ~6k test steps; measured 12 s at load 3 and 38 s at
 # load 8 on the 2-core development machine.
 add_test(NAME dem_smoke
