@@ -5,20 +5,22 @@
 # Usage: scripts/dem.sh [--report-only | --runs-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
 #   1. runs verification/dem/periodic_biaxial.py under `nice -n 5 yade -n -x` for each case below
 #      (dense and loose, seeds 1..3; two at a time, one core each) into OUTDIR/<case> (run.json,
-#      series.csv, sliding_bins.csv, interactions.csv); --runs-only stops after the runs and their copies;
+#      series.csv, sliding_bins.csv, interactions.csv); a case with OUTDIR/<case>/run.json is kept (delete
+#      OUTDIR to run it again); --runs-only stops after the runs and their copies;
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
-#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled,
-#      WALLED_N discs, default 12000), measures its band (scripts/dem_band.py) and runs the FE at
-#      its geometry (shearband-fe, SHEARBAND_FE); the report includes it whenever
-#      verification/dem/runs/walled exists (the band measures and the FE results are kept there);
+#      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, cases walled_s<seed>,
+#      WALLED_N discs, default 12000, seeds WALLED_SEEDS, default 1 2 3; resumed where interrupted),
+#      measures its band (scripts/dem_band.py) and runs the FE at the first seed's geometry
+#      (shearband-fe, SHEARBAND_FE); the report includes every verification/dem/runs/walled_s<seed>
+#      (the band measures and the FE results are kept there); with --runs-only it stops after the runs;
 #      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
 #      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
 # Environment: SHEARBAND (default build/release/shearband), YADE (default yade),
 # GT_REPORT_PYTHON (default /usr/bin/python3, needs matplotlib).
-# Cost: the periodic cases 2000 discs each, the walled one 12000 discs; the wall times are in verification/DEM.md.
+# Cost: the periodic cases 2000 discs each, the walled ones 12000 discs; the wall times are in verification/DEM.md.
 # Exit status: 0 written; 1 a missing program; 2 a run or the report failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -60,10 +62,14 @@ runs=()
 # the periodic cases two at a time, one core each (the machine has 2)
 if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
   t0=$(date +%s)
+  todo=()
+  for c in "${cases[@]}"; do
+    if [ -f "$outdir/${c%%:*}/run.json" ]; then echo "dem: case ${c%%:*}: finished before, kept"; else todo+=("$c"); fi
+  done
   k=0
-  while [ "$k" -lt "${#cases[@]}" ]; do
+  while [ "$k" -lt "${#todo[@]}" ]; do
     pids=(); names=()
-    for c in "${cases[@]:$k:2}"; do
+    for c in "${todo[@]:$k:2}"; do
       name="${c%%:*}"; args="${c#*:}"
       echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
       # shellcheck disable=SC2086
@@ -80,45 +86,75 @@ if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
   done
   echo "dem: the periodic cases took $(( $(date +%s) - t0 )) s, two at a time (load $(cut -d' ' -f1-3 /proc/loadavg))"
 fi
-for c in "${cases[@]}"; do
-  name="${c%%:*}"
-  src="$outdir/$name"
-  if [ ! -f "$src/run.json" ]; then src="verification/dem/runs/$name"; fi
-  if [ ! -f "$src/run.json" ]; then echo "dem: no run for case $name in $outdir or verification/dem/runs" >&2; exit 2; fi
-  if [ "$src" != "verification/dem/runs/$name" ]; then
-    mkdir -p "verification/dem/runs/$name"
-    cp "$src/run.json" "$src/series.csv" "$src/sliding_bins.csv" "verification/dem/runs/$name/"
-  fi
-  runs+=("verification/dem/runs/$name")
-done
+# the periodic runs into verification/dem/runs (not for --walled-only --runs-only: they may be running)
+if [ "$periodic" = 1 ] || [ "$runs_only" = 0 ]; then
+  for c in "${cases[@]}"; do
+    name="${c%%:*}"
+    src="$outdir/$name"
+    if [ ! -f "$src/run.json" ]; then src="verification/dem/runs/$name"; fi
+    if [ ! -f "$src/run.json" ]; then echo "dem: no run for case $name in $outdir or verification/dem/runs" >&2; exit 2; fi
+    if [ "$src" != "verification/dem/runs/$name" ]; then
+      mkdir -p "verification/dem/runs/$name"
+      cp "$src/run.json" "$src/series.csv" "$src/sliding_bins.csv" "verification/dem/runs/$name/"
+    fi
+    runs+=("verification/dem/runs/$name")
+  done
+fi
 if [ "$runs_only" = 1 ] && [ "$walled" = 0 ]; then exit 0; fi
-# the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, then the band
-# measure (scripts/dem_band.py) on its snapshots and the FE at the same geometry and matched
-# parameters (shearband-fe, 2 ranks); the raw snapshots stay in OUTDIR, the measures go to
-# verification/dem/runs/walled (small).
+# the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, seeds
+# WALLED_SEEDS (default 1 2 3), at most two at a time under nice -n 5; each run saves its state at
+# every snapshot, and a run found interrupted (OUTDIR/walled_s<seed>/checkpoint.json) is resumed,
+# a finished one (run.json) kept. Then the band measure (scripts/dem_band.py) on each run's
+# snapshots and the FE at the first seed's geometry and matched parameters (shearband-fe, 2 ranks);
+# the raw snapshots stay in OUTDIR, the measures go to verification/dem/runs/walled_s<seed> (small).
+wseeds="${WALLED_SEEDS:-1 2 3}"
 if [ "$report_only" = 0 ] && [ "$walled" = 1 ]; then
   wn="${WALLED_N:-12000}"
-  echo "dem: case walled: yade walled_biaxial.py --n $wn --seed 3 --strain 0.15"
-  if ! nice -n 10 "$yade" -n -x verification/dem/walled_biaxial.py --out "$outdir/walled" --n "$wn" --seed 3 \
-       --strain 0.15 > "$outdir.walled.log" 2>&1; then
-    tail -n 20 "$outdir.walled.log" >&2; echo "dem: case walled failed" >&2; exit 2
-  fi
+  active=0
+  for seed in $wseeds; do
+    d="$outdir/walled_s$seed"
+    if [ -f "$d/run.json" ]; then echo "dem: walled_s$seed: finished before, kept"; continue; fi
+    if [ -f "$d/checkpoint.json" ]; then
+      wargs=(--resume "$d")
+    else
+      wargs=(--out "$d" --n "$wn" --seed "$seed" --strain 0.15)
+    fi
+    if [ "$active" -ge 2 ]; then
+      wait -n || { echo "dem: a walled run failed (logs $outdir.walled_s*.log)" >&2; exit 2; }
+      active=$((active - 1))
+    fi
+    echo "dem: case walled_s$seed: yade walled_biaxial.py ${wargs[*]} (load $(cut -d' ' -f1-3 /proc/loadavg))"
+    nice -n 5 "$yade" -n -x verification/dem/walled_biaxial.py "${wargs[@]}" >> "$outdir.walled_s$seed.log" 2>&1 &
+    active=$((active + 1))
+  done
+  while [ "$active" -gt 0 ]; do
+    wait -n || { echo "dem: a walled run failed (logs $outdir.walled_s*.log)" >&2; exit 2; }
+    active=$((active - 1))
+  done
+  if [ "$runs_only" = 1 ]; then exit 0; fi
 fi
-if [ "$walled" = 1 ] && [ -f "$outdir/walled/run.json" ]; then
-  w=verification/dem/runs/walled
+fe_done=0
+for seed in $wseeds; do
+  if [ "$walled" != 1 ] || [ ! -f "$outdir/walled_s$seed/run.json" ]; then continue; fi
+  w=verification/dem/runs/walled_s$seed
+  mkdir -p "$w"
+  cp "$outdir/walled_s$seed/run.json" "$outdir/walled_s$seed/series.csv" "$w/"
+  "$py" scripts/dem_band.py "$outdir/walled_s$seed" "$w" || exit 2
+  [ "$fe_done" = 0 ] || continue
+  fe_done=1
   mkdir -p "$w/fe"
-  cp "$outdir/walled/run.json" "$outdir/walled/series.csv" "$w/"
-  "$py" scripts/dem_band.py "$outdir/walled" "$w" || exit 2
   fe="${SHEARBAND_FE:-$(dirname "$bin")/runtime/fe/shearband-fe}"
   if [ ! -x "$fe" ]; then echo "dem: $fe is not built (the FE comparison needs it)" >&2; exit 1; fi
   "$py" scripts/dem_walled_report.py fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
-  echo "dem: FE at the walled specimen's geometry: mpirun -np 2 $fe $outdir/walled_fe.toml"
-  if ! OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "$fe" "$outdir/walled_fe.toml" \
-       --out "$outdir/walled_fe" --no-plots > "$outdir.walled_fe.log" 2>&1; then
+  echo "dem: FE at walled_s$seed's geometry: mpirun -np 2 $fe $outdir/walled_fe.toml"
+  if ! OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1 mpirun -np 2 "$fe" \
+       "$outdir/walled_fe.toml" --out "$outdir/walled_fe" --no-plots > "$outdir.walled_fe.log" 2>&1; then
     tail -n 20 "$outdir.walled_fe.log" >&2; echo "dem: the FE run failed" >&2; exit 2
   fi
   cp "$outdir/walled_fe/summary.json" "$outdir/walled_fe/load_displacement.csv" "$outdir/walled_fe.toml" "$w/fe/"
   "$py" scripts/dem_walled_report.py fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
-fi
-if [ -f verification/dem/runs/walled/run.json ]; then runs+=("verification/dem/runs/walled"); fi
+done
+for w in verification/dem/runs/walled_s*; do
+  if [ -f "$w/run.json" ]; then runs+=("$w"); fi
+done
 "$py" scripts/dem_report.py "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2
