@@ -3,7 +3,7 @@
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
 # Usage: scripts/dem.sh [--report-only | --runs-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
-#   1. runs verification/dem/periodic_biaxial.py under `nice -n 5 yade -n -x` for each case below
+#   1. runs verification/dem/periodic_biaxial.py (`yade -n -x`, default priority) for each case below
 #      (dense and loose, seeds 1..3; two at a time, one core each) into OUTDIR/<case> (run.json,
 #      series.csv, sliding_bins.csv, interactions.csv); a case with OUTDIR/<case>/run.json is kept (delete
 #      OUTDIR to run it again); --runs-only stops after the runs and their copies;
@@ -73,7 +73,7 @@ if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
       name="${c%%:*}"; args="${c#*:}"
       echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
       # shellcheck disable=SC2086
-      nice -n 5 "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
+      "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
         > "$outdir.$name.log" 2>&1 &
       pids+=("$!"); names+=("$name")
     done
