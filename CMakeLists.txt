@@ -119,7 +119,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 target_include_directories(gt_app PRIVATE ${CMAKE_BINARY_DIR}/configured)
 add_executable(shearband ${CMAKE_SOURCE_DIR}/runtime/cli/main.cpp)
 target_link_libraries(shearband PRIVATE gt_app gt_methods)
-# scripts/plot.py beside the executables of the build tree (shearband, gt_tests, bench_scenes),
+# runtime/plot/plot.py beside the executables of the build tree (shearband, gt_tests, bench_scenes),
 # where the plot runner looks for it; copied again whenever it changes.
 if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(GT_RUNTIME_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
@@ -127,9 +127,9 @@ else()
   set(GT_RUNTIME_DIR ${CMAKE_BINARY_DIR})
 endif()
 add_custom_command(OUTPUT ${GT_RUNTIME_DIR}/plot.py
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/scripts/plot.py ${GT_RUNTIME_DIR}/plot.py
-  DEPENDS ${CMAKE_SOURCE_DIR}/scripts/plot.py
-  COMMENT "Copying scripts/plot.py beside the executables"
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py ${GT_RUNTIME_DIR}/plot.py
+  DEPENDS ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py
+  COMMENT "Copying runtime/plot/plot.py beside the executables"
   VERBATIM)
 add_custom_target(gt_plot_script DEPENDS ${GT_RUNTIME_DIR}/plot.py)
 add_dependencies(shearband gt_plot_script)
@@ -216,4 +216,4 @@ endif()
 # (The libraries' package rules are a block of their own.) shearband and the plot script it
 # finds relative to itself: <prefix>/bin/shearband, <prefix>/share/gtshearband/plot.py.
 install(TARGETS shearband RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${CMAKE_SOURCE_DIR}/scripts/plot.py DESTINATION ${GT_PLOT_SCRIPT_INSTALL_DIR})
+install(FILES ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py DESTINATION ${GT_PLOT_SCRIPT_INSTALL_DIR})

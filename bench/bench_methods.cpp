@@ -7,7 +7,7 @@
 // σ error max and p99 (‖Δσ‖/‖σ‖), the μ error max (‖Δμ‖/(‖μ‖ + R‖σ‖)), and for s + J the
 // worst tangent block error (tests/support/compare.hpp) on the first --j-states states.
 // Writes a CSV (--csv) and prints the ratios of the issue, measured in this run.
-// --png FILE draws the log–log plot of that CSV (one curve per method; scripts/performance_report.py).
+// --png FILE draws the log–log plot of that CSV (one curve per method; verification/reports/performance_report.py).
 //   bench_methods [--states N] [--reps R] [--j-states M] [--csv FILE [--png FILE]] [--quick]
 #include <algorithm>
 #include <chrono>
@@ -296,8 +296,9 @@ int main(int argc, char** argv) {
   }
   if (!png.empty()) {
     const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = python + " '" GT_SOURCE_DIR "/scripts/performance_report.py' --methods-plot '" + csv +
-                            "' '" + png + "'";
+    // the report package runs as a module with the source root on its path (csv, png stay relative to here)
+    const std::string cmd = "PYTHONPATH='" GT_SOURCE_DIR "' " + python +
+                            " -m verification.reports.performance_report --methods-plot '" + csv + "' '" + png + "'";
     if (std::system(cmd.c_str()) != 0) {
       std::fprintf(stderr, "bench_methods: the plot was not made (%s)\n", cmd.c_str());
       return 1;

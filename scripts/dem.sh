@@ -8,12 +8,12 @@
 #      --report-only skips this and uses the runs already in OUTDIR (or, when OUTDIR has none,
 #      the committed ones in verification/dem/runs);
 #      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, case walled,
-#      WALLED_N discs, default 12000), measures its band (scripts/dem_band.py) and runs the FE at
+#      WALLED_N discs, default 12000), measures its band (verification/reports/dem_band.py) and runs the FE at
 #      its geometry (shearband-fe, SHEARBAND_FE); the report includes it whenever
 #      verification/dem/runs/walled exists (the band measures and the FE results are kept there);
 #      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
-#      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
+#      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 -m verification.reports.dem_report,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
 # Environment: SHEARBAND (default build/release/shearband), YADE (default yade),
 # GT_REPORT_PYTHON (default /usr/bin/python3, needs matplotlib).
@@ -84,7 +84,7 @@ for c in "${cases[@]}"; do
   runs+=("verification/dem/runs/$name")
 done
 # the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, then the band
-# measure (scripts/dem_band.py) on its snapshots and the FE at the same geometry and matched
+# measure (verification/reports/dem_band.py) on its snapshots and the FE at the same geometry and matched
 # parameters (shearband-fe, 2 ranks); the raw snapshots stay in OUTDIR, the measures go to
 # verification/dem/runs/walled (small).
 if [ "$report_only" = 0 ] && [ "$walled" = 1 ]; then
@@ -99,17 +99,17 @@ if [ "$walled" = 1 ] && [ -f "$outdir/walled/run.json" ]; then
   w=verification/dem/runs/walled
   mkdir -p "$w/fe"
   cp "$outdir/walled/run.json" "$outdir/walled/series.csv" "$w/"
-  "$py" scripts/dem_band.py "$outdir/walled" "$w" || exit 2
+  "$py" -m verification.reports.dem_band "$outdir/walled" "$w" || exit 2
   fe="${SHEARBAND_FE:-$(dirname "$bin")/runtime/fe/shearband-fe}"
   if [ ! -x "$fe" ]; then echo "dem: $fe is not built (the FE comparison needs it)" >&2; exit 1; fi
-  "$py" scripts/dem_walled_report.py fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
+  "$py" -m verification.reports.dem_walled_report fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
   echo "dem: FE at the walled specimen's geometry: mpirun -np 2 $fe $outdir/walled_fe.toml"
   if ! OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "$fe" "$outdir/walled_fe.toml" \
        --out "$outdir/walled_fe" --no-plots > "$outdir.walled_fe.log" 2>&1; then
     tail -n 20 "$outdir.walled_fe.log" >&2; echo "dem: the FE run failed" >&2; exit 2
   fi
   cp "$outdir/walled_fe/summary.json" "$outdir/walled_fe/load_displacement.csv" "$outdir/walled_fe.toml" "$w/fe/"
-  "$py" scripts/dem_walled_report.py fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
+  "$py" -m verification.reports.dem_walled_report fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
 fi
 if [ -f verification/dem/runs/walled/run.json ]; then runs+=("verification/dem/runs/walled"); fi
-"$py" scripts/dem_report.py "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2
+"$py" -m verification.reports.dem_report "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2

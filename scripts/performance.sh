@@ -8,7 +8,7 @@
 #   study_solver       onset and inclination against the solver's settings
 #   bench_material     the material-point API: cold against warm start, batch (path-like states)
 #   bench_python.py    the Python module's batch against the C++ batch (when the module is built)
-# and scripts/performance_report.py (tables, plots, machine, compiler flags). Everything of the
+# and verification/reports/performance_report.py (tables, plots, machine, compiler flags). Everything of the
 # old PERFORMANCE.md from the line '<!-- hand-written below (scripts/performance.sh keeps it) -->'
 # on is kept after the generated part.
 # --quick: a small state set (a smoke run; the report says so).
@@ -51,7 +51,7 @@ marker='<!-- hand-written below (scripts/performance.sh keeps it) -->'
 report=verification/PERFORMANCE.md
 tmp="$(mktemp "$report.XXXXXX")"
 trap 'rm -f "$tmp"' EXIT
-"$python" scripts/performance_report.py --dir "$out" --build "$bin" --quick "$quick" > "$tmp"
+"$python" -m verification.reports.performance_report --dir "$out" --build "$bin" --quick "$quick" > "$tmp"
 if [ -f "$report" ] && grep -qxF "$marker" "$report"; then
   { echo; awk -v m="$marker" 'kept || $0 == m { kept = 1; print }' "$report"; } >> "$tmp"
 fi

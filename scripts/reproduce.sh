@@ -6,16 +6,17 @@
 #
 #   1. runs every figure scene scenes/fig2.toml ... scenes/fig9.toml with the built binary
 #      build/release/shearband into OUTDIR/figN (summary.json, CSV, PNG);
-#   2. runs /usr/bin/python3 scripts/reproduction_report.py OUTDIR verification/REPRODUCTION.md,
+#   2. runs /usr/bin/python3 -m verification.reports.reproduction OUTDIR verification/REPRODUCTION.md,
 #      which computes the project's numbers from those files and a verdict per claim;
-#   3. with --readings, first runs /usr/bin/python3 scripts/readings.py OUTDIR/readings: the same
+#   3. with --readings, first runs /usr/bin/python3 -m verification.reports.readings OUTDIR/readings: the same
 #      scenes under every reading of the paper (spin, mu, f_initial, void_ratio_limit, thickness
 #      and the combinations its rule picks; no plots, 2 runs at a time), and the report gains a
 #      generated "## Readings" section from those runs.
 #
 # OUTDIR is not committed (out/ is ignored by git); this command regenerates it and the report.
 # Environment: SHEARBAND (the binary, default build/release/shearband), GT_REPORT_PYTHON (the
-# interpreter of the report script, default /usr/bin/python3; standard library only).
+# interpreter of the report package verification/reports, default /usr/bin/python3; standard
+# library only). The package runs from the repository root (this script changes there).
 # Exit status: 0 all scenes ran and the report was written; 1 missing binary or interpreter;
 # 3 some scene failed (the report is still written and says which).
 set -euo pipefail
@@ -59,12 +60,12 @@ done
 
 report_args=("$outdir" "$report")
 if [ "$readings" -eq 1 ]; then
-  echo "reproduce: $py scripts/readings.py $outdir/readings $bin"
-  "$py" scripts/readings.py "$outdir/readings" "$bin"
+  echo "reproduce: $py -m verification.reports.readings $outdir/readings $bin"
+  "$py" -m verification.reports.readings "$outdir/readings" "$bin"
   report_args+=(--readings "$outdir/readings")
 fi
-echo "reproduce: $py scripts/reproduction_report.py ${report_args[*]}"
-"$py" scripts/reproduction_report.py "${report_args[@]}"
+echo "reproduce: $py -m verification.reports.reproduction ${report_args[*]}"
+"$py" -m verification.reports.reproduction "${report_args[@]}"
 
 if [ "${#failed[@]}" -ne 0 ]; then
   echo "reproduce: scenes that failed: ${failed[*]} (see $report)" >&2

@@ -142,7 +142,7 @@ TEST_CASE("SIGINT while the plot script runs: it is stopped and cleans up, the p
   s.band = false;
   s.output.series = {"bifurcation_curve"};
   const fs::path scene = write_scene(d.path, s), out = d.path / "o";
-  // A stand-in for scripts/plot.py: writes a temporary PNG, waits; on INT/TERM removes it.
+  // A stand-in for runtime/plot/plot.py: writes a temporary PNG, waits; on INT/TERM removes it.
   const fs::path script = d.path / "slow_plot.sh";
   std::ofstream(script) << "trap 'rm -f \"$1/fake.png.tmp\"; kill $p 2>/dev/null; exit 130' INT TERM\n"
                            "echo partial > \"$1/fake.png.tmp\"\n"

@@ -364,7 +364,7 @@ TEST_CASE("shearband run makes the PNG plots when matplotlib is there", "[run][c
   CHECK_FALSE(any_tmp(out));
 }
 
-TEST_CASE("scripts/plot.py gives each case one colour in every figure", "[run][cli][plots]") {
+TEST_CASE("runtime/plot/plot.py gives each case one colour in every figure", "[run][cli][plots]") {
   if (!have_matplotlib()) {
     WARN("no matplotlib for /usr/bin/python3: plot colour test skipped");
     return;

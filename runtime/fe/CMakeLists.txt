@@ -42,7 +42,7 @@ add_executable(shearband-fe fe_main.cpp)
 gt_fe_setup(shearband-fe)
 target_link_libraries(shearband-fe gt_fe_app CLI11::CLI11)
 add_custom_command(TARGET shearband-fe POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/scripts/plot_fe.py $<TARGET_FILE_DIR:shearband-fe>/plot_fe.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/runtime/plot/plot_fe.py $<TARGET_FILE_DIR:shearband-fe>/plot_fe.py
   VERBATIM)
 install(TARGETS shearband-fe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

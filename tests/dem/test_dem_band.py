@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
-# ctest dem_band_measure (label dem): scripts/dem_band.py's band measure on synthetic fields on a
+# ctest dem_band_measure (label dem): verification/reports/dem_band.py's band measure on synthetic fields on a
 # jittered triangular lattice of unit spacing (50 x 115 "discs", dbar = 1), no YADE:
 #  1. the least-squares displacement gradient is exact on an affine field;
 #  2. a Gaussian shear band is found at its inclination, and its measured thickness follows the
 #     resolution model the report uses, sqrt(t^2 + s^2) with s the measured width of a slip line.
 # numpy only; about 3 s.
-import math, os, sys
+# Run with the source root on PYTHONPATH (ctest sets it).
+import math, sys
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts'))
-import dem_band as db  # noqa: E402
+from verification.reports import dem_band as db
 
 failures = []
 def check(cond, what):

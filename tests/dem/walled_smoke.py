@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # Walled-specimen smoke test (ctest dem_walled_smoke, label dem): runs
 # verification/dem/walled_biaxial.py end to end on 300 discs (about 25k preparation and 5k test
-# steps, 10-15 s) and scripts/dem_band.py on its snapshots, and checks
+# steps, 10-15 s) and verification/reports/dem_band.py on its snapshots, and checks
 #  1. the run record: run.json with the initial contact state the model's mapping needs
 #     (Z, mean normal force), the snapshots asked for, series.csv well formed;
 #  2. the servo: the right wall holds sigma11 = -p0 through the test, the top wall moves at the
@@ -60,7 +60,9 @@ check(all(b['eps22'] < a_['eps22'] for a_, b in zip(rows, rows[1:])), 'eps22 dec
 
 # 3. the band measure runs on the snapshots
 bd = os.path.join(a.out, 'band')
-res = subprocess.run([a.python, os.path.join(a.root, 'scripts', 'dem_band.py'), run, bd], capture_output=True, text=True, timeout=120)
+# the band measure is a module of the report package: run from the source root's package path
+res = subprocess.run([a.python, '-m', 'verification.reports.dem_band', run, bd], capture_output=True, text=True,
+                     env=dict(os.environ, PYTHONPATH=a.root), timeout=120)
 check(res.returncode == 0, 'dem_band.py exits with 0: %s' % res.stderr[-2000:])
 if res.returncode == 0:
     band = list(csv.DictReader(open(os.path.join(bd, 'band.csv'))))

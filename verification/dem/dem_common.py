@@ -29,49 +29,6 @@ def make_material(yade_ns, k_n, k_t, k_r, mu, r, density):
         isCohesive=False, normalCohesion=0.0, shearCohesion=0.0, density=density)
 
 
-def N_of_nu(nu):
-    """Coordination number of the void ratio, MODEL.md (3.23)."""
-    sq3 = math.sqrt(3.0)
-    return (36 - 4 * math.pi * sq3 - math.pi ** 2 * (1 + nu)) / (6 - math.pi * sq3)
-
-
-def nu_of_N(N):
-    """(3.23) inverted: the void ratio whose coordination number is N."""
-    sq3 = math.sqrt(3.0)
-    return (36 - 4 * math.pi * sq3 - N * (6 - math.pi * sq3)) / math.pi ** 2 - 1
-
-
-# ---------------------------------------------------------------- the reports' comparison rules
-
-
-def agreement(model, dem, missing="no comparison"):
-    """A scalar: the model *agrees* within 20 % of the DEM, else *differs* with the factor;
-    missing where either value is not finite or the DEM's is 0."""
-    if not (math.isfinite(model) and math.isfinite(dem)) or dem == 0:
-        return missing
-    r = model / dem
-    return "agrees" if abs(r - 1) <= 0.2 else "differs (model/DEM = %.2f)" % r
-
-
-def direction_agreement(a, b, digits=0):
-    """Two directions in degrees (mod 180): agree within 15°."""
-    d = abs((a - b + 90) % 180 - 90)
-    return ("agrees" if d <= 15 else "differs") + " (%.*f° apart)" % (digits, d)
-
-
-def read_csv(path):
-    """A CSV file as rows of numbers (a column of words stays text)."""
-    import csv
-
-    def num(v):
-        try:
-            return float(v)
-        except ValueError:
-            return v
-    with open(path, newline="") as f:
-        return [{k: num(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
 # ---------------------------------------------------------------- 2D measurements
 # Discs are spheres in the plane z = const with blockedDOFs 'zXY'. Stresses are 2D (force per
 # length): sigma = -(1/A) sum_c F_c (x) l_c, F_c the force on body 2, l_c the branch vector

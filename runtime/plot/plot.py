@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots of one `shearband run` output directory (SHEARBAND.md section 7, Figs. 2-9).
 
-Usage: /usr/bin/python3 scripts/plot.py OUTDIR
+Usage: /usr/bin/python3 runtime/plot/plot.py OUTDIR
 
 Reads OUTDIR/summary.json and the CSV files it lists, writes PNGs next to them (matplotlib, Agg
 backend), each to <name>.png.tmp and renamed, and prints "wrote <name>.png" per file on stdout.
@@ -44,6 +44,7 @@ def _on_signal(signum, frame):
     os._exit(128 + signum)
 
 
+# Installed alone (beside the program or in share/gtshearband): no import of verification/reports.
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Run the figure scenes under every reading of the paper (issue 10, item 3).
 
-Usage: /usr/bin/python3 scripts/readings.py OUTDIR [SHEARBAND]
+Usage: /usr/bin/python3 -m verification.reports.readings OUTDIR [SHEARBAND]   (from the repository root)
 
 For each reading below, the figure scenes scenes/fig2.toml ... scenes/fig9.toml are copied to
 OUTDIR/<reading>/scenes/ with that reading's keys set ([model] / [analysis] overrides of the
@@ -25,7 +25,7 @@ reading with a claim that cannot be evaluated at all while one of its homogeneou
 the void-ratio limit of (3.23) points to void_ratio_limit = "extrapolate": it is also run so.
 
 OUTDIR/readings.json lists every reading (name, label, overrides, kind, exit statuses, seconds)
-and the rule's outcome; scripts/reproduction_report.py reads it for its "## Readings" section.
+and the rule's outcome; verification/reports/reproduction reads it for its "## Readings" section.
 Standard library only. Exit status: 0 every run finished (a scene that fails analysis still
 counts: its verdicts say so); 1 missing binary; 2 bad usage.
 """
@@ -37,11 +37,11 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import reproduction_report as rr  # noqa: E402  (the same criteria as the main report)
+from verification.reports.common import ROOT
+# the same criteria as the main report
+from verification.reports.reproduction.claims import evaluate_claims
+from verification.reports.reproduction.outputs import SCENES, Ctx, Scene
 
-SCENES = rr.SCENES
 JOBS = 2  # the machine's cores
 
 # name, family, label, {(table, key): TOML value}
@@ -70,7 +70,7 @@ def set_key(text, table, key, value):
         if re.match(r"^\s*\[%s\]" % re.escape(table), line):
             head = i
             break
-    new = "%s = %s  # set by scripts/readings.py" % (key, value)
+    new = "%s = %s  # set by verification/reports/readings.py" % (key, value)
     if head is None:
         return text.rstrip("\n") + "\n\n[%s]\n%s\n" % (table, new)
     end = len(lines)
@@ -128,14 +128,14 @@ def run_all(outdir, binary, readings):
 
 def verdicts(outdir, name):
     """{claim key: (verdict, title)} of one reading's outputs, by the main report's criteria."""
-    claims = rr.evaluate_claims(rr.Ctx(os.path.join(outdir, name), os.path.join(outdir, "READINGS.md")))
+    claims = evaluate_claims(Ctx(os.path.join(outdir, name), os.path.join(outdir, "READINGS.md")))
     return {c.key: c.verdict for c in claims}
 
 
 def stops_at_void_limit(outdir, name):
     """Whether a homogeneous path of the reading's runs ended at the void-ratio limit."""
     for s in SCENES:
-        sc = rr.Scene(os.path.join(outdir, name), s)
+        sc = Scene(os.path.join(outdir, name), s)
         for r in sc.runs():
             if str(r.get("onset", {}).get("path_end", "")).startswith("void_ratio_limit"):
                 return True

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The band of the walled DEM specimen (issue 13): measured from YADE's particle snapshots.
 
-    dem_band.py RUNDIR OUTDIR
+    python3 -m verification.reports.dem_band RUNDIR OUTDIR      (from the repository root)
 
 RUNDIR is a run of verification/dem/walled_biaxial.py (run.json, series.csv, particles_<k>.csv:
 id, x, y, r and the displacement ux, uy and rotation rot since the start of the test). For each
@@ -24,25 +24,23 @@ intervals for the pictures), OUTDIR/band_profiles.csv (the profiles across the b
 interval) and OUTDIR/band_resolution.json (the measure applied to synthetic bands of known
 thickness on the specimen's discs: what the fit radius does to a thickness). numpy only.
 """
-import csv, gzip, json, math, os, sys
+import csv, functools, gzip, json, math, os, sys
 
 import numpy as np
+
+from verification.reports import common
+from verification.reports.common import read_csv
+
+die = functools.partial(common.die, "dem_band")
 
 FIT_RADIUS = 1.5   # mean diameters: about 7 neighbours in the plane fit, the smallest that stays
                    # well posed for every disc
 SLICE = 0.5        # mean diameters per profile slice
 
 
-def die(msg):
-    sys.stderr.write("dem_band: %s\n" % msg)
-    sys.exit(2)
-
-
 def load(path):
     """A snapshot as arrays sorted by id."""
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt", newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_csv(path)
     if not rows:
         die("%s holds no discs" % path)
     a = {k: np.array([float(r[k]) for r in rows]) for k in ("id", "x", "y", "r", "ux", "uy", "rot")}
@@ -176,7 +174,7 @@ def synthetic_resolution(x, y, I, J, dbar, centre):
 
 def main():
     if len(sys.argv) != 3:
-        die("usage: dem_band.py RUNDIR OUTDIR")
+        die("usage: python3 -m verification.reports.dem_band RUNDIR OUTDIR")
     rundir, outdir = sys.argv[1], sys.argv[2]
     meta = json.load(open(os.path.join(rundir, "run.json")))
     snaps = meta["snapshots"]

@@ -1,40 +1,35 @@
 #!/usr/bin/env python3
 """The walled DEM specimen against the analysis, the layer and the 2D FE (issue 13): the section
-"Walled specimen" of verification/DEM.md, imported by scripts/dem_report.py.
+"Walled specimen" of verification/DEM.md, imported by dem_report.py.
 
-    dem_walled_report.py fe-scene RUNDIR            the FE scene at the DEM's geometry and mapping (stdout)
-    dem_walled_report.py fe-band FE_OUT OUT.json    ω, Ω and γ inside the FE's band (its last field)
+    python3 -m verification.reports.dem_walled_report fe-scene RUNDIR           the FE scene at the DEM's
+                                                                                geometry and mapping (stdout)
+    python3 -m verification.reports.dem_walled_report fe-band FE_OUT OUT.json   ω, Ω and γ inside the FE's
+                                                                                band (its last field)
 
-RUNDIR holds the walled run (run.json, series.csv) and what scripts/dem_band.py made of it
+RUNDIR holds the walled run (run.json, series.csv) and what dem_band.py made of it
 (band.csv, band_profiles.csv, band_fields.csv.gz, band_resolution.json); RUNDIR/fe the FE run at
 the same geometry and parameters (summary.json, load_displacement.csv, fe_band.json). The model
 side runs `shearband run` and `shearband layer` at the matched parameters. The mapping is the
 periodic runs' (b): ν₀ = N⁻¹(Z of the prepared specimen) by (3.23), f_initial = its mean normal
 contact force; nothing is fitted.
 """
-import csv, gzip, json, math, os, subprocess, sys, tempfile
+import functools, gzip, json, math, os, subprocess, sys, tempfile, types
 
 import numpy as np
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "verification", "dem"))
-sys.path.insert(0, HERE)
-from dem_common import agreement, direction_agreement, nu_of_N, read_csv  # noqa: E402
-import dem_band  # noqa: E402
+from verification.reports import common, dem_band
+from verification.reports.common import save
+from verification.reports.dem_rules import agreement, direction_agreement, nu_of_N
+
+plt = common.pyplot()
+die = functools.partial(common.die, "dem_walled_report")
 
 # The DEM onset rule, fixed before the run was looked at: the first interval from which, in it and
 # every later one, the band's contrast (index - 1) is at least 3 times that of the shuffled field
 # and the band direction stays within 10° of the last interval's.
 ONSET_CONTRAST = 3.0
 ONSET_DIRECTION_DEG = 10.0
-
-
-def die(msg):
-    sys.stderr.write("dem_walled_report: %s\n" % msg)
-    sys.exit(2)
 
 
 def matched_params(meta):
@@ -70,7 +65,7 @@ def fe_band(fe_out, out_json):
     steps = sorted(f for f in os.listdir(fe_out) if f.startswith("fields_") and f.endswith(".csv"))
     if not steps:
         die("%s has no fields_<step>.csv" % fe_out)
-    rows = read_csv(os.path.join(fe_out, steps[-1]))
+    rows = common.read_csv(os.path.join(fe_out, steps[-1]), numbers=True)
     col = lambda k: np.array([r[k] for r in rows])
     dg, om, g = col("dgamma"), col("omega"), col("gamma")
     Om = om - 0.5 * (col("eps12") - col("eps21"))
@@ -117,7 +112,7 @@ def run_model(exe, sub, text, workdir):
 
 def layer_centre(outdir):
     """The layer's last profile at its centre: γ (profile's centre shear strain), ω, Ω."""
-    rows = read_csv(os.path.join(outdir, "layer_profiles.csv"))
+    rows = common.read_csv(os.path.join(outdir, "layer_profiles.csv"), numbers=True)
     last = max(r["profile"] for r in rows)
     c = min((r for r in rows if r["profile"] == last), key=lambda r: abs(r["y"]))
     return {"gamma": c["gamma"], "omega": c["omega"], "Omega": c["omega"] - 0.5 * (c["e12"] - c["e21"])}
@@ -173,14 +168,12 @@ def resolution_corrected(t, slip):
 
 def figures(rundir, plotdir, band, ser, onset, marks):
     fields = {}
-    with gzip.open(os.path.join(rundir, "band_fields.csv.gz"), "rt") as f:
-        for r in csv.DictReader(f):
-            fields.setdefault(int(r["interval"]), []).append((float(r["x"]), float(r["y"]), float(r["dgamma"])))
+    for r in common.read_csv(os.path.join(rundir, "band_fields.csv.gz")):
+        fields.setdefault(int(r["interval"]), []).append((float(r["x"]), float(r["y"]), float(r["dgamma"])))
     fe_field = os.path.join(rundir, "fe", "fe_field.csv.gz")
     fig, ax = plt.subplots(1, len(fields) + os.path.exists(fe_field), figsize=(4 * (len(fields) + 1), 6))
     if os.path.exists(fe_field):
-        with gzip.open(fe_field, "rt") as f:
-            pts = [(float(r["x_diameters"]), float(r["y_diameters"]), float(r["dgamma"])) for r in csv.DictReader(f)]
+        pts = [(float(r["x_diameters"]), float(r["y_diameters"]), float(r["dgamma"])) for r in common.read_csv(fe_field)]
         x, y, v = (np.array(t) for t in zip(*pts))
         a = np.atleast_1d(ax)[-1]
         sc = a.scatter(x, y, c=v, s=2, marker="s", cmap="viridis", vmin=0, vmax=np.percentile(v, 99))
@@ -197,7 +190,7 @@ def figures(rundir, plotdir, band, ser, onset, marks):
             k, r["gamma_from"], r["gamma_to"], r["phi_deg"], r["thickness_diameters"]), fontsize=8)
         fig.colorbar(sc, ax=a, shrink=0.5)
     fig.tight_layout()
-    fig.savefig(os.path.join(plotdir, "walled_fields.png"), dpi=72); plt.close(fig)
+    save(fig, os.path.join(plotdir, "walled_fields.png"), 72)
 
     g = [0.5 * (r["gamma_from"] + r["gamma_to"]) for r in band]
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
@@ -217,65 +210,77 @@ def figures(rundir, plotdir, band, ser, onset, marks):
         ax[1].axvline(band[onset]["gamma_from"], color="C3", lw=1)
     ax[1].set_xlabel("γ (global)"); ax[1].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(plotdir, "walled_evolution.png"), dpi=100); plt.close(fig)
+    save(fig, os.path.join(plotdir, "walled_evolution.png"), 100)
 
 
-def section(rundir, plotdir, rel, exe):
+def load_run(rundir, exe):
+    """The walled run and its band measures, the FE at its geometry (when it was run) and the model
+    at the matched parameters: the analysis and the layer, run here."""
     meta = json.load(open(os.path.join(rundir, "run.json")))
-    ser = read_csv(os.path.join(rundir, "series.csv"))
-    band = read_csv(os.path.join(rundir, "band.csv"))
     resol = json.load(open(os.path.join(rundir, "band_resolution.json")))
-    slip = resol["synthetic"][0]["measured_thickness"]
-    p = matched_params(meta)
+    s = types.SimpleNamespace(
+        meta=meta, ser=common.read_csv(os.path.join(rundir, "series.csv"), numbers=True),
+        band=common.read_csv(os.path.join(rundir, "band.csv"), numbers=True), resol=resol,
+        slip=resol["synthetic"][0]["measured_thickness"], p=matched_params(meta), fe=None, fe_b=None)
     with tempfile.TemporaryDirectory(prefix="dem_walled_") as work:
-        an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(p), work)
-        ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(p), work)
-        lc = layer_centre(ly_out)
+        s.an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(s.p), work)
+        s.ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(s.p), work)
+        s.lc = layer_centre(ly_out)
     fe_dir = os.path.join(rundir, "fe")
-    fe = fe_b = None
     if os.path.exists(os.path.join(fe_dir, "fe_band.json")):
-        fe = json.load(open(os.path.join(fe_dir, "summary.json")))
-        fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
-    ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
-    # the declared rule, and the dominant band (described after the first look; used for the comparison)
-    k_decl = dem_onset(band)
-    dom = dominant_band(band)
-    k_on = dom["first"] if dom else None
-    onset_rule = "the dominant band's first interval, a description added after the first look"
-    post = [band[k] for k in range(k_on, len(band)) if dom["hit"][k]] if k_on is not None else []
-    W, H = geometry(meta)
-    fe_gamma = fe["band"]["gamma"] if fe_is_band(fe, W) else None
-    fe_note = ""
-    if fe and not fe_is_band(fe, W):
-        fe_note = ("no single inclined band: its measure gives %.1f° and %.1f diameters at step %s (Δ/H %.4f), a "
-                   "pattern of crossing bands from the platens (picture); status: %s" % (
-                       fe["band"].get("inclination_folded_deg", float("nan")), fe["band"].get("thickness_diameters", float("nan")),
-                       fe["band"].get("step"), fe["band"].get("strain", float("nan")), fe["status"].split(" (")[0]))
-    marks = [("DEM onset", band[k_on]["gamma_from"] if k_on is not None else None, "-"),
-             ("DEM peak", ser[ipk]["gamma"], "--"), ("analysis onset", an["onset"]["shear_strain"], "-."),
-             ("layer onset", ly["onset"]["gamma"], ":"), ("FE band", fe_gamma, "-")]
-    figures(rundir, plotdir, band, ser, k_on, marks)
-    ini = meta["initial_state"]
-    L = ["## Walled specimen: the band", "",
+        s.fe = json.load(open(os.path.join(fe_dir, "summary.json")))
+        s.fe_b = json.load(open(os.path.join(fe_dir, "fe_band.json")))
+    s.W, s.H = geometry(meta)
+    return s
+
+
+def band_onsets(s):
+    """The stress peak, the declared rule's onset, and the dominant band (described after the
+    first look; used for the comparison) with the intervals from its first that hold it."""
+    s.ipk = max(range(len(s.ser)), key=lambda i: s.ser[i]["stress_ratio"])
+    s.k_decl = dem_onset(s.band)
+    s.dom = dominant_band(s.band)
+    s.k_on = s.dom["first"] if s.dom else None
+    s.onset_rule = "the dominant band's first interval, a description added after the first look"
+    s.post = [s.band[k] for k in range(s.k_on, len(s.band)) if s.dom["hit"][k]] if s.k_on is not None else []
+
+
+def fe_outcome(s):
+    """The FE's band onset, or why it has no single band (a note for the table)."""
+    s.fe_gamma = s.fe["band"]["gamma"] if fe_is_band(s.fe, s.W) else None
+    s.fe_note = ""
+    if s.fe and not fe_is_band(s.fe, s.W):
+        s.fe_note = ("no single inclined band: its measure gives %.1f° and %.1f diameters at step %s (Δ/H %.4f), a "
+                     "pattern of crossing bands from the platens (picture); status: %s" % (
+                         s.fe["band"].get("inclination_folded_deg", float("nan")),
+                         s.fe["band"].get("thickness_diameters", float("nan")),
+                         s.fe["band"].get("step"), s.fe["band"].get("strain", float("nan")),
+                         s.fe["status"].split(" (")[0]))
+
+
+def setup_text(s):
+    """The specimen, the matched parameters, how the band is measured and its resolution."""
+    ini = s.meta["initial_state"]
+    return ["## Walled specimen: the band", "",
          "%d discs in a box of %.3f m × %.3f m (%d × %d mean diameters) between frictionless rigid walls: the top wall "
          "moves down at a constant rate (inertial number %.1e), the right wall holds σ11 = −p₀ = %.3g N/m (servo on the "
          "stiffness of its own contacts), left and bottom are fixed. Seed %d, μ_prep = %g, μ = %g. After preparation: void "
          "ratio %.4f, Z = %.3f (disc–disc contacts), mean f_n = %.1f N. Preparation %d steps, test %d steps of %.3g s; "
          "wall time %.0f s + %.0f s (%.2f µs per disc-step; load average %s → %s). %d particle snapshots; the raw "
          "snapshots are not committed (`scripts/dem.sh --walled` regenerates them, and everything below, in one command)." % (
-             meta["n_discs"], meta["width0"], meta["height0"], W, H, meta["args"]["inertial"], meta["args"]["p0"],
-             meta["args"]["seed"], meta["args"]["mu_prep"], meta["args"]["mu"], ini["void_ratio"], ini["Z"], ini["fn_mean"],
-             meta["steps_preparation"], meta["steps_test"], meta["dt"], meta["wall_seconds"]["preparation"],
-             meta["wall_seconds"]["test"], meta["cost_us_per_particle_step"], "/".join(meta["load_average"]["start"]),
-             "/".join(meta["load_average"]["end"]), len(meta["snapshots"])), "",
+             s.meta["n_discs"], s.meta["width0"], s.meta["height0"], s.W, s.H, s.meta["args"]["inertial"], s.meta["args"]["p0"],
+             s.meta["args"]["seed"], s.meta["args"]["mu_prep"], s.meta["args"]["mu"], ini["void_ratio"], ini["Z"], ini["fn_mean"],
+             s.meta["steps_preparation"], s.meta["steps_test"], s.meta["dt"], s.meta["wall_seconds"]["preparation"],
+             s.meta["wall_seconds"]["test"], s.meta["cost_us_per_particle_step"], "/".join(s.meta["load_average"]["start"]),
+             "/".join(s.meta["load_average"]["end"]), len(s.meta["snapshots"])), "",
          "Matched model parameters (mapping (b) of the periodic runs, from this specimen's own state): ν₀ = N⁻¹(Z) = %.4f, "
          "f_initial = %.1f N, k_n = %g, k_t = %g, k_s = k_ns = %g, μ = %g, R = %.5g m. The analysis (`shearband run`) and "
          "the layer (`shearband layer`, its default options) run at these; the FE (`shearband-fe`, scene from "
          "`dem_walled_report.py fe-scene`) on a %d × %d diameter specimen with h = 1 diameter, smooth platens, σ11 held and "
          "its default weak zone at mid-height of the left side; the FE's band is its own measure (summary.json), the rotation "
          "in it the mean over the cells above half the contrast of the last step's Δγ (`fe-band`)." % (
-             p["nu0"], p["f_initial"], p["k_n"], p["k_t"], p["k_s"], p["mu"], p["R"], W, H), "",
-         "**How the DEM's band is measured** (scripts/dem_band.py): per interval between snapshots, each disc's incremental "
+             s.p["nu0"], s.p["f_initial"], s.p["k_n"], s.p["k_t"], s.p["k_s"], s.p["mu"], s.p["R"], s.W, s.H), "",
+         "**How the DEM's band is measured** (verification/reports/dem_band.py): per interval between snapshots, each disc's incremental "
          "displacement gradient is a least-squares plane through the increments of the discs within %.1f mean diameters; "
          "Δγ = √((G11−G22)² + (G12+G21)²), averaged over the same neighbours; the band is the straight line of largest "
          "contrast of Δγ's slice medians (slices %.1f diameter wide, direction scanned in 1° steps), its thickness the "
@@ -290,41 +295,56 @@ def section(rundir, plotdir, rel, exe):
          "interval* the first from which such intervals are at least half of those to the end (%s); the band's "
          "measures below are means over the intervals from there that hold it." % (
              dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG,
-             ("interval %d (γ = %.4f)" % (k_decl + 1, band[k_decl]["gamma_from"])) if k_decl is not None else "no onset",
-             dom["inclination"] if dom else "—", dom["hits"] if dom else 0, len(band),
-             ("interval %d, γ = %.4f" % (k_on + 1, band[k_on]["gamma_from"])) if k_on is not None else "none"), "",
+             ("interval %d (γ = %.4f)" % (s.k_decl + 1, s.band[s.k_decl]["gamma_from"])) if s.k_decl is not None else "no onset",
+             s.dom["inclination"] if s.dom else "—", s.dom["hits"] if s.dom else 0, len(s.band),
+             ("interval %d, γ = %.4f" % (s.k_on + 1, s.band[s.k_on]["gamma_from"])) if s.k_on is not None else "none"), "",
          "**Resolution** (the measure on synthetic Gaussian shear bands at 60° on this specimen's discs): true thickness → "
          "measured: %s diameters. A slip line reads as %.2f diameters; the measured thickness behaves as √(t² + %.2f²), so "
          "the table also gives t = √(measured² − %.2f²)." % (
-             ", ".join("%g → %.2f" % (r["true_thickness"], r["measured_thickness"]) for r in resol["synthetic"]),
-             slip, slip, slip), "",
+             ", ".join("%g → %.2f" % (r["true_thickness"], r["measured_thickness"]) for r in s.resol["synthetic"]),
+             s.slip, s.slip, s.slip), "",
          "Per interval (· the intervals that hold the dominant band; first: its first interval):", "",
          "| interval | γ from → to | band φ | inclination | thickness measured [d] | t corrected [d] | index (shuffled) | Δγ in band / outside | Δω in band | ΔΩ in band |",
          "|---|---|---|---|---|---|---|---|---|---|"]
-    for r in band:
+
+
+def interval_table(s, rel):
+    """One row per interval, and the two pictures."""
+    L = []
+    for r in s.band:
         L.append("| %d%s | %.4f → %.4f | %d° | %d° | %.2f | %.2f | %.2f (%.2f) | %.4f / %.4f | %+.4f | %+.4f |" % (
-            r["interval"], (" (first)" if k_on is not None and r["interval"] - 1 == k_on else "") +
-            (" ·" if dom and dom["hit"][int(r["interval"]) - 1] else ""), r["gamma_from"],
+            r["interval"], (" (first)" if s.k_on is not None and r["interval"] - 1 == s.k_on else "") +
+            (" ·" if s.dom and s.dom["hit"][int(r["interval"]) - 1] else ""), r["gamma_from"],
             r["gamma_to"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
-            resolution_corrected(r["thickness_diameters"], slip), r["index"], r["index_shuffled"], r["dgamma_band"],
+            resolution_corrected(r["thickness_diameters"], s.slip), r["index"], r["index_shuffled"], r["dgamma_band"],
             r["dgamma_outside"], r["domega_band"], r["dOmega_band"]))
     L += ["", "![Δγ fields](%s/walled_fields.png)" % rel, "", "![band evolution](%s/walled_evolution.png)" % rel, ""]
-    # the comparison
+    return L
+
+
+def band_after_onset(s):
+    """The dominant band over the intervals after its onset: onset, inclination, thickness, rotation."""
     def mean(key, rows):
         return sum(r[key] for r in rows) / len(rows) if rows else float("nan")
-    if post:
-        dem_ratio, om_per_g, gb = band_rotation(post)
-        dem_on = band[k_on]["gamma_from"]
-        dem_incl = mean("inclination_deg", post)
-        dem_t = mean("thickness_diameters", post)
-        dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals after onset, sign-free: conjugate bands "
-                   "turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (
-                       dem_ratio, om_per_g, gb))
+    d = types.SimpleNamespace()
+    if s.post:
+        d.dem_ratio, om_per_g, gb = band_rotation(s.post)
+        d.dem_on = s.band[s.k_on]["gamma_from"]
+        d.dem_incl = mean("inclination_deg", s.post)
+        d.dem_t = mean("thickness_diameters", s.post)
+        d.dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals after onset, sign-free: conjugate bands "
+                     "turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (
+                         d.dem_ratio, om_per_g, gb))
     else:
-        dem_on = dem_incl = dem_t = dem_ratio = float("nan")
-        dem_rot = "no band by the onset rule"
-    # after the stress peak, persistent or not: the dominant line of each interval
-    pk = [r for r in band if r["gamma_from"] >= ser[ipk]["gamma"]]
+        d.dem_on = d.dem_incl = d.dem_t = d.dem_ratio = float("nan")
+        d.dem_rot = "no band by the onset rule"
+    return d
+
+
+def after_peak(s):
+    """After the stress peak, persistent or not: the dominant line of each interval (lines, numbers)."""
+    L = []
+    pk = [r for r in s.band if r["gamma_from"] >= s.ser[s.ipk]["gamma"]]
     pks = {}
     if pk:
         inc = [r["inclination_deg"] for r in pk]
@@ -337,36 +357,41 @@ def section(rundir, plotdir, rel, exe):
               "inclination %.1f° ± %.1f° (mean ± standard deviation), thickness %.2f diameters measured (median), %.2f "
               "corrected; in it the discs turn by %.2f times the continuum rotation (least-squares slope of Δω on ΔΩ over "
               "the intervals; sign-free), and |ΔΩ| / Δγ = %.2f (simple shear: 0.5)." % (
-                  ser[ipk]["gamma"], pks["n"], pks["incl"], pks["incl_sd"], pks["t"],
-                  resolution_corrected(pks["t"], slip), pks["ratio"], pks["Om_per_g"]), ""]
-    L += ["### DEM against the model", "",
+                  s.ser[s.ipk]["gamma"], pks["n"], pks["incl"], pks["incl_sd"], pks["t"],
+                  resolution_corrected(pks["t"], s.slip), pks["ratio"], pks["Om_per_g"]), ""]
+    return L, pks
+
+
+def comparison_table(s, d):
+    """The DEM against the analysis, the layer and the FE."""
+    return ["### DEM against the model", "",
           "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
           "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
-              ("%.4f (%s)" % (dem_on, onset_rule)) if math.isfinite(dem_on) else "none", ser[ipk]["gamma"], an["onset"]["shear_strain"],
-              an["onset"]["crossing"], ly["onset"]["gamma"],
-              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (fe_gamma, fe["band"]["step"], fe["band"]["strain"])) if fe_gamma
-              else (fe_note or "—")),
+              ("%.4f (%s)" % (d.dem_on, s.onset_rule)) if math.isfinite(d.dem_on) else "none", s.ser[s.ipk]["gamma"], s.an["onset"]["shear_strain"],
+              s.an["onset"]["crossing"], s.ly["onset"]["gamma"],
+              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (s.fe_gamma, s.fe["band"]["step"], s.fe["band"]["strain"])) if s.fe_gamma
+              else (s.fe_note or "—")),
           "| inclination from X1 [°] | %s | %.2f | %.2f (imposed) | %s |" % (
-              "%.1f (mean after onset)" % dem_incl if math.isfinite(dem_incl) else "—", an["onset"]["inclination_deg"],
-              ly["layer"]["inclination_deg"],
-              ("%.1f (folded)" % fe["band"]["inclination_folded_deg"]) if fe_gamma else "—"),
+              "%.1f (mean after onset)" % d.dem_incl if math.isfinite(d.dem_incl) else "—", s.an["onset"]["inclination_deg"],
+              s.ly["layer"]["inclination_deg"],
+              ("%.1f (folded)" % s.fe["band"]["inclination_folded_deg"]) if s.fe_gamma else "—"),
           "| thickness [diameters] | %s | %.2f at onset, %.2f at γ = %.2f (π/β) | %.2f (half peak, γ_c = %.2f) | %s |" % (
-              ("%.2f measured, %.2f corrected (mean after onset)" % (dem_t, resolution_corrected(dem_t, slip))) if math.isfinite(dem_t) else "—",
-              an["band"]["thickness_diameters_initial"], an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
-              ly["band"]["thickness_diameters_final"]["half_peak"], ly["band"]["gamma_final"],
-              ("%.2f (FWHM of the step increment, ±h/2)" % fe["band"]["thickness_diameters"]) if fe_gamma else "—"),
+              ("%.2f measured, %.2f corrected (mean after onset)" % (d.dem_t, resolution_corrected(d.dem_t, s.slip))) if math.isfinite(d.dem_t) else "—",
+              s.an["band"]["thickness_diameters_initial"], s.an["band"]["thickness_diameters_final"], s.an["band"]["final_shear_strain"],
+              s.ly["band"]["thickness_diameters_final"]["half_peak"], s.ly["band"]["gamma_final"],
+              ("%.2f (FWHM of the step increment, ±h/2)" % s.fe["band"]["thickness_diameters"]) if s.fe_gamma else "—"),
           "| rotation in the band | %s | ω at the centre %.4f rad at γ = %.2f | ω = %+.4f, Ω = %+.4f at γ_c = %.3f: ω/Ω = %.2f | %s |" % (
-              dem_rot, an["band"]["omega_centre_final"], an["band"]["final_shear_strain"], lc["omega"], lc["Omega"],
-              lc["gamma"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
+              d.dem_rot, s.an["band"]["omega_centre_final"], s.an["band"]["final_shear_strain"], s.lc["omega"], s.lc["Omega"],
+              s.lc["gamma"], s.lc["omega"] / s.lc["Omega"] if s.lc["Omega"] else float("nan"),
               ("mean \\|ω\\| = %.4f, \\|Ω\\| = %.4f at γ = %.3f in the band (%d cells): ω/Ω = %.2f" % (
-                  fe_b["omega_abs_band"], fe_b["Omega_abs_band"], fe_b["gamma_band"], fe_b["cells_in_band"],
-                  fe_b["omega_over_Omega"])) if fe else "—"), ""]
-    if fe_note:
-        L += ["The FE at the DEM's geometry: %s. Its rotation entry is over the cells above half the contrast of that "
-              "pattern's last Δγ." % fe_note, ""]
-    # classical band inclinations from the DEM's own response (from X1, the minor principal
-    # stress direction): Coulomb 45° + φ/2 (peak friction angle), Roscoe 45° + ψ/2 (dilatancy
-    # angle after the peak, sin ψ = dε_v/dγ), Arthur 45° + (φ + ψ)/4
+                  s.fe_b["omega_abs_band"], s.fe_b["Omega_abs_band"], s.fe_b["gamma_band"], s.fe_b["cells_in_band"],
+                  s.fe_b["omega_over_Omega"])) if s.fe else "—"), ""]
+
+
+def classical_inclinations(ser, ipk):
+    """Classical band inclinations from the DEM's own response (from X1, the minor principal
+    stress direction): Coulomb 45° + φ/2 (peak friction angle), Roscoe 45° + ψ/2 (dilatancy
+    angle after the peak, sin ψ = dε_v/dγ), Arthur 45° + (φ + ψ)/4."""
     rpk = ser[ipk]["stress_ratio"]
     phi_pk = math.degrees(math.asin((rpk - 1) / (rpk + 1)))
     tail = ser[ipk:]
@@ -374,12 +399,31 @@ def section(rundir, plotdir, rel, exe):
     slope = (sum((x["gamma"] - gm) * (x["eps_v"] - vm) for x in tail) / sum((x["gamma"] - gm) ** 2 for x in tail)
              if len(tail) > 2 else float("nan"))
     psi = math.degrees(math.asin(max(-1.0, min(1.0, slope)))) if math.isfinite(slope) else float("nan")
-    classical = {"phi": phi_pk, "psi": psi, "coulomb": 45 + phi_pk / 2, "roscoe": 45 + psi / 2,
+    return {"phi": phi_pk, "psi": psi, "coulomb": 45 + phi_pk / 2, "roscoe": 45 + psi / 2,
                  "arthur": 45 + (phi_pk + psi) / 4}
-    res = {"fe_gamma": fe_gamma, "fe_note": fe_note, "classical": classical, "dem_onset": dem_on, "onset_rule": onset_rule, "dem_ratio": dem_ratio, "dem_peak": ser[ipk]["gamma"], "analysis": an, "layer": ly, "layer_centre": lc,
-               "fe": fe, "fe_band": fe_b, "post_peak": pks, "dem_incl": dem_incl, "dem_t": dem_t, "slip": slip, "post": post}
-    return L + findings(res), res
 
+
+def section(rundir, plotdir, rel, exe):
+    """The section "Walled specimen" of DEM.md (lines) and its numbers for findings (dict)."""
+    s = load_run(rundir, exe)
+    band_onsets(s)
+    fe_outcome(s)
+    marks = [("DEM onset", s.band[s.k_on]["gamma_from"] if s.k_on is not None else None, "-"),
+             ("DEM peak", s.ser[s.ipk]["gamma"], "--"), ("analysis onset", s.an["onset"]["shear_strain"], "-."),
+             ("layer onset", s.ly["onset"]["gamma"], ":"), ("FE band", s.fe_gamma, "-")]
+    figures(rundir, plotdir, s.band, s.ser, s.k_on, marks)
+    L = setup_text(s) + interval_table(s, rel)
+    d = band_after_onset(s)
+    peak_lines, pks = after_peak(s)
+    L += peak_lines + comparison_table(s, d)
+    if s.fe_note:
+        L += ["The FE at the DEM's geometry: %s. Its rotation entry is over the cells above half the contrast of that "
+              "pattern's last Δγ." % s.fe_note, ""]
+    res = {"fe_gamma": s.fe_gamma, "fe_note": s.fe_note, "classical": classical_inclinations(s.ser, s.ipk),
+           "dem_onset": d.dem_on, "onset_rule": s.onset_rule, "dem_ratio": d.dem_ratio, "dem_peak": s.ser[s.ipk]["gamma"],
+           "analysis": s.an, "layer": s.ly, "layer_centre": s.lc, "fe": s.fe, "fe_band": s.fe_b, "post_peak": pks,
+           "dem_incl": d.dem_incl, "dem_t": d.dem_t, "slip": s.slip, "post": s.post}
+    return L + findings(res), res
 
 def findings(r):
     """The band comparison in words, every number from section()'s results, verdicts by rule
@@ -459,7 +503,7 @@ def main():
     elif len(sys.argv) == 4 and sys.argv[1] == "fe-band":
         fe_band(sys.argv[2], sys.argv[3])
     else:
-        die("usage: dem_walled_report.py fe-scene RUNDIR | fe-band FE_OUT OUT.json")
+        die("usage: python3 -m verification.reports.dem_walled_report fe-scene RUNDIR | fe-band FE_OUT OUT.json")
 
 
 if __name__ == "__main__":

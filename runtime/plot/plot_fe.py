@@ -28,6 +28,7 @@ def number(text):
         return text  # a text column (load_displacement.csv's control)
 
 
+# Installed alone (beside the program or in share/gtshearband): no import of verification/reports.
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
