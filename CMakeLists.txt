@@ -95,7 +95,7 @@ target_include_directories(gt_io PRIVATE ${CMAKE_BINARY_DIR}/configured)
 # The reference never includes generated/ and shares no kernel code with runtime/.
 file(GLOB GT_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/reference*.cpp)
 add_library(gt_reference STATIC ${GT_REFERENCE_SOURCES})
-target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR}/verification/include)
 target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 
 # methods (runtime/methods): the quadrature alternatives and every evaluation method behind one

@@ -1,4 +1,4 @@
-// Tests of the independent multiprecision reference (verification/reference.*).
+// Tests of the independent multiprecision reference (verification/reference.cpp, include/gt_reference.hpp).
 //
 // High-precision values come back from gt::ref::detail as decimal strings and are compared
 // here in a 50-digit MPFR type. Every tolerance is justified next to its check. "eps" below
@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "verification/reference.hpp"
+#include "gt_reference.hpp"
 
 namespace {
 

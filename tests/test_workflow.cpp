@@ -26,7 +26,7 @@ TEST_CASE("regenerate a law set into a temporary directory, build it and verify 
   // GT_CXX_FLAGS: the build's CMAKE_CXX_FLAGS (the sanitizer flags under the asan preset, which
   // the driver needs to link against the instrumented libraries).
   const std::string build = std::string(GT_CXX_COMPILER) + " " GT_CXX_FLAGS " -std=c++20 -O1 -w -I" +
-                            (tmp / "generated").string() + " -I" GT_SOURCE_DIR " -I" GT_SOURCE_DIR "/runtime/include " GT_SOURCE_DIR
+                            (tmp / "generated").string() + " -I" GT_SOURCE_DIR " -I" GT_SOURCE_DIR "/runtime/include -I" GT_SOURCE_DIR "/verification/include " GT_SOURCE_DIR
                             "/tests/workflow/driver.cpp " GT_METHODS_LIB " " GT_CORE_LIB " " +
                             GT_REFERENCE_LIB " -lmpfr -lgmp -lquadmath -o " + exe + " >> " + log + " 2>&1";
   const int built = std::system(build.c_str());

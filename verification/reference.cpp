@@ -1,4 +1,4 @@
-// Independent multiprecision reference of (3.17)-(3.18): see reference.hpp and README.md.
+// Independent multiprecision reference of (3.17)-(3.18): see include/gt_reference.hpp and README.md.
 //
 // Structure (everything is templated on the real type Real):
 //   Ctx          parameters and state converted to Real, derived constants, ν and N(ν)
@@ -12,7 +12,7 @@
 //   build_regions  sub-intervals between consecutive roots, classified at their midpoints,
 //                merged when neighbours share a mode
 //   integrate    Gauss-Legendre panels over each region, all six outputs per node
-#include "verification/reference.hpp"
+#include "gt_reference.hpp"
 
 #include <quadmath.h>
 

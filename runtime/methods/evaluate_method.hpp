@@ -3,7 +3,7 @@
 // links the reference; the reference itself includes nothing of runtime/ or generated/).
 #pragma once
 #include "runtime/methods/quadrature.hpp"
-#include "verification/reference.hpp"
+#include "gt_reference.hpp"  // gt_reference's own include directory (verification/include)
 
 namespace gt {
 

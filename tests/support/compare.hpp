@@ -11,7 +11,7 @@
 
 #include "runtime/methods/evaluate_method.hpp"
 #include "gt/model.hpp"
-#include "verification/reference.hpp"
+#include "gt_reference.hpp"
 
 namespace gt::test {
 
