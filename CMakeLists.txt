@@ -54,17 +54,23 @@ file(GLOB GT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/core/*.c
 add_library(gt_core STATIC ${GT_CORE_SOURCES})
 add_library(gtshearband::model ALIAS gt_core)
 set_target_properties(gt_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME model)
-target_include_directories(gt_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include>)
+# Public: the installed headers only; the source root (runtime/core/*.hpp, generated/) is private.
+target_include_directories(gt_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_features(gt_core PUBLIC cxx_std_20)
+# gt_internal: gt_core with the source root on the include path, for the project's own targets
+# that use the layers' headers (runtime/<layer>/*.hpp, the internal runtime/core ones); never
+# installed or exported.
+add_library(gt_internal INTERFACE)
+target_include_directories(gt_internal INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(gt_internal INTERFACE gt_core)
 
 # analysis (runtime/analysis): biaxial path, bifurcation, the solver; Eigen.
 file(GLOB GT_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/analysis/*.cpp)
 add_library(gt_analysis STATIC ${GT_ANALYSIS_SOURCES})
 add_library(gtshearband::analysis ALIAS gt_analysis)
-target_link_libraries(gt_analysis PUBLIC gt_core Eigen3::Eigen)  # Eigen: bifurcation.hpp
+target_link_libraries(gt_analysis PUBLIC gt_internal Eigen3::Eigen)  # Eigen: bifurcation.hpp
 
 # layer (runtime/layer): the nonlinear Cosserat shear layer (LAYER.md); Eigen sparse LU.
 file(GLOB GT_LAYER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/layer/*.cpp)
@@ -103,7 +109,7 @@ target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 file(GLOB GT_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/methods/*.cpp)
 add_library(gt_methods STATIC ${GT_METHODS_SOURCES})
 add_library(gtshearband::methods ALIAS gt_methods)
-target_link_libraries(gt_methods PUBLIC gt_core gt_reference PRIVATE Boost::boost)
+target_link_libraries(gt_methods PUBLIC gt_internal gt_reference PRIVATE Boost::boost)
 
 # the CLI app (runtime/cli): the `shearband run` orchestration (run_scene, its CSV series and
 # summary.json) in gt_app, which the tests and benchmarks link too; main.cpp is the program.

@@ -6,7 +6,7 @@
 //   ΔJ ≈ Σ_b S_b Δθ_b,  S_b = dT_b/dθ + (∂w_L/∂q − ∂w_R/∂q)(θ_b),
 // T_b(θ) = (w_L − w_R)(θ) ⊗ (−∂h_f/∂q / ∂h_f/∂θ)(θ) the Leibniz term of boundary b (its value
 // moves with θ_b) and ∂w/∂q the integrand of the kernel part (the region it closes grows by
-// Δθ_b). Derivatives by central differences of Model::pointwise (steps 1e-6 rad, 1e-6 |q_j|),
+// Δθ_b). Derivatives by central differences of ModelInternals::pointwise (steps 1e-6 rad, 1e-6 |q_j|),
 // plenty for a prediction multiplied by Δθ_b ~ 1e-15. The residual |ΔJ − Σ S_b Δθ_b| is what the
 // roots do not explain (the kernels' rounding of inputs an ulp apart).
 //   study_warm_tangent
@@ -18,6 +18,7 @@
 
 #include "gt/model.hpp"
 #include "runtime/core/law_kernels.hpp"
+#include "runtime/core/model_internals.hpp"
 #include "runtime/core/regions.hpp"
 #include "tests/support/sampling.hpp"
 
@@ -53,7 +54,7 @@ Point point(const gt::Model& m, const State& q, gt::Workspace* ws) {
 
 // T(θ)[k][j] = (w_L − w_R)_k(θ) · (−∂h_f/∂q_j / ∂h_f/∂θ)(θ)
 void leibniz_term(const gt::Model& m, const State& q, gt::Mode L, gt::Mode R, int f, double t, double* T) {
-  const gt::Pointwise pw = m.pointwise(q);
+  const gt::Pointwise pw = gt::ModelInternals::pointwise(m, q);
   double wl[6] = {0}, wr[6] = {0};
   if (L != gt::Mode::none) pw.integrand(t, L, wl);
   if (R != gt::Mode::none) pw.integrand(t, R, wr);
@@ -77,7 +78,7 @@ void dw_dq(const gt::Model& m, const State& q, gt::Mode M, double t, double* D) 
     State a = q, b = q;
     a[j] += step, b[j] -= step;
     double wa[6] = {0}, wb[6] = {0};
-    if (M != gt::Mode::none) m.pointwise(a).integrand(t, M, wa), m.pointwise(b).integrand(t, M, wb);
+    if (M != gt::Mode::none) gt::ModelInternals::pointwise(m, a).integrand(t, M, wa), gt::ModelInternals::pointwise(m, b).integrand(t, M, wb);
     for (int k = 0; k < 6; ++k) D[6 * k + j] = (wa[k] - wb[k]) / (2 * step);
   }
 }

@@ -34,6 +34,7 @@
 #include "runtime/core/law_kernels.hpp"
 #include "gt/model.hpp"
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/scene.hpp"
 #include "runtime/core/trig_roots.hpp"
 

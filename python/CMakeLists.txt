@@ -41,8 +41,7 @@ endif()
 # NO_EXTRAS: no LTO (GCC's LTO link warns falsely in libstdc++ and compiles serially), the
 # hidden visibility that pybind11 needs is set below.
 pybind11_add_module(gt_python MODULE NO_EXTRAS gtshearband.cpp)
-target_link_libraries(gt_python PRIVATE gt_core)
-target_include_directories(gt_python PRIVATE ${PROJECT_SOURCE_DIR}/runtime/capi)
+target_link_libraries(gt_python PRIVATE gt_internal)  # gt/ and runtime/core/text.hpp
 target_compile_definitions(gt_python PRIVATE GT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gt_python PROPERTIES
   OUTPUT_NAME gtshearband

@@ -4,8 +4,6 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <chrono>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -13,7 +11,7 @@
 #include <vector>
 
 #include "gt/model.hpp"
-#include "params_text.hpp"
+#include "runtime/core/text.hpp"
 
 namespace py = pybind11;
 
@@ -21,7 +19,7 @@ namespace {
 
 using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// Keyword values as ModelParams::set reads them: str as given, numbers through number_text.
+// Keyword values as ModelParams::set reads them: str as given, numbers through format_double (reads back as the same double, NaN and ±inf included).
 gt::ModelParams params_from_kwargs(const py::kwargs& kw) {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const auto& [key, value] : kw) {
@@ -30,13 +28,13 @@ gt::ModelParams params_from_kwargs(const py::kwargs& kw) {
       pairs.emplace_back(name, value.cast<std::string>());
     } else if (!py::isinstance<py::bool_>(value) && (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
                                                      py::hasattr(value, "__float__"))) {
-      pairs.emplace_back(name, gt::bindings::number_text(value.cast<double>()));
+      pairs.emplace_back(name, gt::format_double(value.cast<double>()));
     } else {
       throw py::type_error("parameter " + name + ": expected a number or a str, got " +
                            std::string(py::str(py::type::of(value).attr("__name__"))));
     }
   }
-  return gt::bindings::params_from_text(pairs);
+  return gt::params_from_text(pairs);
 }
 
 std::string state_text(const double* q) {
@@ -104,10 +102,17 @@ py::object evaluate(const gt::Model& m, const InArray& q, bool tangent, bool ret
 
 py::list regions(const gt::Model& m, const InArray& q) {
   if (points_of(q) >= 0) throw py::value_error("regions: q must have shape (6,)");
-  gt::Region buf[128];
-  gt::RegionBuffer rb{buf, 128, 0};
+  // A few regions as a rule; when there are more, evaluate_point reports their number
+  // (region_capacity) and the second call has room for all of them.
+  std::vector<gt::Region> buf(16);
+  gt::RegionBuffer rb{buf.data(), static_cast<int>(buf.size()), 0};
   double s[6];
-  const gt::Status st = m.evaluate_point(q.data(), s, nullptr, &rb);
+  gt::Status st = m.evaluate_point(q.data(), s, nullptr, &rb);
+  if (st == gt::Status::region_capacity) {
+    buf.resize(static_cast<std::size_t>(rb.count));
+    rb = {buf.data(), rb.count, 0};
+    st = m.evaluate_point(q.data(), s, nullptr, &rb);
+  }
   if (st != gt::Status::ok) raise_status(st, q.data(), -1);
   py::list out;
   for (int i = 0; i < rb.count; ++i) out.append(py::make_tuple(buf[i].from, buf[i].to, gt::mode_name(buf[i].mode)));
@@ -121,31 +126,6 @@ py::dict params_dict(const gt::ModelParams& p) {
     else d[py::str(name)] = p.get(name);
   }
   return d;
-}
-
-// The best of `repeats` wall times [s] of the same C++ evaluate_batch that evaluate() calls,
-// outputs allocated once outside the timing: the reference of bench/bench_python.py.
-double time_cpp_batch(const gt::Model& m, const InArray& q, int repeats, bool tangent, int threads) {
-  const py::ssize_t n = points_of(q);
-  if (n < 0) throw py::value_error("_time_cpp_batch: q must have shape (n, 6)");
-  if (repeats < 1) throw py::value_error("_time_cpp_batch: repeats must be >= 1");
-  std::vector<double> s(static_cast<std::size_t>(6 * n)), J(tangent ? static_cast<std::size_t>(36 * n) : 0);
-  std::vector<gt::Status> status(static_cast<std::size_t>(n));
-  gt::Batch b;
-  b.n = static_cast<std::size_t>(n);
-  b.q = q.data();
-  b.s = s.data();
-  b.J = tangent ? J.data() : nullptr;
-  b.status = status.data();
-  b.threads = checked_threads(threads);
-  double best = std::numeric_limits<double>::infinity();
-  py::gil_scoped_release release;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    m.evaluate_batch(b);
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
 }
 
 }  // namespace
@@ -203,8 +183,5 @@ PYBIND11_MODULE(gtshearband, mod) {
              for (const auto& [name, value] : m.params().describe())
                if (name != "f_initial_source") r += name + (name == "law" ? "='" + value + "', " : "=" + value + ", ");
              return r.substr(0, r.size() - 2) + ")";
-           })
-      .def("_time_cpp_batch", &time_cpp_batch, py::arg("q"), py::arg("repeats") = 3, py::arg("tangent") = true,
-           py::arg("threads") = 1,
-           "Best wall time [s] of `repeats` C++ evaluate_batch calls on q (n, 6) (benchmark only).");
+           });
 }

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "runtime/core/text.hpp"
 #include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"

@@ -16,6 +16,7 @@
 
 #include "gt/model.hpp"
 #include "runtime/core/law_kernels.hpp"
+#include "runtime/core/model_internals.hpp"
 #include "runtime/core/regions.hpp"
 #include "runtime/core/trig_roots.hpp"
 #include "tests/support/sampling.hpp"
@@ -84,7 +85,7 @@ std::array<int, 3> root_counts(const gt::Model& m, const gt::State& q, bool redu
 //    warm path certifies only roots with |h'| >= Σ|c|/16;
 //  - s: both sides' boundaries are correct to rounding but need not be the same double. A
 //    boundary moved by δ moves s by (w_L − w_R)(θ_b) δ (Leibniz): Σ_b |w_L − w_R|_i |Δθ_b| (the
-//    integrands from Model::pointwise, Δθ_b measured); and the closed-form kernels round
+//    integrands from ModelInternals::pointwise, Δθ_b measured); and the closed-form kernels round
 //    differently for inputs an ulp apart, their own rounding error reaching 3.8e-14 ≈ 170 eps
 //    of the scale (verification/PERFORMANCE.md, σ max against the 113-bit reference): 64 eps of
 //    the scale (max |σ|; max |μ| + R max |σ| for μ) on top, below that documented level.
@@ -111,7 +112,7 @@ WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& se
     st.warm += w.info.warm;
     INFO("state " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " " << q[5]);
     REQUIRE(w.regions.size() == c.regions.size());
-    const gt::Pointwise pw = m.pointwise(q);
+    const gt::Pointwise pw = gt::ModelInternals::pointwise(m, q);
     double jump_bound[6] = {0};
     const size_t nr = c.regions.size();
     for (size_t k = 0; k < nr; ++k) {

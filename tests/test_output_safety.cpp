@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/core/text.hpp"
 #include "runtime/io/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "gt/model.hpp"
+#include "runtime/core/text.hpp"
 
 namespace {
 std::string error_of(const std::string& name, const std::string& value) {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/capi/params_text.hpp"
+#include "gt/params.hpp"
 #include "runtime/io/scene.hpp"
 #include "runtime/io/schema.hpp"
 #include "support/files.hpp"
@@ -522,7 +522,7 @@ TEST_CASE("shearband run --help lists every scene key with its default, from the
 }
 
 // The f_initial readings are named and resolved in one place (gt::FInitialSpec); the scene
-// parser and the C ABI / Python parameter reader (runtime/capi/params_text.hpp) must resolve
+// parser and the C ABI / Python parameter reader (gt::params_from_text) must resolve
 // each reading to the same value, with the scene's own g, k_n and R.
 TEST_CASE("f_initial readings: a scene and params_from_text resolve them alike", "[scene]") {
   for (const std::string reading : {"\"printed\"", "\"g_kn_R\"", "-12.5"}) {
@@ -530,11 +530,11 @@ TEST_CASE("f_initial readings: a scene and params_from_text resolve them alike",
     const gt::Scene s = gt::parse_scene(text, "f_initial.toml");
     const std::string bare = reading[0] == '"' ? reading.substr(1, reading.size() - 2) : reading;
     // The f_initial pair first: the reading resolves with the g, k_n, R that follow it.
-    const gt::ModelParams p = gt::bindings::params_from_text(
+    const gt::ModelParams p = gt::params_from_text(
         {{"f_initial", bare}, {"g", "0.07"}, {"k_n", "3.0e7"}, {"R", "0.004"}});
     INFO("f_initial = " << reading);
     CHECK(s.model.f_initial_resolved() == p.f_initial_resolved());
   }
-  CHECK(gt::bindings::params_from_text({{"f_initial", "g_kn_R"}}).f_initial_resolved() == -0.05 * 4e7 * 0.005);
+  CHECK(gt::params_from_text({{"f_initial", "g_kn_R"}}).f_initial_resolved() == -0.05 * 4e7 * 0.005);
   CHECK_FALSE(gt::FInitialSpec::reading("G_KN_R"));
 }

@@ -10,6 +10,7 @@
 
 #include "runtime/analysis/onset.hpp"
 #include "runtime/analysis/solver.hpp"
+#include "runtime/core/text.hpp"
 
 using namespace gt;
 

@@ -48,6 +48,7 @@
 #include "runtime/analysis/option_fields.hpp"
 #include "runtime/analysis/onset.hpp"
 #include "runtime/analysis/solver.hpp"
+#include "runtime/core/text.hpp"
 
 namespace gt {
 

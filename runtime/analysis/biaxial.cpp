@@ -1,4 +1,5 @@
 #include "runtime/analysis/biaxial.hpp"
+#include "runtime/core/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 
 namespace gt {
 

@@ -22,6 +22,7 @@
 // in one grid interval, or the tangent is coupled (D, E ≠ 0, polynomial path of analyse()),
 // the refinement is a bisection on the predicate "a real positive β exists".
 #include "runtime/analysis/onset.hpp"
+#include "runtime/core/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #include "runtime/analysis/option_fields.hpp"
+#include "runtime/core/text.hpp"
 
 #include <stdexcept>
 #include <string>

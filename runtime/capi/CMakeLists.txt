@@ -4,7 +4,7 @@
 # script gtshearband.map exports gt_* only (it also hides libstdc++'s GNU unique symbols).
 add_library(gt_capi SHARED material_c.cpp)
 add_library(gtshearband::capi ALIAS gt_capi)
-target_link_libraries(gt_capi PRIVATE gt_core)
+target_link_libraries(gt_capi PRIVATE gt_internal)  # gt/ and runtime/core/text.hpp
 target_compile_definitions(gt_capi PRIVATE GT_CAPI_BUILDING)
 target_include_directories(gt_capi PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "gt/model.hpp"
-#include "params_text.hpp"
+#include "runtime/core/text.hpp"
 
 // The numbers of the C enums are gt::Status's and gt::Mode's: checked here, at compile time.
 static_assert(GT_STATUS_OK == static_cast<int>(gt::Status::ok));
@@ -51,7 +51,7 @@ void write_error(char* err, std::size_t err_len, const std::string& message) {
 // A model from (name, text) pairs, or null with the message in err.
 gt_model* create(const std::vector<std::pair<std::string, std::string>>& pairs, char* err, std::size_t err_len) {
   try {
-    auto* m = new gt_model{gt::Model(gt::bindings::params_from_text(pairs))};  // validates
+    auto* m = new gt_model{gt::Model(gt::params_from_text(pairs))};  // validates
     write_error(err, err_len, "");
     return m;
   } catch (const std::exception& e) {
@@ -115,7 +115,7 @@ const char* gt_mode_name(int mode) {
 gt_model* gt_model_create(const char* const* names, const double* values, int n, char* err, size_t err_len) {
   return create_from(names, values, n, err, err_len, [&](int i, std::string& text) -> std::string {
     if (std::strcmp(names[i], "law") == 0) return "parameter law is text: give it to gt_model_create_text";
-    text = gt::bindings::number_text(values[i]);
+    text = gt::format_double(values[i]);
     return {};
   });
 }

@@ -18,6 +18,7 @@
 #include "runtime/analysis/biaxial.hpp"
 #include "runtime/cli/layer_cmd.hpp"
 #include "runtime/cli/run.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/methods/evaluate_method.hpp"
 #include "gt/model.hpp"
 #include "runtime/io/atomic_file.hpp"

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "runtime/cli/run_scene.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/interrupts.hpp"
 #include "runtime/io/scene.hpp"
 #include "runtime/io/schema.hpp"

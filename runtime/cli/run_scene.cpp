@@ -1,4 +1,5 @@
 #include "runtime/cli/run_scene.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/schema.hpp"
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 // The interface between the runtime and one generated law set (generated/registry.hpp).
 #pragma once
+#include <string>
 #include <string_view>
 
 #include "gt/contact_params.hpp"
@@ -27,5 +28,8 @@ struct LawKernels {
   ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
 };
+
+// The generated law set of that name; throws std::invalid_argument listing the known ones.
+const LawKernels& find_law(const std::string& name);
 
 }  // namespace gt

@@ -4,7 +4,7 @@
 #include <functional>
 #include <thread>
 
-#include "gt/model.hpp"
+#include "runtime/core/model_internals.hpp"
 
 namespace gt {
 
@@ -40,7 +40,7 @@ Status Model::evaluate_point(const double* q, double* s, double* J, RegionBuffer
                              Workspace* ws, Kernels kernels) const noexcept {
   if (!q || !s) return Status::invalid_argument;
   if (regions && regions->capacity < 0) return Status::invalid_argument;
-  return evaluate_impl(q, s, J, nullptr, regions, info, ws, kernels == Kernels::automatic, nullptr);
+  return ModelInternals::evaluate(*this, q, s, J, nullptr, regions, info, ws, kernels == Kernels::automatic, nullptr);
 }
 
 namespace {

@@ -1,6 +1,6 @@
 // The Model: construction, evaluate() over the material-point path (point.cpp) with its
 // messages, and the pieces a quadrature needs (regions, pointwise integrand, contact).
-#include "gt/model.hpp"
+#include "runtime/core/model_internals.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,8 @@
 #include <string>
 
 #include "generated/registry.hpp"
-#include "runtime/core/law_kernels.hpp"
-#include "runtime/core/point_failure.hpp"
 #include "runtime/core/regions.hpp"
+#include "runtime/core/text.hpp"
 
 namespace gt {
 
@@ -145,16 +144,16 @@ std::vector<Region> Model::regions(const State& q) const {
   return std::vector<Region>(list.r, list.r + list.n);
 }
 
-Pointwise Model::pointwise(const State& q) const {
+Pointwise ModelInternals::pointwise(const Model& m, const State& q) {
   Pointwise w;
-  w.nu_ = checked_void_ratio(q);
-  w.law_ = law_;
-  w.cp_ = cp_;
+  w.nu_ = m.checked_void_ratio(q);
+  w.law_ = m.law_;
+  w.cp_ = m.cp_;
   w.q_ = q;
-  law_->boundary(cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
-  check_boundary(w.h_, q, p_);
+  m.law_->boundary(m.cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
+  check_boundary(w.h_, q, m.p_);
   // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
-  w.P_ = coordination_number(w.nu_, p_.void_ratio_limit) / (2.0 * pi * pi * p_.R * (1.0 + w.nu_));
+  w.P_ = coordination_number(w.nu_, m.p_.void_ratio_limit) / (2.0 * pi * pi * m.p_.R * (1.0 + w.nu_));
   return w;
 }
 
@@ -194,8 +193,8 @@ Evaluation Model::evaluate(const State& q, bool with_tangent, bool allow_reduced
   PointInfo info;
   detail::Failure why;
   double J[36], Jl[36];
-  const Status st = evaluate_impl(q.data(), ev.s.data(), with_tangent ? J : nullptr, with_tangent ? Jl : nullptr,
-                                  &rb, &info, nullptr, allow_reduced, &why);
+  const Status st = ModelInternals::evaluate(*this, q.data(), ev.s.data(), with_tangent ? J : nullptr, with_tangent ? Jl : nullptr,
+                                            &rb, &info, nullptr, allow_reduced, &why);
   if (st != Status::ok) explain(why, q, p_);
   if (with_tangent)
     for (int i = 0; i < 6; ++i)

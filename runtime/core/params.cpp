@@ -1,4 +1,5 @@
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 
 #include <charconv>
 #include <algorithm>
@@ -14,12 +15,6 @@ namespace gt {
 
 using std::numbers::pi;
 
-std::string format_double(double v) {
-  char b[40];
-  const auto r = std::to_chars(b, b + sizeof b, v);
-  return std::string(b, r.ptr);
-}
-
 namespace {
 const double kSqrt3 = std::sqrt(3.0);
 const auto fmt = format_double;
@@ -30,64 +25,7 @@ const auto fmt = format_double;
                               what + " must be " + range);
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
-size_t edit_distance(const std::string& a, const std::string& b) {
-  const size_t n = a.size(), m = b.size();
-  std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1, 0));
-  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (size_t i = 1; i <= n; ++i)
-    for (size_t j = 1; j <= m; ++j) {
-      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[n][m];
-}
 }  // namespace
-
-std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string w = lower(word);
-  const size_t limit = w.size() <= 4 ? 1 : w.size() <= 8 ? 2 : 3;
-  auto common_prefix = [&](const std::string& c) {
-    size_t i = 0;
-    while (i < w.size() && i < c.size() && w[i] == c[i]) ++i;
-    return i;
-  };
-  auto subsequence = [&](const std::string& c) {  // every character of w, in order, in c
-    size_t i = 0;
-    for (char ch : c)
-      if (i < w.size() && ch == w[i]) ++i;
-    return i == w.size();
-  };
-  std::string best;
-  size_t best_d = limit + 1, best_p = 0;
-  bool best_s = false;
-  for (const auto& c : candidates) {
-    const std::string lc = lower(c);
-    const size_t d = edit_distance(w, lc), p = common_prefix(lc);
-    const bool sub = subsequence(lc);
-    if (!(d == 0 || d < w.size())) continue;
-    if (d < best_d || (d == best_d && (sub > best_s || (sub == best_s && p > best_p)))) {
-      best = c;
-      best_d = d;
-      best_p = p;
-      best_s = sub;
-    }
-  }
-  return best;
-}
-
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates, char quote) {
-  const std::string c = closest_name(word, candidates);
-  return c.empty() ? "" : "; did you mean " + std::string(1, quote) + c + std::string(1, quote) + "?";
-}
 
 double nu_min() { return 2.0 * kSqrt3 / pi - 1.0; }
 double nu_max() { return (36.0 - 4.0 * pi * kSqrt3) / (pi * pi) - 1.0; }
@@ -214,23 +152,6 @@ const std::vector<std::string>& ModelParams::names() {
   return n;
 }
 
-ParseStatus parse_double(const std::string& text, double& v) {
-  const char* b = text.data();
-  const char* e = b + text.size();
-  if (e - b > 1 && *b == '+' && b[1] != '-' && b[1] != '+') ++b;  // "+1e-3" (from_chars takes no '+')
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec == std::errc::result_out_of_range && ptr == e) return ParseStatus::out_of_range;
-  return ec == std::errc() && ptr == e && b != e ? ParseStatus::ok : ParseStatus::not_a_number;
-}
-
-std::string double_range_rule(const std::string& text) {
-  const bool overflow = std::abs(std::strtod(text.c_str(), nullptr)) > 1.0;  // else underflow to 0
-  return "a double must be " +
-         (overflow ? "at most " + format_double(std::numeric_limits<double>::max())
-                   : "0 or at least " + format_double(std::numeric_limits<double>::denorm_min())) +
-         " in magnitude";
-}
-
 void ModelParams::set(const std::string& name, const std::string& value) {
   if (name == "law") {
     law = value;
@@ -263,6 +184,25 @@ std::vector<std::pair<std::string, std::string>> ModelParams::describe() const {
   }
   d.emplace_back("law", law);
   return d;
+}
+
+ModelParams params_from_text(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  ModelParams p;
+  FInitialSpec f;  // printed unless a pair says otherwise
+  for (const auto& [name, text] : pairs) {
+    if (name == "f_initial") {
+      if (const auto k = FInitialSpec::reading(text)) {
+        f = {*k, 0.0};
+        continue;
+      }
+      p.set(name, text);  // a number (or ModelParams::set's error)
+      f = {FInitialSpec::Kind::value, *p.f_initial};
+      continue;
+    }
+    p.set(name, text);
+  }
+  p.f_initial = f.resolve(p);
+  return p;
 }
 
 }  // namespace gt

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "gt/model.hpp"
 #include "runtime/core/compensated.hpp"
-#include "runtime/core/point_failure.hpp"
+#include "runtime/core/model_internals.hpp"
 #include "runtime/core/regions.hpp"
 #include "runtime/core/warm_roots.hpp"
 
@@ -52,9 +51,13 @@ double non_finite(const double* x, int n) {
 
 }  // namespace
 
-Status Model::evaluate_impl(const double* q, double* s, double* J, double* J_leibniz, RegionBuffer* rb,
-                            PointInfo* info, Workspace* ws, bool allow_reduced, detail::Failure* why) const noexcept {
+Status ModelInternals::evaluate(const Model& m, const double* q, double* s, double* J, double* J_leibniz,
+                                RegionBuffer* rb, PointInfo* info, Workspace* ws, bool allow_reduced,
+                                detail::Failure* why) noexcept {
   using F = detail::Failure;
+  const ModelParams& p_ = m.p_;
+  const ContactParams& cp_ = m.cp_;
+  const LawKernels* const law_ = m.law_;
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(q[i])) return fail(why, F::state, i, 0, q[i], Status::non_finite_input);
   // (3.25) void ratio, valid where (3.23) gives 0 <= N <= 6.

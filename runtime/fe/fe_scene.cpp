@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "fe_default_scene.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/schema.hpp"
 
 namespace gt::fe {

@@ -1,6 +1,7 @@
 #include "runtime/io/csv.hpp"
 
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 
 namespace gt {
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 
 namespace gt {
 

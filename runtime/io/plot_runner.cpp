@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "gt/params.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/interrupts.hpp"
 
 // The installed script relative to the installed executable's directory (from the install

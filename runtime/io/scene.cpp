@@ -12,6 +12,8 @@
 #include <toml++/toml.h>
 
 #include "gt/model.hpp"
+#include "runtime/core/law_kernels.hpp"
+#include "runtime/core/text.hpp"
 #include "runtime/io/schema.hpp"
 // kDefaultScene: scenes/default.toml, embedded at configure time (runtime/default_scene.hpp.in)
 #include "default_scene.hpp"

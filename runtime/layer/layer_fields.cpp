@@ -1,5 +1,7 @@
 #include "runtime/layer/layer_fields.hpp"
 
+#include "runtime/core/text.hpp"
+
 #include <string>
 
 namespace gt::layer {

@@ -1,6 +1,8 @@
 // run_layer (layer_run.hpp).
 #include "runtime/layer/layer_run.hpp"
 
+#include "runtime/core/text.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <numbers>

@@ -1,6 +1,9 @@
 // The quadrature methods of quadrature.hpp: the same pointwise law, integrated numerically.
 #include "runtime/methods/quadrature.hpp"
 
+#include "runtime/core/model_internals.hpp"
+#include "runtime/core/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -55,7 +58,7 @@ double abs(const Vec6& a) {
 // s by quadrature of each contact region (gauss-kronrod, tanh-sinh) or by a fixed direction
 // sum over the circle (fixed).
 Response integrate(const Model& model, const State& q, const MethodSpec& spec, MethodResult& out) {
-  const Pointwise pw = model.pointwise(q);
+  const Pointwise pw = ModelInternals::pointwise(model, q);
   out.nu = pw.nu();
   const double R = model.params().R;
   Response s{};

@@ -1,7 +1,7 @@
 // Numerical quadrature of (3.17)–(3.18): the alternatives to the generated closed form that a
 // user would otherwise write, for speed-against-error comparisons (verification/PERFORMANCE.md)
 // and `shearband eval --method`. All integrate the pointwise law of the same generated law set
-// (Model::pointwise); only the integration differs.
+// (ModelInternals::pointwise); only the integration differs.
 //
 //   closed-form        generated region kernels (Model::evaluate); J generated, with Leibniz terms
 //   gauss-kronrod:TOL  adaptive Gauss–Kronrod 15 (Boost.Math) on each contact-mode region

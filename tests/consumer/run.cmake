@@ -14,7 +14,7 @@ endfunction()
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
-foreach(f include/gt/material.h include/gt/model.hpp include/gt/params.hpp include/gt/contact_params.hpp)
+foreach(f include/gt/material.h include/gt/model.hpp include/gt/params.hpp include/gt/contact_params.hpp include/gt/types.hpp)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -23,6 +23,15 @@ file(GLOB_RECURSE private RELATIVE "${prefix}" "${prefix}/include/*law_kernels*"
 if(private)
   message(FATAL_ERROR "private headers installed: ${private}")
 endif()
+# No internal symbol in an installed header: the text helpers, the law kernels, the pointwise
+# integrand and the failure detail stay behind runtime/core's internal headers.
+file(GLOB installed_headers "${prefix}/include/gt/*")
+foreach(h ${installed_headers})
+  file(STRINGS "${h}" hits REGEX "format_double|parse_double|double_range_rule|closest_name|did_you_mean|find_law|Pointwise|detail::|#include \"(runtime|generated)/")
+  if(hits)
+    message(FATAL_ERROR "internal symbols in the installed ${h}:\n${hits}")
+  endif()
+endforeach()
 
 run("configure the consumer" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/build"
     -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}

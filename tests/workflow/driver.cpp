@@ -5,7 +5,7 @@
 #include <random>
 
 #include "registry.hpp"  // the temporary generated/ (first on the include path)
-#include "gt/model.hpp"
+#include "runtime/core/model_internals.hpp"
 #include "tests/support/compare.hpp"
 
 int main() {
@@ -29,7 +29,7 @@ int main() {
     p.k_ns = 1500.0 * U01(rng);
     const double a = 6e-3 * U01(rng);
     const gt::State q{a * U(rng), a * U(rng), a * U(rng), a * U(rng), (i % 2) * a / p.R * U(rng), (i % 2) * a / p.R * U(rng)};
-    const gt::Model model(p, law);
+    const gt::Model model = gt::ModelInternals::with_kernels(p, *law);
     const auto ev = model.evaluate(q, i < 30);
     const auto ref_p = gt::test::to_ref(p);
     const auto e = gt::test::response_error(ev.s, gt::ref::response(ref_p, q), p.R);

@@ -1,27 +1,13 @@
 // The constitutive model at one state: stress, couple stress, consistent tangent, regions.
 #pragma once
-#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "gt/params.hpp"
+#include "gt/types.hpp"
 
 namespace gt {
-
-// q = (ε11, ε12, ε21, ε22, κ1, κ2), s = (σ11, σ12, σ21, σ22, μ1, μ2).
-using State = std::array<double, 6>;
-using Response = std::array<double, 6>;
-using Tangent = std::array<std::array<double, 6>, 6>;  // J[i][j] = ∂s_i/∂q_j
-
-enum class Mode { none = 0, slide_plus = 1, slide_minus = 2, stick = 3 };
-const char* mode_name(Mode m);  // "none", "slide+", "slide-", "stick"
-
-struct Region {
-  double from;  // rad, in [0, 2π)
-  double to;    // rad, from < to <= from + 2π (a region may straddle θ = 0)
-  Mode mode;
-};
 
 // One contact direction: mode by the rule of MODEL.md §6, relative motion (3.14)–(3.16) and
 // forces (3.1)–(3.5), all from the generated law set (the law lives in generator/laws.cpp only).
@@ -48,22 +34,6 @@ double block_scale(const Tangent& J, double R);
 // ---------------------------------------------------------------- the material-point API
 // What a finite-element code calls at every quadrature point (Model::evaluate_point and
 // Model::evaluate_batch below): no exception, no allocation, caller-owned memory, a status.
-
-// The outcome of one evaluation. The numbers are part of the C ABI (gt/material.h): append
-// new codes, never renumber.
-enum class Status : int {
-  ok = 0,
-  non_finite_input = 1,         // a component of q is NaN or ±inf
-  void_ratio_out_of_range = 2,  // ν of (3.25) outside [nu_min(), nu_max()], where (3.23) holds
-  response_overflow = 3,        // s, J or a boundary function is not finite in double
-  iteration_limit = 4,          // the root finder's bounded list of split points overflowed
-                                // (a root may be lost; no input known to reach it)
-  invalid_argument = 5,         // a null pointer where one is required, or a bad count/stride
-  region_capacity = 6,          // more regions than the caller's RegionBuffer holds
-};
-inline constexpr int kStatusCount = 7;
-const char* status_name(Status s) noexcept;     // "ok", "non_finite_input", ... (the enumerator)
-const char* status_message(Status s) noexcept;  // one sentence, for a log line
 
 // A caller-owned buffer for the contact-mode regions of one evaluation (optional output).
 struct RegionBuffer {
@@ -127,39 +97,11 @@ struct Batch {
   int threads = 1;
 };
 
-struct LawKernels;
-class Model;
-namespace detail {
-struct Failure;  // what failed, for evaluate's messages (runtime/core/point_failure.hpp)
-}
-
-// The integrand of (3.17)–(3.18) at one state, evaluated direction by direction: what a
-// quadrature method integrates. w(θ) = P · (integrand of the mode at θ), with the prefactor
-// P = N(ν)/(2π² R (1+ν)) included, so that s = ∫_0^{2π} w dθ. Built by Model::pointwise.
-class Pointwise {
- public:
-  Mode mode(double theta) const;                       // the mode rule of MODEL.md §6
-  void integrand(double theta, double* w) const;       // w[6] at θ, mode by the rule
-  void integrand(double theta, Mode m, double* w) const;  // w[6] at θ with the mode given
-  double prefactor() const { return P_; }
-  double nu() const { return nu_; }
-
- private:
-  friend class Model;
-  const LawKernels* law_ = nullptr;
-  ContactParams cp_{};
-  State q_{};
-  double h_[15]{};
-  double P_ = 0, nu_ = 0;
-};
-// The generated law set of that name; throws std::invalid_argument listing the known ones.
-const LawKernels& find_law(const std::string& name);
+struct LawKernels;  // opaque here: one generated law set (runtime/core/law_kernels.hpp)
 
 class Model {
  public:
   explicit Model(ModelParams p);  // validates p; kernels of the law named by p.law
-  // With kernels given explicitly (for example freshly generated ones); p.law is ignored.
-  Model(ModelParams p, const LawKernels* law);
   const ModelParams& params() const { return p_; }
   // This model (the same kernels) with another void_ratio_limit: the analysis option's.
   Model with_void_ratio_limit(VoidRatioLimit l) const {
@@ -197,19 +139,17 @@ class Model {
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
   // what a quadrature over the regions needs. Same checks on q as evaluate().
   std::vector<Region> regions(const State& q) const;
-  // The pointwise integrand at state q (same checks on q as evaluate()).
-  Pointwise pointwise(const State& q) const;
 
  private:
+  // The kernel-level access of the runtime and its tests (runtime/core/model_internals.hpp):
+  // a model of given kernels, the pointwise integrand, the evaluation path with its failure.
+  friend struct ModelInternals;
+  Model(ModelParams p, const LawKernels* law);  // law null: the one named by p.law
   ModelParams p_;
   ContactParams cp_;
   const LawKernels* law_;
   // Checks q and returns ν (3.25); throws as documented at evaluate().
   double checked_void_ratio(const State& q) const;
-  // The one evaluation path (runtime/core/point.cpp) behind evaluate_point and evaluate:
-  // J_leibniz (optional, with J) the Leibniz part of J; why (optional) what failed.
-  Status evaluate_impl(const double* q, double* s, double* J, double* J_leibniz, RegionBuffer* regions,
-                       PointInfo* info, Workspace* ws, bool allow_reduced, detail::Failure* why) const noexcept;
 };
 
 }  // namespace gt

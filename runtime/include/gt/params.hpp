@@ -10,27 +10,6 @@
 
 namespace gt {
 
-// Shortest text that reads back as the same double (std::to_chars); used in every message.
-std::string format_double(double v);
-
-// Reads all of `text` as a double (std::from_chars). out_of_range: a number beyond double's
-// range; double_range_rule(text) then says which bound ("a double must be at most ... in
-// magnitude" or "... 0 or at least ... in magnitude"), for the caller's message.
-enum class ParseStatus { ok, not_a_number, out_of_range };
-ParseStatus parse_double(const std::string& text, double& v);
-std::string double_range_rule(const std::string& text);
-
-// The candidate that `word` most likely misspells, for "did you mean 'x'?" in messages: the
-// closest by edit distance (optimal string alignment: insertions, deletions, substitutions and
-// transpositions of adjacent characters, case-insensitive), if it is at most 1 for words of up
-// to 4 characters, 2 up to 8 characters and 3 beyond, and below the length of `word`; "" when
-// none is that close. Ties: a candidate that contains every character of `word` in order (a
-// missing "_" rather than a wrong letter), then the longest common prefix, then the first.
-std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
-// "; did you mean 'x'?" with x = closest_name(word, candidates) in `quote`s, or "" when none.
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
-                         char quote = '\'');
-
 // Valid void-ratio range: 0 <= N(ν) <= 6 (MODEL.md §3).
 double nu_min();  // 2√3/π − 1 ≈ 0.1027 (N = 6)
 double nu_max();  // (36 − 4π√3)/π² − 1 ≈ 0.44225 (N = 0; MODEL.md §3 prints ≈ 0.4417)
@@ -114,7 +93,7 @@ struct ModelParams {
 
 // f_initial as a scene, --set, the C ABI or Python state it: a reading of (3.2) or a number.
 // The one place the readings are named and resolved (runtime/io/scene.cpp and
-// runtime/capi/params_text.hpp both use it).
+// params_from_text below both use it).
 struct FInitialSpec {
   enum class Kind { printed, g_kn_R, value };
   Kind kind = Kind::printed;
@@ -125,5 +104,12 @@ struct FInitialSpec {
   // "printed" ((3.2) as printed, −g k_n R/(2π)) or "g_kn_R" (−g k_n R); nullopt for any other.
   static std::optional<Kind> reading(std::string_view text);
 };
+
+// Model parameters from (name, text) pairs as the CLI's --set, the C ABI and Python give them:
+// f_initial also reads the readings of FInitialSpec ("printed", the default, and "g_kn_R",
+// resolved with the final g, k_n and R); a later pair for the same name overrides an earlier
+// one. Throws std::invalid_argument with ModelParams::set's message; ranges are left to
+// validate() (the Model constructor).
+ModelParams params_from_text(const std::vector<std::pair<std::string, std::string>>& pairs);
 
 }  // namespace gt
