@@ -31,7 +31,7 @@ add_test(NAME dem_contact_law
 set_tests_properties(dem_contact_law PROPERTIES LABELS dem TIMEOUT 60)
 # dem_rules: the onset and critical-state rules of issue 20 on hand-made inputs (standard library).
 add_test(NAME dem_rules COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_rules.py)
-set_tests_properties(dem_rules PROPERTIES LABELS dem TIMEOUT 30)
+set_tests_properties(dem_rules PROPERTIES LABELS dem TIMEOUT 30 ENVIRONMENT PYTHONPATH=${CMAKE_SOURCE_DIR})
 # dem_smoke: 200 discs, ~20k preparation + ~6k test steps; measured 12 s at load 3 and 38 s at
 # load 8 on the 2-core development machine.
 add_test(NAME dem_smoke
@@ -50,7 +50,7 @@ if(_gt_dem_numpy EQUAL 0)
             --python ${GT_DEM_PYTHON} --root ${CMAKE_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/dem_walled_smoke)
   set_tests_properties(dem_walled_smoke PROPERTIES LABELS dem TIMEOUT 300)
   add_test(NAME dem_band_measure COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_band.py)
-  set_tests_properties(dem_band_measure PROPERTIES LABELS dem TIMEOUT 120)
+  set_tests_properties(dem_band_measure PROPERTIES LABELS dem TIMEOUT 120 ENVIRONMENT PYTHONPATH=${CMAKE_SOURCE_DIR})
 else()
   message(STATUS "DEM tests: ${GT_DEM_PYTHON} has no numpy: dem_walled_smoke and dem_band_measure are off")
 endif()

@@ -11,12 +11,12 @@
 #      the committed ones in verification/dem/runs);
 #      --walled also runs the walled specimen (verification/dem/walled_biaxial.py, cases walled_s<seed>,
 #      WALLED_N discs, default 12000, seeds WALLED_SEEDS, default 1 2 3; resumed where interrupted),
-#      measures its band (scripts/dem_band.py) and runs the FE at the first seed's geometry
+#      measures its band (verification/reports/dem_band.py) and runs the FE at the first seed's geometry
 #      (shearband-fe, SHEARBAND_FE); the report includes every verification/dem/runs/walled_s<seed>
 #      (the band measures and the FE results are kept there); with --runs-only it stops after the runs;
 #      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
-#      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 scripts/dem_report.py,
+#      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 -m verification.reports.dem_report,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
 # Environment: SHEARBAND (default build/release/shearband), YADE (default yade),
 # GT_REPORT_PYTHON (default /usr/bin/python3, needs matplotlib).
@@ -104,7 +104,7 @@ if [ "$runs_only" = 1 ] && [ "$walled" = 0 ]; then exit 0; fi
 # the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, seeds
 # WALLED_SEEDS (default 1 2 3), at most two at a time under nice -n 5; each run saves its state at
 # every snapshot, and a run found interrupted (OUTDIR/walled_s<seed>/checkpoint.json) is resumed,
-# a finished one (run.json) kept. Then the band measure (scripts/dem_band.py) on each run's
+# a finished one (run.json) kept. Then the band measure (verification/reports/dem_band.py) on each run's
 # snapshots and the FE at the first seed's geometry and matched parameters (shearband-fe, 2 ranks);
 # the raw snapshots stay in OUTDIR, the measures go to verification/dem/runs/walled_s<seed> (small).
 wseeds="${WALLED_SEEDS:-1 2 3}"
@@ -139,22 +139,22 @@ for seed in $wseeds; do
   w=verification/dem/runs/walled_s$seed
   mkdir -p "$w"
   cp "$outdir/walled_s$seed/run.json" "$outdir/walled_s$seed/series.csv" "$w/"
-  "$py" scripts/dem_band.py "$outdir/walled_s$seed" "$w" || exit 2
+  "$py" -m verification.reports.dem_band "$outdir/walled_s$seed" "$w" || exit 2
   [ "$fe_done" = 0 ] || continue
   fe_done=1
   mkdir -p "$w/fe"
   fe="${SHEARBAND_FE:-$(dirname "$bin")/runtime/fe/shearband-fe}"
   if [ ! -x "$fe" ]; then echo "dem: $fe is not built (the FE comparison needs it)" >&2; exit 1; fi
-  "$py" scripts/dem_walled_report.py fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
+  "$py" -m verification.reports.dem_walled_report fe-scene "$w" > "$outdir/walled_fe.toml" || exit 2
   echo "dem: FE at walled_s$seed's geometry: mpirun -np 2 $fe $outdir/walled_fe.toml"
   if ! OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1 mpirun -np 2 "$fe" \
        "$outdir/walled_fe.toml" --out "$outdir/walled_fe" --no-plots > "$outdir.walled_fe.log" 2>&1; then
     tail -n 20 "$outdir.walled_fe.log" >&2; echo "dem: the FE run failed" >&2; exit 2
   fi
   cp "$outdir/walled_fe/summary.json" "$outdir/walled_fe/load_displacement.csv" "$outdir/walled_fe.toml" "$w/fe/"
-  "$py" scripts/dem_walled_report.py fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
+  "$py" -m verification.reports.dem_walled_report fe-band "$outdir/walled_fe" "$w/fe/fe_band.json" || exit 2
 done
 for w in verification/dem/runs/walled_s*; do
   if [ -f "$w/run.json" ]; then runs+=("$w"); fi
 done
-"$py" scripts/dem_report.py "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2
+"$py" -m verification.reports.dem_report "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2

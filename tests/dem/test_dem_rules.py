@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-# ctest dem_rules (label dem): the onset and critical-state rules of issue 20 (dem_common.py) on
-# hand-made inputs whose answers follow from the rules' wording. Standard library only; < 1 s.
-import math, os, sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'verification', 'dem'))
-import dem_common as dc  # noqa: E402
+# ctest dem_rules (label dem): the onset and critical-state rules of issue 20
+# (verification/reports/dem_rules.py) on hand-made inputs whose answers follow from the rules'
+# wording. Standard library only; < 1 s. Run with the source root on PYTHONPATH (ctest sets it).
+import sys
+
+from verification.reports import dem_rules as dc
 
 failures = []
 def check(cond, what):
