@@ -13,7 +13,7 @@
 # dem_common.rolling() (what every run records) one step earlier, while the discs still turn.
 # Then the same with the functor's always_use_moment_law off (YADE's default): the test must
 # see the missing moment, so it cannot pass with the law the scripts used before issue 20.
-import math, os, sys
+import os, sys
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', '..')
 sys.path.insert(0, os.path.join(root, 'verification', 'dem'))
 import dem_common as dc

@@ -75,7 +75,8 @@ if res.returncode == 0:
     band = list(csv.DictReader(open(os.path.join(bd, 'band.csv'))))
     check(len(band) == snapshots, 'band.csv: one row per interval (%d, got %d)' % (snapshots, len(band)))
     check(all(math.isfinite(float(v)) for r in band for v in r.values()), 'band.csv values finite')
-    for f in ('band_profiles.csv', 'band_fields.csv.gz', 'band_resolution.json'):
+    for f in ('band_profiles.csv', 'band_fields.csv.gz', 'band_resolution.json', 'band_accumulated.csv',
+              'band_accumulated_profiles.csv', 'band_accumulated_field.csv.gz'):
         check(os.path.exists(os.path.join(bd, f)), 'dem_band.py wrote %s' % f)
 
 # 4. bad input

@@ -19,7 +19,15 @@ interval between two snapshots:
   * the localisation index (largest slice value / median) beside the same measure of the field
     shuffled among the discs (no band by construction: what noise alone gives);
   * inside the band (|distance| <= half the thickness) and outside: mean Δγ, Δω, ΔΩ.
-Writes OUTDIR/band.csv (one row per interval), OUTDIR/band_fields.csv.gz (x, y, Δγ, Δω of three
+And the same band measure on the fields accumulated from the start of the test to each snapshot
+(issue 20), in the snapshot's configuration: the shear strain γ and continuum rotation Ω of the
+displacement since the start, the discs' rotation ω since the start, and the void ratio of the
+slices across the band (the discs' exact areas between the slice edges); their profiles at the
+last snapshot (slice medians, as the paper's Figs. 6 and 9 and the layer's profiles).
+Writes OUTDIR/band.csv (one row per interval), OUTDIR/band_accumulated.csv (one row per
+snapshot), OUTDIR/band_accumulated_profiles.csv (distance across the band in diameters, γ, ω,
+Ω, void ratio of the slices at the last snapshot), OUTDIR/band_accumulated_field.csv.gz (x, y,
+γ, ω accumulated to the last snapshot, discs inside the measure's box), OUTDIR/band_fields.csv.gz (x, y, Δγ, Δω of three
 intervals for the pictures), OUTDIR/band_profiles.csv (the profiles across the band of every
 interval) and OUTDIR/band_resolution.json (the measure applied to synthetic bands of known
 thickness on the specimen's discs: what the fit radius does to a thickness). numpy only.
@@ -152,6 +160,92 @@ def find_band(x, y, v, dbar, centre, slice_=SLICE):
     return best
 
 
+def strip_void_ratio(x, y, r, phi_deg, width, centre, box):
+    """The void ratio of slices `width` wide across the direction phi (signed distance d from the
+    line through centre, as profile()), inside the rectangle box = (x0, x1, y0, y1): the slice's
+    area in the box over the area of the discs (centres in the box) that lies between its two
+    edge lines (the exact disc-strip intersection: smooth, where a count of centres in slices half
+    a diameter wide would scatter by tens of per cent). Discs across the box's edge count whole:
+    a bias of about a disc per slice end. Slices shorter than half the box's smaller side are
+    left out (the corners). Returns (slice centres, void ratios)."""
+    ph = math.radians(phi_deg)
+    nx, ny = -math.sin(ph), math.cos(ph)
+    d = (x - centre[0]) * nx + (y - centre[1]) * ny
+
+    def below(h):     # each disc's area on the side d' <= h of a line at h from its centre
+        h = np.clip(h, -r, r)
+        return r * r * np.arccos(-h / r) + h * np.sqrt(r * r - h * h)
+
+    def clip_area(lo, hi):   # the box cut to lo <= (p - centre).n <= hi (Sutherland-Hodgman, shoelace)
+        poly = [(box[0], box[2]), (box[1], box[2]), (box[1], box[3]), (box[0], box[3])]
+        for sgn, c in ((1.0, lo), (-1.0, -hi)):
+            f = [sgn * ((px - centre[0]) * nx + (py - centre[1]) * ny) - c for px, py in poly]
+            out = []
+            for j in range(len(poly)):
+                p0, p1, f0, f1 = poly[j], poly[(j + 1) % len(poly)], f[j], f[(j + 1) % len(poly)]
+                if f0 >= 0:
+                    out.append(p0)
+                if (f0 >= 0) != (f1 >= 0):
+                    t = f0 / (f0 - f1)
+                    out.append((p0[0] + t * (p1[0] - p0[0]), p0[1] + t * (p1[1] - p0[1])))
+            poly = out
+            if not poly:
+                return 0.0
+        n = len(poly)
+        return 0.5 * abs(sum(poly[j][0] * poly[(j + 1) % n][1] - poly[(j + 1) % n][0] * poly[j][1] for j in range(n)))
+
+    s, e = [], []
+    for k in range(int(math.floor((d - r).min() / width)), int(math.floor((d + r).max() / width)) + 1):
+        lo, hi = k * width, (k + 1) * width
+        solid = float(np.sum(below(hi - d) - below(lo - d)))
+        area = clip_area(lo, hi)
+        if solid > 0 and area >= 0.5 * width * min(box[1] - box[0], box[3] - box[2]):
+            s.append((k + 0.5) * width)
+            e.append(area / solid - 1.0)
+    return np.array(s), np.array(e)
+
+
+def accumulated(a, b, dbar, seed, with_profiles=False):
+    """The band of the fields accumulated from state a (the start of the test) to state b, in b's
+    configuration: γ and Ω = (G21 - G12)/2 of the least-squares gradient of the displacement since
+    a, the discs' rotation ω since a, and the void ratio of slices across the band
+    (strip_void_ratio). Returns the band's row and, with with_profiles, the profiles across it
+    (distance from its centre line in dbar)."""
+    x, y = b["x"], b["y"]
+    I, J = pairs_within(x, y, FIT_RADIUS * dbar)
+    G11, G12, G21, G22 = gradients(x, y, b["ux"] - a["ux"], b["uy"] - a["uy"], I, J)
+    g = smooth(np.sqrt((G11 - G22) ** 2 + (G12 + G21) ** 2), I, J)
+    Om = smooth(0.5 * (G21 - G12), I, J)
+    om = b["rot"] - a["rot"]
+    margin = FIT_RADIUS * dbar
+    box = (x.min() + margin, x.max() - margin, y.min() + margin, y.max() - margin)
+    inner = ((x > box[0]) & (x < box[1]) & (y > box[2]) & (y < box[3]) & np.isfinite(g) & np.isfinite(Om))
+    centre = (float(np.mean(x[inner])), float(np.mean(y[inner])))
+    xi, yi = x[inner], y[inner]
+    bd = find_band(xi, yi, g[inner], dbar, centre)
+    b0 = find_band(xi, yi, np.random.default_rng(seed).permutation(g[inner]), dbar, centre)
+    inb = np.abs(bd["dist"] - bd["offset"]) <= 0.5 * bd["thickness"] * dbar
+    v = {"gamma": g[inner], "omega": om[inner], "Omega": Om[inner]}
+    row = {"phi_deg": bd["phi"], "inclination_deg": bd["inclination"], "thickness_diameters": bd["thickness"],
+           "index": bd["index"], "index_shuffled": b0["index"], "discs_in_band": int(np.sum(inb))}
+    for k, arr in v.items():
+        row[k + "_band"] = float(np.mean(arr[inb])) if np.any(inb) else float("nan")
+        row[k + "_outside"] = float(np.mean(arr[~inb])) if np.any(~inb) else float("nan")
+    # profiles: slice medians of γ, ω, Ω; the slices' void ratio; distances from the band's centre line
+    cols = {k: profile(xi, yi, arr, bd["phi"], SLICE * dbar, centre)[:2] for k, arr in v.items()}
+    cols["void_ratio"] = strip_void_ratio(xi, yi, b["r"][inner], bd["phi"], SLICE * dbar, centre, box)
+    cols = {k: dict(zip(np.round((s_ - bd["offset"]) / dbar, 6).tolist(), m_.tolist())) for k, (s_, m_) in cols.items()}
+    ins = {dd: abs(dd) <= 0.5 * bd["thickness"] for dd in cols["void_ratio"]}
+    ev_in = [q for dd, q in cols["void_ratio"].items() if ins[dd]]
+    ev_out = [q for dd, q in cols["void_ratio"].items() if not ins[dd]]
+    row["void_ratio_band"] = float(np.mean(ev_in)) if ev_in else float("nan")
+    row["void_ratio_outside"] = float(np.median(ev_out)) if ev_out else float("nan")
+    if not with_profiles:
+        return row, None
+    prof = [dict({"distance_diameters": d}, **{k: cols[k].get(d, float("nan")) for k in cols}) for d in sorted(cols["gamma"])]
+    return row, (prof, (xi, yi, v["gamma"], v["omega"]))
+
+
 def synthetic_resolution(x, y, I, J, dbar, centre):
     """The measure on synthetic simple-shear bands at 60° whose shear strain has a Gaussian
     profile of full width at half maximum t (t = 0: a slip line), on the specimen's discs: what
@@ -222,6 +316,15 @@ def main():
             fields[k] = (x, y, dg, drot)
         print("dem_band: interval %d (γ %.4f → %.4f): φ %d°, thickness %.2f d, index %.2f (shuffled %.2f)" % (
             k, gammas[k - 1], gammas[k], bd["phi"], bd["thickness"], bd["index"], b0["index"]), flush=True)
+    # the accumulated fields, from the start of the test to each snapshot
+    acc_rows = []
+    for k in range(1, len(states)):
+        row, last = accumulated(states[0], states[k], dbar, 1000 + k, with_profiles=(k == len(states) - 1))
+        acc_rows.append(dict({"snapshot": k, "gamma": gammas[k]}, **row))
+        if last is not None:
+            acc_prof, acc_field = last
+        print("dem_band: accumulated to snapshot %d (γ %.4f): φ %d°, thickness %.2f d, index %.2f (shuffled %.2f)" % (
+            k, gammas[k], row["phi_deg"], row["thickness_diameters"], row["index"], row["index_shuffled"]), flush=True)
     xe, ye = P[-1]["x"], P[-1]["y"]
     res = synthetic_resolution(xe, ye, *pairs_within(xe, ye, FIT_RADIUS * dbar), dbar,
                                (float(np.mean(xe)), float(np.mean(ye))))
@@ -232,6 +335,13 @@ def main():
         for r in rows:
             w.writerow([("%.6g" % r[c]) if isinstance(r[c], float) else r[c] for c in cols])
     os.replace(tmp, os.path.join(outdir, "band.csv"))
+    for name, table in (("band_accumulated.csv", acc_rows), ("band_accumulated_profiles.csv", acc_prof)):
+        tmp = os.path.join(outdir, "." + name + ".tmp")
+        with open(tmp, "w", newline="") as f:
+            w = csv.writer(f); w.writerow(list(table[0].keys()))
+            for r in table:
+                w.writerow([("%.6g" % v) if isinstance(v, float) else v for v in r.values()])
+        os.replace(tmp, os.path.join(outdir, name))
     tmp = os.path.join(outdir, ".band_profiles.csv.tmp")
     with open(tmp, "w", newline="") as f:
         w = csv.writer(f); w.writerow(["interval", "distance_diameters", "dgamma"])
@@ -244,6 +354,11 @@ def main():
         for k, (x, y, dg, dr) in sorted(fields.items()):
             g.write("".join("%d,%.5g,%.5g,%.4g,%.4g\n" % (k, *t) for t in zip(x, y, dg, dr)).encode())
     os.replace(tmp, os.path.join(outdir, "band_fields.csv.gz"))
+    tmp = os.path.join(outdir, ".band_accumulated_field.csv.gz.tmp")
+    with gzip.GzipFile(tmp, "wb", mtime=0) as g:
+        g.write(b"x,y,gamma,omega\n")
+        g.write("".join("%.5g,%.5g,%.4g,%.4g\n" % t for t in zip(*acc_field)).encode())
+    os.replace(tmp, os.path.join(outdir, "band_accumulated_field.csv.gz"))
     tmp = os.path.join(outdir, ".band_resolution.json.tmp")
     with open(tmp, "w") as f:
         json.dump({"fit_radius_diameters": FIT_RADIUS, "slice_diameters": SLICE, "mean_diameter": dbar,

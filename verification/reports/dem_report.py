@@ -20,7 +20,7 @@ import functools, json, math, os, subprocess, sys, tempfile, time
 from verification.dem.dem_common import harmonic2
 from verification.reports import common
 from verification.reports.common import save
-from verification.reports.dem_rules import N_of_nu, agreement, direction_agreement, nu_of_N
+from verification.reports.dem_rules import N_of_nu, agreement, critical_state, direction_agreement, nu_of_N
 
 plt = common.pyplot()
 die = functools.partial(common.die, "dem_report")
@@ -172,6 +172,27 @@ def fmt(x, d=3):
     return "%.*f" % (d, x)
 
 
+def ln_area(r):
+    """ln(A/A₀) of a DEM series row (the runs before issue 20 have no eps_v_log column)."""
+    return r["eps_v_log"] if "eps_v_log" in r else math.log((1 + r["eps11"]) * (1 + r["eps22"]))
+
+
+def model_ln_area(r):
+    """ln(A/A₀) on the model's path: its cell's area ratio (1 + ε11)(1 + ε22)."""
+    return math.log((1 + r["e11"]) * (1 + r["e22"]))
+
+
+def group(name):
+    """The case of a run: dense_s1 -> dense."""
+    return name.rsplit("_s", 1)[0] if "_s" in name else name
+
+
+def lsq_slope(xs, ys):
+    xm, ym = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxx = sum((x - xm) ** 2 for x in xs)
+    return sum((x - xm) * (y - ym) for x, y in zip(xs, ys)) / sxx if sxx > 0 else float("nan")
+
+
 def analyse(exe, rundir):
     meta = json.load(open(os.path.join(rundir, "run.json")))
     ser = common.read_csv(os.path.join(rundir, "series.csv"), numbers=True)
@@ -213,22 +234,33 @@ def wrap(theta, a):
     return theta - 180.0 if theta > 135.0 else theta
 
 
-def plots(case, plotdir):
+def plots(case, plotdir, others=(), contrast=None):
+    """The case's figures; others: the same case's other seeds (DEM curves in grey), contrast:
+    the earlier run of the same discs rolling freely (dashed grey)."""
     n = case["name"]
     ser, models = case["series"], case["models"]
     g = [r["gamma"] for r in ser]
     files = {}
-    # 1. stress ratio and volumetric strain
+    # 1. stress ratio and volumetric strain ln(A/A0)
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    ax[0].semilogy(g, [r["stress_ratio"] for r in ser], "k-", label="DEM (YADE)")
-    ax[1].plot(g, [r["eps_v"] for r in ser], "k-", label="DEM (YADE)")
+    ax[0].semilogy(g, [r["stress_ratio"] for r in ser], "k-", label="DEM (YADE), seed %d" % case["meta"]["args"]["seed"])
+    ax[1].plot(g, [ln_area(r) for r in ser], "k-", label="DEM (YADE), seed %d" % case["meta"]["args"]["seed"])
+    for j, o in enumerate(others):
+        lab = "DEM, other seeds" if j == 0 else None
+        ax[0].semilogy([r["gamma"] for r in o["series"]], [r["stress_ratio"] for r in o["series"]], color="0.6", lw=0.8, label=lab)
+        ax[1].plot([r["gamma"] for r in o["series"]], [ln_area(r) for r in o["series"]], color="0.6", lw=0.8, label=lab)
+    if contrast:
+        cs = contrast["series"]
+        lab = "contrast: the same discs rolling freely (earlier run)"
+        ax[0].semilogy([r["gamma"] for r in cs], [r["stress_ratio"] for r in cs], color="0.5", ls="--", lw=0.8, label=lab)
+        ax[1].plot([r["gamma"] for r in cs], [ln_area(r) for r in cs], color="0.5", ls="--", lw=0.8, label=lab)
     for k, m in models.items():
         col, ls, lab = STYLE[k]
         pg = [r["gamma"] for r in m["path"]]
         ax[0].semilogy(pg, [r["sigma22"] / r["sigma11"] for r in m["path"]], color=col, ls=ls, label=lab)
-        ax[1].plot(pg, [r["e11"] + r["e22"] for r in m["path"]], color=col, ls=ls, label=lab)
+        ax[1].plot(pg, [model_ln_area(r) for r in m["path"]], color=col, ls=ls, label=lab)
     ax[0].set_xlabel("shear strain γ = ε11 − ε22"); ax[0].set_ylabel("stress ratio σ22/σ11 (σ11 held)")
-    ax[1].set_xlabel("shear strain γ = ε11 − ε22"); ax[1].set_ylabel("volumetric strain ε11 + ε22")
+    ax[1].set_xlabel("shear strain γ = ε11 − ε22"); ax[1].set_ylabel("volumetric strain ln(A/A₀)")
     ax[0].legend(fontsize=8); ax[1].legend(fontsize=8)
     fig.suptitle("periodic biaxial test, %s: DEM and the model at matched parameters" % n, fontsize=10)
     fig.tight_layout(); files["stress"] = "%s_stress_volume.png" % n
@@ -307,7 +339,105 @@ def at_gamma(micro, g):
     return min(micro, key=lambda x: abs(x["gamma"] - g)) if micro else None
 
 
-def write_report(cases, report, plotdir, started):
+def quantities(c):
+    """The headline quantities of one run, DEM and model (a), (b)."""
+    ser, ini = c["series"], c["meta"]["initial_state"]
+    pk = ser[c["ipk"]]
+    end = ser[-1]
+    q = [r for r in ser if r["gamma"] >= 0.75 * end["gamma"]]
+    cs = critical_state(ser)
+    dem = {"nu0": ini["void_ratio"], "Z0": ini["Z"], "ratio_pk": pk["stress_ratio"], "gamma_pk": pk["gamma"],
+           "ratio_01": interp(ser, "stress_ratio", 0.1), "sin_phi_pk": pk["sin_phi"],
+           "lnA_end": ln_area(end), "nu_end": end["void_ratio"], "Z_end": end["Z"], "gamma_end": end["gamma"],
+           "dilatancy": lsq_slope([r["gamma"] for r in q], [ln_area(r) for r in q]),
+           "critical": cs["critical"], "cs": cs}
+    mod = {}
+    for k, m in c.get("models", {}).items():
+        mr = [dict(r, ratio=r["sigma22"] / r["sigma11"], lnA=model_ln_area(r)) for r in m["path"]]
+        mq = [r for r in mr if r["gamma"] >= 0.75 * end["gamma"]]
+        mod[k] = {"ratio_pk": interp(mr, "ratio", pk["gamma"]), "ratio_01": interp(mr, "ratio", 0.1),
+                  "lnA_end": interp(mr, "lnA", end["gamma"]), "nu_end": interp(mr, "nu", end["gamma"]),
+                  "dilatancy": lsq_slope([r["gamma"] for r in mq], [r["lnA"] for r in mq])
+                  if len(mq) >= 3 and mr[-1]["gamma"] >= end["gamma"] - 1e-9 else float("nan")}
+    return dem, mod
+
+
+def spread(vals, d):
+    v = [x for x in vals if isinstance(x, (int, float)) and math.isfinite(x)]
+    if not v:
+        return "—", float("nan")
+    m = sum(v) / len(v)
+    if len(v) == 1:
+        return "%.*f" % (d, m), m
+    return "%.*f (%.*f–%.*f)" % (d, m, d, min(v), d, max(v)), m
+
+
+ROWS = [("ν₀ (after preparation)", "nu0", 4, False), ("Z₀ (all discs)", "Z0", 3, False),
+        ("peak σ22/σ11", "ratio_pk", 3, True), ("γ at the peak", "gamma_pk", 4, False),
+        ("σ22/σ11 at γ = 0.1", "ratio_01", 3, True), ("sin φ at the peak", "sin_phi_pk", 3, False),
+        ("ln(A/A₀) at the end", "lnA_end", 4, True), ("void ratio ν at the end", "nu_end", 4, True),
+        ("Z at the end", "Z_end", 3, False),
+        ("dilatancy d ln(A/A₀)/dγ, last quarter", "dilatancy", 3, True)]
+
+
+def headline(cases, contrast):
+    """Per case (dense, loose): DEM mean (min–max) over the seeds against the model's, with the
+    same discs rolling freely (the earlier runs) as a labelled contrast column."""
+    L = []
+    groups = {}
+    for c in cases:
+        groups.setdefault(group(c["name"]), []).append(c)
+    for g, cs in groups.items():
+        qs = [quantities(c) for c in cs]
+        free = contrast.get(g)
+        fq = quantities(free)[0] if free else None
+        L += ["### %s: %d seeds (%s)" % (g, len(cs), ", ".join(str(c["meta"]["args"]["seed"]) for c in cs)), "",
+              "| quantity | DEM, mean (min–max) | model (a) | model (b) | model (b) against the DEM | contrast: the same discs rolling freely (earlier run, seed %s) |" % (
+                  free["meta"]["args"]["seed"] if free else "—"),
+              "|---|---|---|---|---|---|"]
+        for label, key, d, has_model in ROWS:
+            dtxt, dm = spread([q[0][key] for q in qs], d)
+            if has_model:
+                atxt, _ = spread([q[1]["a"][key] for q in qs], d)
+                btxt, bm = spread([q[1]["b"][key] for q in qs], d)
+                verdict = agreement(bm, dm, "no comparison (no model value)")
+            else:
+                atxt = btxt = verdict = "—"
+            ftxt = ("%.*f" % (d, fq[key])) if fq and math.isfinite(fq[key]) else "—"
+            L.append("| %s | %s | %s | %s | %s | %s |" % (label, dtxt, atxt, btxt, verdict, ftxt))
+        crit = [q[0]["critical"] for q in qs]
+        L += ["", "Critical state (the rule of issue 20, dem_rules.critical_state: drifts over the last quarter of γ below "
+              "0.005 in ν, 0.05 in Z, 5 %% of σ22/σ11): %d of %d seeds." % (sum(crit), len(crit)), ""]
+    return L
+
+
+def critical_table(cases):
+    L = ["| run | γ window | ν mean (drift) | Z mean (drift) | σ22/σ11 mean (drift) | critical state |", "|---|---|---|---|---|---|"]
+    for c in cases:
+        cs = critical_state(c["series"])
+        L.append("| %s | %.3f–%.3f | %.4f (%+.4f) | %.3f (%+.3f) | %.3f (%+.1f %%) | %s |" % (
+            c["name"], cs["gamma_from"], cs["gamma_to"], cs["void_ratio"]["mean"], cs["void_ratio"]["drift"],
+            cs["Z"]["mean"], cs["Z"]["drift"], cs["stress_ratio"]["mean"],
+            100 * cs["stress_ratio"]["drift"] / cs["stress_ratio"]["mean"], "yes" if cs["critical"] else "no"))
+    return L
+
+
+def rolling_table(cases):
+    L = ["| run | contacts | max \\|m_roll\\| [N·m] | max \\|m_roll − K_r θ_roll\\| / max \\|m_roll\\| | mean \\|m_roll\\|/(R\\|f_n\\|) | mean \\|θ_roll\\| [rad] |",
+         "|---|---|---|---|---|---|"]
+    for c in cases:
+        r = c["meta"].get("rolling_check")
+        if not r:
+            L.append("| %s | — | not recorded (run before issue 20: the law applied no moment) | — | — | — |" % c["name"])
+            continue
+        L.append("| %s | %d | %.3g | %.1e | %.3f | %.2e |" % (c["name"], r["n_contacts"], r["max_abs_moment"],
+                 r["max_rel_error"] if r["max_rel_error"] is not None else float("nan"),
+                 r["mean_abs_moment_over_R_fn"], r["mean_abs_theta_roll"]))
+    return L
+
+def write_report(cases, report, plotdir, started, contrast):
+    """The report's periodic part. contrast: case name -> the earlier run of the same discs rolling
+    freely (before issue 20), shown as a labelled contrast only."""
     L = []
     up = open("/proc/loadavg").read().split()[:3]
     yv = cases[0]["meta"]["versions"].get("yade", "?")
@@ -317,11 +447,25 @@ def write_report(cases, report, plotdir, started):
               time.strftime("%Y-%m-%d %H:%M", time.gmtime(started)), ", ".join(up)),
           "DEM: %s, python %s. Model: `shearband path` / `shearband eval` of this tree." % (
               yv, cases[0]["meta"]["versions"].get("python", "?")), "",
+          "## The rolling resistance YADE applies", "",
+          "Before issue 20 the DEM's contact law stored a rolling stiffness but applied no rolling moment:",
+          "Law2_ScGeom6D_CohFrictPhys_CohesionMoment runs its moment law only for cohesive contacts or with",
+          "`always_use_moment_law`, and the scripts had neither, so the discs rolled freely. Every run below is",
+          "made with the law of verification/dem/dem_common.py (`interaction_loop`): `always_use_moment_law = True`,",
+          "total form (`useIncrementalForm = False`): the moment is K_r times the relative rotation accumulated",
+          "since the contact formed, with no rolling limit. The ctest `dem_contact_law` checks, from prescribed",
+          "kinematics of two discs, that YADE applies f_n = −k_n δ, f_t = k_t Δu_t and M = K_r Δω (force and torques",
+          "on both bodies) to 1e-12, and that it fails with the flag off (the moment then is 0). In every run,",
+          "at its last state, the moment of every disc–disc contact against K_r times its relative rotation",
+          "(θ_roll from the discs' orientations, K_r of the mapping below; run.json `rolling_check`):", ""]
+    L += rolling_table(cases + [contrast[k] for k in sorted(contrast)])
+    L += ["",
           "## What is compared", "",
           "The same discs and contact laws: a polydisperse disc assembly in a periodic cell (homogeneous",
           "response), compressed along X2 at a constant rate with σ11 held (SHEARBAND.md §1), and the model's",
           "homogeneous biaxial path at matched parameters. Contact law in YADE: CohFrictMat +",
-          "Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment with, per",
+          "Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment (moment law on",
+          "every contact, above) with, per",
           "disc, young = k_n/R_i, poisson = k_t/k_n, alphaKr = k_r/(k_t R_i²), frictionAngle = atan μ,",
           "etaRoll = −1 (no rolling limit), momentRotationLaw = True. YADE then uses K_n = k_n and K_t = k_t",
           "for every pair and K_r = k_r·2R₁R₂/(R₁²+R₂²) (read back from every interaction, table below).",
@@ -329,8 +473,10 @@ def write_report(cases, report, plotdir, started):
           "model's (3.4)–(3.5) with k_s ≠ k_ns would need a C++ variant of the law). In the periodic cell the",
           "deformation is homogeneous, κ = 0, and the rolling stiffness does not enter the model's stress;",
           "in the DEM it resists the particles' relative rotations.", "",
-          "Stresses are 2D (force per length): σ = −(1/A) Σ_c F_c ⊗ l_c, tension positive; strains are",
-          "engineering strains of the cell (the model's ε = u_a,b); γ = ε11 − ε22. Anisotropies are second",
+          "Stresses are 2D, force per length [N/m] throughout this page: σ = −(1/A) Σ_c F_c ⊗ l_c, tension",
+          "positive (so the confinement is σ11 = −p₀); strains are",
+          "engineering strains of the cell (the model's ε = u_a,b); γ = ε11 − ε22; the volumetric strain is",
+          "ln(A/A₀) of the cell's area on both sides (the model's cell (1+ε11)(1+ε22)). Anisotropies are second",
           "harmonics measured the same way on both sides (verification/dem/dem_common.py, verification/reports/dem_report.py):",
           "a_c of the contact directions (the model: of the contacting directions, χ = 0), a_n of the mean",
           "|f_n| per 10° direction bin, a_t of the mean f_t per bin (scaled by the mean |f_n|), with their",
@@ -353,7 +499,7 @@ def write_report(cases, report, plotdir, started):
             m["wall_seconds"]["preparation"], m["wall_seconds"]["test"], m["cost_us_per_particle_step"]))
     loads = ["%s: %s → %s" % (c["name"], "/".join(c["meta"]["load_average"]["start"]), "/".join(c["meta"]["load_average"]["end"]))
              for c in cases if "load_average" in c["meta"]]
-    L += ["", "Machine load (1/5/15-min load averages, 2 cores; the DEM ran under `nice -n 10` beside other jobs): " + (
+    L += ["", "Machine load (1/5/15-min load averages, 2 cores; the runs shared them with other jobs, so the wall times are upper bounds): " + (
         "; ".join(loads) if loads else
         "not recorded by the script version of these runs; `uptime` read 6.7–10.3 (1-min) throughout them "
         "(another helper's jobs and a build shared the cores), so the wall times are upper bounds.")]
@@ -365,16 +511,32 @@ def write_report(cases, report, plotdir, started):
         L.append("| %s | %d | %.1e | %.1e | %.1e | %.4f, %.4f, %.4f |" % (
             c["name"], s["n_interactions"], s["max_rel_err_kn"], s["max_rel_err_kt"],
             s["max_rel_err_kr_vs_pair_formula"], s["kr_over_k_r_min"], s["kr_over_k_r_mean"], s["kr_over_k_r_max"]))
-    L += ["", "Regenerate: `scripts/dem.sh` (the periodic runs side by side, one core each: ~%d min here, the longer "
-          "of the two) or `scripts/dem.sh --report-only`; the walled specimen: `scripts/dem.sh --walled-only`." % max(1, round(max(
+    L += ["", "Regenerate: `scripts/dem.sh` (the periodic runs two at a time, one core each: up to ~%d min per run here) "
+          "or `scripts/dem.sh --report-only`; the walled specimens: `scripts/dem.sh --walled-only`." % max(1, round(max(
               c["meta"]["wall_seconds"]["preparation"] + c["meta"]["wall_seconds"]["test"] for c in cases) / 60)), ""]
+    L += ["## Headline: the seeds' mean and spread against the model", "",
+          "Per case, the DEM's mean and range over its seeds, and the model's under the two mappings (each seed's",
+          "own initial state; mean and range over the seeds). The verdict compares model (b) with the DEM's mean",
+          "(*agrees* within 20 %). The last column is the same discs rolling freely (the earlier run without the",
+          "moment law): a contrast, not a comparison.", ""]
+    L += headline(cases, contrast)
+    L += ["Critical state per run (dem_rules.critical_state, the rule fixed before these runs: over the last",
+          "quarter of γ the least-squares drifts below 0.005 in ν, 0.05 in Z and 5 % of σ22/σ11):", ""]
+    L += critical_table(cases) + [""]
+    firsts = {}
     for c in cases:
+        firsts.setdefault(group(c["name"]), c)
+    L += ["The detailed sections below are for the first seed of each case (%s); the other seeds enter the" % (
+              ", ".join(c["name"] for c in firsts.values())),
+          "tables above and the grey curves of the first figure.", ""]
+    for c in firsts.values():
         ser, ini, n = c["series"], c["meta"]["initial_state"], c["name"]
-        files = plots(c, plotdir)
+        others = [o for o in cases if group(o["name"]) == group(n) and o is not c]
+        files = plots(c, plotdir, others, contrast.get(group(n)))
         rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
         pk = ser[c["ipk"]]
         end = ser[-1]
-        iv = min(range(len(ser)), key=lambda i: ser[i]["eps_v"])
+        iv = min(range(len(ser)), key=lambda i: ln_area(ser[i]))
         L += ["## Run %s" % n, "", "Model parameters:", "",
               "| mapping | ν₀ | N(ν₀) | f_initial [N] | initial σ11 = N f_initial/(2πR(1+ν₀)) [N/m] | DEM σ11 at start [N/m] | path note |",
               "|---|---|---|---|---|---|---|"]
@@ -389,23 +551,25 @@ def write_report(cases, report, plotdir, started):
             path = c["models"][k]["path"]
             if key == "ratio":
                 return interp([dict(r, v=r["sigma22"] / r["sigma11"]) for r in path], "v", g)
-            return interp([dict(r, v=r["e11"] + r["e22"]) for r in path], "v", g)
+            return interp([dict(r, v=model_ln_area(r)) for r in path], "v", g)
         L.append("| σ22/σ11 at the DEM's peak, γ = %.4f | %.3f | %.3f | %.3f |" % (
             pk["gamma"], pk["stress_ratio"], mval("a", "ratio", pk["gamma"]), mval("b", "ratio", pk["gamma"])))
         L.append("| σ22/σ11 at the end, γ = %.4f | %.3f | %.3f | %.3f |" % (
             end["gamma"], end["stress_ratio"], mval("a", "ratio", end["gamma"]), mval("b", "ratio", end["gamma"])))
         L.append("| mobilised friction sin φ = (σ11−σ22)/−(σ11+σ22) at the DEM's peak | %.3f | %.3f | %.3f |" % (
             pk["sin_phi"], *[(mval(k, "ratio", pk["gamma"]) - 1) / (mval(k, "ratio", pk["gamma"]) + 1) for k in ("a", "b")]))
-        L.append("| ε_v at the DEM's largest compaction, γ = %.4f | %.5f | %.5f | %.5f |" % (
-            ser[iv]["gamma"], ser[iv]["eps_v"], mval("a", "v", ser[iv]["gamma"]), mval("b", "v", ser[iv]["gamma"])))
-        L.append("| ε_v at the end | %.5f | %.5f | %.5f |" % (end["eps_v"], mval("a", "v", end["gamma"]), mval("b", "v", end["gamma"])))
+        L.append("| ln(A/A₀) at the DEM's largest compaction, γ = %.4f | %.5f | %.5f | %.5f |" % (
+            ser[iv]["gamma"], ln_area(ser[iv]), mval("a", "v", ser[iv]["gamma"]), mval("b", "v", ser[iv]["gamma"])))
+        L.append("| ln(A/A₀) at the end | %.5f | %.5f | %.5f |" % (ln_area(end), mval("a", "v", end["gamma"]), mval("b", "v", end["gamma"])))
+        L.append("| void ratio at the end | %.4f | %.4f | %.4f |" % (
+            end["void_ratio"], *[interp(c["models"][k]["path"], "nu", end["gamma"]) for k in ("a", "b")]))
         # dilatancy over the last quarter
         q = [r for r in ser if r["gamma"] >= 0.75 * end["gamma"]]
-        dil = (q[-1]["eps_v"] - q[0]["eps_v"]) / (q[-1]["gamma"] - q[0]["gamma"])
+        dil = (ln_area(q[-1]) - ln_area(q[0])) / (q[-1]["gamma"] - q[0]["gamma"])
         def mdil(k):
             g0, g1 = q[0]["gamma"], q[-1]["gamma"]
             return (mval(k, "v", g1) - mval(k, "v", g0)) / (g1 - g0)
-        L.append("| dilatancy dε_v/dγ over the last quarter of the test | %.3f | %.3f | %.3f |" % (dil, mdil("a"), mdil("b")))
+        L.append("| dilatancy d ln(A/A₀)/dγ over the last quarter of the test | %.3f | %.3f | %.3f |" % (dil, mdil("a"), mdil("b")))
         L += ["", "![coordination number against void ratio](%s/%s)" % (rel, files["Z"]), "",
               "| state | DEM ν | DEM Z (all / no rattlers) | (3.23) N(ν_DEM) | model (a) ν, N(ν)·contact fraction | model (b) ν, N(ν)·contact fraction |",
               "|---|---|---|---|---|---|"]
@@ -437,6 +601,7 @@ def write_report(cases, report, plotdir, started):
         top = sorted(bs, key=lambda b: -(b["sliding_plus"] + b["sliding_minus"]))[:3]
         L += ["", "DEM at the peak (γ = %.4f): the three direction bins with most sliding: %s." % (pk["gamma"], ", ".join(
             "%.0f° (%.2f +, %.2f −)" % (b["theta_deg"], b["sliding_plus"], b["sliding_minus"]) for b in top)), ""]
+        c["detailed"] = True
         c["summary"] = {"pk": pk, "end": end, "dil": dil, "mdil": {k: mdil(k) for k in ("a", "b")},
                         "ratio_pk": {k: mval(k, "ratio", pk["gamma"]) for k in ("a", "b")},
                         "ratio_end": {k: mval(k, "ratio", end["gamma"]) for k in ("a", "b")}}
@@ -456,6 +621,7 @@ def findings(cases, walled=False):
     L = ["## Findings", "",
          "Rules used for the words below: *agrees* when the model is within 20 % of the DEM (a scalar) or",
          "within 15° (a direction); *differs* otherwise, with the factor. Numbers are from the tables above.", ""]
+    cases = [c for c in cases if c.get("detailed")]
     for c in cases:
         s, ser, ini = c["summary"], c["series"], c["meta"]["initial_state"]
         pk, end = s["pk"], s["end"]
@@ -481,7 +647,7 @@ def findings(cases, walled=False):
                   s["ratio_pk"]["b"], s["ratio_end"]["a"], s["ratio_end"]["b"],
                   verdict(s["ratio_pk"]["b"], pk["stress_ratio"]), verdict(s["ratio_end"]["b"], end["stress_ratio"]),
                   monotone(c["models"]["b"]["path"])),
-              "3. **Volume.** Over the last quarter of the test the DEM %s (dε_v/dγ = %.3f); the model %s "
+              "3. **Volume.** Over the last quarter of the test the DEM %s (d ln(A/A₀)/dγ = %.3f); the model %s "
               "(%.3f (a), %.3f (b)): %s." % (
                   "dilates" if s["dil"] > 0 else "compacts", s["dil"], "dilates" if s["mdil"]["b"] > 0 else "compacts",
                   s["mdil"]["a"], s["mdil"]["b"],
@@ -512,35 +678,27 @@ def findings(cases, walled=False):
               ""]
     sg = [sign_agreement(c["bins"], c["series"][i]["step"]) for c in cases for i in c["picks"]]
     zr = [N_of_nu(r["void_ratio"]) / r["Z"] for c in cases for r in (c["series"][0], c["series"][-1])]
-    nu_m = [c["models"]["b"]["micro"][-1]["nu"] for c in cases]
-    nu_d = [c["series"][-1]["void_ratio"] for c in cases]
-    L += ["### Where the model agrees, where not, and the likely cause", "",
-          "The directions agree (item 4 of each run): the model and the DEM put the contact-normal and normal-force",
-          "anisotropy along the compression (X2) and the tangential-force anisotropy at 0°/180° (four lobes of f_t).",
-          "The sign of sliding by direction (item 6) has the model's pattern in %.0f–%.0f %% of the DEM's sliding" % (100 * min(sg), 100 * max(sg)),
-          "contacts (0.5 = no preference): a preference, strongest at small strain, but the DEM's sliding is",
-          "spread over all directions, including the lateral ones where the model has lost its contacts.",
-          "The magnitudes",
-          "do not: the model is much stiffer and stronger than the discs, it compacts where they dilate, and",
-          "most of its contact directions slide where a small fraction of the DEM's contacts do. The likely",
-          "cause is the affine assumption (3.14)–(3.16): every contact follows the mean strain, so the normal",
-          "force along the compression grows as k_n·2R·ε22 without bound and the relative tangential displacement",
-          "of every contact is the mean one. The discs instead rearrange (non-affine displacements and rolling):",
-          "the secant stiffness is already smaller at the first output, the stress ratio is capped by force-chain",
-          "buckling, and rearrangement opens the packing (dilatancy), which the model's volume change (3.25), tied",
-          "to the affine strain, cannot produce. (3.23) at the DEM's own void ratio gives %.2f–%.2f times the" % (min(zr), max(zr)),
-          "DEM's Z at the start and the end of the runs (item 1): an overestimate within the 20 % rule; but the",
-          "model's void ratio itself, tied to the affine strain by (3.25), falls to %s at the end where the" % ", ".join("%.3f" % x for x in nu_m),
-          "DEM's is %s." % ", ".join("%.3f" % x for x in nu_d),
-          "Not fitted, not tuned: the model runs once per mapping at the DEM's parameters.", "",
+    pk_ratio = [c["summary"]["ratio_pk"]["b"] / c["summary"]["pk"]["stress_ratio"] for c in cases]
+    dil_sign = [(c["summary"]["dil"] > 0) == (c["summary"]["mdil"]["b"] > 0) for c in cases]
+    L += ["### Where the model agrees and where not", "",
+          "Over the detailed runs (numbers above): the model's σ22/σ11 at the DEM's peak strain is %s times the" % (
+              ", ".join("%.2f" % x for x in pk_ratio)),
+          "DEM's (mapping (b)); the sign of the dilatancy over the last quarter %s; (3.23) at the DEM's own void" % (
+              "agrees in every run" if all(dil_sign) else "differs in %d of %d runs" % (dil_sign.count(False), len(dil_sign))),
+          "ratio gives %.2f–%.2f times the DEM's Z at the start and the end; of the DEM's sliding contacts %.0f–%.0f %%" % (
+              min(zr), max(zr), 100 * min(sg), 100 * max(sg)),
+          "have the model's sign for their direction (0.5 = no preference). The headline table gives the spread over",
+          "the seeds. A candidate cause of the differences, not tested here: the affine kinematics (3.14)–(3.16),",
+          "under which every contact follows the mean strain (the DEM's discs rearrange and roll against the",
+          "rolling springs). Not fitted, not tuned: the model runs once per mapping at each run's parameters.", "",
           "### Not done", ""]
     if walled:
-        L += ["- The walled specimen below is one run (one seed, one size, the dense preparation); its band",
-              "  measures carry the scatter of a single realisation.",
-              "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
+        L += ["- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
               "  confinements or void ratios than the runs above.", ""]
         return L
-    L += ["- The walled specimen (the band): no run in verification/dem/runs/walled (`scripts/dem.sh --walled-only`).",
+    L += ["- The walled specimens (the band) with rolling resistance: no finished run in verification/dem/runs/walled_s<seed>",
+          "  (`scripts/dem.sh --walled-only`; each run saves its state and resumes). The earlier walled run",
+          "  (verification/dem/runs/walled_free_rolling, the discs rolling freely) is not compared here.",
           "- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
           "  confinements or void ratios than the runs above.", ""]
     return L
@@ -555,19 +713,30 @@ def main():
     started = time.time()
     os.makedirs(plotdir, exist_ok=True)
     walled = [r for r in runs if json.load(open(os.path.join(r, "run.json")))["program"].endswith("walled_biaxial.py")]
-    cases = [analyse(exe, r) for r in runs if r not in walled]
-    L = write_report(cases, report, plotdir, started)
+    # a run without rolling_check is from before issue 20 (the discs rolled freely): a contrast only
+    free = [r for r in runs if r not in walled and "rolling_check" not in json.load(open(os.path.join(r, "run.json")))]
+    cases = [analyse(exe, r) for r in runs if r not in walled and r not in free]
+    contrast = {}
+    for r in free:
+        c = analyse(exe, r)
+        contrast[group(c["name"]).replace("_free_rolling", "")] = c
+    L = write_report(cases, report, plotdir, started, contrast)
     L += findings(cases, bool(walled))
     rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
-    for r in walled:
+    if walled:
         from verification.reports import dem_walled_report  # the band
-        L += dem_walled_report.section(r, plotdir, rel, exe)[0]
+        res = []
+        for r in walled:
+            lines, rr = dem_walled_report.section(r, plotdir, rel, exe)
+            L += lines
+            res.append(rr)
+        L += dem_walled_report.summary(res)
     d = os.path.dirname(os.path.abspath(report))
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp_")
     with os.fdopen(fd, "w") as f:
         f.write("\n".join(L) + "\n")
     os.replace(tmp, report)
-    print("dem_report: wrote %s and %d plots in %s" % (report, 4 * len(cases), plotdir))
+    print("dem_report: wrote %s and %d plots in %s" % (report, 4 * sum(1 for c in cases if c.get("detailed")), plotdir))
 
 
 if __name__ == "__main__":

@@ -8,9 +8,11 @@
                                                                                 band (its last field)
 
 RUNDIR holds the walled run (run.json, series.csv) and what dem_band.py made of it
-(band.csv, band_profiles.csv, band_fields.csv.gz, band_resolution.json); RUNDIR/fe the FE run at
-the same geometry and parameters (summary.json, load_displacement.csv, fe_band.json). The model
-side runs `shearband run` and `shearband layer` at the matched parameters. The mapping is the
+(band.csv, band_accumulated.csv, band_accumulated_profiles.csv, band_accumulated_field.csv.gz,
+band_profiles.csv, band_fields.csv.gz, band_resolution.json); RUNDIR/fe the FE run at the same
+geometry and parameters (summary.json, load_displacement.csv, fe_band.json). The model side runs
+`shearband run` (under every reading of the spin) and `shearband layer` at the matched
+parameters; summary() puts the seeds side by side. The mapping is the
 periodic runs' (b): ν₀ = N⁻¹(Z of the prepared specimen) by (3.23), f_initial = its mean normal
 contact force; nothing is fitted.
 """
@@ -20,16 +22,17 @@ import numpy as np
 
 from verification.reports import common, dem_band
 from verification.reports.common import save
-from verification.reports.dem_rules import agreement, direction_agreement, nu_of_N
+from verification.reports.dem_rules import (ONSET_CONTRAST, ONSET_DIRECTION_DEG, agreement, band_strong,
+                                            direction_agreement, nu_of_N, onset_issue20)
 
 plt = common.pyplot()
 die = functools.partial(common.die, "dem_walled_report")
 
-# The DEM onset rule, fixed before the run was looked at: the first interval from which, in it and
-# every later one, the band's contrast (index - 1) is at least 3 times that of the shuffled field
-# and the band direction stays within 10° of the last interval's.
-ONSET_CONTRAST = 3.0
-ONSET_DIRECTION_DEG = 10.0
+# The onset rule declared for the issue-13 run (dem_onset), shown beside the rule of issue 20
+# (dem_rules.onset_issue20): the first interval from which, in it and every later one, the band's
+# contrast (index - 1) is at least ONSET_CONTRAST times that of the shuffled field and the band
+# direction stays within ONSET_DIRECTION_DEG of the last interval's.
+SPINS = ("continuum", "cosserat", "none")   # the analysis's readings of the spin (readings.py)
 
 
 def matched_params(meta):
@@ -119,9 +122,8 @@ def layer_centre(outdir):
 
 
 def strong(r):
-    """The onset rule's contrast test: the band's contrast (index − 1) at least ONSET_CONTRAST
-    times the shuffled field's."""
-    return (r["index"] - 1) >= ONSET_CONTRAST * (r["index_shuffled"] - 1)
+    """The onset rules' contrast test (dem_rules.band_strong)."""
+    return band_strong(r)
 
 
 def band_rotation(rows):
@@ -166,66 +168,134 @@ def resolution_corrected(t, slip):
     return math.sqrt(max(t * t - slip * slip, 0.0))
 
 
-def figures(rundir, plotdir, band, ser, onset, marks):
+def ln_area(r):
+    """ln(A/A₀) of a series row (series written before issue 20 have no eps_v_log column)."""
+    return r["eps_v_log"] if "eps_v_log" in r else math.log((1 + r["eps11"]) * (1 + r["eps22"]))
+
+
+def columns(path, keys):
+    """Columns of a CSV file (gzip when .gz) as float arrays."""
+    rows = common.read_csv(path)
+    return {k: np.array([float(r[k]) for r in rows]) for k in keys}
+
+
+def figures(s, plotdir, marks):
+    """<name>_fields.png (Δγ of three intervals, γ accumulated over the test, the FE's last Δγ;
+    x, y in mean diameters, colour limits at the 2nd and 98th percentiles) and
+    <name>_evolution.png (index, thickness and inclination against γ)."""
+    band, acc = s.band, s.acc
     fields = {}
-    for r in common.read_csv(os.path.join(rundir, "band_fields.csv.gz")):
-        fields.setdefault(int(r["interval"]), []).append((float(r["x"]), float(r["y"]), float(r["dgamma"])))
-    fe_field = os.path.join(rundir, "fe", "fe_field.csv.gz")
-    fig, ax = plt.subplots(1, len(fields) + os.path.exists(fe_field), figsize=(4 * (len(fields) + 1), 6))
+    for r in common.read_csv(os.path.join(s.dir, "band_fields.csv.gz")):
+        fields.setdefault(int(r["interval"]), []).append((float(r["x"]) / s.dbar, float(r["y"]) / s.dbar, float(r["dgamma"])))
+    panels = [("Δγ, interval %d (γ %.3f → %.3f)\nband φ = %d°, %.1f d" % (
+        k, band[k - 1]["gamma_from"], band[k - 1]["gamma_to"], band[k - 1]["phi_deg"], band[k - 1]["thickness_diameters"]),
+        [np.array(t) for t in zip(*pts)], "Δγ") for k, pts in sorted(fields.items())]
+    accf = os.path.join(s.dir, "band_accumulated_field.csv.gz")
+    if acc and os.path.exists(accf):
+        a = columns(accf, ("x", "y", "gamma"))
+        panels.append(("γ accumulated over the test (to γ = %.3f)\nband φ = %d°, %.1f d" % (
+            acc[-1]["gamma"], acc[-1]["phi_deg"], acc[-1]["thickness_diameters"]),
+            [a["x"] / s.dbar, a["y"] / s.dbar, a["gamma"]], "γ"))
+    fe_field = os.path.join(s.dir, "fe", "fe_field.csv.gz")
     if os.path.exists(fe_field):
-        pts = [(float(r["x_diameters"]), float(r["y_diameters"]), float(r["dgamma"])) for r in common.read_csv(fe_field)]
-        x, y, v = (np.array(t) for t in zip(*pts))
-        a = np.atleast_1d(ax)[-1]
-        sc = a.scatter(x, y, c=v, s=2, marker="s", cmap="viridis", vmin=0, vmax=np.percentile(v, 99))
+        a = columns(fe_field, ("x_diameters", "y_diameters", "dgamma"))
+        panels.append(("FE at the same geometry:\nΔγ of its last step", [a["x_diameters"], a["y_diameters"], a["dgamma"]], "Δγ"))
+    fig, ax = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 6.2))
+    for a, (title, (x, y, v), lab) in zip(np.atleast_1d(ax), panels):
+        # colour limits at percentiles: a few rearranging discs would otherwise set the scale
+        sc = a.scatter(x - x.min(), y - y.min(), c=v, s=2, cmap="viridis", vmin=np.percentile(v, 2), vmax=np.percentile(v, 98))
         a.set_aspect("equal")
-        a.set_title("FE at the same geometry: Δγ of its last step\n(x, y in diameters)", fontsize=8)
-        fig.colorbar(sc, ax=a, shrink=0.5)
-    for a, (k, pts) in zip(np.atleast_1d(ax), sorted(fields.items())):
-        x, y, v = (np.array(t) for t in zip(*pts))
-        lim = np.percentile(v, 98)
-        sc = a.scatter(x, y, c=v, s=4, cmap="viridis", vmin=0, vmax=lim)
-        r = band[k - 1]
-        a.set_aspect("equal")
-        a.set_title("Δγ, interval %d (γ %.3f → %.3f)\nband φ = %d°, %.1f d" % (
-            k, r["gamma_from"], r["gamma_to"], r["phi_deg"], r["thickness_diameters"]), fontsize=8)
-        fig.colorbar(sc, ax=a, shrink=0.5)
+        a.set_title(title, fontsize=7)
+        a.set_xlabel("x [mean diameters]", fontsize=7); a.set_ylabel("y [mean diameters]", fontsize=7)
+        a.tick_params(labelsize=6)
+        fig.colorbar(sc, ax=a, shrink=0.45).set_label(lab, fontsize=7)
     fig.tight_layout()
-    save(fig, os.path.join(plotdir, "walled_fields.png"), 72)
+    save(fig, os.path.join(plotdir, s.files["fields"]), 60)
 
     g = [0.5 * (r["gamma_from"] + r["gamma_to"]) for r in band]
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
-    ax[0].plot(g, [r["index"] for r in band], "k.-", label="localisation index (DEM)")
+    ax[0].plot(g, [r["index"] for r in band], "k.-", label="localisation index of Δγ (DEM)")
     ax[0].plot(g, [r["index_shuffled"] for r in band], "k:", label="same, field shuffled")
+    if acc:
+        ax[0].plot([r["gamma"] for r in acc], [r["index"] for r in acc], "C3.-", label="index of the accumulated γ")
     a2 = ax[0].twinx()
-    a2.plot([r["gamma"] for r in ser], [r["stress_ratio"] for r in ser], "C0-", lw=1)
+    a2.plot([r["gamma"] for r in s.ser], [r["stress_ratio"] for r in s.ser], "C0-", lw=1)
     a2.set_ylabel("σ22/σ11 (DEM)", color="C0")
-    for (lab, gv, st) in marks:
-        if gv is not None and math.isfinite(gv):
-            ax[0].axvline(gv, ls=st, color="C3" if "DEM" in lab else "C2", lw=1)
-            ax[0].text(gv, ax[0].get_ylim()[1], lab, rotation=90, va="top", fontsize=7)
-    ax[0].set_xlabel("γ (global)"); ax[0].set_ylabel("index"); ax[0].legend(fontsize=7, loc="center right")
-    ax[1].plot(g, [r["thickness_diameters"] for r in band], "k.-", label="DEM thickness [d]")
-    ax[1].plot(g, [r["inclination_deg"] / 10 for r in band], "C1.-", label="DEM inclination / 10 [°]")
-    if onset is not None:
-        ax[1].axvline(band[onset]["gamma_from"], color="C3", lw=1)
-    ax[1].set_xlabel("γ (global)"); ax[1].legend(fontsize=7)
+    for lab, gv, st in marks:
+        if gv is not None and math.isfinite(gv):   # named in the legend: marks close in γ would overprint as text
+            ax[0].axvline(gv, ls=st, color="C3" if "DEM" in lab else "C2", lw=1, label="%s, γ = %.4f" % (lab, gv))
+    ax[0].set_xlabel("γ (global)"); ax[0].set_ylabel("localisation index"); ax[0].legend(fontsize=7, loc="upper right")
+    ax[1].plot(g, [r["thickness_diameters"] for r in band], "k.-", label="thickness of Δγ per interval")
+    if acc:
+        ax[1].plot([r["gamma"] for r in acc], [r["thickness_diameters"] for r in acc], "C3.-", label="thickness of the accumulated γ")
+    ax[1].set_ylabel("thickness [mean diameters]")
+    b2 = ax[1].twinx()
+    b2.plot(g, [r["inclination_deg"] for r in band], "C1.")
+    b2.set_ylabel("inclination per interval from X1 [°] (folded)", color="C1")
+    if s.k_on is not None:
+        ax[1].axvline(band[s.k_on]["gamma_from"], color="C3", lw=1, label="DEM onset")
+    ax[1].set_xlabel("γ (global)"); ax[1].legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    save(fig, os.path.join(plotdir, "walled_evolution.png"), 100)
+    save(fig, os.path.join(plotdir, s.files["evolution"]), 90)
+
+
+def profiles_figure(s, plotdir):
+    """<name>_profiles.png: the DEM's profiles across its band accumulated over the test beside the
+    layer's last profiles (as the paper's Figs. 6 and 9): shear strain, disc rotation ω and the
+    continuum rotation Ω, void ratio; distances in mean diameters on both sides."""
+    path = os.path.join(s.dir, "band_accumulated_profiles.csv")
+    if not os.path.exists(path):
+        return None
+    dp = common.read_csv(path, numbers=True)
+    last = max(r["profile"] for r in s.ly_prof)
+    lp = [r for r in s.ly_prof if r["profile"] == last]
+    d = [r["distance_diameters"] for r in dp]
+    yl = [r["y_diameters"] for r in lp]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    ax[0].plot(d, [r["gamma"] for r in dp], "k.-", ms=3, label="DEM: γ accumulated (slice medians)")
+    ax[0].plot(yl, [math.hypot(r["e11"] - r["e22"], r["e12"] + r["e21"]) for r in lp], "C2-",
+               label="layer: γ at its last profile (γ = %.3f)" % lp[0]["gamma"])
+    ax[0].set_ylabel("shear strain γ")
+    ax[1].plot(d, [r["omega"] for r in dp], "k.-", ms=3, label="DEM: disc rotation ω")
+    ax[1].plot(d, [r["Omega"] for r in dp], "k:", label="DEM: continuum rotation Ω")
+    ax[1].plot(yl, [r["omega"] for r in lp], "C2-", label="layer: ω")
+    ax[1].plot(yl, [r["omega"] - 0.5 * (r["e12"] - r["e21"]) for r in lp], "C2:", label="layer: Ω")
+    ax[1].set_ylabel("rotation [rad] (anticlockwise +)")
+    ax[2].plot(d, [r["void_ratio"] for r in dp], "k.-", ms=3, label="DEM: void ratio of the slices")
+    ax[2].plot(yl, [r["nu"] for r in lp], "C2-", label="layer: ν")
+    ax[2].set_ylabel("void ratio")
+    for a in ax:
+        a.set_xlabel("distance across the band [mean diameters]")
+        a.legend(fontsize=7)
+    fig.suptitle("%s: profiles across the band, accumulated from the start of the test (DEM), and the layer's "
+                 "last profile" % s.name, fontsize=9)
+    fig.tight_layout()
+    f = "%s_profiles.png" % s.name
+    save(fig, os.path.join(plotdir, f), 80)
+    return f
 
 
 def load_run(rundir, exe):
     """The walled run and its band measures, the FE at its geometry (when it was run) and the model
-    at the matched parameters: the analysis and the layer, run here."""
+    at the matched parameters: the analysis under every reading of the spin and the layer, run here."""
     meta = json.load(open(os.path.join(rundir, "run.json")))
     resol = json.load(open(os.path.join(rundir, "band_resolution.json")))
+    name = os.path.basename(os.path.normpath(rundir))
+    accp = os.path.join(rundir, "band_accumulated.csv")
     s = types.SimpleNamespace(
-        meta=meta, ser=common.read_csv(os.path.join(rundir, "series.csv"), numbers=True),
+        dir=rundir, name=name, meta=meta, ser=common.read_csv(os.path.join(rundir, "series.csv"), numbers=True),
         band=common.read_csv(os.path.join(rundir, "band.csv"), numbers=True), resol=resol,
-        slip=resol["synthetic"][0]["measured_thickness"], p=matched_params(meta), fe=None, fe_b=None)
+        acc=common.read_csv(accp, numbers=True) if os.path.exists(accp) else [],
+        slip=resol["synthetic"][0]["measured_thickness"], dbar=resol["mean_diameter"], p=matched_params(meta),
+        fe=None, fe_b=None, an={},
+        files={"fields": "%s_fields.png" % name, "evolution": "%s_evolution.png" % name})
     with tempfile.TemporaryDirectory(prefix="dem_walled_") as work:
-        s.an, _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(s.p), work)
+        for spin in SPINS:
+            s.an[spin], _ = run_model(exe, "run", 'description = "walled DEM, matched"\n' + model_table(s.p) +
+                                      '[analysis]\nspin = "%s"\n' % spin, os.path.join(work, spin))
         s.ly, ly_out = run_model(exe, "layer", 'description = "walled DEM, matched"\n' + model_table(s.p), work)
         s.lc = layer_centre(ly_out)
+        s.ly_prof = common.read_csv(os.path.join(ly_out, "layer_profiles.csv"), numbers=True)
     fe_dir = os.path.join(rundir, "fe")
     if os.path.exists(os.path.join(fe_dir, "fe_band.json")):
         s.fe = json.load(open(os.path.join(fe_dir, "summary.json")))
@@ -235,21 +305,26 @@ def load_run(rundir, exe):
 
 
 def band_onsets(s):
-    """The stress peak, the declared rule's onset, and the dominant band (described after the
-    first look; used for the comparison) with the intervals from its first that hold it."""
+    """The stress peak; the onset by the rule of issue 20 (dem_rules.onset_issue20, on the
+    accumulated band; used for the comparison) with the intervals from it that show the band; the
+    earlier rules beside: the declared rule of issue 13 and the folded description added after the
+    first look at that run."""
     s.ipk = max(range(len(s.ser)), key=lambda i: s.ser[i]["stress_ratio"])
+    if s.acc:
+        s.k_on, s.hit = onset_issue20(s.band, s.acc[-1])
+    else:
+        s.k_on, s.hit = None, [False] * len(s.band)
     s.k_decl = dem_onset(s.band)
     s.dom = dominant_band(s.band)
-    s.k_on = s.dom["first"] if s.dom else None
-    s.onset_rule = "the dominant band's first interval, a description added after the first look"
-    s.post = [s.band[k] for k in range(s.k_on, len(s.band)) if s.dom["hit"][k]] if s.k_on is not None else []
+    s.post = [s.band[k] for k in range(s.k_on, len(s.band)) if s.hit[k]] if s.k_on is not None else []
 
 
 def fe_outcome(s):
     """The FE's band onset, or why it has no single band (a note for the table)."""
-    s.fe_gamma = s.fe["band"]["gamma"] if fe_is_band(s.fe, s.W) else None
+    s.fe_ok = fe_is_band(s.fe, s.W)
+    s.fe_gamma = s.fe["band"]["gamma"] if s.fe_ok else None
     s.fe_note = ""
-    if s.fe and not fe_is_band(s.fe, s.W):
+    if s.fe and not s.fe_ok:
         s.fe_note = ("no single inclined band: its measure gives %.1f° and %.1f diameters at step %s (Δ/H %.4f), a "
                      "pattern of crossing bands from the platens (picture); status: %s" % (
                          s.fe["band"].get("inclination_folded_deg", float("nan")),
@@ -259,71 +334,96 @@ def fe_outcome(s):
 
 
 def setup_text(s):
-    """The specimen, the matched parameters, how the band is measured and its resolution."""
-    ini = s.meta["initial_state"]
-    return ["## Walled specimen: the band", "",
+    """The specimen, its rolling check, the matched parameters, how the band is measured, the onset
+    rules and the measure's resolution."""
+    ini, m, roll = s.meta["initial_state"], s.meta, s.meta.get("rolling_check")
+    loads = m["load_average"].get("sessions_start", [m["load_average"].get("start", [])])
+    return ["## Walled specimen %s: the band" % s.name, "",
          "%d discs in a box of %.3f m × %.3f m (%d × %d mean diameters) between frictionless rigid walls: the top wall "
          "moves down at a constant rate (inertial number %.1e), the right wall holds σ11 = −p₀ = %.3g N/m (servo on the "
          "stiffness of its own contacts), left and bottom are fixed. Seed %d, μ_prep = %g, μ = %g. After preparation: void "
          "ratio %.4f, Z = %.3f (disc–disc contacts), mean f_n = %.1f N. Preparation %d steps, test %d steps of %.3g s; "
-         "wall time %.0f s + %.0f s (%.2f µs per disc-step; load average %s → %s). %d particle snapshots; the raw "
-         "snapshots are not committed (`scripts/dem.sh --walled` regenerates them, and everything below, in one command)." % (
-             s.meta["n_discs"], s.meta["width0"], s.meta["height0"], s.W, s.H, s.meta["args"]["inertial"], s.meta["args"]["p0"],
-             s.meta["args"]["seed"], s.meta["args"]["mu_prep"], s.meta["args"]["mu"], ini["void_ratio"], ini["Z"], ini["fn_mean"],
-             s.meta["steps_preparation"], s.meta["steps_test"], s.meta["dt"], s.meta["wall_seconds"]["preparation"],
-             s.meta["wall_seconds"]["test"], s.meta["cost_us_per_particle_step"], "/".join(s.meta["load_average"]["start"]),
-             "/".join(s.meta["load_average"]["end"]), len(s.meta["snapshots"])), "",
+         "wall time %.0f s + %.0f s (%.2f µs per disc-step; load average at the start of each session %s, at the end %s). "
+         "%d particle snapshots; the raw snapshots and the saved states are not committed (`scripts/dem.sh --walled` "
+         "regenerates them, and everything below)." % (
+             m["n_discs"], m["width0"], m["height0"], s.W, s.H, m["args"]["inertial"], m["args"]["p0"],
+             m["args"]["seed"], m["args"]["mu_prep"], m["args"]["mu"], ini["void_ratio"], ini["Z"], ini["fn_mean"],
+             m["steps_preparation"], m["steps_test"], m["dt"], m["wall_seconds"]["preparation"],
+             m["wall_seconds"]["test"], m["cost_us_per_particle_step"], "; ".join("/".join(x) for x in loads),
+             "/".join(m["load_average"]["end"]), len(m["snapshots"])), "",
+         ("Rolling resistance applied (run.json rolling_check): at the end %d disc–disc contacts, m_roll = K_r θ_roll to "
+          "%.1e of the largest moment (%.3g N·m), mean |m_roll|/(R|f_n|) = %.3f." % (
+              roll["n_contacts"], roll["max_rel_error"], roll["max_abs_moment"], roll["mean_abs_moment_over_R_fn"])
+          if roll else "**No rolling_check in this run's record: a run from before issue 20, its discs rolled freely.**"), "",
          "Matched model parameters (mapping (b) of the periodic runs, from this specimen's own state): ν₀ = N⁻¹(Z) = %.4f, "
-         "f_initial = %.1f N, k_n = %g, k_t = %g, k_s = k_ns = %g, μ = %g, R = %.5g m. The analysis (`shearband run`) and "
-         "the layer (`shearband layer`, its default options) run at these; the FE (`shearband-fe`, scene from "
-         "`dem_walled_report.py fe-scene`) on a %d × %d diameter specimen with h = 1 diameter, smooth platens, σ11 held and "
-         "its default weak zone at mid-height of the left side; the FE's band is its own measure (summary.json), the rotation "
-         "in it the mean over the cells above half the contrast of the last step's Δγ (`fe-band`)." % (
-             s.p["nu0"], s.p["f_initial"], s.p["k_n"], s.p["k_t"], s.p["k_s"], s.p["mu"], s.p["R"], s.W, s.H), "",
-         "**How the DEM's band is measured** (verification/reports/dem_band.py): per interval between snapshots, each disc's incremental "
-         "displacement gradient is a least-squares plane through the increments of the discs within %.1f mean diameters; "
-         "Δγ = √((G11−G22)² + (G12+G21)²), averaged over the same neighbours; the band is the straight line of largest "
-         "contrast of Δγ's slice medians (slices %.1f diameter wide, direction scanned in 1° steps), its thickness the "
-         "full width at half contrast. The localisation index is the largest slice median over the median slice; the same "
-         "measure on the field shuffled among the discs gives the index of noise. Onset rule (fixed before the run was "
-         "looked at): the first interval from which the contrast (index − 1) is at least %g times the shuffled field's "
-         "and the band direction within %g° of the last interval's, in it and every later one. On this run that rule "
-         "answers %s: the dominant line alternates between a band and its conjugate (bands reflect at the "
-         "frictionless walls) and a few intervals fall short of the contrast. So a description was added after the "
-         "first look, and the comparison below uses it: the *dominant band* is the modal inclination, folded into "
-         "[0°, 90°], of the intervals that pass the contrast test (here %s°, %s of the %d intervals), its *first "
-         "interval* the first from which such intervals are at least half of those to the end (%s); the band's "
-         "measures below are means over the intervals from there that hold it." % (
-             dem_band.FIT_RADIUS, dem_band.SLICE, ONSET_CONTRAST, ONSET_DIRECTION_DEG,
+         "f_initial = %.1f N, k_n = %g, k_t = %g, k_s = k_ns = %g, μ = %g, R = %.5g m. The analysis (`shearband run`, "
+         "under each reading of the spin: %s) and the layer (`shearband layer`, its default options) run at these; the FE "
+         "(`shearband-fe`, scene from `dem_walled_report fe-scene`) on a %d × %d diameter specimen with h = 1 diameter, "
+         "smooth platens, σ11 held and its default weak zone at mid-height of the left side; the FE's band is its own "
+         "measure (summary.json), the rotation in it the mean over the cells above half the contrast of the last step's Δγ "
+         "(`fe-band`)." % (
+             s.p["nu0"], s.p["f_initial"], s.p["k_n"], s.p["k_t"], s.p["k_s"], s.p["mu"], s.p["R"], ", ".join(SPINS), s.W, s.H), "",
+         "**How the DEM's band is measured** (verification/reports/dem_band.py): per interval between snapshots, each disc's "
+         "incremental displacement gradient is a least-squares plane through the increments of the discs within %.1f mean "
+         "diameters; Δγ = √((G11−G22)² + (G12+G21)²), averaged over the same neighbours; the band is the straight line of "
+         "largest contrast of Δγ's slice medians (slices %.1f diameter wide, direction scanned in 1° steps), its thickness "
+         "the full width at half contrast. The localisation index is the largest slice median over the median slice; the "
+         "same measure on the field shuffled among the discs gives the index of noise. The same measure on the fields "
+         "accumulated from the start of the test (γ, Ω of the displacement since then and the discs' rotation ω, in the "
+         "current configuration; the void ratio of each slice from the discs' exact areas in it) gives the accumulated "
+         "band and its profiles." % (dem_band.FIT_RADIUS, dem_band.SLICE), "",
+         "**Onset rule** (issue 20, dem_rules.onset_issue20, fixed and committed before these runs): no band unless the "
+         "accumulated field has one (contrast at least %g times the shuffled field's); then the first interval showing the "
+         "band (that contrast, folded inclination within %g° of the accumulated band's) from which on at least half of the "
+         "intervals show it. Result: %s. The earlier rules on the same intervals, beside: the rule declared for the "
+         "issue-13 run (every later interval strong, direction within %g° of the last one's) gives %s; the folded "
+         "description added after the first look at that run gives %s." % (
+             ONSET_CONTRAST, ONSET_DIRECTION_DEG,
+             ("interval %d, γ = %.4f (%d of the %d intervals from there show the band)" % (
+                 s.k_on + 1, s.band[s.k_on]["gamma_from"], sum(s.hit[s.k_on:]), len(s.band) - s.k_on))
+             if s.k_on is not None else "no onset",
+             ONSET_DIRECTION_DEG,
              ("interval %d (γ = %.4f)" % (s.k_decl + 1, s.band[s.k_decl]["gamma_from"])) if s.k_decl is not None else "no onset",
-             s.dom["inclination"] if s.dom else "—", s.dom["hits"] if s.dom else 0, len(s.band),
-             ("interval %d, γ = %.4f" % (s.k_on + 1, s.band[s.k_on]["gamma_from"])) if s.k_on is not None else "none"), "",
+             ("interval %d (γ = %.4f, modal inclination %d°)" % (s.dom["first"] + 1, s.band[s.dom["first"]]["gamma_from"],
+                                                                 s.dom["inclination"]))
+             if s.dom and s.dom["first"] is not None else "no onset"), "",
          "**Resolution** (the measure on synthetic Gaussian shear bands at 60° on this specimen's discs): true thickness → "
          "measured: %s diameters. A slip line reads as %.2f diameters; the measured thickness behaves as √(t² + %.2f²), so "
-         "the table also gives t = √(measured² − %.2f²)." % (
+         "the tables also give t = √(measured² − %.2f²)." % (
              ", ".join("%g → %.2f" % (r["true_thickness"], r["measured_thickness"]) for r in s.resol["synthetic"]),
              s.slip, s.slip, s.slip), "",
-         "Per interval (· the intervals that hold the dominant band; first: its first interval):", "",
+         "Per interval (· the intervals that show the band by the rule; first: the onset):", "",
          "| interval | γ from → to | band φ | inclination | thickness measured [d] | t corrected [d] | index (shuffled) | Δγ in band / outside | Δω in band | ΔΩ in band |",
          "|---|---|---|---|---|---|---|---|---|---|"]
 
 
-def interval_table(s, rel):
-    """One row per interval, and the two pictures."""
+def interval_table(s, rel, profiles_png):
+    """One row per interval, one per accumulated state, and the pictures."""
     L = []
-    for r in s.band:
+    for k, r in enumerate(s.band):
         L.append("| %d%s | %.4f → %.4f | %d° | %d° | %.2f | %.2f | %.2f (%.2f) | %.4f / %.4f | %+.4f | %+.4f |" % (
-            r["interval"], (" (first)" if s.k_on is not None and r["interval"] - 1 == s.k_on else "") +
-            (" ·" if s.dom and s.dom["hit"][int(r["interval"]) - 1] else ""), r["gamma_from"],
-            r["gamma_to"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
+            r["interval"], (" (first)" if s.k_on is not None and k == s.k_on else "") + (" ·" if s.hit[k] else ""),
+            r["gamma_from"], r["gamma_to"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
             resolution_corrected(r["thickness_diameters"], s.slip), r["index"], r["index_shuffled"], r["dgamma_band"],
             r["dgamma_outside"], r["domega_band"], r["dOmega_band"]))
-    L += ["", "![Δγ fields](%s/walled_fields.png)" % rel, "", "![band evolution](%s/walled_evolution.png)" % rel, ""]
+    if s.acc:
+        L += ["", "Accumulated from the start of the test to each snapshot:", "",
+              "| snapshot | γ | band φ | inclination | thickness measured [d] | t corrected [d] | index (shuffled) | γ in band / outside | ω in band | Ω in band | void ratio in band / outside |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in s.acc:
+            L.append("| %d | %.4f | %d° | %d° | %.2f | %.2f | %.2f (%.2f) | %.4f / %.4f | %+.4f | %+.4f | %.4f / %.4f |" % (
+                r["snapshot"], r["gamma"], r["phi_deg"], r["inclination_deg"], r["thickness_diameters"],
+                resolution_corrected(r["thickness_diameters"], s.slip), r["index"], r["index_shuffled"], r["gamma_band"],
+                r["gamma_outside"], r["omega_band"], r["Omega_band"], r["void_ratio_band"], r["void_ratio_outside"]))
+    L += ["", "![Δγ fields](%s/%s)" % (rel, s.files["fields"]), "", "![band evolution](%s/%s)" % (rel, s.files["evolution"]), ""]
+    if profiles_png:
+        L += ["![profiles across the band](%s/%s)" % (rel, profiles_png), ""]
     return L
 
 
 def band_after_onset(s):
-    """The dominant band over the intervals after its onset: onset, inclination, thickness, rotation."""
+    """The band over the intervals that show it from the onset on: onset, inclination, thickness,
+    rotation; and the accumulated band's thickness (when the accumulated field has a band)."""
     def mean(key, rows):
         return sum(r[key] for r in rows) / len(rows) if rows else float("nan")
     d = types.SimpleNamespace()
@@ -332,12 +432,13 @@ def band_after_onset(s):
         d.dem_on = s.band[s.k_on]["gamma_from"]
         d.dem_incl = mean("inclination_deg", s.post)
         d.dem_t = mean("thickness_diameters", s.post)
-        d.dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals after onset, sign-free: conjugate bands "
-                     "turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (
-                         d.dem_ratio, om_per_g, gb))
+        d.dem_rot = ("Δω/ΔΩ = %.2f (least-squares slope over the intervals that show the band, sign-free: conjugate "
+                     "bands turn the other way), Σ|ΔΩ|/ΣΔγ = %.2f over a band shear of %.3f" % (d.dem_ratio, om_per_g, gb))
     else:
         d.dem_on = d.dem_incl = d.dem_t = d.dem_ratio = float("nan")
         d.dem_rot = "no band by the onset rule"
+    a_end = s.acc[-1] if s.acc else None
+    d.t_acc = a_end["thickness_diameters"] if a_end and band_strong(a_end) else float("nan")
     return d
 
 
@@ -363,138 +464,178 @@ def after_peak(s):
 
 
 def comparison_table(s, d):
-    """The DEM against the analysis, the layer and the FE."""
+    """The DEM against the analysis (every reading), the layer and the FE (band quantities only where
+    the FE has a single band)."""
+    an = s.an
+    a_end = s.acc[-1] if s.acc else None
     return ["### DEM against the model", "",
-          "| quantity | DEM | analysis | layer | FE |", "|---|---|---|---|---|",
-          "| onset of localisation, γ | %s (stress peak at %.4f) | %.4f (%s) | %.4f | %s |" % (
-              ("%.4f (%s)" % (d.dem_on, s.onset_rule)) if math.isfinite(d.dem_on) else "none", s.ser[s.ipk]["gamma"], s.an["onset"]["shear_strain"],
-              s.an["onset"]["crossing"], s.ly["onset"]["gamma"],
-              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (s.fe_gamma, s.fe["band"]["step"], s.fe["band"]["strain"])) if s.fe_gamma
-              else (s.fe_note or "—")),
-          "| inclination from X1 [°] | %s | %.2f | %.2f (imposed) | %s |" % (
-              "%.1f (mean after onset)" % d.dem_incl if math.isfinite(d.dem_incl) else "—", s.an["onset"]["inclination_deg"],
-              s.ly["layer"]["inclination_deg"],
-              ("%.1f (folded)" % s.fe["band"]["inclination_folded_deg"]) if s.fe_gamma else "—"),
-          "| thickness [diameters] | %s | %.2f at onset, %.2f at γ = %.2f (π/β) | %.2f (half peak, γ_c = %.2f) | %s |" % (
-              ("%.2f measured, %.2f corrected (mean after onset)" % (d.dem_t, resolution_corrected(d.dem_t, s.slip))) if math.isfinite(d.dem_t) else "—",
-              s.an["band"]["thickness_diameters_initial"], s.an["band"]["thickness_diameters_final"], s.an["band"]["final_shear_strain"],
+          "| quantity | DEM | analysis: %s | layer | FE |" % " / ".join(SPINS), "|---|---|---|---|---|",
+          "| onset of localisation, γ | %s (stress peak at %.4f) | %s | %.4f | %s |" % (
+              ("%.4f" % d.dem_on) if math.isfinite(d.dem_on) else "none", s.ser[s.ipk]["gamma"],
+              " / ".join("%.4f" % an[k]["onset"]["shear_strain"] for k in SPINS), s.ly["onset"]["gamma"],
+              ("%.4f (mean γ at the band step %d, Δ/H %.4f)" % (s.fe_gamma, s.fe["band"]["step"], s.fe["band"]["strain"]))
+              if s.fe_gamma else (s.fe_note or "—")),
+          "| inclination from X1 [°] | %s | %s | %.2f (imposed) | %s |" % (
+              ("%.1f (mean of the intervals showing the band); accumulated %d°" % (d.dem_incl, a_end["inclination_deg"]))
+              if math.isfinite(d.dem_incl) else "—",
+              " / ".join("%.2f" % an[k]["onset"]["inclination_deg"] for k in SPINS), s.ly["layer"]["inclination_deg"],
+              ("%.1f (folded)" % s.fe["band"]["inclination_folded_deg"]) if s.fe_ok else "—"),
+          "| thickness [diameters] | %s | %.2f at onset, %.2f at γ = %.2f (π/β, continuum) | %.2f (half peak, γ_c = %.2f) | %s |" % (
+              ("%.2f measured, %.2f corrected (mean of the intervals); accumulated %.2f measured, %.2f corrected" % (
+                  d.dem_t, resolution_corrected(d.dem_t, s.slip), d.t_acc, resolution_corrected(d.t_acc, s.slip)))
+              if math.isfinite(d.dem_t) else "—",
+              an["continuum"]["band"]["thickness_diameters_initial"], an["continuum"]["band"]["thickness_diameters_final"],
+              an["continuum"]["band"]["final_shear_strain"],
               s.ly["band"]["thickness_diameters_final"]["half_peak"], s.ly["band"]["gamma_final"],
-              ("%.2f (FWHM of the step increment, ±h/2)" % s.fe["band"]["thickness_diameters"]) if s.fe_gamma else "—"),
-          "| rotation in the band | %s | ω at the centre %.4f rad at γ = %.2f | ω = %+.4f, Ω = %+.4f at γ_c = %.3f: ω/Ω = %.2f | %s |" % (
-              d.dem_rot, s.an["band"]["omega_centre_final"], s.an["band"]["final_shear_strain"], s.lc["omega"], s.lc["Omega"],
-              s.lc["gamma"], s.lc["omega"] / s.lc["Omega"] if s.lc["Omega"] else float("nan"),
+              ("%.2f (FWHM of the step increment, ±h/2)" % s.fe["band"]["thickness_diameters"]) if s.fe_ok else "—"),
+          "| rotation in the band | %s | ω at the centre %.4f rad at γ = %.2f (continuum) | ω = %+.4f, Ω = %+.4f at γ_c = %.3f: ω/Ω = %.2f | %s |" % (
+              d.dem_rot, an["continuum"]["band"]["omega_centre_final"], an["continuum"]["band"]["final_shear_strain"],
+              s.lc["omega"], s.lc["Omega"], s.lc["gamma"], s.lc["omega"] / s.lc["Omega"] if s.lc["Omega"] else float("nan"),
               ("mean \\|ω\\| = %.4f, \\|Ω\\| = %.4f at γ = %.3f in the band (%d cells): ω/Ω = %.2f" % (
                   s.fe_b["omega_abs_band"], s.fe_b["Omega_abs_band"], s.fe_b["gamma_band"], s.fe_b["cells_in_band"],
-                  s.fe_b["omega_over_Omega"])) if s.fe else "—"), ""]
+                  s.fe_b["omega_over_Omega"])) if s.fe_ok and s.fe_b else ("— (no single band)" if s.fe else "—")), ""]
 
 
 def classical_inclinations(ser, ipk):
     """Classical band inclinations from the DEM's own response (from X1, the minor principal
     stress direction): Coulomb 45° + φ/2 (peak friction angle), Roscoe 45° + ψ/2 (dilatancy
-    angle after the peak, sin ψ = dε_v/dγ), Arthur 45° + (φ + ψ)/4."""
+    angle after the peak, sin ψ = d ln(A/A₀)/dγ, least squares), Arthur 45° + (φ + ψ)/4."""
     rpk = ser[ipk]["stress_ratio"]
     phi_pk = math.degrees(math.asin((rpk - 1) / (rpk + 1)))
     tail = ser[ipk:]
-    gm = sum(x["gamma"] for x in tail) / len(tail); vm = sum(x["eps_v"] for x in tail) / len(tail)
-    slope = (sum((x["gamma"] - gm) * (x["eps_v"] - vm) for x in tail) / sum((x["gamma"] - gm) ** 2 for x in tail)
-             if len(tail) > 2 else float("nan"))
+    gm = sum(x["gamma"] for x in tail) / len(tail); vm = sum(ln_area(x) for x in tail) / len(tail)
+    sgg = sum((x["gamma"] - gm) ** 2 for x in tail)
+    slope = sum((x["gamma"] - gm) * (ln_area(x) - vm) for x in tail) / sgg if len(tail) > 2 and sgg > 0 else float("nan")
     psi = math.degrees(math.asin(max(-1.0, min(1.0, slope)))) if math.isfinite(slope) else float("nan")
     return {"phi": phi_pk, "psi": psi, "coulomb": 45 + phi_pk / 2, "roscoe": 45 + psi / 2,
-                 "arthur": 45 + (phi_pk + psi) / 4}
+            "arthur": 45 + (phi_pk + psi) / 4}
 
 
 def section(rundir, plotdir, rel, exe):
-    """The section "Walled specimen" of DEM.md (lines) and its numbers for findings (dict)."""
+    """The section "Walled specimen <name>" of DEM.md (lines) and its numbers for findings and
+    summary (dict)."""
     s = load_run(rundir, exe)
     band_onsets(s)
     fe_outcome(s)
     marks = [("DEM onset", s.band[s.k_on]["gamma_from"] if s.k_on is not None else None, "-"),
-             ("DEM peak", s.ser[s.ipk]["gamma"], "--"), ("analysis onset", s.an["onset"]["shear_strain"], "-."),
+             ("DEM peak", s.ser[s.ipk]["gamma"], "--"),
+             ("analysis onset (continuum)", s.an["continuum"]["onset"]["shear_strain"], "-."),
              ("layer onset", s.ly["onset"]["gamma"], ":"), ("FE band", s.fe_gamma, "-")]
-    figures(rundir, plotdir, s.band, s.ser, s.k_on, marks)
-    L = setup_text(s) + interval_table(s, rel)
+    figures(s, plotdir, marks)
+    L = setup_text(s) + interval_table(s, rel, profiles_figure(s, plotdir))
     d = band_after_onset(s)
     peak_lines, pks = after_peak(s)
     L += peak_lines + comparison_table(s, d)
     if s.fe_note:
-        L += ["The FE at the DEM's geometry: %s. Its rotation entry is over the cells above half the contrast of that "
-              "pattern's last Δγ." % s.fe_note, ""]
-    res = {"fe_gamma": s.fe_gamma, "fe_note": s.fe_note, "classical": classical_inclinations(s.ser, s.ipk),
-           "dem_onset": d.dem_on, "onset_rule": s.onset_rule, "dem_ratio": d.dem_ratio, "dem_peak": s.ser[s.ipk]["gamma"],
-           "analysis": s.an, "layer": s.ly, "layer_centre": s.lc, "fe": s.fe, "fe_band": s.fe_b, "post_peak": pks,
-           "dem_incl": d.dem_incl, "dem_t": d.dem_t, "slip": s.slip, "post": s.post}
+        L += ["The FE at the DEM's geometry: %s; so it has no band quantities to compare." % s.fe_note, ""]
+    res = {"name": s.name, "seed": s.meta["args"]["seed"], "fe_gamma": s.fe_gamma, "fe_ok": s.fe_ok,
+           "classical": classical_inclinations(s.ser, s.ipk), "dem_onset": d.dem_on, "dem_ratio": d.dem_ratio,
+           "dem_peak": s.ser[s.ipk]["gamma"], "ratio_peak": s.ser[s.ipk]["stress_ratio"], "analysis": s.an,
+           "layer": s.ly, "layer_centre": s.lc, "fe": s.fe, "fe_band": s.fe_b, "post_peak": pks, "dem_incl": d.dem_incl,
+           "dem_t": d.dem_t, "t_acc": d.t_acc, "acc": s.acc[-1] if s.acc else None, "slip": s.slip, "post": s.post,
+           "onset_earlier": s.band[s.k_decl]["gamma_from"] if s.k_decl is not None else float("nan"),
+           "onset_folded": s.band[s.dom["first"]]["gamma_from"] if s.dom and s.dom["first"] is not None else float("nan")}
     return L + findings(res), res
 
+
 def findings(r):
-    """The band comparison in words, every number from section()'s results, verdicts by rule
-    (20 % for a scalar, 15° for a direction)."""
+    """The band comparison in words, every number from section()'s results; verdicts by rule (20 %
+    for a scalar, 15° for a direction) and only where both sides have the quantity."""
     an, ly, fe, lc, fb = r["analysis"], r["layer"], r["fe"], r["layer_centre"], r["fe_band"]
-    L = ["### Findings: the band", "",
-         "Rules as above: a scalar *agrees* within 20 %, a direction within 15°.", ""]
+    c = r["classical"]
+    L = ["### Findings: the band of %s" % r["name"], "",
+         "Rules as above: a scalar *agrees* within 20 %, a direction within 15°; no verdict where a side lacks the quantity.", "",
+         "- **Classical inclinations from the DEM's own response** (from X1): peak friction angle φ = %.1f° (σ22/σ11 = "
+         "%.3f at the peak, γ = %.4f) and dilatancy angle ψ = %.1f° (sin ψ = d ln(A/A₀)/dγ after the peak) give Coulomb "
+         "45° + φ/2 = %.1f°, Roscoe 45° + ψ/2 = %.1f°, Arthur 45° + (φ + ψ)/4 = %.1f°." % (
+             c["phi"], r["ratio_peak"], r["dem_peak"], c["psi"], c["coulomb"], c["roscoe"], c["arthur"])]
     if not math.isfinite(r["dem_onset"]):
-        pk = r["post_peak"]
-        L += ["- **No persistent band** by the onset rule over the test: the dominant line changes direction from "
-              "interval to interval (transient micro-bands, see the table). So there is no onset to compare."]
-        if pk:
-            L += ["- **The transient bands after the stress peak** against the model: inclination %.1f° ± %.1f° against the "
-                  "analysis's %.2f° (%s); thickness %.2f diameters (corrected) against the layer's half-peak %.2f (%s) and the "
-                  "FE's %s; disc rotation / continuum rotation %.2f against the layer's %.2f (%s)." % (
-                      pk["incl"], pk["incl_sd"], an["onset"]["inclination_deg"],
-                      "agrees" if abs(pk["incl"] - an["onset"]["inclination_deg"]) <= 15 else "differs",
-                      resolution_corrected(pk["t"], r["slip"]), ly["band"]["thickness_diameters_final"]["half_peak"],
-                      agreement(ly["band"]["thickness_diameters_final"]["half_peak"], resolution_corrected(pk["t"], r["slip"])),
-                      ("%.2f" % fe["band"]["thickness_diameters"]) if r["fe_gamma"] is not None else "—",
-                      pk["ratio"], lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"),
-                      agreement(lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan"), pk["ratio"]))]
-        L += [""]
+        L += ["- **No band by the onset rule** over the test (the accumulated field's contrast %s): no onset, "
+              "inclination, thickness or rotation of a DEM band to compare." % (
+                  ("%.2f against the shuffled field's %.2f" % (r["acc"]["index"] - 1, r["acc"]["index_shuffled"] - 1))
+                  if r["acc"] else "not measured"), ""]
         return L
     fe_on = r["fe_gamma"] if r["fe_gamma"] is not None else float("nan")
-    def ddeg(a, b):
-        return direction_agreement(a, b, 1)
     t_dem = resolution_corrected(r["dem_t"], r["slip"])
-    L += ["1. **Onset** (rule: %s). The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis predicts %.4f: %s; "
-          "the layer %.4f: %s; the FE's band forms at a mean γ of %s: %s." % (
-              r["onset_rule"], r["dem_onset"], r["dem_peak"], an["onset"]["shear_strain"],
-              agreement(an["onset"]["shear_strain"], r["dem_onset"]),
-              ly["onset"]["gamma"], agreement(ly["onset"]["gamma"], r["dem_onset"]),
-              "%.4f" % fe_on if math.isfinite(fe_on) else "— (no band)", agreement(fe_on, r["dem_onset"])),
-          "2. **Inclination** from X1 (the lateral direction): DEM %.1f° (mean after onset), analysis %.2f°: %s; "
-          "FE %s." % (
-              r["dem_incl"], an["onset"]["inclination_deg"], ddeg(an["onset"]["inclination_deg"], r["dem_incl"]),
-              ("%.1f°: %s" % (fe["band"]["inclination_folded_deg"], ddeg(fe["band"]["inclination_folded_deg"], r["dem_incl"])))
-              if math.isfinite(fe_on) else "—"),
-          "3. **Thickness.** DEM %.2f diameters measured, %.2f after the measure's own width is taken out. The layer's "
-          "half-peak width at γ_c = %.2f is %.2f: %s; the analysis's π/β %.2f at onset and %.2f at γ = %.2f; the FE %s "
-          "(its mesh h = 1 diameter bounds it from below)." % (
-              r["dem_t"], t_dem, ly["band"]["gamma_final"], ly["band"]["thickness_diameters_final"]["half_peak"],
-              agreement(ly["band"]["thickness_diameters_final"]["half_peak"], t_dem), an["band"]["thickness_diameters_initial"],
-              an["band"]["thickness_diameters_final"], an["band"]["final_shear_strain"],
-              ("%.2f: %s" % (fe["band"]["thickness_diameters"], agreement(fe["band"]["thickness_diameters"], t_dem)))
-              if math.isfinite(fe_on) else "—")]
-    c = r["classical"]
-    L += ["4. **Classical inclinations from the DEM's own response** (from X1): its peak friction angle φ = %.1f° "
-          "(σ22/σ11 at the peak) and dilatancy angle ψ = %.1f° (sin ψ = dε_v/dγ after the peak) give Coulomb "
-          "45° + φ/2 = %.1f°, Roscoe 45° + ψ/2 = %.1f°, Arthur 45° + (φ + ψ)/4 = %.1f°; the DEM's band is at %.1f°, "
-          "nearest %s." % (
-              c["phi"], c["psi"], c["coulomb"], c["roscoe"], c["arthur"], r["dem_incl"],
-              min((("Coulomb", c["coulomb"]), ("Roscoe", c["roscoe"]), ("Arthur", c["arthur"])),
-                  key=lambda kv: abs(kv[1] - r["dem_incl"]) if math.isfinite(kv[1]) else 1e9)[0])]
-    dem_ratio = r["dem_ratio"]
+    t_acc = resolution_corrected(r["t_acc"], r["slip"]) if math.isfinite(r["t_acc"]) else float("nan")
+
+    def ddeg(a, b):
+        return direction_agreement(a, b, 1) if math.isfinite(a) and math.isfinite(b) else "no comparison"
     lr = lc["omega"] / lc["Omega"] if lc["Omega"] else float("nan")
-    L += ["5. **Rotation in the band.** After onset the DEM's discs in the band turn by %.2f times the continuum "
-          "rotation Ω of their neighbourhood (Δω/ΔΩ, the least-squares slope over the intervals). The layer's centre: "
-          "ω/Ω = %.2f: %s; the FE's band: ω/Ω = %s." % (
-              dem_ratio, lr, agreement(lr, dem_ratio),
-              ("%.2f: %s" % (fb["omega_over_Omega"], agreement(fb["omega_over_Omega"], dem_ratio))) if fb else "—"),
-          "6. **Likely cause.** As in the periodic runs (above: the model much stiffer, without a peak, compacting "
-          "where the DEM dilates), the affine kinematics (3.14)–(3.16): the DEM softens and dilates from its peak "
-          "(γ = %.4f) and localises around it, at an inclination near Roscoe's dilatancy angle; the model hardens "
-          "and compacts, and its bifurcation condition holds only at γ = %.4f, %.1f times later, at %.1f°, %.1f° "
-          "from the DEM's band and %.1f° from Coulomb's angle of the DEM's own friction." % (
-              r["dem_peak"], an["onset"]["shear_strain"], an["onset"]["shear_strain"] / r["dem_onset"],
-              an["onset"]["inclination_deg"], abs(an["onset"]["inclination_deg"] - r["dem_incl"]),
-              abs(an["onset"]["inclination_deg"] - c["coulomb"])), ""]
+    L += ["- **Onset.** The DEM localises at γ = %.4f (its stress peak at %.4f). The analysis: %s; the layer %.4f: %s; "
+          "the FE %s." % (
+              r["dem_onset"], r["dem_peak"],
+              "; ".join("%.4f (%s): %s" % (an[k]["onset"]["shear_strain"], k, agreement(an[k]["onset"]["shear_strain"], r["dem_onset"]))
+                        for k in SPINS),
+              ly["onset"]["gamma"], agreement(ly["onset"]["gamma"], r["dem_onset"]),
+              ("%.4f: %s" % (fe_on, agreement(fe_on, r["dem_onset"]))) if math.isfinite(fe_on) else "has no single band"),
+          "- **Inclination** from X1: DEM %.1f° (the intervals showing the band), accumulated band %d°. The analysis: %s; "
+          "Coulomb %s, Roscoe %s, Arthur %s; the FE %s." % (
+              r["dem_incl"], r["acc"]["inclination_deg"],
+              "; ".join("%.2f° (%s): %s" % (an[k]["onset"]["inclination_deg"], k, ddeg(an[k]["onset"]["inclination_deg"], r["dem_incl"]))
+                        for k in SPINS),
+              ddeg(c["coulomb"], r["dem_incl"]), ddeg(c["roscoe"], r["dem_incl"]), ddeg(c["arthur"], r["dem_incl"]),
+              ("%.1f°: %s" % (fe["band"]["inclination_folded_deg"], ddeg(fe["band"]["inclination_folded_deg"], r["dem_incl"])))
+              if math.isfinite(fe_on) else "has no single band"),
+          "- **Thickness.** DEM %.2f diameters from the intervals (%.2f after the measure's own width %.2f is taken out), "
+          "%.2f from the accumulated field (%.2f corrected). The layer's half-peak width at γ_c = %.2f is %.2f: %s against "
+          "the intervals' value, %s against the accumulated one; the analysis's π/β (continuum) %.2f at onset and %.2f at "
+          "γ = %.2f; the FE %s." % (
+              r["dem_t"], t_dem, r["slip"], r["t_acc"], t_acc, ly["band"]["gamma_final"],
+              ly["band"]["thickness_diameters_final"]["half_peak"],
+              agreement(ly["band"]["thickness_diameters_final"]["half_peak"], t_dem),
+              agreement(ly["band"]["thickness_diameters_final"]["half_peak"], t_acc),
+              an["continuum"]["band"]["thickness_diameters_initial"], an["continuum"]["band"]["thickness_diameters_final"],
+              an["continuum"]["band"]["final_shear_strain"],
+              ("%.2f: %s" % (fe["band"]["thickness_diameters"], agreement(fe["band"]["thickness_diameters"], t_dem)))
+              if math.isfinite(fe_on) else "has no single band"),
+          "- **Rotation in the band.** The DEM's discs in the band turn by %.2f times the continuum rotation Ω of their "
+          "neighbourhood (Δω/ΔΩ, least-squares slope over the intervals showing the band). The layer's centre: ω/Ω = %.2f: "
+          "%s; the FE %s." % (
+              r["dem_ratio"], lr, agreement(lr, r["dem_ratio"]),
+              ("band: ω/Ω = %.2f: %s" % (fb["omega_over_Omega"], agreement(fb["omega_over_Omega"], r["dem_ratio"])))
+              if fb and r["fe_ok"] else "has no single band, so no rotation in a band to compare"), ""]
     return L
+
+
+def summary(results):
+    """The walled runs side by side over the seeds: the DEM's band measures, mean (min–max) over the
+    seeds with a band, beside the model's at the first seed's parameters."""
+    def sp(vals, d):
+        v = [x for x in vals if x is not None and math.isfinite(x)]
+        if not v:
+            return "—"
+        m = sum(v) / len(v)
+        if len(v) == 1:
+            return "%.*f (1 of %d seeds)" % (d, m, len(vals))
+        return "%.*f (%.*f to %.*f, %d of %d seeds)" % (d, m, d, min(v), d, max(v), len(v), len(vals))
+    rs = results
+    an0, ly0, lc0 = rs[0]["analysis"], rs[0]["layer"], rs[0]["layer_centre"]
+    cor = [resolution_corrected(r["dem_t"], r["slip"]) if math.isfinite(r["dem_t"]) else float("nan") for r in rs]
+    cacc = [resolution_corrected(r["t_acc"], r["slip"]) if math.isfinite(r["t_acc"]) else float("nan") for r in rs]
+    return ["## Walled specimens over the seeds", "",
+            "%d runs (seeds %s); a band quantity counts only the seeds with a band by the onset rule of issue 20. The "
+            "model at the first seed's matched parameters (the seeds' initial states differ by little)." % (
+                len(rs), ", ".join(str(r["seed"]) for r in rs)), "",
+            "| quantity | DEM, mean (min to max) | analysis: %s | layer |" % " / ".join(SPINS), "|---|---|---|---|",
+            "| stress peak σ22/σ11 | %s | — | — |" % sp([r["ratio_peak"] for r in rs], 3),
+            "| γ at the stress peak | %s | — | — |" % sp([r["dem_peak"] for r in rs], 4),
+            "| onset γ (rule of issue 20) | %s | %s | %.4f |" % (
+                sp([r["dem_onset"] for r in rs], 4), " / ".join("%.4f" % an0[k]["onset"]["shear_strain"] for k in SPINS),
+                ly0["onset"]["gamma"]),
+            "| onset γ, beside: the issue-13 declared rule / its folded description | %s / %s | — | — |" % (
+                sp([r["onset_earlier"] for r in rs], 4), sp([r["onset_folded"] for r in rs], 4)),
+            "| inclination from X1 [°] | %s | %s | %.2f (imposed) |" % (
+                sp([r["dem_incl"] for r in rs], 1), " / ".join("%.2f" % an0[k]["onset"]["inclination_deg"] for k in SPINS),
+                ly0["layer"]["inclination_deg"]),
+            "| Coulomb / Roscoe / Arthur from the DEM's φ, ψ [°] | %s / %s / %s | — | — |" % (
+                sp([r["classical"]["coulomb"] for r in rs], 1), sp([r["classical"]["roscoe"] for r in rs], 1),
+                sp([r["classical"]["arthur"] for r in rs], 1)),
+            "| thickness from the intervals, corrected [d] | %s | — | %.2f (half peak) |" % (
+                sp(cor, 2), ly0["band"]["thickness_diameters_final"]["half_peak"]),
+            "| thickness from the accumulated field, corrected [d] | %s | — | — |" % sp(cacc, 2),
+            "| disc / continuum rotation in the band | %s | — | %.2f |" % (
+                sp([r["dem_ratio"] for r in rs], 2), lc0["omega"] / lc0["Omega"] if lc0["Omega"] else float("nan")), ""]
 
 
 def main():
