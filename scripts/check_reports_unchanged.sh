@@ -134,9 +134,9 @@ if wanted dem; then
   done
   same DEM.md "$tmp/before/verification/DEM.md" "$tmp/after/verification/DEM.md" "UTC; load average at report time"
   same_files "DEM PNGs" "$tmp/before/verification/dem" "$tmp/after/verification/dem" "*.png"
-  if [ -f verification/dem/runs/walled/run.json ]; then
+  if [ -f verification/dem/runs/walled_free_rolling/run.json ]; then
     for t in before after; do
-      gen "$tmp/$t" dem_walled_report fe-scene "$root/verification/dem/runs/walled" > "$tmp/walled_fe_$t.toml"
+      gen "$tmp/$t" dem_walled_report fe-scene "$root/verification/dem/runs/walled_free_rolling" > "$tmp/walled_fe_$t.toml"
     done
     same "the walled FE scene (fe-scene)" "$tmp/walled_fe_before.toml" "$tmp/walled_fe_after.toml"
   fi

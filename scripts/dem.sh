@@ -157,4 +157,10 @@ done
 for w in verification/dem/runs/walled_s*; do
   if [ -f "$w/run.json" ]; then runs+=("$w"); fi
 done
+# the runs of issue 13, before the moment law was applied (the discs rolled freely): the periodic
+# ones enter the report as a labelled contrast column only (the report knows them by their missing
+# rolling_check); the walled one stays in verification/dem/runs/walled_free_rolling, not reported
+for c in dense loose; do
+  if [ -f "verification/dem/runs/${c}_free_rolling/run.json" ]; then runs+=("verification/dem/runs/${c}_free_rolling"); fi
+done
 "$py" -m verification.reports.dem_report "$bin" verification/DEM.md verification/dem "${runs[@]}" || exit 2
