@@ -369,7 +369,7 @@ def spread(vals, d):
     m = sum(v) / len(v)
     if len(v) == 1:
         return "%.*f" % (d, m), m
-    return "%.*f (%.*f–%.*f)" % (d, m, d, min(v), d, max(v)), m
+    return "%.*f (%.*f to %.*f)" % (d, m, d, min(v), d, max(v)), m
 
 
 ROWS = [("ν₀ (after preparation)", "nu0", 4, False), ("Z₀ (all discs)", "Z0", 3, False),
@@ -391,8 +391,8 @@ def headline(cases, contrast):
         qs = [quantities(c) for c in cs]
         free = contrast.get(g)
         fq = quantities(free)[0] if free else None
-        L += ["### %s: %d seeds (%s)" % (g, len(cs), ", ".join(str(c["meta"]["args"]["seed"]) for c in cs)), "",
-              "| quantity | DEM, mean (min–max) | model (a) | model (b) | model (b) against the DEM | contrast: the same discs rolling freely (earlier run, seed %s) |" % (
+        L += ["### %s (seeds %s)" % (g, ", ".join(str(c["meta"]["args"]["seed"]) for c in cs)), "",
+              "| quantity | DEM, mean (min to max) | model (a) | model (b) | model (b) against the DEM | contrast: the same discs rolling freely (earlier run, seed %s) |" % (
                   free["meta"]["args"]["seed"] if free else "—"),
               "|---|---|---|---|---|---|"]
         for label, key, d, has_model in ROWS:
@@ -407,7 +407,11 @@ def headline(cases, contrast):
             L.append("| %s | %s | %s | %s | %s | %s |" % (label, dtxt, atxt, btxt, verdict, ftxt))
         crit = [q[0]["critical"] for q in qs]
         L += ["", "Critical state (the rule of issue 20, dem_rules.critical_state: drifts over the last quarter of γ below "
-              "0.005 in ν, 0.05 in Z, 5 %% of σ22/σ11): %d of %d seeds." % (sum(crit), len(crit)), ""]
+              "0.005 in ν, 0.05 in Z, 5 %% of σ22/σ11): %d of %d seeds. Over that last quarter the means are ν %s, "
+              "Z %s, σ22/σ11 %s (per run in the table below)." % (
+                  sum(crit), len(crit), spread([q[0]["cs"]["void_ratio"]["mean"] for q in qs], 4)[0],
+                  spread([q[0]["cs"]["Z"]["mean"] for q in qs], 3)[0],
+                  spread([q[0]["cs"]["stress_ratio"]["mean"] for q in qs], 3)[0]), ""]
     return L
 
 
@@ -565,7 +569,7 @@ def write_report(cases, report, plotdir, started, contrast):
             end["void_ratio"], *[interp(c["models"][k]["path"], "nu", end["gamma"]) for k in ("a", "b")]))
         # dilatancy over the last quarter
         q = [r for r in ser if r["gamma"] >= 0.75 * end["gamma"]]
-        dil = (ln_area(q[-1]) - ln_area(q[0])) / (q[-1]["gamma"] - q[0]["gamma"])
+        dil = lsq_slope([r["gamma"] for r in q], [ln_area(r) for r in q])   # least squares: the DEM's curve is noisy
         def mdil(k):
             g0, g1 = q[0]["gamma"], q[-1]["gamma"]
             return (mval(k, "v", g1) - mval(k, "v", g0)) / (g1 - g0)
