@@ -261,7 +261,7 @@ def plots(case, plotdir, others=(), contrast=None):
         ax[1].plot(pg, [model_ln_area(r) for r in m["path"]], color=col, ls=ls, label=lab)
     ax[0].set_xlabel("shear strain γ = ε11 − ε22"); ax[0].set_ylabel("stress ratio σ22/σ11 (σ11 held)")
     ax[1].set_xlabel("shear strain γ = ε11 − ε22"); ax[1].set_ylabel("volumetric strain ln(A/A₀)")
-    ax[0].legend(fontsize=8); ax[1].legend(fontsize=8)
+    ax[0].legend(fontsize=8); ax[1].legend(fontsize=8, loc="lower left")   # clear of the DEM curves near 0
     fig.suptitle("periodic biaxial test, %s: DEM and the model at matched parameters" % n, fontsize=10)
     fig.tight_layout(); files["stress"] = "%s_stress_volume.png" % n
     save(fig, os.path.join(plotdir, files["stress"]), 110)
