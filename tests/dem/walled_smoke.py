@@ -10,8 +10,9 @@
 #  4. bad input is refused with a message naming the value, a non-zero exit and no output;
 #  5. the rolling moment YADE applied at every disc-disc contact (interactions.csv, run.json's
 #     rolling_check), as in smoke.py;
-#  6. the restart: the same run stopped after snapshot 2 (--interrupt_after) and continued with
-#     --resume writes the same files, byte for byte, as the uninterrupted run.
+#  6. the restart: the same run stopped in its preparation (after its 2nd save, --interrupt_after),
+#     resumed and stopped again in the test, then resumed to the end, writes the same files, byte
+#     for byte, as the uninterrupted run.
 # Usage: walled_smoke.py --yade YADE --python PY --root SOURCE_DIR --out DIR
 import argparse, csv, json, math, os, shutil, subprocess, sys
 
@@ -33,8 +34,9 @@ script = os.path.join(a.root, 'verification', 'dem', 'walled_biaxial.py')
 env = dict(os.environ, OMP_NUM_THREADS='1')
 shutil.rmtree(a.out, ignore_errors=True)
 run = os.path.join(a.out, 'run')
+# the state saved every 4000 preparation steps (several saves before the test) in both runs
 cmd = [a.yade, '-n', '-x', script, '--out', run, '--n', str(n), '--seed', '5', '--strain', str(strain),
-       '--snapshots', str(snapshots), '--outputs', '20', '--p0', str(p0)]
+       '--snapshots', str(snapshots), '--outputs', '20', '--p0', str(p0), '--prep_save_every', '4000']
 print('walled_smoke:', ' '.join(cmd))
 res = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=280)
 check(res.returncode == 0, 'the walled run exits with 0 (got %d): %s' % (res.returncode, res.stderr[-2000:]))
@@ -106,11 +108,22 @@ check(roll.get('max_rel_error') is not None and roll['max_rel_error'] <= tol_rol
 check((roll.get('mean_abs_moment_over_R_fn') or 0) > 0, 'run.json: mean |m|/(R |f_n|) = %r > 0'
       % roll.get('mean_abs_moment_over_R_fn'))
 
-# 6. the restart
+# 6. the restart: stopped at the 2nd save (in the preparation), then 2 saves before the end (at a
+# snapshot), each time resumed
 rerun = os.path.join(a.out, 'interrupted')
+saves = meta.get('restart', {}).get('saves', 0)
+check(saves >= 2 + 1 + snapshots, 'the run saved its state in the preparation, at the test start and at every snapshot '
+      '(%d saves)' % saves)
 res = subprocess.run(cmd[:cmd.index('--out')] + ['--out', rerun] + cmd[cmd.index('--out') + 2:] + ['--interrupt_after', '2'],
                      capture_output=True, text=True, env=env, timeout=280)
-check(res.returncode == 3, 'the run stops after snapshot 2 with exit status 3 (got %d): %s' % (res.returncode, res.stderr[-1000:]))
+phase = json.load(open(os.path.join(rerun, 'checkpoint.json')))['run']['phase'] if res.returncode == 3 else None
+check(res.returncode == 3 and phase == 'prep', 'the run stops at its 2nd save, in the preparation (exit %d, phase %s): %s'
+      % (res.returncode, phase, res.stderr[-1000:]))
+res = subprocess.run([a.yade, '-n', '-x', script, '--resume', rerun, '--interrupt_after', str(saves - 2)],
+                     capture_output=True, text=True, env=env, timeout=280)
+phase = json.load(open(os.path.join(rerun, 'checkpoint.json')))['run']['phase'] if res.returncode == 3 else None
+check(res.returncode == 3 and phase == 'test', 'resumed, it stops again at save %d, in the test (exit %d, phase %s): %s'
+      % (saves - 2, res.returncode, phase, res.stderr[-1000:]))
 check(not os.path.exists(os.path.join(rerun, 'series.csv')), 'the interrupted run has not written its results')
 res = subprocess.run([a.yade, '-n', '-x', script, '--resume', rerun], capture_output=True, text=True, env=env, timeout=280)
 check(res.returncode == 0, '--resume continues it to the end (got %d): %s' % (res.returncode, res.stderr[-1000:]))
@@ -124,6 +137,8 @@ if os.path.exists(os.path.join(rerun, 'run.json')):
     check({k: v for k, v in meta.items() if k not in varying} == {k: v for k, v in m2.items() if k not in varying},
           'interrupted + resumed: run.json identical but for the wall times, loads and sessions')
     check(not any(f.startswith('state_') for f in os.listdir(rerun)), 'the finished run removed its saved states')
+    check(m2.get('restart', {}).get('sessions') == 3 and m2['restart'].get('saves') == saves,
+          'the resumed run records 3 sessions and the same %d saves (%r)' % (saves, m2.get('restart')))
 res = subprocess.run([a.yade, '-n', '-x', script, '--resume', os.path.join(a.out, 'nothing')], capture_output=True,
                      text=True, env=env, timeout=120)
 check(res.returncode != 0 and 'checkpoint.json' in res.stderr, '--resume of a directory without a saved state is refused')

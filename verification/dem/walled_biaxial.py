@@ -8,10 +8,10 @@
 # DIR/particles_<k>.csv at a few states (x, y, radius, displacement and rotation about z since
 # the start of the test) and DIR/interactions.csv (disc-disc contacts at the end, with m_roll and
 # theta_roll).
-# Restart: at the start of the test and at every snapshot the scene is saved (O.save,
-# DIR/state_<k>.yade) with the script's own state (DIR/checkpoint.json, written last), and the
-# run goes on from what it saved (O.load), so `--resume DIR` after an interruption continues the
-# very run that was interrupted (an interrupted preparation starts again: it is deterministic).
+# Restart: every --prep_save_every steps of the preparation, at the start of the test and at every
+# snapshot the scene is saved (O.save, DIR/state_<n>.yade) with the script's own state
+# (DIR/checkpoint.json, written last), and the run goes on from what it saved (O.load), so
+# `--resume DIR` after an interruption continues the very run that was interrupted.
 import argparse, json, math, os, sys, time
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # yade sets __file__ to itself
 import dem_common as dc
@@ -21,7 +21,9 @@ ap = argparse.ArgumentParser(prog='walled_biaxial.py')
 ap.add_argument('--out', help='output directory (created); required unless --resume')
 ap.add_argument('--resume', metavar='DIR', help='continue the run in DIR from its last saved state (its arguments are used)')
 ap.add_argument('--interrupt_after', type=int, default=0, metavar='K',
-                help='stop with exit status 3 once snapshot K is saved (for the restart test)')
+                help='stop with exit status 3 once the run has saved its state K times in all (for the restart test)')
+ap.add_argument('--prep_save_every', type=int, default=20000, metavar='STEPS',
+                help='save the state every STEPS steps of the preparation (a multiple of 2000)')
 ap.add_argument('--n', type=int, default=1000, help='number of discs (makeCloud may place a few fewer)')
 ap.add_argument('--seed', type=int, default=3)
 ap.add_argument('--aspect', type=float, default=1.6, help='height / width of the initial cloud (about 2 once prepared)')
@@ -67,8 +69,9 @@ else:
         bad('--n = %d / --spread = %r out of range (allowed: n >= 50, 0 < spread < 0.5)' % (args.n, args.spread))
     if args.k_r < 0:
         bad('--k_r = %r is out of range (allowed: >= 0)' % args.k_r)
+    if args.prep_save_every < 2000 or args.prep_save_every % 2000:
+        bad('--prep_save_every = %d is out of range (allowed: a multiple of 2000, >= 2000)' % args.prep_save_every)
     os.makedirs(args.out, exist_ok=True)
-t_start = time.time()
 load_start = open('/proc/loadavg').read().split()[:3]
 
 R, sp_ = args.R, args.spread
@@ -165,20 +168,26 @@ def servo():
     else:
         O.bodies[walls['top']].state.vel = Vector3(0, state['v_top'], 0)
 
-def settle(max_steps, tag):
-    done = 0
-    while done < max_steps:
+PREP_MAX_STEPS = 300000   # per stage of the preparation
+
+def settle(tag):
+    """Run the current preparation stage until the unbalanced force and both wall stresses settle,
+    saving the state every --prep_save_every steps (run['prep_done'] counts the stage's steps)."""
+    while run['prep_done'] < PREP_MAX_STEPS:
         O.run(2000, True)
-        done += 2000
+        run['prep_done'] += 2000
+        run['prep_steps'] += 2000
         s11, s22 = wall_stress()
-        if done % 20000 == 0:
+        if run['prep_done'] % 20000 == 0:
             print('walled_biaxial: %s step %d: sigma11/p0 %.4f, sigma22/p0 %.4f, unbalanced %.2e, box %.4f x %.4f m' % (
-                (tag, done, -s11 / args.p0, -s22 / args.p0, utils.unbalancedForce()) + box()), flush=True)
+                (tag, run['prep_done'], -s11 / args.p0, -s22 / args.p0, utils.unbalancedForce()) + box()), flush=True)
         # walls see few contacts: 1 % of p0 and an unbalanced force of 2e-3 (the periodic cell: 0.5 %, 1e-3)
         if utils.unbalancedForce() < 2e-3 and abs(s11 + args.p0) < 1e-2 * args.p0 and abs(s22 + args.p0) < 1e-2 * args.p0:
-            return done
+            return
+        if run['prep_done'] % args.prep_save_every == 0:
+            checkpoint()
     sys.stderr.write('walled_biaxial: %s did not settle in %d steps (stresses %r, unbalanced %g)\n'
-                     % (tag, max_steps, wall_stress(), utils.unbalancedForce()))
+                     % (tag, PREP_MAX_STEPS, wall_stress(), utils.unbalancedForce()))
     sys.exit(1)
 
 def contact_state():
@@ -223,13 +232,14 @@ def snapshot(k, step):
 def checkpoint():
     """Save the scene and the script's state, then continue from what was saved: a run resumed
     from here and the run that saved it go on from the same loaded state (the collider and the
-    interaction order are rebuilt by O.load in both)."""
-    k = run['k']
-    scene = 'state_%d.yade' % k
+    interaction order are rebuilt by O.load in both). Stops the run (exit status 3) at the
+    --interrupt_after-th save."""
+    run['saves'] += 1
+    scene = 'state_%d.yade' % run['saves']
     tmp = os.path.join(args.out, '.tmp_' + scene)
     O.save(tmp)
     os.replace(tmp, os.path.join(args.out, scene))
-    run['test_seconds'] += time.time() - run_clock[0]
+    run['prep_seconds' if run['phase'] == 'prep' else 'test_seconds'] += time.time() - run_clock[0]
     run_clock[0] = time.time()
     dc.write_json(os.path.join(args.out, 'checkpoint.json'),
                   {'args': {a: v for a, v in vars(args).items() if a not in RUN_ONLY}, 'scene': scene,
@@ -238,6 +248,9 @@ def checkpoint():
         if f.startswith('state_') and f != scene:
             os.remove(os.path.join(args.out, f))
     restore(json.load(open(os.path.join(args.out, 'checkpoint.json'))))
+    if run['saves'] == args.interrupt_after:
+        print('walled_biaxial: interrupted after save %d (%s, --interrupt_after)' % (run['saves'], run['phase']), flush=True)
+        sys.exit(3)
 
 def restore(c):
     global walls, discs, disc_set, area_solid, run
@@ -246,45 +259,56 @@ def restore(c):
     walls, discs, area_solid, run = c['walls'], c['discs'], c['area_solid'], c['run']
     disc_set = set(discs)
 
-run_clock = [time.time()]
-if ck is None:
-    build()
-    prep = settle(300000, 'preparation')
-    state['rmax'] = 2.0
-    for m in [O.materials[k] for k in range(len(discs))]:   # one material per disc, the wall last
-        m.frictionAngle = math.atan(args.mu)
-    for i in O.interactions:
-        if i.isReal and i.id1 in disc_set and i.id2 in disc_set:
-            i.phys.tangensOfFrictionAngle = args.mu
-    newton().damping = args.damping
-    prep += settle(300000, 'equilibrium at the test friction')
-    print('walled_biaxial: prepared in %d steps, %.0f s' % (prep, time.time() - t_start), flush=True)
+def start_test():
+    """After the preparation: the test's rate, length and output plan, the reference state of the
+    displacements and rotations, the first output, the first save."""
+    run['prep_seconds'] += time.time() - run_clock[0]
+    run_clock[0] = time.time()
     rho2 = 4.0 / 3.0 * R * args.density
     rate = args.inertial / (2 * R * math.sqrt(rho2 / args.p0))
     w0, h0 = box()
     steps_total = int(math.ceil(args.strain / (rate * O.dt)))
     every = max(1, steps_total // args.outputs)
     n_out = -(-steps_total // every)   # output states after the start
-    run = {'prep_steps': prep, 'prep_seconds': time.time() - t_start, 'initial_contacts': contact_state(),
-           'rate': rate, 'w0': w0, 'h0': h0, 'steps_total': steps_total, 'every': every,
-           # snapshot k (1..snapshots) at the output closest to k/snapshots of the test, the last at its end
-           'snap_at': [max(1, round(n_out * (k + 1) / args.snapshots)) for k in range(args.snapshots)],
-           'pos0': [list(O.bodies[i].state.pos) for i in discs], 'rot': [0.0] * len(discs),
-           'ang_last': [dc.z_angle(O.bodies[i].state.ori) for i in discs], 'rows': [], 'snaps': [],
-           'step': 0, 'k': 0, 'j': 0, 'test_seconds': 0.0, 'sessions': [load_start]}
-    run_clock[0] = time.time()
+    run.update({'phase': 'test', 'initial_contacts': contact_state(),
+                'rate': rate, 'w0': w0, 'h0': h0, 'steps_total': steps_total, 'every': every,
+                # snapshot k (1..snapshots) at the output closest to k/snapshots of the test, the last at its end
+                'snap_at': [max(1, round(n_out * (k + 1) / args.snapshots)) for k in range(args.snapshots)],
+                'pos0': [list(O.bodies[i].state.pos) for i in discs], 'rot': [0.0] * len(discs),
+                'ang_last': [dc.z_angle(O.bodies[i].state.ori) for i in discs], 'rows': [], 'snaps': [],
+                'step': 0, 'k': 0, 'j': 0})
     state['mode'] = 'test'
     state['rmax'] = 5 * rate             # the lateral wall may follow the test (as in the periodic cell)
     state['v_top'] = -rate * h0          # constant engineering strain rate of the height
     servo()
     record(0)
     checkpoint()
+
+run_clock = [time.time()]
+if ck is None:
+    build()
+    run = {'phase': 'prep', 'stage': 0, 'prep_done': 0, 'prep_steps': 0, 'saves': 0, 'prep_seconds': 0.0,
+           'test_seconds': 0.0, 'sessions': [load_start]}
 else:
     restore(ck)
     run['sessions'].append(load_start)
     run_clock[0] = time.time()
-    print('walled_biaxial: resumed %s at step %d of %d (snapshot %d)' % (args.out, run['step'], run['steps_total'], run['k']),
+    print('walled_biaxial: resumed %s after save %d (%s)' % (args.out, run['saves'], run['phase']), flush=True)
+if run['phase'] == 'prep':
+    if run['stage'] == 0:
+        settle('preparation')
+        state['rmax'] = 2.0
+        for m in [O.materials[k] for k in range(len(discs))]:   # one material per disc, the wall last
+            m.frictionAngle = math.atan(args.mu)
+        for i in O.interactions:
+            if i.isReal and i.id1 in disc_set and i.id2 in disc_set:
+                i.phys.tangensOfFrictionAngle = args.mu
+        newton().damping = args.damping
+        run['stage'], run['prep_done'] = 1, 0
+    settle('equilibrium at the test friction')
+    print('walled_biaxial: prepared in %d steps, %.0f s' % (run['prep_steps'], run['prep_seconds'] + time.time() - run_clock[0]),
           flush=True)
+    start_test()
 
 t_test = time.time()
 while run['step'] < run['steps_total']:
@@ -300,9 +324,6 @@ while run['step'] < run['steps_total']:
             run['step'], run['steps_total'], run['rows'][-1]['gamma'], run['rows'][-1]['stress_ratio'],
             time.time() - t_test), flush=True)
         checkpoint()
-        if run['k'] == args.interrupt_after:
-            print('walled_biaxial: interrupted after snapshot %d (--interrupt_after)' % run['k'], flush=True)
-            sys.exit(3)
 run['test_seconds'] += time.time() - run_clock[0]
 cols = ['step', 'eps11', 'eps22', 'gamma', 'eps_v', 'eps_v_log', 's11', 's22', 'stress_ratio', 'void_ratio']
 rows = run['rows']
@@ -320,7 +341,7 @@ dc.write_json(os.path.join(args.out, 'run.json'), {
     'rolling_check': dc.rolling_check(O, args.k_r, disc_set),
     'law_settings': dc.LAW_SETTINGS,
     'walls': 'frictionless boxes; left and bottom fixed, right holds sigma11, top moves at the rate',
-    'restart': 'state saved at the start of the test and at every snapshot; %d session(s)' % len(run['sessions']),
+    'restart': {'saves': run['saves'], 'sessions': len(run['sessions']), 'prep_save_every': args.prep_save_every},
     'wall_seconds': {'preparation': run['prep_seconds'], 'test': run['test_seconds']},
     'load_average': {'sessions_start': run['sessions'], 'end': open('/proc/loadavg').read().split()[:3]},
     'cost_us_per_particle_step': 1e6 * run['test_seconds'] / (run['steps_total'] * len(discs))})
