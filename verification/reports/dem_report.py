@@ -651,11 +651,12 @@ def findings(cases, walled=False):
                   s["ratio_pk"]["b"], s["ratio_end"]["a"], s["ratio_end"]["b"],
                   verdict(s["ratio_pk"]["b"], pk["stress_ratio"]), verdict(s["ratio_end"]["b"], end["stress_ratio"]),
                   monotone(c["models"]["b"]["path"])),
-              "3. **Volume.** Over the last quarter of the test the DEM %s (d ln(A/A₀)/dγ = %.3f); the model %s "
-              "(%.3f (a), %.3f (b)): %s." % (
-                  "dilates" if s["dil"] > 0 else "compacts", s["dil"], "dilates" if s["mdil"]["b"] > 0 else "compacts",
-                  s["mdil"]["a"], s["mdil"]["b"],
-                  "the sign agrees" if (s["dil"] > 0) == (s["mdil"]["b"] > 0) else "the sign differs"),
+              "3. **Volume.** Over the last quarter of the test the DEM %s (d ln(A/A₀)/dγ = %.3f); %s." % (
+                  "dilates" if s["dil"] > 0 else "compacts", s["dil"],
+                  ("the model %s (%.3f (a), %.3f (b)): %s" % (
+                      "dilates" if s["mdil"]["b"] > 0 else "compacts", s["mdil"]["a"], s["mdil"]["b"],
+                      "the sign agrees" if (s["dil"] > 0) == (s["mdil"]["b"] > 0) else "the sign differs"))
+                  if math.isfinite(s["mdil"]["b"]) else "the model's path (b) stops before the last quarter: no comparison"),
               "4. **Anisotropies at the DEM's peak** (model (b)): contact normals a_c %.3f against %.3f, directions %s; "
               "normal force a_n %.3f against %.3f (%s), directions %s; tangential force a_t %.3f against %.3f (%s), "
               "directions %s." % (
@@ -683,12 +684,14 @@ def findings(cases, walled=False):
     sg = [sign_agreement(c["bins"], c["series"][i]["step"]) for c in cases for i in c["picks"]]
     zr = [N_of_nu(r["void_ratio"]) / r["Z"] for c in cases for r in (c["series"][0], c["series"][-1])]
     pk_ratio = [c["summary"]["ratio_pk"]["b"] / c["summary"]["pk"]["stress_ratio"] for c in cases]
-    dil_sign = [(c["summary"]["dil"] > 0) == (c["summary"]["mdil"]["b"] > 0) for c in cases]
+    dil_sign = [(c["summary"]["dil"] > 0) == (c["summary"]["mdil"]["b"] > 0) for c in cases
+                if math.isfinite(c["summary"]["mdil"]["b"])]
     L += ["### Where the model agrees and where not", "",
           "Over the detailed runs (numbers above): the model's σ22/σ11 at the DEM's peak strain is %s times the" % (
               ", ".join("%.2f" % x for x in pk_ratio)),
           "DEM's (mapping (b)); the sign of the dilatancy over the last quarter %s; (3.23) at the DEM's own void" % (
-              "agrees in every run" if all(dil_sign) else "differs in %d of %d runs" % (dil_sign.count(False), len(dil_sign))),
+              ("agrees in every run that has a model value" if all(dil_sign) else "differs in %d of %d runs with a model value" % (
+                  dil_sign.count(False), len(dil_sign))) if dil_sign else "has no model value in any run (the paths stop earlier)"),
           "ratio gives %.2f–%.2f times the DEM's Z at the start and the end; of the DEM's sliding contacts %.0f–%.0f %%" % (
               min(zr), max(zr), 100 * min(sg), 100 * max(sg)),
           "have the model's sign for their direction (0.5 = no preference). The headline table gives the spread over",
