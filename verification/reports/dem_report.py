@@ -193,7 +193,10 @@ def lsq_slope(xs, ys):
     return sum((x - xm) * (y - ym) for x, y in zip(xs, ys)) / sxx if sxx > 0 else float("nan")
 
 
-def analyse(exe, rundir):
+def analyse(exe, rundir, micro=True, model=True):
+    """A run and the model at its parameters: the model's path under both mappings (not with
+    model=False: the contrast runs), and its microstructure at the DEM's states (only with micro:
+    the runs with a detailed section; `shearband eval` per state is the report's largest cost)."""
     meta = json.load(open(os.path.join(rundir, "run.json")))
     ser = common.read_csv(os.path.join(rundir, "series.csv"), numbers=True)
     bins = common.read_csv(os.path.join(rundir, "sliding_bins.csv"), numbers=True)
@@ -205,20 +208,20 @@ def analyse(exe, rundir):
     models = {}
     ipk = max(range(len(ser)), key=lambda i: ser[i]["stress_ratio"])
     picks = sorted(set([min(range(len(ser)), key=lambda i: abs(ser[i]["gamma"] - 0.005)), ipk, len(ser) - 1]))
-    for key, p in maps.items():
+    for key, p in (maps.items() if model else []):
         path, note, err = model_path(exe, p, g_end)
         # the model's microstructure at the DEM's output shear strains (where the path reaches)
         gs = [r["gamma"] for r in ser if r["gamma"] <= path[-1]["gamma"]]
         states = [(interp(path, "e11", g), interp(path, "e22", g)) for g in gs]
-        regs = model_regions(exe, p, states)
-        micro = []
+        regs = model_regions(exe, p, states) if micro else []
+        micro_rows = []
         for g, st, rg in zip(gs, states, regs):
             m = micro_stats(model_micro(p, st[0], st[1], rg["regions"]))
             nu = interp(path, "nu", g)
             m.update({"gamma": g, "nu": nu, "N": N_of_nu(nu), "N_eff": N_of_nu(nu) * m["contact_fraction"],
                       "regions": rg["regions"]})
-            micro.append(m)
-        models[key] = {"params": p, "path": path, "note": note, "stderr": err, "micro": micro,
+            micro_rows.append(m)
+        models[key] = {"params": p, "path": path, "note": note, "stderr": err, "micro": micro_rows,
                        "sigma0": N_of_nu(p["nu0"]) * p["f_initial"] / (2 * math.pi * p["R"] * (1 + p["nu0"]))}
     return {"dir": rundir, "name": os.path.basename(os.path.normpath(rundir)), "meta": meta, "series": ser,
             "bins": bins, "models": models, "ipk": ipk, "picks": picks}
@@ -400,7 +403,13 @@ def headline(cases, contrast):
             if has_model:
                 atxt, _ = spread([q[1]["a"][key] for q in qs], d)
                 btxt, bm = spread([q[1]["b"][key] for q in qs], d)
-                verdict = agreement(bm, dm, "no comparison (no model value)")
+                # the verdict over the seeds where the model's path (b) reaches the quantity
+                both = [(q[0][key], q[1]["b"][key]) for q in qs if math.isfinite(q[1]["b"][key])]
+                verdict = agreement(sum(v[1] for v in both) / len(both) if both else float("nan"),
+                                    sum(v[0] for v in both) / len(both) if both else float("nan"),
+                                    "no comparison (no model value)")
+                if both and len(both) < len(qs):
+                    verdict += " (over the %d of %d seeds with a model value)" % (len(both), len(qs))
             else:
                 atxt = btxt = verdict = "—"
             ftxt = ("%.*f" % (d, fq[key])) if fq and math.isfinite(fq[key]) else "—"
@@ -722,10 +731,16 @@ def main():
     walled = [r for r in runs if json.load(open(os.path.join(r, "run.json")))["program"].endswith("walled_biaxial.py")]
     # a run without rolling_check is from before issue 20 (the discs rolled freely): a contrast only
     free = [r for r in runs if r not in walled and "rolling_check" not in json.load(open(os.path.join(r, "run.json")))]
-    cases = [analyse(exe, r) for r in runs if r not in walled and r not in free]
+    seen = set()
+    cases = []
+    for r in runs:
+        if r not in walled and r not in free:
+            g = group(os.path.basename(os.path.normpath(r)))
+            cases.append(analyse(exe, r, micro=g not in seen))   # the first seed of a case: its detailed section
+            seen.add(g)
     contrast = {}
     for r in free:
-        c = analyse(exe, r)
+        c = analyse(exe, r, micro=False, model=False)
         contrast[group(c["name"]).replace("_free_rolling", "")] = c
     L = write_report(cases, report, plotdir, started, contrast)
     L += findings(cases, bool(walled))
