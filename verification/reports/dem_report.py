@@ -629,11 +629,34 @@ def monotone(path):
     return "The model's ratio peaks at %.3f at γ = %.4f." % (r[i], path[i]["gamma"])
 
 
+def closing_note(cases):
+    """The headline in words, per case over its seeds: the stress ratio at the DEM's peak and at
+    γ = 0.1 against model (b), and the critical state."""
+    L = ["### Closing note: the headline (periodic runs; the walled band below where its runs are finished)", ""]
+    groups = {}
+    for c in cases:
+        groups.setdefault(group(c["name"]), []).append(quantities(c))
+    for g, qs in groups.items():
+        def sp(key, side="dem", d=3):
+            return spread([q[0][key] if side == "dem" else q[1]["b"][key] for q in qs], d)[0]
+        crit = sum(1 for q in qs if q[0]["critical"])
+        L.append("- **%s** (%d seed(s)): the DEM peaks at σ22/σ11 = %s at γ = %s, where model (b) gives %s; at γ = 0.1 the "
+                 "DEM has %s and model (b) %s. Critical state by the rule: %d of %d seeds; over the last quarter ν = %s, "
+                 "Z = %s, σ22/σ11 = %s." % (
+                     g, len(qs), sp("ratio_pk"), sp("gamma_pk", d=3), sp("ratio_pk", "b", 1), sp("ratio_01"),
+                     sp("ratio_01", "b", 1), crit, len(qs),
+                     spread([q[0]["cs"]["void_ratio"]["mean"] for q in qs], 3)[0],
+                     spread([q[0]["cs"]["Z"]["mean"] for q in qs], 2)[0],
+                     spread([q[0]["cs"]["stress_ratio"]["mean"] for q in qs], 2)[0]))
+    return L + [""]
+
+
 def findings(cases, walled=False):
     """The comparison in words; every number from the runs, each verdict from the stated rule."""
     L = ["## Findings", "",
          "Rules used for the words below: *agrees* when the model is within 20 % of the DEM (a scalar) or",
          "within 15° (a direction); *differs* otherwise, with the factor. Numbers are from the tables above.", ""]
+    every = cases
     cases = [c for c in cases if c.get("detailed")]
     for c in cases:
         s, ser, ini = c["summary"], c["series"], c["meta"]["initial_state"]
@@ -707,7 +730,8 @@ def findings(cases, walled=False):
           "the seeds. A candidate cause of the differences, not tested here: the affine kinematics (3.14)–(3.16),",
           "under which every contact follows the mean strain (the DEM's discs rearrange and roll against the",
           "rolling springs). Not fitted, not tuned: the model runs once per mapping at each run's parameters.", "",
-          "### Not done", ""]
+          ""]
+    L += closing_note(every) + ["### Not done", ""]
     if walled:
         L += ["- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
               "  confinements or void ratios than the runs above.", ""]
