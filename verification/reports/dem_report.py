@@ -245,7 +245,7 @@ def plots(case, plotdir, others=(), contrast=None):
     g = [r["gamma"] for r in ser]
     files = {}
     # 1. stress ratio and volumetric strain ln(A/A0)
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4.6))
     ax[0].semilogy(g, [r["stress_ratio"] for r in ser], "k-", label="DEM (YADE), seed %d" % case["meta"]["args"]["seed"])
     ax[1].plot(g, [ln_area(r) for r in ser], "k-", label="DEM (YADE), seed %d" % case["meta"]["args"]["seed"])
     for j, o in enumerate(others):
@@ -264,9 +264,10 @@ def plots(case, plotdir, others=(), contrast=None):
         ax[1].plot(pg, [model_ln_area(r) for r in m["path"]], color=col, ls=ls, label=lab)
     ax[0].set_xlabel("shear strain γ = ε11 − ε22"); ax[0].set_ylabel("stress ratio σ22/σ11 (σ11 held)")
     ax[1].set_xlabel("shear strain γ = ε11 − ε22"); ax[1].set_ylabel("volumetric strain ln(A/A₀)")
-    ax[0].legend(fontsize=8); ax[1].legend(fontsize=8, loc="lower left")   # clear of the DEM curves near 0
+    # one legend below both panels: inside, it would cover curves in one of them
+    fig.legend(*ax[0].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8)
     fig.suptitle("periodic biaxial test, %s: DEM and the model at matched parameters" % n, fontsize=10)
-    fig.tight_layout(); files["stress"] = "%s_stress_volume.png" % n
+    fig.tight_layout(rect=(0, 0.12, 1, 1)); files["stress"] = "%s_stress_volume.png" % n
     save(fig, os.path.join(plotdir, files["stress"]), 110)
     # 2. coordination number vs void ratio against (3.23)
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -728,9 +729,8 @@ def findings(cases, walled=False):
               min(zr), max(zr), 100 * min(sg), 100 * max(sg)),
           "have the model's sign for their direction (0.5 = no preference). The headline table gives the spread over",
           "the seeds. A candidate cause of the differences, not tested here: the affine kinematics (3.14)–(3.16),",
-          "under which every contact follows the mean strain (the DEM's discs rearrange and roll against the",
-          "rolling springs). Not fitted, not tuned: the model runs once per mapping at each run's parameters.", "",
-          ""]
+          "under which every contact follows the mean strain (the DEM's non-affine displacements are not measured",
+          "on this page). Not fitted, not tuned: the model runs once per mapping at each run's parameters.", ""]
     L += closing_note(every) + ["### Not done", ""]
     if walled:
         L += ["- k_s ≠ k_ns (one rolling stiffness in YADE's law), χ ≠ 0 (the DEM starts isotropic) and other",
