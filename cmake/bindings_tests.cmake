@@ -28,7 +28,7 @@ if(GT_PYTHON_MODULE)
     add_test(NAME python COMMAND ${GT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
              ${PROJECT_SOURCE_DIR}/tests/python/test_gtshearband.py)
     set_tests_properties(python PROPERTIES ENVIRONMENT
-      "PYTHONPATH=$<TARGET_FILE_DIR:gt_python>;GT_CAPI_LIB=$<TARGET_FILE:gt_capi>")
+      "PYTHONPATH=$<TARGET_FILE_DIR:gt_python>;GT_CAPI_LIB=$<TARGET_FILE:gt_capi>;GT_SHEARBAND_EXE=$<TARGET_FILE:shearband>")
   else()
     message(STATUS "Python tests: off (${GT_PYTHON_EXECUTABLE} lacks numpy or pytest; see scripts/setup.sh)")
   endif()

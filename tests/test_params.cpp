@@ -87,6 +87,27 @@ TEST_CASE("parse_double: all of the text, an optional leading '+', range errors 
   CHECK(p.mu == 0.4);
 }
 
+TEST_CASE("set(name, double) and set(name, text) set the same value, with the same errors", "[params]") {
+  // Values a text round trip must keep exactly: an odd last bit, a subnormal, a negative zero.
+  for (const double v : {0.1 + 0.2, 5e-324, -0.0, 1.25}) {
+    for (const auto& info : gt::param_info()) {
+      INFO(info.name << " = " << gt::format_double(v));
+      gt::ModelParams by_number, by_text;
+      by_number.set(info.name, v);
+      by_text.set(info.name, gt::format_double(v));
+      CHECK(std::signbit(by_number.get(info.name)) == std::signbit(by_text.get(info.name)));
+      CHECK(by_number.get(info.name) == by_text.get(info.name));
+    }
+  }
+  gt::ModelParams p;
+  std::string by_number, by_text;
+  try { p.set("muu", 0.4); } catch (const std::invalid_argument& e) { by_number = e.what(); }
+  try { p.set("muu", std::string("0.4")); } catch (const std::invalid_argument& e) { by_text = e.what(); }
+  CHECK_THAT(by_number, Catch::Matchers::StartsWith("unknown parameter 'muu'"));
+  CHECK(by_number == by_text);
+  CHECK_THROWS_WITH(p.set("law", 1.0), Catch::Matchers::StartsWith("parameter law is text"));
+}
+
 TEST_CASE("the parameter table drives set, get, describe and names", "[params]") {
   // Each parameter set by name reads back by name and through its member, and describe() lists
   // it in table order; a value that no default has (1.25 or, for f_initial, -1.25) tells them apart.

@@ -152,18 +152,33 @@ const std::vector<std::string>& ModelParams::names() {
   return n;
 }
 
+namespace {
+
+// The numeric parameter of that name; throws for an unknown one, naming the known ones.
+const ParamInfo& known_param(const std::string& name) {
+  const ParamInfo* p = find_param_info(name);
+  if (p) return *p;
+  std::string all;
+  for (const auto& n : ModelParams::names()) all += (all.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")" +
+                              did_you_mean(name, ModelParams::names()));
+}
+
+}  // namespace
+
+void ModelParams::set(const std::string& name, double value) {
+  if (name == "law")
+    throw std::invalid_argument("parameter law is text (the name of a generated law set), not the number " +
+                                format_double(value));
+  known_param(name).set(*this, value);
+}
+
 void ModelParams::set(const std::string& name, const std::string& value) {
   if (name == "law") {
     law = value;
     return;
   }
-  const ParamInfo* p = find_param_info(name);
-  if (!p) {
-    std::string all;
-    for (const auto& n : names()) all += (all.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown parameter '" + name + "' (known: " + all + ")" +
-                                did_you_mean(name, names()));
-  }
+  const ParamInfo* p = &known_param(name);
   double v = 0;
   switch (parse_double(value, v)) {
     case ParseStatus::ok: break;

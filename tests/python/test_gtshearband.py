@@ -1,8 +1,10 @@
 """The Python module gtshearband: values equal to the C++ batch (through the C ABI with ctypes,
 which forwards to the same gt::Model::evaluate_batch), shapes, errors, statuses, threads.
-Run by ctest with PYTHONPATH at the built module and GT_CAPI_LIB at libgtshearband.so."""
+Run by ctest with PYTHONPATH at the built module, GT_CAPI_LIB at libgtshearband.so and
+GT_SHEARBAND_EXE at the shearband program."""
 import ctypes
 import os
+import subprocess
 import threading
 import time
 
@@ -137,6 +139,39 @@ def test_bad_parameters_raise_the_cli_message():
         gtshearband.Model(mu=True)
     with pytest.raises(ValueError, match="threads = -1 must be >= 0"):
         gtshearband.Model().evaluate(Q, threads=-1)
+
+
+def c_create_error(name, text):
+    """gt_model_create_text's message for one (name, text) pair ("" when the model is made)."""
+    lib = ctypes.CDLL(os.environ["GT_CAPI_LIB"])
+    lib.gt_model_create_text.restype = ctypes.c_void_p
+    lib.gt_model_create_text.argtypes = [ctypes.POINTER(ctypes.c_char_p), ctypes.POINTER(ctypes.c_char_p),
+                                         ctypes.c_int, ctypes.c_char_p, ctypes.c_size_t]
+    lib.gt_model_destroy.argtypes = [ctypes.c_void_p]
+    err = ctypes.create_string_buffer(512)
+    m = lib.gt_model_create_text((ctypes.c_char_p * 1)(name.encode()), (ctypes.c_char_p * 1)(text.encode()), 1, err, 512)
+    lib.gt_model_destroy(m)
+    return "" if m else err.value.decode()
+
+
+# One bad value, one message, whichever entry point reads it: a scene, --set, the C ABI and
+# Python all go through gt::params_from_text / ModelParams (issue 19). Each value is outside the
+# range of one parameter with the others at their defaults.
+@pytest.mark.parametrize("name,text", [("mu", "-1"), ("nu0", "0.9"), ("chi", "1"), ("k_n", "-4e7"), ("R", "0"),
+                                       ("f_initial", "5")])
+def test_one_bad_value_gives_one_message_through_scene_cli_c_and_python(name, text, tmp_path):
+    msg = c_create_error(name, text)
+    assert msg.startswith(f"parameter {name} = ") and "out of range" in msg
+    with pytest.raises(ValueError) as e:
+        gtshearband.Model(**{name: float(text)})
+    assert str(e.value) == msg
+    exe = os.environ["GT_SHEARBAND_EXE"]
+    cli = subprocess.run([exe, "eval", "--set", f"{name}={text}"], capture_output=True, text=True)
+    assert (cli.returncode, cli.stderr) == (2, f"shearband: error: {msg}\n")
+    scene = tmp_path / "bad.toml"
+    scene.write_text(f"[model]\n{name} = {text}\n")
+    run = subprocess.run([exe, "run", "--check", str(scene)], capture_output=True, text=True)
+    assert (run.returncode, run.stderr) == (2, f"shearband run: error: {scene}, line 2: {msg}\n")
 
 
 def test_params_dict():

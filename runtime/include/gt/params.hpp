@@ -84,6 +84,9 @@ struct ModelParams {
   // does not parse as a double ("nan", "inf", "-inf" parse; a value beyond the double range
   // does not). Ranges are checked by validate().
   void set(const std::string& name, const std::string& value);
+  // The same with the number itself (no text between a scene's number and the field): throws as
+  // above for an unknown name, and for law (its value is text).
+  void set(const std::string& name, double value);
   // A numeric parameter by its code name (f_initial: as resolved); throws for law or unknown.
   double get(const std::string& name) const;
   // (name, value) pairs of every parameter, for metadata output.
@@ -92,7 +95,7 @@ struct ModelParams {
 };
 
 // f_initial as a scene, --set, the C ABI or Python state it: a reading of (3.2) or a number.
-// The one place the readings are named and resolved (runtime/io/scene.cpp and
+// The one place the readings are named and resolved (runtime/scene/scene.cpp and
 // params_from_text below both use it).
 struct FInitialSpec {
   enum class Kind { printed, g_kn_R, value };
