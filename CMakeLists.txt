@@ -77,11 +77,12 @@ file(GLOB GT_LAYER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/layer/*
 add_library(gt_layer STATIC ${GT_LAYER_SOURCES})
 target_link_libraries(gt_layer PUBLIC gt_analysis)
 
-# io (runtime/io): scenes, JSON, CSV, atomic files, interrupts, the plot runner; toml++.
+# io (runtime/io): the writers: JSON, CSV, atomic files, interrupts, the plot runner, the run
+# directory; nothing above core.
 file(GLOB GT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/io/*.cpp)
 add_library(gt_io STATIC ${GT_IO_SOURCES})
 add_library(gtshearband::io ALIAS gt_io)
-target_link_libraries(gt_io PUBLIC gt_analysis gt_layer PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(gt_io PUBLIC gt_internal)
 # No source path in the binaries: the plot runner finds plot.py beside the executable (the build
 # tree, copied there below) or at this path relative to the executable's directory (the install).
 include(GNUInstallDirs)
@@ -92,10 +93,16 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/runtime/io/plot_runner.cpp PROPE
   COMPILE_DEFINITIONS GT_PLOT_SCRIPT_FROM_BINDIR="${GT_PLOT_SCRIPT_FROM_BINDIR}")
 # The default scene is embedded in the binary from scenes/default.toml (re-read on change).
 file(READ ${CMAKE_SOURCE_DIR}/scenes/default.toml GT_DEFAULT_SCENE)
-configure_file(${CMAKE_SOURCE_DIR}/runtime/io/default_scene.hpp.in
+configure_file(${CMAKE_SOURCE_DIR}/runtime/scene/default_scene.hpp.in
                ${CMAKE_BINARY_DIR}/configured/default_scene.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/default.toml)
-target_include_directories(gt_io PRIVATE ${CMAKE_BINARY_DIR}/configured)
+
+# scene (runtime/scene): the scene files of `run` and `layer` and their key tables (schema),
+# above the layer whose options they read; toml++.
+file(GLOB GT_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/scene/*.cpp)
+add_library(gt_scene STATIC ${GT_SCENE_SOURCES})
+target_link_libraries(gt_scene PUBLIC gt_analysis gt_layer PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(gt_scene PRIVATE ${CMAKE_BINARY_DIR}/configured)
 
 # ---------------------------------------------------------------- verification
 # The reference never includes generated/ and shares no kernel code with runtime/.
@@ -116,7 +123,7 @@ target_link_libraries(gt_methods PUBLIC gt_internal gt_reference PRIVATE Boost::
 file(GLOB GT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/cli/*.cpp)
 list(REMOVE_ITEM GT_APP_SOURCES ${CMAKE_SOURCE_DIR}/runtime/cli/main.cpp)
 add_library(gt_app STATIC ${GT_APP_SOURCES})
-target_link_libraries(gt_app PUBLIC gt_io gt_layer CLI11::CLI11)  # CLI11: runtime/cli/run.hpp
+target_link_libraries(gt_app PUBLIC gt_io gt_scene gt_layer CLI11::CLI11)  # CLI11: runtime/cli/run.hpp
 # The default layer scene, embedded from scenes/layer.toml (`shearband layer`).
 file(READ ${CMAKE_SOURCE_DIR}/scenes/layer.toml GT_LAYER_SCENE)
 configure_file(${CMAKE_SOURCE_DIR}/runtime/cli/layer_scene.hpp.in

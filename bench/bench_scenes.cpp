@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "runtime/cli/run_scene.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;

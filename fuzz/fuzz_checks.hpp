@@ -35,7 +35,7 @@
 #include "gt/model.hpp"
 #include "gt/params.hpp"
 #include "runtime/core/text.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 #include "runtime/core/trig_roots.hpp"
 
 namespace gt::fuzz {

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "runtime/core/text.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

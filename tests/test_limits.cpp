@@ -10,7 +10,7 @@
 
 #include "runtime/analysis/biaxial.hpp"
 #include "runtime/cli/run_scene.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 #include "runtime/analysis/solver.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "runtime/analysis/option_fields.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
 
 namespace {
 

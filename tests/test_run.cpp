@@ -24,7 +24,7 @@
 #include "runtime/analysis/polar.hpp"
 #include "runtime/io/atomic_file.hpp"
 #include "runtime/io/json.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

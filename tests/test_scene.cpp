@@ -1,4 +1,4 @@
-// Scenes (runtime/io/scene.hpp): parsing, validation errors (key, value, range, line), the round
+// Scenes (runtime/scene/scene.hpp): parsing, validation errors (key, value, range, line), the round
 // trip through to_toml, the shipped scenes/*.toml and the embedded default.
 #include <catch2/catch.hpp>
 
@@ -12,8 +12,8 @@
 #include <string>
 
 #include "gt/params.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 

@@ -1,6 +1,6 @@
 // A field of an option struct T (name, kind, meaning, allowed values, default, access): a table
 // of Field<T> is the one description of T that validation, scene parsing and to_toml, the
-// summary JSON and --help all read (runtime/analysis/options.hpp, runtime/io/schema.hpp).
+// summary JSON and --help all read (runtime/analysis/options.hpp, runtime/scene/schema.hpp).
 #pragma once
 #include <cmath>
 #include <cstdint>

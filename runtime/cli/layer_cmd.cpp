@@ -16,8 +16,8 @@
 #include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
 #include "runtime/layer/layer_fields.hpp"
 #include "runtime/layer/layer_run.hpp"
 

@@ -23,7 +23,7 @@
 #include "gt/model.hpp"
 #include "runtime/io/atomic_file.hpp"
 #include "runtime/io/json.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
 
 namespace {
 

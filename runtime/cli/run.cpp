@@ -10,14 +10,14 @@
 #include "runtime/cli/run_scene.hpp"
 #include "runtime/core/text.hpp"
 #include "runtime/io/interrupts.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
 
 namespace gt::cli {
 
 namespace {
 
-// The scene format: the keys come from the tables of runtime/io/schema.hpp.
+// The scene format: the keys come from the tables of runtime/scene/schema.hpp.
 std::string run_footer_head() {
   return "Scene format (TOML; the documented example is scenes/default.toml, also printed by\n"
          "--print-default). A scene states what differs from the defaults: every key left out takes\n"

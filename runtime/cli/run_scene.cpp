@@ -1,6 +1,6 @@
 #include "runtime/cli/run_scene.hpp"
 #include "runtime/core/text.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -261,7 +261,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     if (settings.progress) settings.progress(static_cast<double>(ci + 1) / static_cast<double>(ncase), tag + "done");
   }
   if (sc.sweep && out.wants("bifurcation_curve")) write("sweep_minima.csv", minima_csv.text());
-  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/io/schema.hpp)
+  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/scene/schema.hpp)
 
   // The primary run: the one at the scene's own [model] value of the swept key, else the first.
   size_t primary = 0;

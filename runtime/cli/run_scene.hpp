@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "runtime/analysis/solver.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 namespace gt {
 

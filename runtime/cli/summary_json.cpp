@@ -1,5 +1,5 @@
 #include "runtime/cli/summary_json.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
 
 #include <charconv>
 #include <cstdint>
@@ -23,7 +23,7 @@ Json params_json(const ModelParams& p, const Scene& sc) {
 Json options_json(const Scene& sc) {
   const AnalysisOptions& a = sc.analysis;
   Json j = Json::obj();
-  for (const auto& f : scene_analysis_fields()) {  // runtime/io/schema.hpp: every [analysis] key
+  for (const auto& f : scene_analysis_fields()) {  // runtime/scene/schema.hpp: every [analysis] key
     const FieldValue v = f.get(sc);
     if (const auto* d = std::get_if<double>(&v)) j.add(f.name, Json::num(*d));
     else if (const auto* i = std::get_if<std::int64_t>(&v)) j.add(f.name, Json::num(static_cast<double>(*i)));

@@ -6,7 +6,7 @@
 
 #include "runtime/analysis/polar.hpp"
 #include "runtime/io/json.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 namespace gt {
 

@@ -35,7 +35,7 @@ configure_file(fe_default_scene.hpp.in ${CMAKE_BINARY_DIR}/configured/fe_default
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/fe_default.toml)
 add_library(gt_fe_app STATIC fe_scene.cpp biaxial_fe.cpp band_measure.cpp)
 target_include_directories(gt_fe_app PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/configured)
-target_link_libraries(gt_fe_app gt_fe gt_io tomlplusplus::tomlplusplus)
+target_link_libraries(gt_fe_app gt_fe gt_io gt_scene tomlplusplus::tomlplusplus)
 gt_fe_setup(gt_fe_app)
 
 add_executable(shearband-fe fe_main.cpp)

@@ -8,7 +8,8 @@
 
 #include "fe_default_scene.hpp"
 #include "runtime/core/text.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
+#include "runtime/scene/table_reader.hpp"
 
 namespace gt::fe {
 
@@ -40,100 +41,17 @@ Field<T> choice_string(std::string name, std::string T::*m, std::string doc, std
   return f;
 }
 
-std::string toml_text(const FieldValue& v) {
-  if (const auto* s = std::get_if<std::string>(&v)) {
-    std::string o = "\"";
-    for (char c : *s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    return o + "\"";
-  }
-  if (const auto* d = std::get_if<double>(&v)) {
-    std::string t = format_double(*d);
-    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // stays a float in TOML
-    return t;
-  }
-  return field_text(v);
-}
-
-[[noreturn]] void fail(const std::string& source, const toml::node* n, const std::string& msg) {
-  const unsigned line = n ? n->source().begin.line : 1;
-  throw SceneError(source + ", line " + std::to_string(line) + ": " + msg);  // as the `run` parser
-}
-
-// A TOML value as a FieldValue of kind k (integers are accepted where numbers are wanted).
-FieldValue read_value(const toml::node& n, FieldKind k) {
-  switch (k) {
-    case FieldKind::number:
-      if (auto d = n.value<double>(); d && n.is_number()) return *d;
-      break;
-    case FieldKind::integer:
-      if (auto i = n.as_integer()) return std::int64_t{i->get()};
-      break;
-    case FieldKind::boolean:
-      if (auto b = n.as_boolean()) return b->get();
-      break;
-    case FieldKind::choice:
-    case FieldKind::text:
-      if (auto s = n.as_string()) return s->get();
-      break;
-    case FieldKind::text_list:
-      break;
-  }
-  return std::monostate{};
-}
-
-const char* kind_text(FieldKind k) {
-  switch (k) {
-    case FieldKind::number: return "a number";
-    case FieldKind::integer: return "an integer";
-    case FieldKind::boolean: return "true or false";
-    case FieldKind::choice: return "a string";
-    case FieldKind::text: return "a string";
-    case FieldKind::text_list: return "an array of strings";
-  }
-  return "?";
-}
-
-template <class T>
-void read_table(const toml::table* t, const std::string& table, const std::vector<Field<T>>& fields, T& out,
-                const std::string& source) {
-  if (t) {
-    for (const auto& [k, node] : *t) {
-      bool known = false;
-      for (const auto& f : fields) known |= f.name == k.str();
-      if (!known) {
-        std::vector<std::string> names;
-        for (const auto& f : fields) names.push_back(f.name);
-        fail(source, &node, "[" + table + "] unknown key '" + std::string(k.str()) + "' (allowed: " + list_text(names, false) + ")");
-      }
-    }
-    for (const auto& f : fields) {
-      const toml::node* n = t->get(f.name);
-      if (!n) continue;
-      const FieldValue v = read_value(*n, f.kind);
-      if (std::holds_alternative<std::monostate>(v))
-        fail(source, n, "[" + table + "] " + f.name + " must be " + kind_text(f.kind) + " in " + f.range(out));
-      if (!field_allows(f, out, v) && f.depends_on.empty())
-        fail(source, n, "[" + table + "] " + f.name + " = " + field_text(v) + " is out of range: allowed " + f.range(out));
-      f.set(out, v);
-    }
-  }
-  if (auto bad = first_violation(fields, out)) {
-    const toml::node* n = t ? t->get(bad->field->name) : nullptr;
-    fail(source, n, "[" + table + "] " + bad->field->name + " = " + field_text(bad->value) + " is out of range: allowed " + bad->range);
-  }
-}
-
 template <class T>
 void write_table(std::ostringstream& o, const char* table, const std::vector<Field<T>>& fields, const T& t) {
   o << "\n[" << table << "]\n";
-  for (const auto& f : fields) o << f.name << " = " << toml_text(f.get(t)) << "\n";
+  for (const auto& f : fields) o << f.name << " = " << toml_value(f.get(t)) << "\n";
 }
 
 template <class T>
 void help_table(std::ostringstream& o, const char* table, const std::vector<Field<T>>& fields) {
   o << "[" << table << "]\n";
   for (const auto& f : fields)
-    o << "  " << f.name << " (default " << toml_text(f.get(T{})) << "): " << f.doc << "; " << f.range(T{}) << "\n";
+    o << "  " << f.name << " (default " << toml_value(f.get(T{})) << "): " << f.doc << "; " << f.range(T{}) << "\n";
 }
 
 }  // namespace
@@ -214,15 +132,7 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
   using O = FeOutputSpec;
   static const std::vector<Field<O>> t = [] {
     std::vector<Field<O>> v;
-    Field<O> name;
-    name.name = "name";
-    name.kind = FieldKind::text;
-    name.doc = "default output directory out/<name> (--out overrides)";
-    name.get = [](const O& o) { return FieldValue(o.name); };
-    name.set = [](O& o, const FieldValue& x) { o.name = std::get<std::string>(x); };
-    name.range = [](const O&) { return std::string("a directory name of letters, digits, '.', '_', '-'"); };
-    name.ok = [](const O&, const FieldValue& x) { return is_output_name(std::get<std::string>(x)); };
-    v.push_back(name);
+    v.push_back(output_name_field<O>(&O::name, "a directory name of letters, digits, '.', '_', '-'"));
     v.push_back(bool_field<O>("plots", &O::plots, "PNGs by scripts/plot_fe.py (matplotlib)"));
     v.push_back(integer_field<O>("vtu_every", &O::vtu_every, "a PVTU/VTU every this many steps and at the end (0: the end only)",
                                  0, 1000000));
@@ -233,40 +143,29 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
 }
 
 FeScene parse_fe_scene(std::string_view text, const std::string& source) {
+  const Parser P(source);  // the `run` parser's reader and messages, table by table
   toml::table root;
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw SceneError(source + ", line " + std::to_string(e.source().begin.line) + ": TOML syntax error: " +
-                     std::string(e.description()));
+    P.fail(e.source().begin.line, std::string("TOML syntax error: ") + std::string(e.description()));
   }
-  for (const auto& [k, node] : root) {
-    const std::string key(k.str());
-    if (key != "description" && key != "model" && key != "specimen" && key != "loading" && key != "output")
-      fail(source, &node, "unknown top-level key '" + key + "' (allowed: description, model, specimen, loading, output)");
-    if (key != "description" && !node.is_table()) fail(source, &node, "'" + key + "' must be a table [" + key + "]");
-  }
+  P.check_keys(root, "the top level", {"description", "model", "specimen", "loading", "output"});
+  // A table, or nullptr when the scene leaves it out (its keys then take their defaults).
+  auto table = [&](const std::string& key) -> const toml::table* {
+    const toml::node* n = root.get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) P.wrong_type(*n, "the top level", key, "a table", "[" + key + "]");
+    return n->as_table();
+  };
   FeScene sc;
   sc.source = source;
-  // [model] and description through the `run` parser, on the text with every other table's lines
-  // commented out, so that its messages keep their line numbers.
-  {
-    std::string kept;
-    std::istringstream in{std::string(text)};
-    std::string line;
-    bool keep = true;
-    while (std::getline(in, line)) {
-      const auto b = line.find_first_not_of(" \t");
-      if (b != std::string::npos && line[b] == '[') keep = line.compare(b, 7, "[model]") == 0;
-      kept += (keep ? line : "# " + line) + "\n";
-    }
-    if (!root.get("model") && !root.get("description")) kept += "[model]\n";
-    sc.base = parse_scene(kept, source);
-  }
-  auto table = [&](const char* k) { return root.get(k) ? root.get(k)->as_table() : nullptr; };
-  read_table(table("specimen"), "specimen", specimen_fields(), sc.specimen, source);
-  read_table(table("loading"), "loading", loading_fields(), sc.loading, source);
-  read_table(table("output"), "output", fe_output_fields(), sc.output, source);
+  sc.base.source = source;
+  if (const toml::node* d = root.get("description")) sc.base.description = P.string(*d, "the top level", "description", "any text");
+  read_model_table(P, table("model"), sc.base);
+  read_field_table(P, table("specimen"), "[specimen]", specimen_fields(), sc.specimen);
+  read_field_table(P, table("loading"), "[loading]", loading_fields(), sc.loading);
+  read_field_table(P, table("output"), "[output]", fe_output_fields(), sc.output);
   return sc;
 }
 
@@ -288,7 +187,7 @@ std::string fe_to_toml(const FeScene& s) {
   const auto a = full.find("\n[model]");
   const auto b = full.find("\n[", a + 2);
   o << "# shearband-fe scene, every key resolved (written by shearband-fe)\n";
-  if (!s.base.description.empty()) o << "description = " << toml_text(FieldValue(s.base.description)) << "\n";
+  if (!s.base.description.empty()) o << "description = " << toml_value(FieldValue(s.base.description)) << "\n";
   o << full.substr(a, b - a) << "\n";
   write_table(o, "specimen", specimen_fields(), s.specimen);
   write_table(o, "loading", loading_fields(), s.loading);

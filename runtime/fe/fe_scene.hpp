@@ -1,5 +1,5 @@
 // The scene of `shearband-fe` (FE.md §2): [model] exactly as `shearband run` reads it
-// (runtime/io/scene.hpp, the same parser and messages), and the tables [specimen], [loading],
+// (runtime/scene/scene.hpp, the same parser and messages), and the tables [specimen], [loading],
 // [output] of the biaxial specimen, each key described once in a Field table (runtime/analysis/
 // field.hpp) that the parser, fe_to_toml and --help read. Omitted keys take the defaults below;
 // an unknown key, a wrong type or a value out of range is refused with the key, the value and
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "runtime/analysis/field.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 namespace gt::fe {
 

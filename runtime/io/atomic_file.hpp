@@ -5,15 +5,11 @@
 // one directory at the same time are not supported.
 #pragma once
 #include <filesystem>
-#include <stdexcept>
 #include <string_view>
 
-namespace gt {
+#include "runtime/io/output_error.hpp"
 
-// A result file cannot be written (the run stops).
-struct OutputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace gt {
 
 // Writes `content` to path.tmp (same directory), fsyncs and renames it to path.
 // (Testing aid: $GT_TEST_WRITE_DELAY_MS pauses that long between writing and renaming.)

@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "runtime/io/atomic_file.hpp"
+#include "runtime/io/output_error.hpp"
 
 namespace gt {
 

@@ -41,7 +41,7 @@ TEST_CASE("FE scene errors name the key, the value and the range", "[cli]") {
   const std::string choice = message("[loading]\nsolver = \"cg\"\n");
   CHECK(choice.find("\"mumps\", \"gmres_amg\"") != std::string::npos);
   const std::string control = message("[loading]\ncontrol = \"arc\"\n");
-  CHECK(control.find("control = arc") != std::string::npos);
+  CHECK(control.find("control = \"arc\"") != std::string::npos);  // the `run` parser quotes a string
   CHECK(control.find("\"displacement\", \"auto\", \"arc_length\"") != std::string::npos);
   CHECK(message("[loading]\narc_steps_max = 0\n").find("arc_steps_max = 0") != std::string::npos);
   const std::string model = message("[model]\nnu0 = 0.9\n");  // the `run` parser's message

@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 namespace gt::test {
 

@@ -3,12 +3,14 @@
 // parameter table of gt/params.hpp (param_info) plus f_initial's readings and law.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/analysis/field.hpp"
-#include "runtime/io/scene.hpp"
 
 namespace gt {
+
+struct Scene;  // runtime/scene/scene.hpp: declared, not included, so that scene and schema do not include each other
 
 // analysis_fields() (runtime/analysis/option_fields.hpp) as fields of Scene, with the scene's own
 // band (after band_inclination_deg), polar and polar_points (last).
@@ -23,6 +25,22 @@ const std::vector<Field<Scene>>& scene_output_fields();
 
 // A directory-safe name: letters, digits, '.', '_', '-', not "." or "..", at most 200 characters.
 bool is_output_name(const std::string& s);
+
+// The [output] name key of an output table T (member m, checked by is_output_name), for `run`,
+// `layer` and shearband-fe alike; range: the allowed names as the messages state them.
+template <class T>
+Field<T> output_name_field(std::string T::*m, std::string range, std::string default_note = "") {
+  Field<T> f;
+  f.name = "name";
+  f.kind = FieldKind::text;
+  f.doc = "default output directory out/<name> (--out overrides)";
+  f.default_note = std::move(default_note);
+  f.get = [m](const T& o) { return FieldValue(o.*m); };
+  f.set = [m](T& o, const FieldValue& x) { o.*m = std::get<std::string>(x); };
+  f.range = [range](const T&) { return range; };
+  f.ok = [](const T&, const FieldValue& x) { return is_output_name(std::get<std::string>(x)); };
+  return f;
+}
 // [output] name when the scene leaves it out: the scene file's name without its extension, made
 // directory-safe ("scene" if nothing is left).
 std::string default_output_name(const std::string& source);

@@ -3,7 +3,7 @@
 // documented example and is embedded in the binary (default_scene_text()).
 //
 // Format: every key may be left out and then takes its default (ModelParams, AnalysisOptions and
-// the tables of runtime/io/schema.hpp, which also give each key's type and range; `shearband run
+// the tables of runtime/scene/schema.hpp, which also give each key's type and range; `shearband run
 // --help` lists them). A scene without any key is refused. to_toml writes every key resolved,
 // and a run writes that beside its outputs (scene.toml), so the record stays complete while a
 // scene states only what differs.

@@ -1,4 +1,5 @@
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
+#include "runtime/scene/scene.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -67,18 +68,11 @@ const std::vector<Field<Scene>>& scene_layer_fields() {
 const std::vector<Field<Scene>>& scene_output_fields() {
   static const std::vector<Field<Scene>> t = [] {
     std::vector<Field<Scene>> v;
-    Field<SceneOutput> name;
-    name.name = "name";
-    name.kind = FieldKind::text;
-    name.doc = "default output directory out/<name> (--out overrides)";
-    name.default_note = "the scene file's name without .toml";
-    name.get = [](const SceneOutput& o) { return FieldValue(o.name); };
-    name.set = [](SceneOutput& o, const FieldValue& x) { o.name = std::get<std::string>(x); };
-    name.range = [](const SceneOutput&) {
-      return std::string("a non-empty directory name of letters, digits, '.', '_', '-' (not \".\" or \"..\")");
-    };
-    name.ok = [](const SceneOutput&, const FieldValue& x) { return is_output_name(std::get<std::string>(x)); };
-    v.push_back(lift(name, &Scene::output));
+    v.push_back(lift(output_name_field<SceneOutput>(
+                         &SceneOutput::name,
+                         "a non-empty directory name of letters, digits, '.', '_', '-' (not \".\" or \"..\")",
+                         "the scene file's name without .toml"),
+                     &Scene::output));
     v.push_back(lift(bool_field<SceneOutput>("plots", &SceneOutput::plots, "PNGs by scripts/plot.py (--no-plots: none)"),
                      &Scene::output));
     Field<Scene> series;
