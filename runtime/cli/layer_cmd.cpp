@@ -16,6 +16,7 @@
 #include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
+#include "runtime/io/run_directory.hpp"
 #include "runtime/scene/scene.hpp"
 #include "runtime/scene/schema.hpp"
 #include "runtime/layer/layer_fields.hpp"
@@ -137,15 +138,11 @@ int layer_command(const LayerArgs& args) {
     std::fflush(stderr);
   };
   LayerRun r;
-  std::vector<std::string> files;
   try {
-    prepare_output_dir(out);
+    RunDirectory dir(out);
     r = run_layer(sc.model, sc.analysis, sc.layer, mo);
     if (tty) std::fprintf(stderr, "\r\033[K");
-    auto write = [&](const std::string& name, const std::string& text) {
-      write_file_atomic(out / name, text);
-      files.push_back(name);
-    };
+    auto write = [&](const std::string& name, const std::string& text) { dir.write(name, text); };
     const auto& m = r.march;
     const double D = r.diameter;
     Csv steps("gamma,U,V,V2,Tx,Ty,newton,cuts,residual,thickness_rate_diameters,thickness_omega_diameters,"
@@ -248,12 +245,12 @@ int layer_command(const LayerArgs& args) {
         .add("tolerance", Json::num(1e-10));
     s.add("newton", nw);
     const bool want_plots = !args.no_plots && sc.output.plots;
-    auto finish = [&](const std::string& status, const std::string& message, const std::vector<std::string>& pngs) {
+    auto finish = [&](const PlotOutcome& po) {
       Json t = s;
-      t.add("plots", plots_json(status, message, pngs));
+      t.add("plots", plots_json(po.status, po.message, po.files));
       Json fl = Json::arr();
-      for (const auto& f : files) fl.push(Json::str(f));
-      for (const auto& f : pngs) fl.push(Json::str(f));
+      for (const auto& f : dir.files()) fl.push(Json::str(f));
+      for (const auto& f : po.files) fl.push(Json::str(f));
       fl.push(Json::str("summary.json"));
       t.add("files", fl);
       write_file_atomic(out / "summary.json", t.text());
@@ -264,22 +261,10 @@ int layer_command(const LayerArgs& args) {
           .add("march_s", Json::num(r.seconds_march));
       write_file_atomic(out / "timing.json", t.text());
     };
-    std::string plots_status = "disabled";
-    if (!want_plots) {
-      timing();
-      finish("disabled", args.no_plots ? "--no-plots" : "[output] plots = false", {});
-    } else {
-      pending_summary().arm((out / "summary.json").string());
-      struct Disarm {
-        ~Disarm() { pending_summary().disarm(); }
-      } disarm;
-      finish("pending", "plotting", {});
-      const PlotOutcome po = run_plot_script(find_python(""), find_plot_script(""), out, find_plot_timeout(0));
-      plots_status = po.status;
-      timing();
-      finish(po.status, po.message, po.files);
-      if (!po.message.empty()) std::cerr << "shearband layer: warning: " << po.message << "\n";
-    }
+    const PlotOutcome po = plot_and_finish(out / "summary.json", want_plots,
+                                           args.no_plots ? "--no-plots" : "[output] plots = false",
+                                           {find_python(""), find_plot_script(""), find_plot_timeout(0), {}}, finish, timing);
+    if (po.status != "disabled" && !po.message.empty()) std::cerr << "shearband layer: warning: " << po.message << "\n";
     std::printf("shearband layer: %s reading, theta_B = %.3f deg: %s at gamma = %.4f after %zu steps (%.2f s); "
                 "thickness %.3f (half peak) / %.3f (omega) diameters; wrote %s\n",
                 spin_reading_name(r.spin), r.theta_B_deg, ok ? "done" : m.status.c_str(), fin ? fin->gamma : NAN,
@@ -289,7 +274,7 @@ int layer_command(const LayerArgs& args) {
       std::cerr << "shearband layer: stopped before gamma_stop: " << m.status << ": " << m.message << "\n";
       return 3;
     }
-    if (plots_status == "failed") return 4;
+    if (po.status == "failed") return 4;
   } catch (const std::exception& e) {
     if (tty) std::fprintf(stderr, "\r\033[K");
     std::cerr << "shearband layer: error: " << e.what() << "\n";

@@ -17,9 +17,9 @@
 #include "runtime/cli/summary_json.hpp"
 #include "runtime/io/atomic_file.hpp"
 #include "runtime/io/csv.hpp"
-#include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
+#include "runtime/io/run_directory.hpp"
 
 namespace gt {
 
@@ -42,16 +42,10 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     std::cerr << clear << "shearband: warning: " << w << "\n";
   };
   const std::vector<SceneCase> cases = scene_cases(sc);
-  prepare_output_dir(out_dir);
   // A summary left by an earlier run into this directory would describe other data if this run
   // is interrupted: it goes first (this run's summary is written when its CSV files are).
-  std::filesystem::remove(out_dir / "summary.json");
-  std::filesystem::remove(out_dir / "timing.json");
-  std::filesystem::remove(out_dir / "scene.toml");
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(out_dir / name, text);
-    if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);
-  };
+  RunDirectory dir(out_dir, {"summary.json", "timing.json", "scene.toml"});
+  auto write = [&](const std::string& name, const std::string& text) { dir.write(name, text); };
   const SceneOutput& out = sc.output;
   const AnalysisOptions& a = sc.analysis;
 
@@ -308,19 +302,22 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
   summary.add("errors", errs);
 
   const bool want_plots = settings.plots && out.plots;
-  auto finish_summary = [&](const std::string& status, const std::string& message, const std::vector<std::string>& pngs) {
+  auto finish_summary = [&](const PlotOutcome& po) {
+    const bool pending = po.status == "pending";
+    if (!pending && po.status != "disabled" && !po.message.empty()) warn(po.message);  // in this summary's warnings
     Json s = summary;
-    s.add("plots", plots_json(status, message, pngs));
+    s.add("plots", plots_json(po.status, po.message, po.files));
     Json warns = Json::arr();
     for (const auto& w : res.warnings) warns.push(Json::str(w));
     s.add("warnings", warns);
-    std::vector<std::string> all = res.files;
-    for (const auto& f : pngs) all.push_back(f);
+    std::vector<std::string> all = dir.files();
+    for (const auto& f : po.files) all.push_back(f);
     all.push_back("summary.json");
     Json fl = Json::arr();
     for (const auto& f : all) fl.push(Json::str(f));
     s.add("files", fl);
     write_file_atomic(out_dir / "summary.json", s.text());
+    if (pending && settings.progress) settings.progress(1.0, "plots");
   };
   // timing.json: the wall-clock times (the one output that differs between two runs), written
   // just before the final summary.json.
@@ -333,29 +330,13 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     write("timing.json", t.text());
   };
 
-  std::vector<std::string> pngs;
-  if (!want_plots) {
-    res.plots_status = "disabled";
-    write_timing();
-    finish_summary("disabled", settings.plots ? "[output] plots = false" : "--no-plots", {});
-  } else {
-    // The plot script reads summary.json; until the final one replaces it, an interrupt removes it.
-    pending_summary().arm((out_dir / "summary.json").string());
-    struct Disarm {
-      ~Disarm() { pending_summary().disarm(); }
-    } disarm_on_exit;
-    finish_summary("pending", "plotting", {});
-    if (settings.progress) settings.progress(1.0, "plots");
-    const PlotOutcome po =
-        run_plot_script(find_python(settings.python), find_plot_script(settings.plot_script), out_dir,
-                        find_plot_timeout(settings.plot_timeout_s));
-    res.plots_status = po.status;
-    pngs = po.files;
-    if (!po.message.empty()) warn(po.message);
-    write_timing();
-    finish_summary(po.status, po.message, pngs);
-  }
-  res.files.insert(res.files.end(), pngs.begin(), pngs.end());
+  const PlotOutcome po = plot_and_finish(
+      out_dir / "summary.json", want_plots, settings.plots ? "[output] plots = false" : "--no-plots",
+      {find_python(settings.python), find_plot_script(settings.plot_script), find_plot_timeout(settings.plot_timeout_s), {}},
+      finish_summary, write_timing);
+  res.plots_status = po.status;
+  res.files = dir.files();
+  res.files.insert(res.files.end(), po.files.begin(), po.files.end());
   res.files.push_back("summary.json");
   res.seconds = elapsed();
   return res;

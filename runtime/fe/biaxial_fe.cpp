@@ -1,12 +1,13 @@
 // run_biaxial (biaxial_fe.hpp): FE.md §2 and the outputs of §5.
 #include "runtime/fe/biaxial_fe.hpp"
 
+#include "runtime/io/atomic_file.hpp"  // every result file: rank 0 only
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -22,17 +23,6 @@ int rank_of(MPI_Comm c) {
   int r = 0;
   MPI_Comm_rank(c, &r);
   return r;
-}
-
-// Written whole or not at all (rank 0 only): a temporary beside it, then renamed.
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  const auto tmp = p.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, p);
 }
 
 std::string num(double x) {
@@ -80,6 +70,81 @@ std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
     return a.y != b.y ? a.y < b.y : a.x < b.x;
   });
   return out;
+}
+
+// fields_<step>.csv: the cell fields at a step, dgamma the shear-strain increment since `before`.
+std::string fields_csv(const std::vector<CellData>& now, const std::vector<CellData>& before, double D) {
+  std::ostringstream o;
+  o << "x_diameters,y_diameters,gamma,dgamma,omega,eps11,eps12,eps21,eps22,kappa1,kappa2,sigma11,sigma12,sigma21,"
+       "sigma22,mu1,mu2,void_ratio,material\n";
+  const std::array<double, 6> zero{};
+  for (size_t i = 0; i < now.size(); ++i) {
+    const auto& c = now[i];
+    o << num(c.x / D) << "," << num(c.y / D) << "," << num(shear(c.q, zero)) << "," << num(shear(c.q, before[i].q)) << ","
+      << num(c.omega);
+    for (double v : c.q) o << "," << num(v);
+    for (double v : c.s) o << "," << num(v);
+    o << "," << num(c.nu) << "," << c.material << "\n";
+  }
+  return o.str();
+}
+
+// The measures of a step from its cell fields: the mean shear strain, the largest rotation and
+// the band in the shear-strain increment since `prev` (h: the cell size in diameters).
+void measure_step(StepRecord& r, const std::vector<CellData>& now, const std::vector<CellData>& prev, double D, double h) {
+  std::vector<CellSample> inc;
+  double gsum = 0;
+  for (size_t i = 0; i < now.size(); ++i) {
+    inc.push_back({now[i].x / D, now[i].y / D, h * h, shear(now[i].q, prev[i].q)});
+    gsum += now[i].q[0] - now[i].q[3];
+    r.omega_max = std::max(r.omega_max, std::abs(now[i].omega));
+  }
+  r.gamma_mean = gsum / static_cast<double>(now.size());
+  r.increment = measure_band(inc);
+}
+
+// summary.json of a run (FE.md §5); field_steps: the steps whose fields were written.
+std::string summary_json(const BiaxialRun& run, const FeScene& sc, const std::vector<int>& field_steps) {
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  std::ostringstream j;
+  const auto& b = run.band;
+  j << "{\n  \"program\": \"shearband-fe\",\n  \"scene\": " << "\"scene.toml\",\n  \"status\": \"" << run.status << "\",\n";
+  j << "  \"mesh\": {\"cells\": " << run.cells << ", \"unknowns\": " << run.dofs << ", \"ranks\": " << run.ranks
+    << ", \"h_diameters\": " << num(sp.h) << "},\n";
+  j << "  \"sigma0_Pa\": " << num(run.sigma0) << ",\n";
+  j << "  \"band\": {\"formed\": " << (run.band_formed ? "true" : "false") << ", \"step\": " << run.band_step
+    << ", \"strain\": " << num(run.band_strain) << ", \"gamma\": " << num(run.band_gamma)
+    << ", \"inclination_deg\": " << num(b.inclination_deg) << ", \"inclination_folded_deg\": " << num(b.inclination_folded_deg)
+    << ", \"thickness_diameters\": " << num(b.thickness) << ", \"length_diameters\": " << num(b.length)
+    << ", \"localisation\": " << num(b.localisation) << ", \"cells\": " << b.cells
+    << ", \"contrast\": " << num(b.contrast)
+    << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
+       "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
+       "maximum across it\"},\n";
+  int arc_count = 0, fallbacks = 0;
+  for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
+  j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
+    << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
+    << ", \"linearised_constraint_iterations\": " << fallbacks
+    << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
+    << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
+    << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
+  j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
+    << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
+  j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)
+    << ", \"material\": " << num(run.t_material) << ", \"solve\": " << num(run.t_solve) << ", \"output\": " << num(run.t_output)
+    << ", \"total\": " << num(run.t_total) << ", \"note\": \"assembly includes material (rank 0's share)\"},\n";
+  j << "  \"field_steps\": [";
+  for (size_t i = 0; i < field_steps.size(); ++i) j << (i ? ", " : "") << field_steps[i];
+  j << "],\n  \"choices\": [";
+  for (size_t i = 0; i < run.notes.size(); ++i) {
+    j << (i ? ",\n    " : "\n    ") << "\"";
+    for (char c : run.notes[i]) j << (c == '"' ? std::string("\\\"") : std::string(1, c));
+    j << "\"";
+  }
+  j << "\n  ]\n}\n";
+  return j.str();
 }
 
 }  // namespace
@@ -221,21 +286,9 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     if (!write) return;
     const auto t0 = Clock::now();
     if (root) {
-      std::ostringstream o;
-      o << "x_diameters,y_diameters,gamma,dgamma,omega,eps11,eps12,eps21,eps22,kappa1,kappa2,sigma11,sigma12,sigma21,"
-           "sigma22,mu1,mu2,void_ratio,material\n";
-      const std::array<double, 6> zero{};
-      for (size_t i = 0; i < now.size(); ++i) {
-        const auto& c = now[i];
-        o << num(c.x / D) << "," << num(c.y / D) << "," << num(shear(c.q, zero)) << "," << num(shear(c.q, before[i].q)) << ","
-          << num(c.omega);
-        for (double v : c.q) o << "," << num(v);
-        for (double v : c.s) o << "," << num(v);
-        o << "," << num(c.nu) << "," << c.material << "\n";
-      }
       char name[64];
       std::snprintf(name, sizeof name, "fields_%04d.csv", step);
-      write_file(std::filesystem::path(out_dir) / name, o.str());
+      write_file_atomic(std::filesystem::path(out_dir) / name, fields_csv(now, before, D));
     }
     field_steps.push_back(step);
     run.t_output += since(t0);
@@ -318,15 +371,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     r.force = -r.force;
     r.mean_sigma22 = -r.force / Wm;
     const std::vector<CellData> now = gather(fe.cell_data(), comm);
-    std::vector<CellSample> inc;
-    double gsum = 0;
-    for (size_t i = 0; i < now.size(); ++i) {
-      inc.push_back({now[i].x / D, now[i].y / D, sp.h * sp.h, shear(now[i].q, prev[i].q)});
-      gsum += now[i].q[0] - now[i].q[3];
-      r.omega_max = std::max(r.omega_max, std::abs(now[i].omega));
-    }
-    r.gamma_mean = gsum / static_cast<double>(now.size());
-    r.increment = measure_band(inc);
+    measure_step(r, now, prev, D, sp.h);
     r.seconds = since(t0);
     if (!run.band_formed && r.increment.localisation >= kBandLocalisation) {
       run.band_formed = true;
@@ -389,45 +434,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
 
   if (write && root) {
     namespace fs = std::filesystem;
-    write_file(fs::path(out_dir) / "load_displacement.csv", curve.str());
-    std::ostringstream j;
-    const auto& b = run.band;
-    j << "{\n  \"program\": \"shearband-fe\",\n  \"scene\": " << "\"scene.toml\",\n  \"status\": \"" << run.status << "\",\n";
-    j << "  \"mesh\": {\"cells\": " << run.cells << ", \"unknowns\": " << run.dofs << ", \"ranks\": " << run.ranks
-      << ", \"h_diameters\": " << num(sp.h) << "},\n";
-    j << "  \"sigma0_Pa\": " << num(run.sigma0) << ",\n";
-    j << "  \"band\": {\"formed\": " << (run.band_formed ? "true" : "false") << ", \"step\": " << run.band_step
-      << ", \"strain\": " << num(run.band_strain) << ", \"gamma\": " << num(run.band_gamma)
-      << ", \"inclination_deg\": " << num(b.inclination_deg) << ", \"inclination_folded_deg\": " << num(b.inclination_folded_deg)
-      << ", \"thickness_diameters\": " << num(b.thickness) << ", \"length_diameters\": " << num(b.length)
-      << ", \"localisation\": " << num(b.localisation) << ", \"cells\": " << b.cells
-      << ", \"contrast\": " << num(b.contrast)
-      << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
-         "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
-         "maximum across it\"},\n";
-    int arc_count = 0, fallbacks = 0;
-    for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
-    j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
-      << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
-      << ", \"linearised_constraint_iterations\": " << fallbacks
-      << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
-      << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
-      << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
-    j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
-      << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
-    j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)
-      << ", \"material\": " << num(run.t_material) << ", \"solve\": " << num(run.t_solve) << ", \"output\": " << num(run.t_output)
-      << ", \"total\": " << num(run.t_total) << ", \"note\": \"assembly includes material (rank 0's share)\"},\n";
-    j << "  \"field_steps\": [";
-    for (size_t i = 0; i < field_steps.size(); ++i) j << (i ? ", " : "") << field_steps[i];
-    j << "],\n  \"choices\": [";
-    for (size_t i = 0; i < run.notes.size(); ++i) {
-      j << (i ? ",\n    " : "\n    ") << "\"";
-      for (char c : run.notes[i]) j << (c == '"' ? std::string("\\\"") : std::string(1, c));
-      j << "\"";
-    }
-    j << "\n  ]\n}\n";
-    write_file(fs::path(out_dir) / "summary.json", j.str());
+    write_file_atomic(fs::path(out_dir) / "load_displacement.csv", curve.str());
+    write_file_atomic(fs::path(out_dir) / "summary.json", summary_json(run, sc, field_steps));
   }
   return run;
 }

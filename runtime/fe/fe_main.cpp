@@ -3,12 +3,12 @@
 #include <deal.II/base/mpi.h>
 
 #include <CLI/CLI.hpp>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "runtime/fe/biaxial_fe.hpp"
+#include "runtime/io/plot_runner.hpp"
+#include "runtime/io/run_directory.hpp"
 
 namespace {
 
@@ -62,14 +62,7 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   const fs::path dir = out.empty() ? fs::path("out") / sc.output.name : fs::path(out);
   try {
-    if (root) {
-      fs::create_directories(dir);
-      std::ofstream f(dir / "scene.toml.tmp");
-      f << gt::fe::fe_to_toml(sc);
-      f.close();
-      if (!f) throw std::runtime_error("cannot write " + (dir / "scene.toml").string());
-      fs::rename(dir / "scene.toml.tmp", dir / "scene.toml");
-    }
+    if (root) gt::RunDirectory(dir).write("scene.toml", gt::fe::fe_to_toml(sc));
     MPI_Barrier(MPI_COMM_WORLD);
     const auto run = gt::fe::run_biaxial(sc, dir.string(), MPI_COMM_WORLD, !quiet);
     if (root) {
@@ -79,13 +72,13 @@ int main(int argc, char** argv) {
                   << run.band.inclination_deg << " deg, thickness " << run.band.thickness << " diameters";
       std::cerr << "; " << run.t_total << " s; outputs in " << dir.string() << "\n";
       if (sc.output.plots) {
+        // The plot runner of `shearband run` (its interpreter, timeout and reaping); the script
+        // is the FE's own, beside the executable.
         const fs::path script = fs::path(argv[0]).parent_path() / "plot_fe.py";
-        // /usr/bin/python3 first (the system's matplotlib), as the `run` plot runner.
-        const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-        const std::string cmd = py + " \"" + script.string() + "\" \"" + dir.string() + "\" " +
-                                std::to_string(sc.output.picture_count);
-        if (!fs::exists(script) || std::system(cmd.c_str()) != 0)
-          std::cerr << "shearband-fe: the plots failed (" << cmd << "); the data files are complete\n";
+        const gt::PlotOutcome po = gt::run_plot_script(gt::find_python(""), script.string(), dir, gt::find_plot_timeout(0),
+                                                       {std::to_string(sc.output.picture_count)});
+        if (po.status != "ok")
+          std::cerr << "shearband-fe: the plots failed (" << po.message << "); the data files are complete\n";
       }
     }
   } catch (const std::exception& e) {

@@ -70,7 +70,7 @@ std::string find_plot_script(const std::string& given) {
 }
 
 PlotOutcome run_plot_script(const std::string& python, const std::string& script, const std::filesystem::path& dir,
-                            double timeout_s) {
+                            double timeout_s, const std::vector<std::string>& args) {
   PlotOutcome r;
   if (script.empty()) {
     r.status = "failed";
@@ -89,6 +89,11 @@ PlotOutcome run_plot_script(const std::string& python, const std::string& script
     r.message = "plot script '" + script + "' not found";
     return r;
   }
+  // The child's argv, built before fork (nothing allocates between fork and exec).
+  const std::string d = dir.string();
+  std::vector<const char*> argv{python.c_str(), script.c_str(), d.c_str()};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  argv.push_back(nullptr);
   int fds[2];
   if (::pipe(fds) != 0) {
     r.status = "failed";
@@ -108,9 +113,7 @@ PlotOutcome run_plot_script(const std::string& python, const std::string& script
       ::dup2(fds[1], STDOUT_FILENO);
       ::close(fds[0]);
       ::close(fds[1]);
-      const std::string d = dir.string();
-      const char* argv[] = {python.c_str(), script.c_str(), d.c_str(), nullptr};
-      ::execvp(python.c_str(), const_cast<char* const*>(argv));
+      ::execvp(python.c_str(), const_cast<char* const*>(argv.data()));
       ::_exit(127);
     }
     if (pid > 0) set_pending_child(pid);

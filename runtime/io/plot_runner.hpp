@@ -25,10 +25,10 @@ struct PlotOutcome {
   std::vector<std::string> files;  // the PNGs written, names relative to the directory
 };
 
-// Runs `python script dir`; the script prints "wrote <file>" per PNG on stdout and exits with 3
-// when matplotlib cannot be imported. A script still running after timeout_s is stopped
+// Runs `python script dir args...`; the script prints "wrote <file>" per PNG on stdout and exits
+// with 3 when matplotlib cannot be imported. A script still running after timeout_s is stopped
 // (SIGTERM, then SIGKILL 5 s later): "failed".
 PlotOutcome run_plot_script(const std::string& python, const std::string& script, const std::filesystem::path& dir,
-                            double timeout_s);
+                            double timeout_s, const std::vector<std::string>& args = {});
 
 }  // namespace gt
