@@ -26,6 +26,10 @@ BASE=$(cd "$1" 2>/dev/null && pwd) || die "BASE_BUILD = '$1' is not a directory"
 NEW=$(cd "$2" 2>/dev/null && pwd) || die "NEW_BUILD = '$2' is not a directory"
 WORK=${3:-$(mktemp -d /tmp/outputs_unchanged.XXXXXX)}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
+# The module's interpreter, as the plot runner picks it: $GT_PYTHON, else /usr/bin/python3 (the
+# system's NumPy), else python3.
+PY=${GT_PYTHON:-python3}
+[[ -z ${GT_PYTHON:-} && -x /usr/bin/python3 ]] && PY=/usr/bin/python3
 for b in "$BASE" "$NEW"; do
   [[ -x $b/shearband ]] || die "no shearband in $b (build it: cmake --build --preset release)"
 done
@@ -164,11 +168,14 @@ for side in base new; do
     cc -std=c99 -I"$SRC/runtime/include" "$CAPI_SRC" -L"$(dirname "$LIB")" -lgtshearband \
        -Wl,-rpath,"$(dirname "$LIB")" -o "$WORK/capi_$side" || die "cannot build the C ABI program against $LIB"
     run capi_messages "$WORK/capi_$side"
+    [[ $(cat "$OUT/capi_messages.status") == 0 ]] || die "the C ABI program failed against $LIB"
   else
     echo "no libgtshearband.so in $B" >"$OUT/capi_messages.missing"
   fi
   if [[ -d $B/python ]]; then
-    run python_messages env PYTHONPATH="$B/python" python3 "$PY_SRC"
+    run python_messages env PYTHONPATH="$B/python" "$PY" "$PY_SRC"
+    [[ $(cat "$OUT/python_messages.status") == 0 ]] ||
+      die "the Python messages script failed with $PY on $B/python: $(tail -1 "$OUT/python_messages.stderr")"
   else
     echo "no python module in $B" >"$OUT/python_messages.missing"
   fi
