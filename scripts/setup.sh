@@ -4,16 +4,17 @@
 #   ./scripts/setup.sh                 the base profile: what `shearband run` and its tests need
 #   ./scripts/setup.sh --profile fe    base + deal.II (libdeal.ii-dev, ~2 min): shearband-fe, its tests
 #   ./scripts/setup.sh --profile dem   base + YADE (yade, ~1 min): the DEM validation (verification/dem)
-#   ./scripts/setup.sh --profile test  everything the whole test suite runs (= fe + dem)
-#   ./scripts/setup.sh --profile all   every optional dependency (fe + dem)
+#   ./scripts/setup.sh --profile fenicsx base + DOLFINx 0.5 (python3-dolfinx, ~30 s): examples/fenicsx, its tests
+#   ./scripts/setup.sh --profile test  everything the whole test suite runs (= fe + dem + fenicsx)
+#   ./scripts/setup.sh --profile all   every optional dependency (fe + dem + fenicsx)
 set -euo pipefail
 profile=base
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) profile="${2:-}"; shift 2 || { echo "setup: --profile needs a value" >&2; exit 2; } ;;
     --profile=*) profile="${1#--profile=}"; shift ;;
-    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "setup: unknown argument '$1' (allowed: --profile base|fe|dem|test|all)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup: unknown argument '$1' (allowed: --profile base|fe|dem|fenicsx|test|all)" >&2; exit 2 ;;
   esac
 done
 # clang and libclang-rt-dev (libFuzzer, the sanitizer runtimes of clang): the fuzz preset only.
@@ -25,12 +26,15 @@ pkgs=(g++ cmake pkg-config libginac-dev libcln-dev libeigen3-dev libboost-dev
 fe_pkgs=(libdeal.ii-dev)
 # dem: YADE 2023.02a (discrete elements, run as `yade -n -x`; its python is /usr/bin/python3).
 dem_pkgs=(yade)
+# fenicsx: DOLFINx 0.5.2 with MPI and PETSc (MUMPS) for /usr/bin/python3 (examples/fenicsx).
+fenicsx_pkgs=(python3-dolfinx)
 case "$profile" in
   base) ;;
   fe) pkgs+=("${fe_pkgs[@]}") ;;
   dem) pkgs+=("${dem_pkgs[@]}") ;;
-  test|all) pkgs+=("${fe_pkgs[@]}" "${dem_pkgs[@]}") ;;
-  *) echo "setup: unknown profile '$profile' (allowed: base, fe, dem, test, all)" >&2; exit 2 ;;
+  fenicsx) pkgs+=("${fenicsx_pkgs[@]}") ;;
+  test|all) pkgs+=("${fe_pkgs[@]}" "${dem_pkgs[@]}" "${fenicsx_pkgs[@]}") ;;
+  *) echo "setup: unknown profile '$profile' (allowed: base, fe, dem, fenicsx, test, all)" >&2; exit 2 ;;
 esac
 missing=()
 for p in "${pkgs[@]}"; do
