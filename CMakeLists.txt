@@ -210,6 +210,9 @@ include(cmake/package.cmake)
 if(GT_BUILD_TESTS)
   include(cmake/bindings_tests.cmake)
   include(cmake/dem.cmake)  # after python/: it reuses Python3_EXECUTABLE
+  if(GT_PYTHON_MODULE)
+    include(cmake/fenicsx.cmake)  # after runtime/fe: compares with shearband-fe
+  endif()
 endif()
 
 # ---------------------------------------------------------------- install: the program

@@ -104,8 +104,12 @@ def _read_table(name, given, fields, source):
             continue
         v = given[k]
         if not _kind_ok(v, kind):
-            raise SceneError(f"{source}: [{name}] {k} must be "
-                             + {float: "a number", int: "an integer", bool: "true or false", str: "a string"}[kind])
+            try:
+                allowed = check(out[k], out)[1]
+            except SceneError:
+                allowed = None
+            kind_text = {float: "a number", int: "an integer", bool: "true or false", str: "a string"}[kind]
+            raise SceneError(f"{source}: [{name}] {k} must be {kind_text}" + (f" in {allowed}" if kind is not bool else ""))
         v = float(v) if kind is float else v
         if kind is float and not math.isfinite(v):
             raise SceneError(f"{source}: [{name}] {k} = {v} is not finite")
