@@ -46,7 +46,7 @@ def model_response(model, threads):
 
 def arguments(argv):
     p = argparse.ArgumentParser(prog="biaxial.py", description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 2)[2])
+                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("scene", nargs="?", default=DEFAULT_SCENE, help="scene file (TOML); default scenes/fe_default.toml")
     p.add_argument("--out", help="output directory (default out/<[output] name>_fenicsx)")
     p.add_argument("--threads", type=int, default=1, help="threads of each rank's model batch (0: all; default 1)")
@@ -254,7 +254,7 @@ def main(argv=None):
     xdmf.close()
     t_total = time.perf_counter() - t_start
 
-    times = {k: comm.allreduce(v, op=MPI.MAX) for k, v in fe.times.items()}
+    times_max = {k: comm.allreduce(v, op=MPI.MAX) for k, v in fe.times.items()}
     if root:
         cols = ["step", "strain", "delta_m", "force_N_per_m", "mean_sigma22_Pa", "gamma_mean", "omega_max", "newton",
                 "cuts", "residual", "localisation", "control"]
@@ -268,9 +268,10 @@ def main(argv=None):
             "sigma0_Pa": sigma0, "band": band,
             "force_peak_N_per_m": peak[0], "strain_at_peak": peak[1], "steps": step,
             "newton": {"iterations": newton_total, "cuts": cuts_total},
-            "time_s": {**times, "total": t_total,
-                       "note": "the largest over the ranks; material: q at the points, gtshearband's batch, s and J into "
+            "time_s": {**fe.times, "total": t_total,
+                       "note": "rank 0's (as shearband-fe); material: q at the points, gtshearband's batch, s and J into "
                                "the quadrature functions; assembly: K, f_int, R (no material); solve: MUMPS"},
+            "time_s_max_over_ranks": times_max,
             "field_steps": field_steps, "choices": notes,
             "load_displacement": [{"strain": r["strain"], "force_N_per_m": r["force_N_per_m"]} for r in curve],
         }
