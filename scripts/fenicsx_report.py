@@ -141,7 +141,8 @@ def main():
                         f"{c['force_N_per_m'].max() / 1e3:.4f} at {c['strain'][np.argmax(c['force_N_per_m'])]:.6f} | "
                         + (f"{dev:.1e} / {fd:.1e}" if host == "fenicsx" and fd is not None else
                            f"{dev:.1e} / —" if host == "fenicsx" else "—") + f" | {its} | "
-                        f"{1e3 * assembly / its:.2f} / {1e3 * t['material'] / its:.2f} / {1e3 * t['solve'] / its:.2f} | "
+                        f"{1e3 * assembly / its:.2f} / {1e3 * t['material'] / its:.2f}"
+                        + (f" ({1e3 * t['model'] / its:.2f})" if "model" in t else "") + f" / {1e3 * t['solve'] / its:.2f} | "
                         f"{t['total']:.1f} s (load {s['load'].get('load_before', float('nan')):.1f}–"
                         f"{s['load'].get('load_after', float('nan')):.1f}) |")
     ax.set_xlabel("nominal axial strain Delta/H")
@@ -156,7 +157,7 @@ def main():
     fig.savefig(os.path.join(FIG, "fenicsx_load_displacement.png"), dpi=90)
     plt.close(fig)
     print("| h [diam.] | host | unknowns | steps | band step | peak force [kN/m] at Δ/H | largest difference: force to the peak / cell "
-          "fields at the band step | Newton its | ms per iteration: assembly / material / solve | wall |")
+          "fields at the band step | Newton its | ms per iteration: assembly / material (the model batch alone) / solve | wall |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
     return 0

@@ -270,7 +270,8 @@ def main(argv=None):
             "newton": {"iterations": newton_total, "cuts": cuts_total},
             "time_s": {**fe.times, "total": t_total,
                        "note": "rank 0's (as shearband-fe); material: q at the points, gtshearband's batch, s and J into "
-                               "the quadrature functions; assembly: K, f_int, R (no material); solve: MUMPS"},
+                               "the quadrature functions (model: the batch calls alone); assembly: K, f_int, R (no material); "
+                               "solve: MUMPS"},
             "time_s_max_over_ranks": times_max,
             "field_steps": field_steps, "choices": notes,
             "load_displacement": [{"strain": r["strain"], "force_N_per_m": r["force_N_per_m"]} for r in curve],

@@ -90,7 +90,7 @@ class Cosserat:
         self.ksp.setType("preonly")
         self.ksp.getPC().setType("lu")
         self.ksp.getPC().setFactorSolverType("mumps")
-        self.times = {"assembly": 0.0, "material": 0.0, "solve": 0.0}
+        self.times = {"assembly": 0.0, "material": 0.0, "solve": 0.0, "model": 0.0}  # model: the material calls alone
         self.iterations = 0
 
     # ------------------------------------------------------------------ boundary data
@@ -132,7 +132,9 @@ class Cosserat:
             idx = self.points_of[k]
             if idx.size == 0:
                 continue
+            tm = time.perf_counter()
             s, J, status = material(q[idx])
+            self.times["model"] += time.perf_counter() - tm
             s_all[idx], J_all[idx] = s, J
             if bad is None and np.any(status != 0):
                 i = int(np.flatnonzero(status != 0)[0])
