@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The two FE hosts side by side (verification/FE.md, "An independent FE host"):
 
-    fenicsx_report.py [--run] [--h 1 0.5] [--ranks 2] WORK
+    fenicsx_report.py [--run] [--h 1 0.5] [--ranks 2] [--table-only] WORK
 
 --run: for each element size h, the default FE scene (scenes/fe_default.toml with that h) by
 shearband-fe (deal.II) and by examples/fenicsx/biaxial.py (DOLFINx + gtshearband), one after the
@@ -111,6 +111,7 @@ def main():
     ap.add_argument("--run", action="store_true")
     ap.add_argument("--h", type=float, nargs="+", default=[1.0, 0.5])
     ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--table-only", action="store_true", help="no pictures (the 1-rank timing runs)")
     a = ap.parse_args()
     if a.run:
         for h in a.h:
@@ -131,7 +132,8 @@ def main():
         rel = np.abs(cb["force_N_per_m"][both] - np.interp(cb["strain"][both], ca["strain"], ca["force_N_per_m"]))
         axd.semilogy(cb["strain"][both], np.maximum(rel / cb["force_N_per_m"][both], 1e-17), "x" + style, ms=4,
                      label=f"h = {h:g}")
-        fields_picture(d, h, data)
+        if not a.table_only:
+            fields_picture(d, h, data)
         fd = field_difference(d, data)
         for host, (s, c) in data.items():
             t = s["time_s"]
@@ -154,7 +156,8 @@ def main():
     axd.set_title("their difference at the common steps")
     axd.axhline(2.2e-16, color="0.6", lw=0.8)
     axd.legend(fontsize=8)
-    fig.savefig(os.path.join(FIG, "fenicsx_load_displacement.png"), dpi=90)
+    if not a.table_only:
+        fig.savefig(os.path.join(FIG, "fenicsx_load_displacement.png"), dpi=90)
     plt.close(fig)
     print("| h [diam.] | host | unknowns | steps | band step | peak force [kN/m] at Δ/H | largest difference: force to the peak / cell "
           "fields at the band step | Newton its | ms per iteration: assembly / material (the model batch alone) / solve | wall |")
