@@ -5,11 +5,12 @@
 
 --run: for each element size h, the default FE scene (scenes/fe_default.toml with that h) by
 shearband-fe (deal.II) and by examples/fenicsx/biaxial.py (DOLFINx + gtshearband), one after the
-other on --ranks ranks, into WORK/h<h>/dealii and WORK/h<h>/fenicsx (uptime before and after each).
-Then, from those directories: verification/fe/fenicsx_load_displacement.png (both curves at every
-h), verification/fe/fenicsx_fields_h<h>.png (each host's step increment and micro-rotation at its
-band step) and a Markdown table on stdout (steps, band step, peak, the largest force difference,
-Newton iterations, time per iteration in assembly / material / solve, wall).
+other on --ranks ranks, into WORK/h<h>/dealii and WORK/h<h>/fenicsx (the 1-minute load average
+before and after each). Then, from those directories: verification/fe/fenicsx_load_displacement.png
+(both curves at every h and their difference), verification/fe/fenicsx_fields_h<h>.png at the
+finest h (each host's step increment and micro-rotation at its band step) and a Markdown table on
+stdout (steps, band step, peak, the largest differences, Newton iterations, time per iteration in
+assembly / material / solve, wall).
 Needs build/release (shearband-fe, the Python module) and mpirun.
 """
 import argparse
@@ -121,7 +122,7 @@ def main():
     for h, style in zip(a.h, ("-", "--", ":")):
         d = os.path.join(a.work, f"h{h:g}")
         data = {host: host_data(d, host) for host in HOSTS}
-        (sa, ca), (sb, cb) = data["dealii"], data["fenicsx"]
+        ca, cb = data["dealii"][1], data["fenicsx"][1]
         k = int(np.argmax(ca["force_N_per_m"]))
         dev = np.abs(np.interp(ca["strain"][: k + 1], cb["strain"], cb["force_N_per_m"]) - ca["force_N_per_m"][: k + 1])
         dev = float((dev / ca["force_N_per_m"][: k + 1]).max())
@@ -132,7 +133,7 @@ def main():
         rel = np.abs(cb["force_N_per_m"][both] - np.interp(cb["strain"][both], ca["strain"], ca["force_N_per_m"]))
         axd.semilogy(cb["strain"][both], np.maximum(rel / cb["force_N_per_m"][both], 1e-17), "x" + style, ms=4,
                      label=f"h = {h:g}")
-        if not a.table_only:
+        if not a.table_only and h == min(a.h):  # the finest common mesh
             fields_picture(d, h, data)
         fd = field_difference(d, data)
         for host, (s, c) in data.items():

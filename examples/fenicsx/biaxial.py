@@ -26,7 +26,19 @@ import subprocess
 import sys
 import time
 
-import numpy as np
+
+def missing(e):
+    """A module this example needs is not importable: say where it comes from, exit 2."""
+    print(f"biaxial.py: cannot import {e.name} in {sys.executable}: DOLFINx 0.5 is Debian's python3-dolfinx for "
+          "/usr/bin/python3 (scripts/setup.sh --profile fenicsx), gtshearband the project's module "
+          "(PYTHONPATH=build/release/python)", file=sys.stderr)
+    sys.exit(2)
+
+
+try:
+    import numpy as np
+except ImportError as e:
+    missing(e)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -66,16 +78,26 @@ def shear(dq):
     return np.hypot(dq[:, 0] - dq[:, 3], dq[:, 1] + dq[:, 2])
 
 
+def needed_modules():
+    """mpi4py, dolfinx and gtshearband, or exit 2 saying where they come from."""
+    try:
+        from mpi4py import MPI
+        import dolfinx  # noqa: F401
+        import gtshearband
+    except ImportError as e:
+        missing(e)
+    return MPI, gtshearband
+
+
 def main(argv=None):
     args = arguments(argv)
-    from mpi4py import MPI
+    MPI, gtshearband = needed_modules()
     comm = MPI.COMM_WORLD
     root = comm.rank == 0
     try:
         if args.threads < 0:
             raise SceneError(f"--threads = {args.threads} must be >= 0 (0: all hardware threads)")
         sc = load_scene(args.scene)
-        import gtshearband
         sp, ld, outp = sc["specimen"], sc["loading"], sc["output"]
         try:
             base = gtshearband.Model(**sc["model"])
