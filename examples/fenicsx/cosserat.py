@@ -214,7 +214,7 @@ class Cosserat:
                 report["status"] = "material_failure"
                 if self.failure is not None:
                     code, q = self.failure
-                    report["message"] = f"material status {code} at q = {np.array2string(q, precision=6)}"
+                    report["message"] = f"material status {code} at q = (" + ", ".join(f"{v:.6g}" for v in q) + ")"
                 break
             self.assemble()
             res, scale = self.R.norm(PETSc.NormType.NORM_INFINITY), self.f_int.norm(PETSc.NormType.NORM_INFINITY)
