@@ -11,8 +11,8 @@ the dead load sigma11 = sigma0 (the model's stress at q = 0, FE.md §2), nu0 rai
 whose centre is in the weak zone. Newton with the exact tangent, MUMPS. Writes to DIR (default
 out/<[output] name>_fenicsx): load_displacement.csv, summary.json, fields_<step>.csv (cell means),
 solution.xdmf (u, omega and the cell fields for ParaView) and, with [output] plots, the PNGs of
-scripts/plot_fe.py. Progress: one line per step on stderr. Exit 0: run done (see the summary's
-status); 2: bad input (nothing written).
+runtime/plot/plot_fe.py. Progress: one line per step on stderr. Exit 0: run done (see the
+summary's status); 2: bad input or a missing module (nothing written).
 """
 import os
 # One BLAS thread per rank (before NumPy and PETSc load it): the ranks are the parallelism, and
@@ -303,7 +303,7 @@ def main(argv=None):
             print(f"biaxial.py: {status}; band {'formed at step %d' % band['step'] if band['formed'] else 'not formed'}; "
                   f"{newton_total} Newton iterations, {t_total:.1f} s; outputs in {out}", file=sys.stderr)
         if plots:
-            script = os.path.join(HERE, "..", "..", "scripts", "plot_fe.py")
+            script = os.path.join(HERE, "..", "..", "runtime", "plot", "plot_fe.py")
             if subprocess.run([sys.executable, script, out, str(outp["picture_count"])]).returncode != 0:
                 print(f"biaxial.py: the plots failed ({script}); the data files are complete", file=sys.stderr)
     return 0

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The two FE hosts side by side (verification/FE.md, "An independent FE host"):
 
-    fenicsx_report.py [--run] [--h 1 0.5] [--ranks 2] [--table-only] WORK
+    /usr/bin/python3 -m verification.reports.fenicsx_report [--run] [--h 1 0.5] [--ranks 2] [--table-only] WORK
 
 --run: for each element size h, the default FE scene (scenes/fe_default.toml with that h) by
 shearband-fe (deal.II) and by examples/fenicsx/biaxial.py (DOLFINx + gtshearband), one after the
@@ -10,24 +10,21 @@ before and after each). Then, from those directories: verification/fe/fenicsx_lo
 (both curves at every h and their difference), verification/fe/fenicsx_fields_h<h>.png at the
 finest h (each host's step increment and micro-rotation at its band step) and a Markdown table on
 stdout (steps, band step, peak, the largest differences, Newton iterations, time per iteration in
-assembly / material / solve, wall).
+assembly / material / solve, wall), which FE.md shows.
 Needs build/release (shearband-fe, the Python module) and mpirun.
 """
 import argparse
-import csv
 import json
 import os
 import re
 import subprocess
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from verification.reports.common import ROOT, pyplot, read_csv as read_rows, save
 
-ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+plt = pyplot()
 BUILD = os.path.join(ROOT, "build", "release")
 FIG = os.path.join(ROOT, "verification", "fe")
 HOSTS = ("dealii", "fenicsx")
@@ -35,8 +32,9 @@ LABEL = {"dealii": "shearband-fe (deal.II)", "fenicsx": "FEniCSx + gtshearband"}
 
 
 def read_csv(path):
-    rows = list(csv.DictReader(open(path)))
-    return {k: np.array([float(r[k]) if k != "control" else 0.0 for r in rows]) for k in rows[0]}
+    """The numeric columns of a CSV file as arrays."""
+    rows = read_rows(path, numbers=True)
+    return {k: np.array([r[k] for r in rows]) for k in rows[0] if isinstance(rows[0][k], float)}
 
 
 def run(work, h, ranks):
@@ -101,8 +99,7 @@ def fields_picture(d, h, data):
     axes[0].set_ylabel("y [diameters]")
     fig.suptitle(f"default FE scene at h = {h:g} diameters: the band step of each host")
     name = os.path.join(FIG, f"fenicsx_fields_h{h:g}.png")
-    fig.savefig(name, dpi=80)
-    plt.close(fig)
+    save(fig, name, 80)
     return name
 
 
@@ -157,9 +154,10 @@ def main():
     axd.set_title("their difference at the common steps")
     axd.axhline(2.2e-16, color="0.6", lw=0.8)
     axd.legend(fontsize=8)
-    if not a.table_only:
-        fig.savefig(os.path.join(FIG, "fenicsx_load_displacement.png"), dpi=90)
-    plt.close(fig)
+    if a.table_only:
+        plt.close(fig)
+    else:
+        save(fig, os.path.join(FIG, "fenicsx_load_displacement.png"), 90)
     print("| h [diam.] | host | unknowns | steps | band step | peak force [kN/m] at Δ/H | largest difference: force to the peak / cell "
           "fields at the band step | Newton its | ms per iteration: assembly / material (the model batch alone) / solve | wall |")
     print("|---|---|---|---|---|---|---|---|---|---|")
