@@ -75,7 +75,7 @@ class Cosserat:
         dv, dw = ufl.TestFunctions(self.W)
         du, dom = ufl.TrialFunctions(self.W)
         self.dx = ufl.Measure("dx", domain=msh, metadata={"quadrature_degree": self.qdeg, "quadrature_scheme": "default"})
-        self._dv, self._dw = dv, dw
+        self._dv = dv  # the test function of u (dead loads)
         # FE.md §1: f_int = ∫ (sigma_ab deps_ab + mu_a dkappa_a) dOmega; K = ∫ dq(v)^T J dq(du) dOmega.
         self.f_int_form = fem.form(ufl.inner(self.s, generalised_strain(dv, dw)) * self.dx)
         self.K_form = fem.form(ufl.inner(ufl.dot(self.J, generalised_strain(du, dom)), generalised_strain(dv, dw)) * self.dx)
