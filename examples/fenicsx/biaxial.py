@@ -27,6 +27,32 @@ import sys
 import time
 
 
+def use_debian_python():
+    """DOLFINx 0.5 is Debian's package, for /usr/bin/python3; a `python3` earlier on PATH (pyenv,
+    a venv) lacks it. Re-run this script under /usr/bin/python3 then, before anything (MPI
+    included) is initialised, so `mpirun -np 2 python3 examples/fenicsx/biaxial.py` works."""
+    import importlib.util
+    debian = "/usr/bin/python3"
+    if importlib.util.find_spec("dolfinx") is None and os.path.realpath(sys.executable) != os.path.realpath(debian) \
+            and os.path.exists(debian) and not os.environ.get("GT_FENICSX_REEXEC"):
+        os.environ["GT_FENICSX_REEXEC"] = "1"  # once: a Debian python without dolfinx reports it
+        os.execv(debian, [debian] + sys.argv)
+
+
+def use_build_tree_module():
+    """gtshearband from the project's build tree when it is not installed (build/release/python,
+    where `cmake --build --preset release` leaves it)."""
+    import importlib.util
+    if importlib.util.find_spec("gtshearband") is None:
+        build = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "release", "python")
+        if os.path.isdir(build):
+            sys.path.append(os.path.normpath(build))
+
+
+use_debian_python()
+use_build_tree_module()
+
+
 def missing(e):
     """A module this example needs is not importable: say where it comes from, exit 2."""
     print(f"biaxial.py: cannot import {e.name} in {sys.executable}: DOLFINx 0.5 is Debian's python3-dolfinx for "
