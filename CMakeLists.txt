@@ -210,6 +210,7 @@ include(cmake/package.cmake)
 if(GT_BUILD_TESTS)
   include(cmake/bindings_tests.cmake)
   include(cmake/dem.cmake)  # after python/: it reuses Python3_EXECUTABLE
+  include(cmake/docs.cmake)  # likewise
 endif()
 
 # ---------------------------------------------------------------- install: the program

@@ -1,0 +1,16 @@
+# The documentation link check (issue 21): every relative link and image of README.md and
+# verification/*.md resolves to a file tracked by git. Standard-library python and git; no build
+# dependency. A source tree without git (a tarball) has nothing tracked to check against: skipped.
+find_package(Git QUIET)
+if(NOT Python3_EXECUTABLE)
+  find_package(Python3 QUIET COMPONENTS Interpreter)
+endif()
+if(NOT Python3_EXECUTABLE OR NOT GIT_FOUND OR NOT EXISTS ${CMAKE_SOURCE_DIR}/.git)
+  message(STATUS "Documentation link check: off (needs python3, git and a git work tree)")
+  return()
+endif()
+add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_doc_links.py
+         ${CMAKE_SOURCE_DIR})
+add_test(NAME doc_links_self_test COMMAND ${Python3_EXECUTABLE}
+         ${CMAKE_SOURCE_DIR}/scripts/check_doc_links.py --self-test)
+set_tests_properties(doc_links doc_links_self_test PROPERTIES LABELS docs TIMEOUT 60)
