@@ -173,7 +173,7 @@ const char* kModelKeys =
 const char* kAnalysisKeys =
     "spin, thickness, lateral, step_control, void_ratio_limit, scan_from_deg, scan_to_deg, scan_step_deg, path_dgamma, "
     "path_gamma_max, onset_tol, inclination_tol_deg, band_inclination_deg, band, band_dgamma, band_gamma_stop, "
-    "profile_points, profile_extent_diameters, polar, polar_points";
+    "profile_points, profile_extent_diameters, overlap_warning, polar, polar_points";
 const char* kTopKeys = "description, model, analysis, output, sweep";
 const char* kSweepKeys = "R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c";
 const char* kSeries =
@@ -296,7 +296,8 @@ TEST_CASE("bad input, scene: values at an inclusive bound are accepted", "[bad_i
            {"scan_from_deg", "89.9"}, {"scan_to_deg", "0.0"}, {"scan_to_deg", "180.0"}, {"scan_step_deg", "0.001"}, {"path_dgamma", "1e-5"},
            {"path_gamma_max", "1.0"}, {"onset_tol", "1e-14"}, {"inclination_tol_deg", "10.0"},
            {"band_gamma_stop", "1.0"}, {"profile_points", "3"}, {"profile_points", "20001"},
-           {"profile_extent_diameters", "10000.0"}, {"polar_points", "8"}, {"polar_points", "1000000"}}) {
+           {"profile_extent_diameters", "10000.0"}, {"polar_points", "8"}, {"polar_points", "1000000"},
+           {"overlap_warning", "0.0"}, {"overlap_warning", "2.0"}}) {
     INFO(key << " = " << value);
     const auto [text, line] = edit(key, key + " = " + value);
     CHECK_NOTHROW(gt::scene_cases(gt::parse_scene(text, "ok.toml")));
@@ -322,7 +323,8 @@ TEST_CASE("bad input, scene: NaN, +inf, -inf for every numeric key", "[bad_input
       {"inclination_tol_deg", "in (0, 10]"},
       {"band_gamma_stop", "in (0, 1]"},
       {"band_dgamma", "in [1e-05, band_gamma_stop = 0.4)"},
-      {"profile_extent_diameters", "in (0, 10000]"}};
+      {"profile_extent_diameters", "in (0, 10000]"},
+      {"overlap_warning", "in [0, 2]"}};
   for (const auto& [key, range] : ranges)
     for (const char* v : {"nan", "inf", "-inf"}) {
       const auto [text, line] = edit(key, key + " = " + v);
@@ -384,6 +386,8 @@ TEST_CASE("bad input, scene: every [analysis] option at each bound and beyond", 
       {"profile_extent_diameters", "10000.000000000002", "10000.000000000002", "in (0, 10000]"},
       {"polar_points", "7", "7", "an integer in [8, 1000000]"},
       {"polar_points", "1000001", "1000001", "an integer in [8, 1000000]"},
+      {"overlap_warning", "-5e-324", "-5e-324", "in [0, 2]"},
+      {"overlap_warning", "2.0000000000000004", "2.0000000000000004", "in [0, 2]"},
   };
   for (const auto& b : bounds) {
     const auto [text, line] = edit(b.key, std::string(b.key) + " = " + b.value);

@@ -122,5 +122,5 @@ TEST_CASE("options: the analysis table lists every scene key of [analysis] but b
   for (const auto& f : gt::scene_analysis_fields())
     if (f.name != "band" && f.name != "polar" && f.name != "polar_points") scene.push_back(f.name);
   CHECK(lib == scene);
-  CHECK(lib.size() == 17);  // the members of AnalysisOptions but limits (runtime/analysis/solver.hpp)
+  CHECK(lib.size() == 18);  // the members of AnalysisOptions but limits (runtime/analysis/solver.hpp)
 }

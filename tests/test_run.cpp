@@ -219,7 +219,11 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
   CHECK(first_line(out / "bifurcation_curve.csv") == "inclination_deg,gamma,crossing");
   CHECK_THAT(first_line(out / "band_evolution.csv"),
              Catch::StartsWith("gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma11,"));
-  CHECK_THAT(first_line(out / "band_evolution.csv"), Catch::EndsWith(",modes_centre,moment_residual"));
+  const char* validity_columns =
+      ",overlap_over_R,coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max";
+  CHECK_THAT(first_line(out / "band_evolution.csv"),
+             Catch::EndsWith(std::string(",modes_centre,moment_residual") + validity_columns));
+  CHECK(first_line(out / "homogeneous_path.csv") == std::string("gamma,e11,e22,nu,sigma11,sigma22") + validity_columns);
   CHECK_THAT(first_line(out / "profile.csv"), Catch::StartsWith("y,omega,nu,"));
   CHECK(first_line(out / "profile_history.csv") == "step,gamma,y,y_diameters,omega");
   CHECK_THAT(first_line(out / "homogeneous_path.csv"), Catch::StartsWith("gamma,e11,e22,nu,"));
@@ -231,7 +235,8 @@ TEST_CASE("shearband run on a tiny scene writes the documented files and summary
                           "\"status\": ", "\"final_shear_strain\": ", "\"thickness_diameters_final\": ",
                           "\"f_initial_spec\": \"printed\"", "\"spin\": \"continuum\"",
                           "\"thickness\": \"pi_over_beta\"", "\"mu\": 0.5", "\"plots\": {", "\"status\": \"disabled\"",
-                          "\"void_ratio_limit\": \"stop\"", "\"moment_residual_max\": ", "\"moment_residual_final\": "})
+                          "\"void_ratio_limit\": \"stop\"", "\"moment_residual_max\": ", "\"moment_residual_final\": ",
+                          "\"validity\": {", "\"max_overlap_over_R\": ", "\"gamma_at_max_overlap\": "})
     CHECK_THAT(sum, Catch::Contains(key));
   // wall-clock times are in timing.json only (summary.json is deterministic)
   CHECK_THAT(sum, !Catch::Contains("timing_s"));

@@ -149,7 +149,7 @@ BandEvolution band_evolution(const Model& given, const AnalysisOptions& opt,
       break;
     }
     const double gamma = qc[0] - qc[3];
-    BandStep rec{gamma, kNaN, kNaN, 0.0, 0.0, e.nu, e.s, e.regions, ev.omega};
+    BandStep rec{gamma, kNaN, kNaN, 0.0, 0.0, e.nu, e.s, e.regions, ev.omega, 0.0, Validity{}};
     const BandTangent bt = band_tangent(e.s, e.J, theta, opt.spin);
     const Bifurcation bif = analyse(bt);
     const bool band = !bif.real_beta.empty() && std::isfinite(bif.real_beta.front());
@@ -162,6 +162,8 @@ BandEvolution band_evolution(const Model& given, const AnalysisOptions& opt,
       dB_last = dB;
     }
     rec.moment_residual = moment_residual(model, ev.y, ev.q, theta, dB_last);  // §5, last bullet
+    rec.validity = validity_at(model.params(), qc, e.regions, e.nu);
+    for (const State& qk : ev.q) include_overlap(rec.validity, model.params(), qk);
     const bool done = gamma >= gstop - 1e-12 * std::max(1.0, std::abs(gstop));
     if (done || !band) {
       ev.steps.push_back(std::move(rec));

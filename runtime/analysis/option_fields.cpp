@@ -69,6 +69,10 @@ const std::vector<Field<A>>& analysis_fields() {
       integer_field<A>("profile_points", &A::profile_points, "grid across the band, y in [0, Y]", 3, 20001),
       number_field<A>("profile_extent_diameters", &A::profile_extent_diameters, "Y in particle diameters 2R",
                       fixed("in (0, 10000]"), [](const A&, double v) { return v > 0 && v <= 10000; }),
+      // 2: an overlap of 2R puts two centres together, beyond any reading of the contact law.
+      number_field<A>("overlap_warning", &A::overlap_warning,
+                      "warn when the largest contact overlap -f_n/k_n passes this, in R (0 = off; the run completes)",
+                      fixed("in [0, 2]"), [](const A&, double v) { return v >= 0 && v <= 2; }),
   };
   return t;
 }

@@ -11,7 +11,8 @@ namespace gt {
 
 // In scene order: spin, thickness, lateral, step_control, void_ratio_limit, scan_from_deg, scan_to_deg,
 // scan_step_deg, path_dgamma, path_gamma_max, onset_tol, inclination_tol_deg,
-// band_inclination_deg, band_dgamma, band_gamma_stop, profile_points, profile_extent_diameters.
+// band_inclination_deg, band_dgamma, band_gamma_stop, profile_points, profile_extent_diameters,
+// overlap_warning.
 const std::vector<Field<AnalysisOptions>>& analysis_fields();
 
 // Throws std::invalid_argument "analysis option <name> = <value> is out of range: allowed

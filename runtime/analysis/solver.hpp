@@ -12,6 +12,7 @@
 #include "runtime/analysis/biaxial.hpp"
 #include "runtime/analysis/bifurcation.hpp"
 #include "runtime/analysis/limits.hpp"
+#include "runtime/analysis/validity.hpp"
 #include "gt/model.hpp"
 
 namespace gt {
@@ -42,6 +43,9 @@ struct AnalysisOptions {
   int profile_points = 401;       // grid y ∈ [0, Y] (symmetric about y = 0)
   double profile_extent_diameters = 30.0;  // Y in particle diameters 2R
   IterationLimits limits;         // bounds of every iteration (runtime/analysis/limits.hpp)
+  // A warning when the largest contact overlap −f_n/(k_n R) passes this (runtime/analysis/validity.hpp);
+  // 0: off. It only warns: the run completes.
+  double overlap_warning = 0.1;
 };
 
 struct CurvePoint {
@@ -87,6 +91,8 @@ struct BandStep {
   double moment_residual = 0;  // max over the band of |μ_y′ + σ_yx − σ_xy| / max|σ_yx − σ_xy| at
                                // this record's profile (moment_residual.hpp; an arrest record:
                                // over the last band)
+  Validity validity;           // at the centre (its regions), the overlap the largest over the
+                               // profile (validity.hpp)
 };
 
 struct BandEvolution {

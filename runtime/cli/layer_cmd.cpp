@@ -18,6 +18,7 @@
 #include "runtime/io/plot_runner.hpp"
 #include "runtime/io/scene.hpp"
 #include "runtime/io/schema.hpp"
+#include "runtime/io/validity_json.hpp"
 #include "runtime/layer/layer_fields.hpp"
 #include "runtime/layer/layer_run.hpp"
 
@@ -50,12 +51,15 @@ std::string layer_footer() {
        "                        step's shear increment), thickness_omega_diameters (width of omega >= 10 %\n"
        "                        of its peak), pi_over_beta_diameters (SHEARBAND.md section 4 at the layer's\n"
        "                        centre state, same reading), beta2, rate_ratio, nu_centre, snap_back,\n"
-       "                        band_m0_thickness_diameters, band_m0_moment_residual (section 5 at that gamma)\n"
+       "                        band_m0_thickness_diameters, band_m0_moment_residual (section 5 at that gamma),\n"
+       "                        the validity columns of `shearband run --help`, the worst over the layer\n"
        "  layer_profiles.csv    profile,gamma,y,y_diameters,omega,e11,e12,e21,e22,k1,k2,nu,contact_fraction\n"
        "                        (quadrature points; profiles at [layer] profiles centre strains)\n"
        "  layer_nodes.csv       profile,gamma,y,y_diameters,ux,uy,omega (nodes)\n"
        "  band_m0.csv           gamma,thickness_diameters of the section 5 procedure (compare_band_m0)\n"
-       "  summary.json          scene, parameters, options, layer, status, onset, band, moment_balance\n"
+       "  summary.json          scene, parameters, options, layer, status, onset, band, validity (the\n"
+       "                        extremes of the validity columns; a warning past [analysis] overlap_warning),\n"
+       "                        moment_balance\n"
        "                        (the layer's moment rows beside the section 5 procedure's), newton, files\n"
        "  timing.json           wall-clock seconds\n"
        "  layer_*.png           thickness against gamma, omega and nu profiles (scripts/plot.py)\n"
@@ -150,12 +154,18 @@ int layer_command(const LayerArgs& args) {
     const double D = r.diameter;
     Csv steps("gamma,U,V,V2,Tx,Ty,newton,cuts,residual,thickness_rate_diameters,thickness_omega_diameters,"
               "pi_over_beta_diameters,beta2,rate_ratio,nu_centre,snap_back,band_m0_thickness_diameters,"
-              "band_m0_moment_residual");
+              "band_m0_moment_residual,overlap_over_R,coordination_number,contact_fraction,sliding_fraction,"
+              "nu_to_min,nu_to_max");
+    ValidityExtremes ve(sc.analysis.overlap_warning);
     for (const auto& s : m.steps) {
+      ve.add(s.validity, s.gamma);
       steps << s.gamma << s.U << s.V << s.V2 << s.Tx << s.Ty << double(s.newton) << double(s.cuts) << s.residual
             << s.thickness_rate << s.thickness_omega << s.pi_over_beta << s.beta2 << s.rate_ratio << s.nu_centre
             << double(s.snap_back ? 1 : 0) << (r.band ? band_thickness_at(*r.band, s.gamma) : NAN)
             << (r.band ? band_moment_residual_at(*r.band, s.gamma) : NAN);
+      const Validity& v = s.validity;
+      steps << v.overlap_over_R << v.coordination_number << v.contact_fraction << v.sliding_fraction << v.nu_to_min
+            << v.nu_to_max;
       steps.end_row();
     }
     write("layer_steps.csv", steps.text());
@@ -223,6 +233,8 @@ int layer_command(const LayerArgs& args) {
     band.add("band_m0_thickness_diameters_final", Json::num(r.band && fin ? band_thickness_at(*r.band, fin->gamma) : NAN));
     if (!r.band_error.empty()) band.add("band_m0_error", Json::str(r.band_error));
     s.add("band", band);
+    s.add("validity", validity_json(ve));  // the worst over the layer's quadrature points, by step
+    if (ve.warned()) std::cerr << "shearband layer: warning: " << overlap_warning_text(ve, "") << "\n";
     // Moment balance (LAYER.md §5 last bullet): the layer's own residual beside the §5 procedure's
     // (runtime/analysis/moment_residual.hpp) for the same reading at the same centre γ.
     Json mb = Json::obj();

@@ -19,6 +19,7 @@
 #include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
+#include "runtime/io/validity_json.hpp"
 
 namespace gt {
 
@@ -105,7 +106,8 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
             .add("e22", Json::num(curve.onset.e22))
             .add("nu", Json::num(curve.onset.ev.nu))
             .add("sigma11", Json::num(curve.onset.ev.s[0]))
-            .add("sigma22", Json::num(curve.onset.ev.s[3]));
+            .add("sigma22", Json::num(curve.onset.ev.s[3]))
+            .add("overlap_over_R", Json::num(largest_overlap(cs.params, curve.onset.q()).over_R));
       } else {
         warn(tag + "no band at any scanned inclination up to gamma = " + format_double(curve.path_gamma_end) +
              " (path end: " + curve.path_end + ")");
@@ -216,10 +218,13 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           run.add("polar_band", pj);
         }
       }
+      const ValidityExtremes ve = run_validity(cs.params, band_ran ? be.path : curve.path, be.steps, a.overlap_warning);
+      run.add("validity", validity_json(ve));
+      if (ve.warned()) warn(overlap_warning_text(ve, tag));
       if (out.wants("homogeneous_path")) {
         // The states the curve marched, up to the band's onset (or the curve's, or the path end).
         const std::string f = with_suffix("homogeneous_path", cs.suffix, ".csv");
-        write(f, path_csv(band_ran ? be.path : curve.path));
+        write(f, path_csv(band_ran ? be.path : curve.path, cs.params));
         files.add("homogeneous_path", Json::str(f));
       }
     } catch (const OutputError&) {
@@ -244,6 +249,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           .add("message", Json::str(limit->message()));
       run.insert(4, "iteration_limit", l);
     }
+    if (!run.find("validity")) run.add("validity", validity_json(ValidityExtremes(a.overlap_warning)));
     if (!band.find("status")) band.add("status", Json::str("not_run"));
     if (!band.find("final_shear_strain")) band.add("final_shear_strain", Json::null());
     if (!band.find("thickness_diameters_final")) band.add("thickness_diameters_final", Json::null());
@@ -300,7 +306,8 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     summary.add("sweep", Json::null());
   }
   summary.add("primary_run", Json::num(static_cast<double>(primary)));
-  summary.add("onset", *runs.elements()[primary].find("onset")).add("band", *runs.elements()[primary].find("band"));
+  summary.add("onset", *runs.elements()[primary].find("onset")).add("band", *runs.elements()[primary].find("band"))
+      .add("validity", *runs.elements()[primary].find("validity"));
   summary.add("runs", runs);
   Json errs = Json::arr();
   for (const auto& e : res.errors) errs.push(Json::str(e));

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "runtime/analysis/validity.hpp"
 #include "runtime/io/csv.hpp"
 
 namespace gt {
@@ -24,6 +25,15 @@ std::string modes_text(const std::vector<Region>& regions) {
   return o;
 }
 
+// The validity columns (runtime/analysis/validity.hpp), appended to the path and band series.
+constexpr const char* kValidityColumns =
+    ",overlap_over_R,coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max";
+
+void validity_cells(Csv& o, const Validity& v) {
+  o << v.overlap_over_R << v.coordination_number << v.contact_fraction << v.sliding_fraction << v.nu_to_min
+    << v.nu_to_max;
+}
+
 }  // namespace
 
 std::string curve_csv(const BifurcationCurve& c) {
@@ -35,10 +45,11 @@ std::string curve_csv(const BifurcationCurve& c) {
   return o.text();
 }
 
-std::string path_csv(const std::vector<PathState>& path) {
-  Csv o("gamma,e11,e22,nu,sigma11,sigma22");
+std::string path_csv(const std::vector<PathState>& path, const ModelParams& p) {
+  Csv o(std::string("gamma,e11,e22,nu,sigma11,sigma22") + kValidityColumns);
   for (const auto& st : path) {
     o << st.gamma() << st.e11 << st.e22 << st.ev.nu << st.ev.s[0] << st.ev.s[3];
+    validity_cells(o, validity_at(p, st.q(), st.ev.regions, st.ev.nu));
     o.end_row();
   }
   return o.text();
@@ -46,11 +57,13 @@ std::string path_csv(const std::vector<PathState>& path) {
 
 std::string band_csv(const BandEvolution& b) {
   Csv o("gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma11,sigma12,sigma21,sigma22,mu1,mu2,modes_centre,"
-        "moment_residual");
+        "moment_residual" +
+        std::string(kValidityColumns));
   for (const auto& s : b.steps) {
     o << s.gamma << s.thickness_diameters << s.beta << s.V1 << s.V2 << s.nu_centre;
     for (double x : s.s_centre) o << x;
     o << modes_text(s.regions_centre) << s.moment_residual;
+    validity_cells(o, s.validity);
     o.end_row();
   }
   return o.text();

@@ -13,7 +13,8 @@
 namespace gt {
 
 std::string curve_csv(const BifurcationCurve& c);
-std::string path_csv(const std::vector<PathState>& path);
+// p: the parameters of the path (its validity columns, runtime/analysis/validity.hpp).
+std::string path_csv(const std::vector<PathState>& path, const ModelParams& p);
 std::string band_csv(const BandEvolution& b);
 std::string profile_csv(const BandEvolution& b, double R);
 // ω(y) at every record of the band evolution, long format (one row per step and grid point).

@@ -1,5 +1,6 @@
 // run_biaxial (biaxial_fe.hpp): FE.md §2 and the outputs of §5.
 #include "runtime/fe/biaxial_fe.hpp"
+#include "runtime/io/validity_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -214,7 +215,26 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   const bool write = !out_dir.empty();
   std::ostringstream curve;
   curve << "step,strain,delta_m,force_N_per_m,mean_sigma22_Pa,gamma_mean,omega_max,newton,cuts,residual,"
-           "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length\n";
+           "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
+           "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
+  // The validity diagnostics of a step: the worst over the cells' mean states (validity.hpp).
+  ValidityExtremes validity(sc.output.overlap_warning);
+  auto cell_validity = [&](const std::vector<CellData>& cells) {
+    Validity w;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      const auto* mm = dynamic_cast<const MicromechanicalMaterial*>(pb.materials[static_cast<size_t>(cells[i].material)]);
+      if (!mm) continue;
+      Validity v;
+      try {
+        v = validity_at(mm->model(), cells[i].q);
+      } catch (const std::exception&) {  // ν outside (3.23): the overlap and ν still say where
+        v = validity_at(mm->model().params(), cells[i].q, {}, cells[i].nu);
+        v.contact_fraction = v.sliding_fraction = NAN;
+      }
+      w = i == 0 ? v : worst(w, v);
+    }
+    return w;
+  };
   std::vector<CellData> prev = gather(fe.cell_data(), comm), before = prev;
   std::vector<int> field_steps;
   auto write_fields = [&](int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
@@ -326,6 +346,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       r.omega_max = std::max(r.omega_max, std::abs(now[i].omega));
     }
     r.gamma_mean = gsum / static_cast<double>(now.size());
+    r.validity = cell_validity(now);
+    validity.add(r.validity, r.gamma_mean);
     r.increment = measure_band(inc);
     r.seconds = since(t0);
     if (!run.band_formed && r.increment.localisation >= kBandLocalisation) {
@@ -344,7 +366,9 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     curve << step << "," << num(r.strain) << "," << num(r.delta) << "," << num(r.force) << "," << num(r.mean_sigma22) << ","
           << num(r.gamma_mean) << "," << num(r.omega_max) << "," << r.newton << "," << r.cuts << "," << num(r.residual) << ","
           << num(r.increment.localisation) << "," << num(r.increment.inclination_deg) << ","
-          << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << "\n";
+          << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << "," << num(r.validity.overlap_over_R)
+          << "," << num(r.validity.coordination_number) << "," << num(r.validity.contact_fraction) << ","
+          << num(r.validity.sliding_fraction) << "," << num(r.validity.nu_to_min) << "," << num(r.validity.nu_to_max) << "\n";
     if (r.force > run.force_peak) run.force_peak = r.force, run.strain_at_peak = r.strain;
     if (root && progress)
       std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
@@ -386,6 +410,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   }
   if (!run.steps.empty() && run.band.cells == 0) run.band = run.steps.back().increment;
   run.t_total = since(t_start);
+  run.validity = validity;
+  if (root && validity.warned()) std::cerr << "shearband-fe: warning: " << overlap_warning_text(validity, "") << "\n";
 
   if (write && root) {
     namespace fs = std::filesystem;
@@ -413,6 +439,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
       << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
       << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
       << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
+    j << "  \"validity\": " << validity_json(validity).compact() << ",\n";
     j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
       << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
     j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)

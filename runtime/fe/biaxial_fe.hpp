@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/analysis/validity.hpp"
 #include "runtime/fe/band_measure.hpp"
 #include "runtime/fe/cosserat_fe.hpp"
 #include "runtime/fe/fe_scene.hpp"
@@ -30,6 +31,7 @@ struct StepRecord {
   std::string control = "displacement";  // the control of this step: "displacement" | "arc_length"
   int fallbacks = 0;       // arc length: corrector iterations on the linearised constraint
   double arc_length = 0;   // arc length of the step (weighted norm of the increment; 0 under Δ control)
+  Validity validity;       // the worst over the cells' mean states (runtime/analysis/validity.hpp)
 };
 
 struct BiaxialRun {
@@ -50,6 +52,7 @@ struct BiaxialRun {
   int newton_total = 0, cuts_total = 0, linear_total = 0;
   double t_setup = 0, t_assembly = 0, t_material = 0, t_solve = 0, t_output = 0, t_total = 0;
   std::vector<std::string> notes;  // the choices made (boundary conditions, element orders, ...)
+  ValidityExtremes validity;       // over the steps, by the mean γ of the cells
 };
 
 // A step's increment is localised (the band has formed) when its peak exceeds this multiple of

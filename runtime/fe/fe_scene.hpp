@@ -55,6 +55,7 @@ struct FeOutputSpec {
   bool plots = true;
   int vtu_every = 10;          // a VTU every this many steps (and the last); 0: the last only
   int picture_count = 3;       // field pictures at this many steps spread over the run (≥ 1)
+  double overlap_warning = 0.1;  // warn past this largest contact overlap, in R (0: off); as [analysis] of `run`
 };
 
 struct FeScene {

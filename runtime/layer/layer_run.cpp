@@ -138,6 +138,16 @@ LayerRun run_layer(const ModelParams& mp, const AnalysisOptions& ao_in, const La
       if (buf[i].mode != Mode::none) c += buf[i].to - buf[i].from;
     return c / (2.0 * std::numbers::pi);
   };
+  mo.validity = [&](const State& q, int e) -> Validity {
+    const Model* m = p.material[e] == weak.get() ? mweak : mbase;
+    Region buf[64];
+    RegionBuffer rb{buf, 64, 0};
+    double s[6];
+    PointInfo info;
+    if (m->evaluate_point(q.data(), s, nullptr, &rb, &info) != Status::ok || rb.count > 64)
+      return {};
+    return validity_at(m->params(), q, std::vector<Region>(buf, buf + rb.count), info.nu);
+  };
   const auto t0 = std::chrono::steady_clock::now();
   run.march = march(L, mo, contact);
   run.seconds_march = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -36,6 +36,9 @@ double peak_width(const std::vector<double>& y, const std::vector<double>& v, do
 
 namespace {
 
+// The Gauss point (reference coordinate) of quadrature point i: three per element, as layer.cpp.
+double gauss_xi(size_t i) { return (int(i % 3) - 1) * 0.7745966692414834; }
+
 struct Context {
   Layer& L;
   const MarchOptions& o;
@@ -76,6 +79,12 @@ void fill_record(Context& c, const std::vector<double>& u, double Tx, StepRecord
     om[n] = sw * u[3 * n + 2];
   }
   rec.thickness_omega = peak_width(yn, om, 0.1, P.mesh.x.front(), P.mesh.x.back()) / c.diameter;
+  if (c.o.validity)
+    for (size_t i = 0; i < qp.size(); ++i) {
+      const int e = int(i / 3);
+      const Validity v = c.o.validity(L.q_of(L.g_at(u, e, gauss_xi(i))), e);
+      rec.validity = i == 0 ? v : worst(rec.validity, v);
+    }
   // Centre state: γ and the analysis of the same reading there.
   const State q = L.q_of(L.g_at(u, ce, 0.0));
   rec.gamma = q[0] - q[3];
@@ -105,7 +114,7 @@ void moment_rows_residual(Context& c, const std::vector<double>& u, StepRecord& 
   std::vector<double> size(c.L.nodes(), 0.0);
   for (size_t i = 0; i < qp.size(); ++i) {
     const int e = int(i / 3);
-    const double xi = (int(i % 3) - 1) * 0.7745966692414834;  // the Gauss points of layer.cpp
+    const double xi = gauss_xi(i);
     const double N[3] = {0.5 * xi * (xi - 1.0), 1.0 - xi * xi, 0.5 * xi * (xi + 1.0)};
     for (int a = 0; a < 3; ++a) size[2 * e + a] += qp[i].w * std::abs(last[i].r[2]) * std::abs(N[a]);
   }
@@ -135,7 +144,7 @@ Profile make_profile(Context& c, const std::vector<double>& u, double gamma, con
   const auto& qp = L.qpoints();
   for (size_t i = 0; i < qp.size(); ++i) {
     const int e = int(i / 3);
-    const auto g = L.g_at(u, e, (int(i % 3) - 1) * 0.7745966692414834);  // the Gauss points of layer.cpp
+    const auto g = L.g_at(u, e, gauss_xi(i));
     const State q = L.q_of(g);
     p.y_qp.push_back(qp[i].y);
     p.omega_qp.push_back(g[2]);

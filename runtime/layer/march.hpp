@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/analysis/bifurcation.hpp"
+#include "runtime/analysis/validity.hpp"
 #include "runtime/layer/layer.hpp"
 #include "runtime/layer/newton.hpp"
 
@@ -32,6 +33,9 @@ struct MarchOptions {
   std::vector<double> profile_gammas;  // centre γ at which to store profiles (the nearest step at or past)
   std::function<void(double fraction, const std::string& what)> progress;
   const volatile int* interrupted = nullptr;  // non-zero: stop after the current step
+  // The validity diagnostics of the state q of element e (runtime/analysis/validity.hpp); set:
+  // StepRecord::validity is the worst over the quadrature points, else it stays NaN.
+  std::function<Validity(const State& q, int element)> validity;
 };
 
 struct StepRecord {
@@ -53,6 +57,7 @@ struct StepRecord {
   double nu_centre = 0;
   bool snap_back = false;        // the jump of the loading mode (U, or Δ2 for vertical) moved against
                                  // its direction of the first step
+  Validity validity;             // worst over the quadrature points
 };
 
 struct Profile {

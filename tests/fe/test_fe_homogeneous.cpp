@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "runtime/analysis/biaxial.hpp"
+#include "runtime/analysis/validity.hpp"
 #include "runtime/fe/biaxial_fe.hpp"
 
 TEST_CASE("FE specimen without imperfection equals the homogeneous path", "[homogeneous]") {
@@ -22,7 +23,7 @@ TEST_CASE("FE specimen without imperfection equals the homogeneous path", "[homo
   sc.loading.newton_rtol = 1e-13;
   const gt::Model model(sc.base.model);
   const gt::BiaxialPath path(model);
-  double e11_guess = 0, worst_e = 0, worst_s = 0, worst_w = 0;
+  double e11_guess = 0, worst_e = 0, worst_s = 0, worst_w = 0, worst_v = 0, worst_f = 0, max_overlap = 0;
   int checked = 0;
   const auto run = run_biaxial(sc, "", MPI_COMM_WORLD, false, [&](const StepRecord& r, const CosseratFE& fe) {
     const gt::PathState ps = path.at_e22(-r.strain, e11_guess);
@@ -36,6 +37,15 @@ TEST_CASE("FE specimen without imperfection equals the homogeneous path", "[homo
       worst_s = std::max(worst_s, std::abs(c.s[3] - ps.ev.s[3]) / ss);
     }
     worst_s = std::max(worst_s, std::abs(r.mean_sigma22 - ps.ev.s[3]) / ss);
+    // The validity diagnostics (validity.hpp) of the homogeneous specimen are the path state's:
+    // the overlap g/(2π) − 2(A − |B|) is linear in the strain, so it carries the strain error
+    // (1e-8 of es) times 4. The fractions move with the region boundaries, dθ = −(∂h/∂q)/(∂h/∂θ) dq:
+    // 1e-6 allows |∂h/∂θ| down to 1e-2 of its scale (no step sits at a region's birth).
+    const gt::Validity want = gt::validity_at(model, ps.q());
+    worst_v = std::max(worst_v, std::abs(r.validity.overlap_over_R - want.overlap_over_R) / es);
+    worst_f = std::max({worst_f, std::abs(r.validity.contact_fraction - want.contact_fraction),
+                        std::abs(r.validity.sliding_fraction - want.sliding_fraction)});
+    max_overlap = std::max(max_overlap, r.validity.overlap_over_R);
     ++checked;
   });
   std::printf("homogeneous: %d steps, max relative error: strain %.2e, omega %.2e, sigma22 %.2e\n", checked, worst_e,
@@ -45,6 +55,10 @@ TEST_CASE("FE specimen without imperfection equals the homogeneous path", "[homo
   CHECK(worst_e <= 1e-8);
   CHECK(worst_w <= 1e-8);
   CHECK(worst_s <= 1e-8);
+  CHECK(worst_v <= 4e-8);
+  CHECK(worst_f <= 1e-6);
+  CHECK(run.validity.max_overlap_over_R == max_overlap);
+  CHECK(run.validity.samples == checked);
 }
 
 // The first load step with the platen's whole Δ at once: Δ/h = 0.8 (the default Δ/H = 0.005 on
