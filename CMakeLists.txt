@@ -54,17 +54,23 @@ file(GLOB GT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/core/*.c
 add_library(gt_core STATIC ${GT_CORE_SOURCES})
 add_library(gtshearband::model ALIAS gt_core)
 set_target_properties(gt_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME model)
-target_include_directories(gt_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include>)
+# Public: the installed headers only; the source root (runtime/core/*.hpp, generated/) is private.
+target_include_directories(gt_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_features(gt_core PUBLIC cxx_std_20)
+# gt_internal: gt_core with the source root on the include path, for the project's own targets
+# that use the layers' headers (runtime/<layer>/*.hpp, the internal runtime/core ones); never
+# installed or exported.
+add_library(gt_internal INTERFACE)
+target_include_directories(gt_internal INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(gt_internal INTERFACE gt_core)
 
 # analysis (runtime/analysis): biaxial path, bifurcation, the solver; Eigen.
 file(GLOB GT_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/analysis/*.cpp)
 add_library(gt_analysis STATIC ${GT_ANALYSIS_SOURCES})
 add_library(gtshearband::analysis ALIAS gt_analysis)
-target_link_libraries(gt_analysis PUBLIC gt_core Eigen3::Eigen)  # Eigen: bifurcation.hpp
+target_link_libraries(gt_analysis PUBLIC gt_internal Eigen3::Eigen)  # Eigen: bifurcation.hpp
 
 # layer (runtime/layer): the nonlinear Cosserat shear layer (LAYER.md); Eigen sparse LU.
 file(GLOB GT_LAYER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/layer/*.cpp)
@@ -95,7 +101,7 @@ target_include_directories(gt_io PRIVATE ${CMAKE_BINARY_DIR}/configured)
 # The reference never includes generated/ and shares no kernel code with runtime/.
 file(GLOB GT_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/reference*.cpp)
 add_library(gt_reference STATIC ${GT_REFERENCE_SOURCES})
-target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(gt_reference PUBLIC ${CMAKE_SOURCE_DIR}/verification/include)
 target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 
 # methods (runtime/methods): the quadrature alternatives and every evaluation method behind one
@@ -103,7 +109,7 @@ target_link_libraries(gt_reference PUBLIC Boost::boost PkgConfig::MPFR quadmath)
 file(GLOB GT_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/methods/*.cpp)
 add_library(gt_methods STATIC ${GT_METHODS_SOURCES})
 add_library(gtshearband::methods ALIAS gt_methods)
-target_link_libraries(gt_methods PUBLIC gt_core gt_reference PRIVATE Boost::boost)
+target_link_libraries(gt_methods PUBLIC gt_internal gt_reference PRIVATE Boost::boost)
 
 # the CLI app (runtime/cli): the `shearband run` orchestration (run_scene, its CSV series and
 # summary.json) in gt_app, which the tests and benchmarks link too; main.cpp is the program.
@@ -119,7 +125,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 target_include_directories(gt_app PRIVATE ${CMAKE_BINARY_DIR}/configured)
 add_executable(shearband ${CMAKE_SOURCE_DIR}/runtime/cli/main.cpp)
 target_link_libraries(shearband PRIVATE gt_app gt_methods)
-# scripts/plot.py beside the executables of the build tree (shearband, gt_tests, bench_scenes),
+# runtime/plot/plot.py beside the executables of the build tree (shearband, gt_tests, bench_scenes),
 # where the plot runner looks for it; copied again whenever it changes.
 if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(GT_RUNTIME_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
@@ -127,9 +133,9 @@ else()
   set(GT_RUNTIME_DIR ${CMAKE_BINARY_DIR})
 endif()
 add_custom_command(OUTPUT ${GT_RUNTIME_DIR}/plot.py
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/scripts/plot.py ${GT_RUNTIME_DIR}/plot.py
-  DEPENDS ${CMAKE_SOURCE_DIR}/scripts/plot.py
-  COMMENT "Copying scripts/plot.py beside the executables"
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py ${GT_RUNTIME_DIR}/plot.py
+  DEPENDS ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py
+  COMMENT "Copying runtime/plot/plot.py beside the executables"
   VERBATIM)
 add_custom_target(gt_plot_script DEPENDS ${GT_RUNTIME_DIR}/plot.py)
 add_dependencies(shearband gt_plot_script)
@@ -217,4 +223,4 @@ endif()
 # (The libraries' package rules are a block of their own.) shearband and the plot script it
 # finds relative to itself: <prefix>/bin/shearband, <prefix>/share/gtshearband/plot.py.
 install(TARGETS shearband RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${CMAKE_SOURCE_DIR}/scripts/plot.py DESTINATION ${GT_PLOT_SCRIPT_INSTALL_DIR})
+install(FILES ${CMAKE_SOURCE_DIR}/runtime/plot/plot.py DESTINATION ${GT_PLOT_SCRIPT_INSTALL_DIR})
