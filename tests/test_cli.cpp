@@ -17,7 +17,7 @@ TEST_CASE("shearband eval prints the documented JSON keys", "[cli]") {
 TEST_CASE("shearband eval at zero strain prints the isotropic initial stress", "[cli]") {
   const auto r = shearband("eval --strain 0,0,0,0 --curvature 0,0");
   REQUIRE(r.status == 0);
-  // N(0.25) f_initial / (2π R 1.25) = -137662.995364359 Pa (closed form, see test_model)
+  // N(0.25) f_initial / (2π R 1.25) = -137662.995364359 N/m (closed form, see test_model)
   CHECK_THAT(r.out, Catch::Contains("\"stress\": [[-137662.99536"));
   CHECK_THAT(r.out, Catch::Contains("\"mode\": \"stick\""));
 }

@@ -46,7 +46,7 @@ std::string layer_footer() {
        "Output directory (each file written to <name>.tmp and renamed; summary.json last):\n"
        "  scene.toml            the scene as run, every key stated\n"
        "  layer_steps.csv       per step: gamma (centre), U, V (tangential, normal jump), V2 (global vertical\n"
-       "                        jump U sin(theta_B) + V cos(theta_B)) [m], Tx, Ty [Pa],\n"
+       "                        jump U sin(theta_B) + V cos(theta_B)) [m], Tx, Ty [N/m],\n"
        "                        newton, cuts, residual, thickness_rate_diameters (half-peak width of the\n"
        "                        step's shear increment), thickness_omega_diameters (width of omega >= 10 %\n"
        "                        of its peak), pi_over_beta_diameters (SHEARBAND.md section 4 at the layer's\n"

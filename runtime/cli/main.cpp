@@ -298,7 +298,7 @@ int main(int argc, char** argv) {
       const gt::ModelParams p = parse_params(path_sets);
       const gt::Model model(p);
       const gt::BiaxialPath bp(model);
-      std::printf("# homogeneous biaxial path, sigma11 held at %.6g Pa; law %s, mu = %g, f_initial = %.6g N\n",
+      std::printf("# homogeneous biaxial path, sigma11 held at %.6g N/m; law %s, mu = %g, f_initial = %.6g N\n",
                   bp.sigma11_initial(), p.law.c_str(), p.mu, p.f_initial_resolved());
       std::printf("%12s %14s %14s %10s %14s %14s %14s %8s\n", "gamma", "e11", "e22", "nu", "sigma11",
                   "sigma22", "dsigma22/de22", "regions");

@@ -166,7 +166,7 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
                   std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
   notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (Delta prescribed, or found by the arc-length "
                   "constraint: control below); u1 = 0 at the bottom-left corner only (smooth platens)");
-  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " Pa held), no shear");
+  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " N/m held), no shear");
   notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
                                         : "rotation: free, m = 0 on every side");
   notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
@@ -210,11 +210,11 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   run.t_setup = since(t_start);
   if (root && progress)
     std::cerr << "shearband-fe: " << run.cells << " cells, " << run.dofs << " unknowns, " << run.ranks << " rank(s), sigma0 = "
-              << s11 << " Pa\n";
+              << s11 << " N/m\n";
 
   const bool write = !out_dir.empty();
   std::ostringstream curve;
-  curve << "step,strain,delta_m,force_N_per_m,mean_sigma22_Pa,gamma_mean,omega_max,newton,cuts,residual,"
+  curve << "step,strain,delta_m,force_N,mean_sigma22_N_per_m,gamma_mean,omega_max,newton,cuts,residual,"
            "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
            "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
   // The validity diagnostics of a step: the worst over the cells' mean states (validity.hpp).
@@ -371,7 +371,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
           << num(r.validity.sliding_fraction) << "," << num(r.validity.nu_to_min) << "," << num(r.validity.nu_to_max) << "\n";
     if (r.force > run.force_peak) run.force_peak = r.force, run.strain_at_peak = r.strain;
     if (root && progress)
-      std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g Pa  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
+      std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g N/m  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
                    step, arc ? " [arc length]" : "", target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation,
                    r.seconds);
     const bool unloaded = arc && target <= 0;
@@ -421,7 +421,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     j << "{\n  \"program\": \"shearband-fe\",\n  \"scene\": " << "\"scene.toml\",\n  \"status\": \"" << run.status << "\",\n";
     j << "  \"mesh\": {\"cells\": " << run.cells << ", \"unknowns\": " << run.dofs << ", \"ranks\": " << run.ranks
       << ", \"h_diameters\": " << num(sp.h) << "},\n";
-    j << "  \"sigma0_Pa\": " << num(run.sigma0) << ",\n";
+    j << "  \"sigma0_N_per_m\": " << num(run.sigma0) << ",\n";
     j << "  \"band\": {\"formed\": " << (run.band_formed ? "true" : "false") << ", \"step\": " << run.band_step
       << ", \"strain\": " << num(run.band_strain) << ", \"gamma\": " << num(run.band_gamma)
       << ", \"inclination_deg\": " << num(b.inclination_deg) << ", \"inclination_folded_deg\": " << num(b.inclination_folded_deg)
@@ -436,8 +436,8 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
     j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
       << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
       << ", \"linearised_constraint_iterations\": " << fallbacks
-      << ", \"force_peak_N_per_m\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
-      << ", \"last_force_N_per_m\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
+      << ", \"force_peak_N\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
+      << ", \"last_force_N\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
       << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
     j << "  \"validity\": " << validity_json(validity).compact() << ",\n";
     j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total

@@ -20,8 +20,8 @@ struct StepRecord {
   int step = 0;
   double strain = 0;       // Δ/H
   double delta = 0;        // Δ [m]
-  double force = 0;        // top platen force per unit thickness, compression > 0 [N/m]
-  double mean_sigma22 = 0; // −force / W [Pa]
+  double force = 0;        // top platen force, compression > 0 [N] (the 2D stress is in N/m)
+  double mean_sigma22 = 0; // −force / W [N/m]
   double gamma_mean = 0;   // mean over cells of ε11 − ε22
   double omega_max = 0;    // max |ω| over cells
   int newton = 0, cuts = 0;
@@ -45,7 +45,7 @@ struct BiaxialRun {
   int band_step = -1;      // first step with a localised increment (localisation ≥ kBandLocalisation)
   double band_strain = 0, band_gamma = 0;
   BandMeasure band;        // measured at the last step (the developed band)
-  double sigma0 = 0;       // the model's stress at q = 0 (σ11 = σ22) [Pa]
+  double sigma0 = 0;       // the model's stress at q = 0 (σ11 = σ22) [N/m]
   double D = 0;            // particle diameter 2R [m]
   unsigned long dofs = 0, cells = 0;
   int ranks = 1;

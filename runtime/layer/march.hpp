@@ -42,7 +42,7 @@ struct StepRecord {
   double gamma = 0;              // centre γ
   double U = 0, V = 0;           // tangential and normal jumps u_x(H/2), u_y(H/2) [m]
   double V2 = 0;                 // global vertical jump U sin θ_B + V cos θ_B [m]
-  double Tx = 0, Ty = 0;         // tractions on the planes y = const (with G) [Pa]
+  double Tx = 0, Ty = 0;         // tractions on the planes y = const (with G) [N/m]
   int newton = 0, cuts = 0;      // Newton iterations of the accepted level, step halvings before it
   double residual = 0;           // ‖force residual‖_∞ / traction scale at convergence
   double moment_residual = 0;    // largest moment row of the discrete residual (the weak μ_y′ + σ_yx − σ_xy = 0)

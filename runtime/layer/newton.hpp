@@ -30,9 +30,9 @@ struct LoadLevel {
   Control control = Control::jump;
   double target = 0;  // U [m] or γ(0)
   double Ty = 0;      // normal traction held
-  double scale = 1;   // traction scale of the residual test [Pa]
+  double scale = 1;   // traction scale of the residual test [N/m]
   Loading loading = Loading::tangential;
-  double t1 = 0;      // Loading::vertical: the global horizontal traction held [Pa] (Ty: the start iterate)
+  double t1 = 0;      // Loading::vertical: the global horizontal traction held [N/m] (Ty: the start iterate)
 };
 
 // u (size ndof) and Tx: in, the start iterate; out, the solution (unchanged if not converged).

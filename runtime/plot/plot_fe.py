@@ -80,7 +80,7 @@ def main():
     curve = read_csv(os.path.join(out, "load_displacement.csv"))
     fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
     if curve:
-        stress = [-s for s in curve["mean_sigma22_Pa"]]
+        stress = [-s for s in curve["mean_sigma22_N_per_m"]]
         control = curve.get("control", ["displacement"] * len(stress))
         ax.plot(curve["strain"], stress, "-", color="0.6", lw=1)
         for c, style in (("displacement", "o"), ("arc_length", "s")):
@@ -92,7 +92,7 @@ def main():
                 ax.axvline(band["strain"], color="r", ls="--", label="band forms (step %d)" % band["step"])
             ax.legend()
     ax.set_xlabel("nominal axial strain Delta/H")
-    ax.set_ylabel("mean platen stress -sigma22 [Pa]")
+    ax.set_ylabel("mean platen stress -sigma22 [N/m]")
     ax.set_title("load-displacement (%d cells, %d ranks)" % (summary["mesh"]["cells"], summary["mesh"]["ranks"]))
     fig.savefig(os.path.join(out, "load_displacement.png"), dpi=110)
     plt.close(fig)

@@ -85,8 +85,8 @@ def observations(ctx):
         mean, rad = 0.5 * (s11 + s22), math.hypot(0.5 * (s11 - s22), sm)
         first = next((fnum(x["gamma"]) for x in ev if fnum(x["sigma11"]) > 0), NAN)
         if mean + rad > 0:
-            tens.append("%s: σ11 = %s Pa, σ22 = %s Pa, σ12 = %s, σ21 = %s at γ = %s; largest principal value of the "
-                        "symmetric part %s Pa (σ11 > 0 from γ = %s)" % (r.get("label", ""), fmt(s11, 4), fmt(s22, 4),
+            tens.append("%s: σ11 = %s N/m, σ22 = %s N/m, σ12 = %s N/m, σ21 = %s N/m at γ = %s; largest principal value "
+                        "of the symmetric part %s N/m (σ11 > 0 from γ = %s)" % (r.get("label", ""), fmt(s11, 4), fmt(s22, 4),
                                                                          fmt(s12, 4), fmt(s21, 4), fmt(fnum(last["gamma"]), 4),
                                                                          fmt(mean + rad, 4), fmt(first, 4)))
     if tens:
