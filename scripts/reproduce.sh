@@ -7,13 +7,17 @@
 #   1. runs every figure scene scenes/fig2.toml ... scenes/fig9.toml with the built binary
 #      build/release/shearband into OUTDIR/figN (summary.json, CSV, PNG);
 #   2. runs /usr/bin/python3 -m verification.reports.reproduction OUTDIR verification/REPRODUCTION.md,
-#      which computes the project's numbers from those files and a verdict per claim;
+#      which computes the project's numbers from those files and a verdict per claim, and draws
+#      the figures REPRODUCTION.md shows into verification/reproduction/ (committed PNGs: Figs. 2-9,
+#      the literal reading beside the reading that agrees with the most claims when --readings ran,
+#      the paper's stated values marked; with --readings also the verdict matrix);
 #   3. with --readings, first runs /usr/bin/python3 -m verification.reports.readings OUTDIR/readings: the same
 #      scenes under every reading of the paper (spin, mu, f_initial, void_ratio_limit, thickness
 #      and the combinations its rule picks; no plots, 2 runs at a time), and the report gains a
 #      generated "## Readings" section from those runs.
 #
-# OUTDIR is not committed (out/ is ignored by git); this command regenerates it and the report.
+# OUTDIR is not committed (out/ is ignored by git); this command regenerates it, the report and its
+# figures (the figures need matplotlib: scripts/setup.sh installs it).
 # Environment: SHEARBAND (the binary, default build/release/shearband), GT_REPORT_PYTHON (the
 # interpreter of the report package verification/reports, default /usr/bin/python3; standard
 # library only). The package runs from the repository root (this script changes there).

@@ -88,7 +88,9 @@ def header(ctx):
     # run times
     out.append("## Run times, warnings and errors")
     out.append("")
-    out.append("Wall-clock `timing_s` of `timing.json` (whole scene, including plots) and per case:")
+    out.append("Wall-clock `timing_s` of `timing.json` (whole scene, including plots) and per case. The warnings of "
+               "`[analysis] overlap_warning` are counted here, not repeated: each figure's "
+               "section states its largest overlap.")
     out.append("")
     rows = []
     for n in SCENES:
@@ -99,6 +101,9 @@ def header(ctx):
         per = ", ".join("%s: %s s" % (r.get("label") or "(single)", fmt(fnum(s.run_timing(i)), 3))
                         for i, r in enumerate(s.runs()))
         w = s.summary.get("warnings", []) or []
+        overlap = [x for x in w if "past overlap_warning" in x]
+        w = [x for x in w if "past overlap_warning" not in x] + (
+            ["overlap past 0.1 R in %d of %d cases" % (len(overlap), len(s.runs()))] if overlap else [])
         e = s.summary.get("errors", []) or []
         rows.append((n, fmt(fnum(s.timing.get("timing_s")), 3), per,
                      "; ".join(w) if w else "none", "; ".join(str(x) for x in e) if e else "none"))

@@ -2,7 +2,7 @@
 import json
 import os
 
-from verification.reports.common import ROOT, fnum, read_csv
+from verification.reports.common import fnum, read_csv
 
 
 SCENES = ["fig%d" % n for n in range(2, 10)]
@@ -70,11 +70,12 @@ class Ctx:
         self.scenes = {n: Scene(outdir, n) for n in SCENES}
 
     def link(self, scene, png):
-        s = self.scenes[scene]
-        p = s.png(png)
-        rel_out = os.path.relpath(os.path.join(s.dir, png), ROOT)
-        if not p:
-            status = (s.summary or {}).get("plots", {}).get("status", "unknown")
-            return "`%s` (not produced; plots status: %s)" % (rel_out, status)
-        rel = os.path.relpath(p, os.path.dirname(os.path.abspath(self.report)))
-        return "[`%s`](%s)" % (rel_out, rel.replace(os.sep, "/"))
+        """A link to the committed figure that shows this scene's plot `png` (figures.py), relative
+        to the report; a note when it is not in verification/reproduction/."""
+        from verification.reports.reproduction.figures import DEST, OF_PLOT
+        name = OF_PLOT.get((scene, png))
+        p = os.path.join(DEST, name) if name else None
+        if not p or not os.path.exists(p):
+            return "`%s` (no committed figure: run scripts/reproduce.sh)" % (name or png)
+        rel = os.path.relpath(p, os.path.dirname(os.path.abspath(self.report))).replace(os.sep, "/")
+        return "[`%s`](%s)" % (rel, rel)

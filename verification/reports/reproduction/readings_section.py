@@ -4,6 +4,7 @@ import os
 
 from verification.reports.common import ROOT, fnum
 from verification.reports.reproduction.claims import CLAIMS, evaluate_claims
+from verification.reports.reproduction.figures import draw_verdicts
 from verification.reports.reproduction.markdown import fmt, table
 from verification.reports.reproduction.outputs import Ctx
 
@@ -13,21 +14,68 @@ CLAIM_SHORT = {"fig2": "Fig. 2", "fig3": "Fig. 3", "fig4": "Fig. 4", "fig5": "Fi
 VERDICT_POINTS = {"agree": 2, "partly": 1}
 
 
-def readings_section(rdir, report):
-    """'## Readings': every reading of readings.json judged by evaluate_claims, the same criteria
-    as the sections above, and a paragraph computed from that table."""
-    out = ["## Readings", ""]
-    try:
-        with open(os.path.join(rdir, "readings.json")) as f:
-            doc = json.load(f)
-    except (OSError, ValueError) as e:
-        out += ["Not run (%s): `scripts/reproduce.sh --readings` runs the matrix." % e, ""]
-        return out
+KEYS = [fn.__name__.replace("claim_", "") for fn in CLAIMS]
+
+
+def score(cl):
+    """(claims that agree, verdict points) of one reading's claims {key: Claim}."""
+    return (sum(1 for k in KEYS if k in cl and cl[k].verdict == "agree"),
+            sum(VERDICT_POINTS.get(cl[k].verdict, 0) for k in KEYS if k in cl))
+
+
+def judged_readings(rdir, report):
+    """(readings.json, [(reading, {key: Claim})]) of a readings directory; raises OSError or
+    ValueError when readings.json cannot be read."""
+    with open(os.path.join(rdir, "readings.json")) as f:
+        doc = json.load(f)
     results = []
     for r in doc.get("readings", []):
         claims = evaluate_claims(Ctx(os.path.join(rdir, r["name"]), report))
         results.append((r, {c.key: c for c in claims}))
-    keys = [fn.__name__.replace("claim_", "") for fn in CLAIMS]
+    return doc, results
+
+
+def best_reading(results):
+    """The reading that agrees with the most claims (then the most points; ties: the first listed)."""
+    return max(results, key=lambda rc: score(rc[1]))  # max keeps the first of equals: the listed order
+
+
+def onset_cell(ctx, scene):
+    """The onset shear strain of every run of a scene: 'label γ' joined (— for none)."""
+    s = ctx.scenes[scene]
+    if not s.ok:
+        return "—"
+    parts = []
+    for r in s.runs():
+        g = fnum((r.get("onset") or {}).get("shear_strain"))
+        parts.append("%s%s" % (r.get("label") + ": " if r.get("label") else "", fmt(g, 4) if g == g else "none"))
+    return "; ".join(parts) or "—"
+
+
+def readings_section(rdir, report, results=None, doc=None):
+    """'## Readings': every reading of readings.json judged by evaluate_claims, the same criteria
+    as the sections above, and a paragraph computed from that table."""
+    out = ["## Readings", ""]
+    if results is None:
+        try:
+            doc, results = judged_readings(rdir, report)
+        except (OSError, ValueError) as e:
+            out += ["Not run (%s): `scripts/reproduce.sh --readings` runs the matrix." % e, ""]
+            return out
+    keys = KEYS
+    out.append("**A listed search, not a fit.** The readings below are a list fixed before the runs (the "
+               "single readings of SHEARBAND.md §6 and MODEL.md §7, and the combinations one stated rule takes "
+               "from their verdicts); %d were run, and the best row is the best of that list, judged post hoc "
+               "by the same criteria as above. No parameter is adjusted to the paper's curves, so the best row "
+               "is not a fitted model: the reading that agrees most is named as a finding about the list, "
+               "not as the paper's intended model." % len(results))
+    out.append("")
+    picture = os.path.join(ROOT, "verification", "reproduction", "readings_verdicts.png")
+    draw_verdicts([(r["name"], [cl[k].verdict if k in cl else "not evaluated" for k in keys]) for r, cl in results],
+                  [CLAIM_SHORT[k] for k in keys], picture)
+    rel = os.path.relpath(picture, os.path.dirname(os.path.abspath(report))).replace(os.sep, "/")
+    out.append("![the verdict matrix: readings × claims, green agree, yellow partly, red disagree](%s)" % rel)
+    out.append("")
     out.append("Generated from `scripts/reproduce.sh --readings` (it runs `python3 -m verification.reports.readings %s`): every figure "
                "scene under each reading, its keys set in a copy of the scene (the shipped scenes stay the literal "
                "reading), %d runs at a time, without plots, in %s s wall clock in all. Each cell is the verdict of "
@@ -66,12 +114,19 @@ def readings_section(rdir, report):
     out.append(table(["reading", "keys set", "agree / partly / disagree"] + [CLAIM_SHORT[k] for k in keys], rows))
     out.append("")
 
+    # the onset strain of every run, per scene (the table above shows one number per claim)
+    out.append("The onset shear strain per scene and run (the bifurcation-curve minimum; none: no band up to "
+               "path_gamma_max or the void-ratio limit):")
+    out.append("")
+    scenes = ["fig%d" % n for n in range(2, 10)]
+    out.append(table(["reading"] + [CLAIM_SHORT[sc] for sc in scenes],
+                     [["`%s`" % r["name"]] + [onset_cell(Ctx(os.path.join(rdir, r["name"]), report), sc) for sc in scenes]
+                      for r, _ in results]))
+    out.append("")
+
     # the paragraph, from the table
-    def score(cl):
-        return (sum(1 for k in keys if k in cl and cl[k].verdict == "agree"),
-                sum(VERDICT_POINTS.get(cl[k].verdict, 0) for k in keys if k in cl))
     lit = next((cl for r, cl in results if r["name"] == "literal"), None)
-    best = max(results, key=lambda rc: score(rc[1]))  # max keeps the first of equals: the listed order
+    best = best_reading(results)
     top = [r["name"] for r, cl in results if score(cl) == score(best[1])]
     a, pts = score(best[1])
     text = ["**Which reading agrees with the most claims.** `%s`: %d of %d claims agree (%d verdict points, agree 2, "

@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 -m verification.reports.reproduction OUTDIR [REPORT] [--
 
 OUTDIR holds one `shearband run` output directory per figure scene (OUTDIR/fig2 ... OUTDIR/fig9,
 each with summary.json and its CSV files). REPORT (default verification/REPRODUCTION.md) is written
-to a temporary file next to it and renamed. Standard library only, so it runs with any Python 3.
+to a temporary file next to it and renamed. The figures it links are drawn into
+verification/reproduction/ (figures.py: matplotlib, the one dependency beyond the standard library).
 
 For every claim of MODEL.md section 8 the report gives the paper's statement, the project's numbers
 computed here from the CSV/JSON files, a link to the plot, an explicit criterion and the verdict
@@ -24,10 +25,27 @@ import tempfile
 from verification.reports.common import ROOT
 from verification.reports.reproduction.claims import evaluate_claims
 from verification.reports.reproduction.header import header
-from verification.reports.reproduction.markdown import table
+from verification.reports.reproduction.markdown import fmt, table
 from verification.reports.reproduction.observations import observations
 from verification.reports.reproduction.outputs import Ctx
-from verification.reports.reproduction.readings_section import readings_section
+from verification.reports.reproduction.figures import DEST, draw, figure_files
+from verification.reports.reproduction.readings_section import best_reading, judged_readings, readings_section
+
+
+def overlap_line(scene):
+    """The largest contact overlap of a scene's runs (summary.json validity), per run."""
+    parts = []
+    for r in scene.runs():
+        v = r.get("validity") or {}
+        m, g = v.get("max_overlap_over_R"), v.get("gamma_at_max_overlap")
+        o = (r.get("onset") or {}).get("overlap_over_R")
+        if m is None:
+            parts.append("%s: not recorded" % (r.get("label") or "run"))
+            continue
+        parts.append("%s%s R at γ = %s%s" % (r.get("label") + ": " if r.get("label") else "", fmt(m, 3), fmt(g, 4),
+                                           " (onset %s R)" % fmt(o, 3) if o is not None else ""))
+    return ("Largest contact overlap −f_n/(k_n R) (summary.json `validity`; the linear contact law and the affine "
+            "kinematics assume it small): " + ("; ".join(parts) if parts else "no run") + ".")
 
 
 def main(argv):
@@ -48,6 +66,18 @@ def main(argv):
         sys.stderr.write("reproduction_report: %s is not a directory (run scripts/reproduce.sh first)\n" % outdir)
         return 2
     ctx = Ctx(outdir, report)
+    # The committed figures first (the claims link them): the literal reading beside the reading
+    # that agrees with the most claims, when the readings were run.
+    judged = None
+    best, best_name = None, None
+    if rdir is not None:
+        try:
+            judged = judged_readings(rdir, report)
+            b = best_reading(judged[1])[0]["name"]
+            best, best_name = Ctx(os.path.join(rdir, b), report), b
+        except (OSError, ValueError):
+            judged = None
+    draw(ctx, best, best_name)
     claims = evaluate_claims(ctx)
     lines = header(ctx)
     lines.append("## Summary of the verdicts")
@@ -60,14 +90,22 @@ def main(argv):
         counts[c.verdict] = counts.get(c.verdict, 0) + 1
     lines.append("Totals: " + ", ".join("%s %d" % (k, v) for k, v in sorted(counts.items())) + ".")
     lines.append("")
+    figures_dir = os.path.relpath(DEST, os.path.dirname(os.path.abspath(report))).replace(os.sep, "/")
     for c in claims:
         lines.append(c.markdown())
+        for f in figure_files(c.key):
+            lines.append("![%s: the literal reading (left) and `%s` (right)](%s/%s)" % (
+                f, best_name or "no readings run", figures_dir, f))
+            lines.append("")
+        if c.key in ctx.scenes:
+            lines.append(overlap_line(ctx.scenes[c.key]))
+            lines.append("")
     try:
         lines += observations(ctx)
     except Exception as e:  # noqa: BLE001
         lines += ["## Observations", "", "(could not be computed: %s: %s)" % (type(e).__name__, e), ""]
     if rdir is not None:
-        lines += readings_section(rdir, report)
+        lines += readings_section(rdir, report, judged[1] if judged else None, judged[0] if judged else None)
     else:
         lines += ["## Readings", "", "Not run: `scripts/reproduce.sh --readings` runs the matrix of readings "
                   "(verification/reports/readings.py) and adds it here.", ""]
