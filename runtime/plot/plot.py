@@ -258,8 +258,11 @@ def plot_layer(summary, outdir, plt, save):
         b = read_csv(os.path.join(outdir, "band_m0.csv"))
         ax.plot(col(b, "gamma"), col(b, "thickness_diameters"), ":", label="SHEARBAND.md section 5 procedure")
     ax.set_xlabel("shear strain at the band centre")
-    ax.set_ylabel("band thickness / particle diameter")
     h = summary.get("layer_options", {}).get("H_diameters", 20)
+    # The axis stops at H, and a width measure that reaches an end of the layer is H itself (the
+    # set extends to the domain's end): both said on the axis.
+    ax.set_ylabel("band thickness / particle diameter\n(axis clipped at H = %g; a width = H is the layer, not the band)" % h,
+                  fontsize=9)
     ax.set_ylim(0, h)
     ax.set_title("Layer band thickness: " + title)
     ax.grid(True, alpha=0.3)

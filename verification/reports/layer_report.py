@@ -166,12 +166,15 @@ def figures(R, w):
         f(hp4), f(r1m), f(m4)))
     w("  stiffnesses k_s, k_ns do not scale with R, so the band in diameters widens as R falls, in the layer as")
     w("  in §5; the layer stays the thinner by a factor %s (§5 / half-peak)." % f(r1m / at(r1, "thickness_rate_diameters", 0.4)))
+    w("  On H = 20 the R = 1 mm band's ω width at γ = 0.4 is %s diameters, %s of the layer's height: confined by"
+      % (f(at(r1, "thickness_omega_diameters", 0.4)), pct(at(r1, "thickness_omega_diameters", 0.4) / 20.0)))
+    w("  the ends. The study below runs it on H = 80 and 160 diameters.")
     y, om, nu, g = last_profile(R["continuum"][3])
     i0 = min(range(len(y)), key=lambda i: abs(y[i]))
     w("- **Fig. 6** (void ratio: homogeneous before onset, band centre after). In the layer the centre's")
     w("  void ratio at γ = %.2f is %s, the far field %s: dilation is confined to the band while the" % (
         g, f(nu[i0], 4), f(nu[0], 4)))
-    w("  outer layer unloads (layer_nu.png).")
+    w("  outer layer unloads ([ν profiles](layer/continuum_layer_nu.png)).")
     w("- **Fig. 9** (accumulated ω(y) at γ = 0.4). The layer's rotation peaks at %s rad at the centre and has" % f(
         om[i0], 4))
     w("  tails of the opposite sign (%s rad at the most), where the unloading far field rotates back; the" % f(
@@ -180,6 +183,98 @@ def figures(R, w):
     w("- **Snap-back.** Under the centre-γ control the tangential jump reverses (first at γ ≈ %s, continuum):" % f(
         fnum(R["continuum"][0]["onset"]["snap_back_gamma"]), 3))
     w("  the softening band drives a snap-back, as LAYER.md §5 expects; jump control would jump over it.")
+    w("")
+
+
+STUDY = os.path.join(ROOT, "verification", "layer", "study")
+
+
+def spread(values):
+    """(max − min) / |mean| of the finite values (NaN for fewer than two)."""
+    v = [x for x in values if x is not None and not math.isnan(x)]
+    if len(v) < 2:
+        return NAN
+    return (max(v) - min(v)) / abs(sum(v) / len(v))
+
+
+def study_section(w):
+    """LAYER.md's study of H, the ends and the start (verification/reports/layer_study.py, committed results)."""
+    w("## Height, ends and start (issue 21: verification/reports/layer_study.py)")
+    w("")
+    try:
+        with open(os.path.join(STUDY, "study.json")) as fh:
+            rows = json.load(fh)
+        with open(os.path.join(STUDY, "study.md")) as fh:
+            table = fh.read()
+    except (OSError, ValueError) as e:
+        w("Not run (%s): `/usr/bin/python3 -m verification.reports.layer_study` runs it (42 layer runs, resumable)." % e)
+        w("")
+        return
+    w("The default layer (ν₀ = 0.25, P2 elements of h = 0.1 diameter in the band zone) for the literal and the")
+    w("`none` readings, H = 20, 40, 80 diameters, rough (ω = 0) and smooth (μ_y = 0) ends, started 0.01, 0.03")
+    w("and 0.06 below the reading's analysis onset, to γ = 0.45; and R = 1 mm on H = 20, 80, 160 diameters.")
+    w("Raw results: verification/layer/study/<run>/ (summary.json, layer_steps.csv.gz). Widths in diameters at")
+    w("the centre γ shown (linear interpolation between steps); **≥ H (H)**: the measure reached an end of the")
+    w("layer (the set it measures extends to the domain's end), so it is the layer's height, a bound, not a")
+    w("band width. Localisation γ: the first step whose half-peak width is below H/2 (that criterion itself")
+    w("scales with H). `*`: a width below 0.2 diameter, two elements: not resolved by this mesh.")
+    w("")
+    w(table.rstrip("\n"))
+    w("")
+    w("![widths against γ: every H and both ends (start 0.01), and the starts 0.03, 0.06 at H = 20; the axis "
+      "label says how a width clipped at H would be drawn](layer/study/study_widths.png)")
+    w("")
+
+    def pick(reading, H=None, ends=None, margin=None, R=0.005):
+        return [r for r in rows if r["reading"] == reading and r["R"] == R and (H is None or r["H"] == H)
+                and (ends is None or r["ends"] == ends) and (margin is None or r["margin"] == margin)]
+
+    def width(r, g, kind):
+        x = r["widths"]["%.2f" % g]
+        return NAN if x[kind] is None or x[kind + "_clipped"] else x[kind]
+    w("What depends on what (criterion: a relative spread (max − min)/mean above 5 % is a dependence, the")
+    w("tolerance LAYER.md §5 sets for the imperfection; clipped widths are left out):")
+    w("")
+    for reading in ("literal", "none"):
+        for ends in ("rough", "smooth"):
+            byH = pick(reading, ends=ends, margin=0.01)
+            bym = pick(reading, H=20, ends=ends)
+            loc_H, loc_m = spread([r["localisation"] for r in byH]), spread([r["localisation"] for r in bym])
+            parts = []
+            for kind, label in (("half_peak", "half-peak"), ("omega", "ω")):
+                sh = spread([width(r, 0.40, kind) for r in byH])
+                sm = spread([width(r, 0.40, kind) for r in bym])
+                parts.append("%s width at γ = 0.40: over H %s %% (%s), over the start %s %% (%s)" % (
+                    label, f(100 * sh, 1), "depends" if sh > 0.05 else "does not depend" if sh == sh else "—",
+                    f(100 * sm, 1), "depends" if sm > 0.05 else "does not depend" if sm == sm else "—"))
+            w("- %s, %s ends: localisation γ over H = 20–80 (start 0.01) %s %% (%s), over the start (H = 20) %s %% "
+              "(%s); %s." % (reading, ends, f(100 * loc_H, 1), "depends" if loc_H > 0.05 else "does not depend",
+                            f(100 * loc_m, 1), "depends" if loc_m > 0.05 else "does not depend", "; ".join(parts)))
+    done = [r for r in rows if r["status"] != "timeout"]
+    lead = [r["localisation"] - r["start"] for r in done if r["R"] == 0.005]
+    before = [r for r in done if r["R"] == 0.005 and r["localisation"] < r["analysis_onset"]]
+    w("- The layer localises %s–%s in γ after its start, so its localisation strain moves with the start;"
+      " %d of %d runs localise before the analysis onset of their reading (starts %s below it)." % (f(min(lead), 4), f(max(lead), 4), len(before), len(lead),
+                 ", ".join("%g" % m for m in sorted(set(r["margin"] for r in before))) or "none"))
+    for reading in ("literal", "none"):
+        r1 = sorted(pick(reading, ends="rough", margin=0.01, R=0.001), key=lambda r: r["H"])
+        if not r1:
+            continue
+        w("- R = 1 mm, %s reading, ω width at γ = 0.40: %s%s." % (reading, ", ".join(
+            "H = %d: %s" % (r["H"], "≥ H (clipped)" if r["widths"]["0.40"]["omega_clipped"]
+                            else "%s (%s of H)" % (f(r["widths"]["0.40"]["omega"]),
+                                                   pct(r["widths"]["0.40"]["omega"] / r["H"]))) for r in r1),
+            "; from H = %d to %d it changes by %s" % (r1[-2]["H"], r1[-1]["H"], pct(
+                (r1[-1]["widths"]["0.40"]["omega"] - r1[-2]["widths"]["0.40"]["omega"]) / r1[-2]["widths"]["0.40"]["omega"]))
+            if len(r1) >= 2 else ""))
+    worst = max(done, key=lambda r: r["max_overlap_over_R"])
+    timed_out = [r["name"] for r in rows if r["status"] == "timeout"]
+    if timed_out:
+        w("- Not finished (stopped, no result; its timeout.txt says after how long): %s." % ", ".join(timed_out))
+    w("- Largest contact overlap over the study: %s R (%s, at γ = %s); at the start of the runs it is %s–%s R,"
+      " already past the 0.1 R of `[analysis] overlap_warning`." % (
+          f(worst["max_overlap_over_R"], 3), worst["name"], f(worst["gamma_at_max_overlap"], 3),
+          f(min(r["overlap_at_start"] for r in done), 3), f(max(r["overlap_at_start"] for r in done), 3)))
     w("")
 
 
@@ -209,21 +304,25 @@ def main(argv):
     w("")
     w("## Setup and cost per reading")
     w("")
-    w("| run | θ_B (deg) | analysis onset γ | layer onset γ | first snap-back γ | steps | Newton/step | residual | march (wall s, shared machine) |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("| run | θ_B (deg) | analysis onset γ | layer onset γ | first snap-back γ | steps | Newton/step | residual | march (wall s, shared machine) | largest overlap −f_n/(k_n R) at γ |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
     for name, _, _, what in RUNS:
         if R.get(name) is None:
-            w("| %s (%s) | %s |||||||| " % (name, what, FAILED.get(name, "not run")))
+            w("| %s (%s) | %s ||||||||| " % (name, what, FAILED.get(name, "not run")))
             continue
         s, rows, t, _ = R[name]
         nw = s["newton"]
-        w("| %s (%s) | %s | %s | %s | %s | %d | %s | %.1e | %s |" % (
+        v = s.get("validity", {})
+        w("| %s (%s) | %s | %s | %s | %s | %d | %s | %.1e | %s | %s R at %s |" % (
             name, what, f(s["layer"]["inclination_deg"]), f(fnum(s["layer"]["analysis_onset_gamma"]), 4),
             f(fnum(s["onset"]["gamma"]), 4), f(fnum(s["onset"]["snap_back_gamma"]), 4), nw["steps"],
-            f(nw["iterations_per_step"]), fnum(nw["residual_final"]), f(fnum(t.get("march_s")), 2)))
+            f(nw["iterations_per_step"]), fnum(nw["residual_final"]), f(fnum(t.get("march_s")), 2),
+            f(fnum(v.get("max_overlap_over_R")), 3), f(fnum(v.get("gamma_at_max_overlap")), 3)))
     w("")
     w("Layer onset: the first step whose half-peak width is below H/2. Residual: the discrete")
-    w("residual of LAYER.md §2 at the last step over the traction scale (tolerance 1e-10).")
+    w("residual of LAYER.md §2 at the last step over the traction scale (tolerance 1e-10). Largest overlap:")
+    w("the worst over the layer's quadrature points and steps (summary.json `validity`); the linear contact law")
+    w("and the affine kinematics assume it small, and every run here is past 0.1 R from its start.")
     w("")
     for name in ("continuum", "cosserat", "none"):
         s, rows, _, d = R[name]
@@ -322,6 +421,7 @@ def main(argv):
                                                       f(fnum(R["continuum"][0]["onset"]["snap_back_gamma"]), 4)))
     w("")
     figures(R, w)
+    study_section(w)
     text = "\n".join(L) + "\n"
     d = os.path.dirname(os.path.abspath(report))
     fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
