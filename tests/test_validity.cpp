@@ -155,30 +155,20 @@ TEST_CASE("validity: contact and sliding fractions are the fabric-weighted ones 
 }
 
 TEST_CASE("validity: worst() and the extremes keep the side toward leaving the range", "[validity]") {
-  gt::Validity a, b;
-  a.overlap_over_R = 0.1, a.overlap_theta = 0.5, a.coordination_number = 4, a.contact_fraction = 0.9;
-  a.sliding_fraction = 0.2, a.nu = 0.2, a.nu_to_min = 0.1, a.nu_to_max = 0.2;
-  b.overlap_over_R = 0.3, b.overlap_theta = 1.0, b.coordination_number = 5, b.contact_fraction = 0.7;
-  b.sliding_fraction = 0.1, b.nu = 0.15, b.nu_to_min = 0.05, b.nu_to_max = 0.3;
+  // overlap, its direction, N, contact fraction, sliding fraction, ν, ν − ν_min, ν_max − ν
+  const gt::Validity a{0.1, 0.5, 4, 0.9, 0.2, 0.2, 0.1, 0.2}, b{0.3, 1.0, 5, 0.7, 0.1, 0.15, 0.05, 0.3};
   const gt::Validity w = gt::worst(a, b);
-  CHECK(w.overlap_over_R == 0.3);
-  CHECK(w.overlap_theta == 1.0);
-  CHECK(w.coordination_number == 4);
-  CHECK(w.contact_fraction == 0.7);
-  CHECK(w.sliding_fraction == 0.2);
-  CHECK(w.nu_to_min == 0.05);
-  CHECK(w.nu_to_max == 0.2);
+  CHECK(std::vector<double>{w.overlap_over_R, w.overlap_theta, w.coordination_number, w.contact_fraction,
+                            w.sliding_fraction, w.nu, w.nu_to_min, w.nu_to_max} ==
+        std::vector<double>{0.3, 1.0, 4, 0.7, 0.2, 0.15, 0.05, 0.2});
   gt::ValidityExtremes e(0.2);
   e.add(a, 0.01);
   e.add(gt::Validity{}, 0.015);  // not computed (NaN): skipped
   e.add(b, 0.02);
   CHECK(e.samples == 3);
-  CHECK(e.max_overlap_over_R == 0.3);
-  CHECK(e.gamma_at_max_overlap == 0.02);
-  CHECK(e.min_contact_fraction == 0.7);
-  CHECK(e.max_sliding_fraction == 0.2);
-  CHECK(e.gamma_at_max_sliding_fraction == 0.01);
-  CHECK(e.first_gamma_over_threshold == 0.02);
+  CHECK(std::vector<double>{e.max_overlap_over_R, e.gamma_at_max_overlap, e.min_contact_fraction,
+                            e.max_sliding_fraction, e.gamma_at_max_sliding_fraction, e.first_gamma_over_threshold} ==
+        std::vector<double>{0.3, 0.02, 0.7, 0.2, 0.01, 0.02});
   CHECK(e.warned());
   CHECK_FALSE(gt::ValidityExtremes(0.0).warned());
 }
