@@ -72,6 +72,8 @@ def _curves(ax, ctx, scene, _what):
         ax.plot(th, g, color="C%d" % i, label=_label(r) + (" (no onset)" if none else ""))
     if scene == "fig2":
         ax.axvspan(50, 70, color=PAPER, alpha=0.15, label="paper: minima in 50–70°")
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.3 * (hi - lo))  # room above the curves for the legend
     ax.set_xlabel("band inclination θ_B [deg]")
     ax.set_ylabel("onset shear strain γ = ε11 − ε22")
 
