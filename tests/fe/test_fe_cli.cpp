@@ -49,6 +49,16 @@ TEST_CASE("FE scene errors name the key, the value and the range", "[cli]") {
   CHECK(model.find("bad.toml, line 2") != std::string::npos);
   CHECK(message("[loads]\nx = 1\n").find("loads") != std::string::npos);
   CHECK(message("[specimen]\nu_degree = 1.5\n").find("integer") != std::string::npos);
+  // [output] overlap_warning, in R: [0, 2] (0 = off), as [analysis] overlap_warning of `run`
+  for (const char* v : {"-0.1", "2.5", "nan"}) {
+    const std::string m = message(std::string("[output]\noverlap_warning = ") + v + "\n");
+    INFO(m);
+    CHECK(m.find("overlap_warning = ") != std::string::npos);
+    CHECK(m.find("[0, 2]") != std::string::npos);
+    CHECK(m.find("bad.toml, line 2") != std::string::npos);
+  }
+  CHECK(message("[output]\noverlap_warning = 0.0\n") == "accepted");
+  CHECK(message("[output]\noverlap_warning = 2.0\n") == "accepted");
 }
 
 TEST_CASE("shearband-fe --help, --print-default, bad input and scene.toml", "[cli]") {
