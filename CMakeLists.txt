@@ -219,6 +219,7 @@ if(GT_BUILD_TESTS)
   if(GT_PYTHON_MODULE)
     include(cmake/fenicsx.cmake)  # after runtime/fe: compares with shearband-fe
   endif()
+  include(cmake/docs.cmake)  # after python/: it reuses Python3_EXECUTABLE too
 endif()
 
 # ---------------------------------------------------------------- install: the program

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/analysis/validity.hpp"
 #include "runtime/fe/band_measure.hpp"
 #include "runtime/fe/cosserat_fe.hpp"
 #include "runtime/fe/fe_scene.hpp"
@@ -19,8 +20,8 @@ struct StepRecord {
   int step = 0;
   double strain = 0;       // Δ/H
   double delta = 0;        // Δ [m]
-  double force = 0;        // top platen force per unit thickness, compression > 0 [N/m]
-  double mean_sigma22 = 0; // −force / W [Pa]
+  double force = 0;        // top platen force, compression > 0 [N] (the 2D stress is in N/m)
+  double mean_sigma22 = 0; // −force / W [N/m]
   double gamma_mean = 0;   // mean over cells of ε11 − ε22
   double omega_max = 0;    // max |ω| over cells
   int newton = 0, cuts = 0;
@@ -30,6 +31,7 @@ struct StepRecord {
   std::string control = "displacement";  // the control of this step: "displacement" | "arc_length"
   int fallbacks = 0;       // arc length: corrector iterations on the linearised constraint
   double arc_length = 0;   // arc length of the step (weighted norm of the increment; 0 under Δ control)
+  Validity validity;       // the worst over the cells' mean states (runtime/analysis/validity.hpp)
 };
 
 struct BiaxialRun {
@@ -43,13 +45,14 @@ struct BiaxialRun {
   int band_step = -1;      // first step with a localised increment (localisation ≥ kBandLocalisation)
   double band_strain = 0, band_gamma = 0;
   BandMeasure band;        // measured at the last step (the developed band)
-  double sigma0 = 0;       // the model's stress at q = 0 (σ11 = σ22) [Pa]
+  double sigma0 = 0;       // the model's stress at q = 0 (σ11 = σ22) [N/m]
   double D = 0;            // particle diameter 2R [m]
   unsigned long dofs = 0, cells = 0;
   int ranks = 1;
   int newton_total = 0, cuts_total = 0, linear_total = 0;
   double t_setup = 0, t_assembly = 0, t_material = 0, t_solve = 0, t_output = 0, t_total = 0;
   std::vector<std::string> notes;  // the choices made (boundary conditions, element orders, ...)
+  ValidityExtremes validity;       // over the steps, by the mean γ of the cells
 };
 
 // A step's increment is localised (the band has formed) when its peak exceeds this multiple of
