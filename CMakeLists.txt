@@ -98,10 +98,10 @@ configure_file(${CMAKE_SOURCE_DIR}/runtime/scene/default_scene.hpp.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/default.toml)
 
 # scene (runtime/scene): the scene files of `run` and `layer` and their key tables (schema),
-# above the layer whose options they read; toml++.
+# above the layer whose options they read, and the summaries' validity object; toml++.
 file(GLOB GT_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/scene/*.cpp)
 add_library(gt_scene STATIC ${GT_SCENE_SOURCES})
-target_link_libraries(gt_scene PUBLIC gt_analysis gt_layer PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(gt_scene PUBLIC gt_analysis gt_layer gt_io PRIVATE tomlplusplus::tomlplusplus)  # gt_io: validity_json
 target_include_directories(gt_scene PRIVATE ${CMAKE_BINARY_DIR}/configured)
 
 # ---------------------------------------------------------------- verification
@@ -223,6 +223,10 @@ include(cmake/package.cmake)
 if(GT_BUILD_TESTS)
   include(cmake/bindings_tests.cmake)
   include(cmake/dem.cmake)  # after python/: it reuses Python3_EXECUTABLE
+  if(GT_PYTHON_MODULE)
+    include(cmake/fenicsx.cmake)  # after runtime/fe: compares with shearband-fe
+  endif()
+  include(cmake/docs.cmake)  # after python/: it reuses Python3_EXECUTABLE too
 endif()
 
 # ---------------------------------------------------------------- install: the program

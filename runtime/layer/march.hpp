@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/analysis/bifurcation.hpp"
+#include "runtime/analysis/validity.hpp"
 #include "runtime/layer/layer.hpp"
 #include "runtime/layer/newton.hpp"
 
@@ -32,13 +33,16 @@ struct MarchOptions {
   std::vector<double> profile_gammas;  // centre γ at which to store profiles (the nearest step at or past)
   std::function<void(double fraction, const std::string& what)> progress;
   const volatile int* interrupted = nullptr;  // non-zero: stop after the current step
+  // The validity diagnostics of the state q of element e (runtime/analysis/validity.hpp); set:
+  // StepRecord::validity is the worst over the quadrature points, else it stays NaN.
+  std::function<Validity(const State& q, int element)> validity;
 };
 
 struct StepRecord {
   double gamma = 0;              // centre γ
   double U = 0, V = 0;           // tangential and normal jumps u_x(H/2), u_y(H/2) [m]
   double V2 = 0;                 // global vertical jump U sin θ_B + V cos θ_B [m]
-  double Tx = 0, Ty = 0;         // tractions on the planes y = const (with G) [Pa]
+  double Tx = 0, Ty = 0;         // tractions on the planes y = const (with G) [N/m]
   int newton = 0, cuts = 0;      // Newton iterations of the accepted level, step halvings before it
   double residual = 0;           // ‖force residual‖_∞ / traction scale at convergence
   double moment_residual = 0;    // largest moment row of the discrete residual (the weak μ_y′ + σ_yx − σ_xy = 0)
@@ -53,6 +57,7 @@ struct StepRecord {
   double nu_centre = 0;
   bool snap_back = false;        // the jump of the loading mode (U, or Δ2 for vertical) moved against
                                  // its direction of the first step
+  Validity validity;             // worst over the quadrature points
 };
 
 struct Profile {
