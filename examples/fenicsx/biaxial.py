@@ -93,6 +93,14 @@ def arguments(argv):
     return p.parse_args(argv)
 
 
+def largest_overlap_over_R(q, params):
+    """The largest contact overlap -f_n/(k_n R) over the cells' mean states q (rows eps11, eps12,
+    eps21, eps22, ...), as shearband-fe's validity diagnostic: (3.1) f_n = f_initial + k_n du_n and
+    (3.14) du_n = 2R eps_ab n_a n_b, smallest at 2R (A - sqrt(B^2 + C^2))."""
+    a, b, c = 0.5 * (q[:, 0] + q[:, 3]), 0.5 * (q[:, 0] - q[:, 3]), 0.5 * (q[:, 1] + q[:, 2])
+    return float(np.max(-params["f_initial"] / (params["k_n"] * params["R"]) - 2.0 * (a - np.hypot(b, c))))
+
+
 def write_atomic(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -185,7 +193,7 @@ def main(argv=None):
         f"elements: Q{sp['u_degree']}^2 for u, Q{sp['omega_degree']} for omega (DOLFINx {__import__('dolfinx').__version__}), "
         f"{nx} x {ny} quadrilaterals, Gauss {sp['u_degree'] + 1}^2",
         "bottom platen: u2 = 0; top platen: u2 = -Delta (Delta prescribed); u1 = 0 at the bottom-left corner only",
-        f"lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = {sigma0!r} Pa held), no shear",
+        f"lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = {sigma0!r} N/m held), no shear",
         "rotation: omega = 0 on both platens (rough), m = 0 on the sides" if sp["platens"] == "rough"
         else "rotation: free, m = 0 on every side",
         "imperfection: " + (f"nu0 + {sp['weak_dnu0']!r} in the cells whose centre is within {sp['weak_radius']!r} diameters "
@@ -241,11 +249,15 @@ def main(argv=None):
     prev_local = fe.cell_means()
     if root and not args.quiet:
         print(f"biaxial.py: {nx * ny} cells, {fe.W.dofmap.index_map.size_global} unknowns, {comm.size} rank(s), "
-              f"sigma0 = {sigma0:.6g} Pa", file=sys.stderr)
+              f"sigma0 = {sigma0:.6g} N/m", file=sys.stderr)
     strain, ds_, step, cuts, after_band = 0.0, ld["strain_step"], 0, 0, -1
     band = {"formed": False, "step": -1, "strain": 0.0, "gamma": 0.0}
     status, newton_total, cuts_total = "strain_max", 0, 0
     peak = (0.0, 0.0)
+    # The largest overlap over the cells' mean states along the run (shearband-fe's summary "validity").
+    base_params = base.params
+    validity = {"max_overlap_over_R": None, "gamma_at_max_overlap": None,
+                "overlap_warning": outp["overlap_warning"], "first_gamma_over_overlap_warning": None}
     while strain < ld["strain_max"] * (1 - 1e-12):
         t0 = time.perf_counter()
         target = min(strain + ds_, ld["strain_max"])
@@ -270,15 +282,21 @@ def main(argv=None):
         median = np.partition(dg, dg.size // 2)[dg.size // 2]  # shearband-fe's median (upper for even n)
         loc = float(dg.max() / median) if median > 0 else 0.0
         gamma_mean = float(np.mean(now[:, 2] - now[:, 5]))
-        row = {"step": step, "strain": target, "delta_m": target * Hm, "force_N_per_m": force,
-               "mean_sigma22_Pa": -force / Wm, "gamma_mean": gamma_mean, "omega_max": float(np.abs(now[:, 8]).max()),
+        overlap = largest_overlap_over_R(now[:, 2:8], base_params)
+        if validity["max_overlap_over_R"] is None or overlap > validity["max_overlap_over_R"]:
+            validity.update(max_overlap_over_R=overlap, gamma_at_max_overlap=gamma_mean)
+        if outp["overlap_warning"] > 0 and overlap > outp["overlap_warning"] \
+                and validity["first_gamma_over_overlap_warning"] is None:
+            validity["first_gamma_over_overlap_warning"] = gamma_mean
+        row = {"step": step, "strain": target, "delta_m": target * Hm, "force_N": force,
+               "mean_sigma22_N_per_m": -force / Wm, "gamma_mean": gamma_mean, "omega_max": float(np.abs(now[:, 8]).max()),
                "newton": rep["iterations"], "cuts": cuts, "residual": rep["residual"], "localisation": loc,
-               "control": "displacement"}
+               "control": "displacement", "overlap_over_R": overlap}
         curve.append(row)
         if force > peak[0]:
             peak = (force, target)
         if root and not args.quiet:
-            print(f"  step {step}: strain {target:.5f}  sigma22 {-force / Wm:.5g} Pa  Newton {rep['iterations']}  "
+            print(f"  step {step}: strain {target:.5f}  sigma22 {-force / Wm:.5g} N/m  Newton {rep['iterations']}  "
                   f"|R| {rep['residual']:.2e}  localisation {loc:.2f}  {time.perf_counter() - t0:.2f} s", file=sys.stderr)
         if not band["formed"] and loc >= BAND_LOCALISATION:
             band = {"formed": True, "step": step, "strain": target, "gamma": gamma_mean}
@@ -304,8 +322,8 @@ def main(argv=None):
 
     times_max = {k: comm.allreduce(v, op=MPI.MAX) for k, v in fe.times.items()}
     if root:
-        cols = ["step", "strain", "delta_m", "force_N_per_m", "mean_sigma22_Pa", "gamma_mean", "omega_max", "newton",
-                "cuts", "residual", "localisation", "control"]
+        cols = ["step", "strain", "delta_m", "force_N", "mean_sigma22_N_per_m", "gamma_mean", "omega_max", "newton",
+                "cuts", "residual", "localisation", "control", "overlap_over_R"]
         write_atomic(os.path.join(out, "load_displacement.csv"),
                      ",".join(cols) + "\n" + "".join(",".join(str(r[c]) if isinstance(r[c], (int, str)) else repr(float(r[c]))
                                                               for c in cols) + "\n" for r in curve))
@@ -313,18 +331,25 @@ def main(argv=None):
             "program": "examples/fenicsx/biaxial.py", "scene": os.path.abspath(args.scene), "status": status,
             "mesh": {"cells": nx * ny, "unknowns": fe.W.dofmap.index_map.size_global, "ranks": comm.size,
                      "h_diameters": sp["h"]},
-            "sigma0_Pa": sigma0, "band": band,
-            "force_peak_N_per_m": peak[0], "strain_at_peak": peak[1], "steps": step,
+            "sigma0_N_per_m": sigma0, "band": band,
+            "force_peak_N": peak[0], "strain_at_peak": peak[1], "steps": step,
             "newton": {"iterations": newton_total, "cuts": cuts_total},
             "time_s": {**fe.times, "total": t_total,
                        "note": "rank 0's (as shearband-fe); material: q at the points, gtshearband's batch, s and J into "
                                "the quadrature functions (model: the batch calls alone); assembly: K, f_int, R (no material); "
                                "solve: MUMPS"},
             "time_s_max_over_ranks": times_max,
+            "validity": validity,
             "field_steps": field_steps, "choices": notes,
-            "load_displacement": [{"strain": r["strain"], "force_N_per_m": r["force_N_per_m"]} for r in curve],
+            "load_displacement": [{"strain": r["strain"], "force_N": r["force_N"]} for r in curve],
         }
         write_atomic(os.path.join(out, "summary.json"), json.dumps(summary, indent=2) + "\n")
+        v = validity
+        if v["first_gamma_over_overlap_warning"] is not None:
+            print(f"biaxial.py: warning: the largest contact overlap -f_n/k_n is {v['max_overlap_over_R']:.3g} R (at gamma = "
+                  f"{v['gamma_at_max_overlap']:.4g}), past overlap_warning = {v['overlap_warning']:g} R from gamma = "
+                  f"{v['first_gamma_over_overlap_warning']:.4g}: the linear contact law and the affine kinematics assume "
+                  "small overlaps", file=sys.stderr)
         if not args.quiet:
             print(f"biaxial.py: {status}; band {'formed at step %d' % band['step'] if band['formed'] else 'not formed'}; "
                   f"{newton_total} Newton iterations, {t_total:.1f} s; outputs in {out}", file=sys.stderr)

@@ -81,6 +81,8 @@ OUTPUT = [
     ("plots", True, _boolean()),
     ("vtu_every", 10, _integer(0, 1000000)),  # here: an XDMF time step every this many steps
     ("picture_count", 3, _integer(1, 20)),
+    # as shearband-fe: 2 R puts two centres together
+    ("overlap_warning", 0.1, _number(0.0, 2.0)),
 ]
 TABLES = {"specimen": SPECIMEN, "loading": LOADING, "output": OUTPUT}
 

@@ -22,6 +22,7 @@ CASES = [  # (scene text, extra arguments, what the message must contain)
     ("[model]\nnu0 = 0.9\n", [], "nu0"),
     ("[model]\nmu = -1.0\n", [], "mu"),
     ("[output]\nvtu_every = 1.5\n", [], "[output] vtu_every must be an integer in [0, 1000000]"),
+    ("[output]\noverlap_warning = 2.5\n", [], "[output] overlap_warning = 2.5 is out of range"),
     ("", ["--threads", "-1"], "--threads = -1 must be >= 0"),
 ]
 

@@ -81,7 +81,7 @@ def main():
                 worst_e = max(worst_e, abs(float(c["eps11"]) - e11) / es, abs(float(c["eps22"]) - e22) / es,
                               abs(float(c["eps12"])) / es, abs(float(c["eps21"])) / es)
                 worst_w = max(worst_w, abs(float(c["omega"])) / es)
-            worst_s = max(worst_s, abs(float(r["mean_sigma22_Pa"]) - s[3]) / ss)
+            worst_s = max(worst_s, abs(float(r["mean_sigma22_N_per_m"]) - s[3]) / ss)
         # The same path from the analysis' program, printed to 8 significant digits: at the last
         # step's gamma, e11, e22 and sigma22 agree to 5e-8 relative (half a unit of the 8th digit).
         gamma = e11 - e22

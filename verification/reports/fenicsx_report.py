@@ -120,15 +120,15 @@ def main():
         d = os.path.join(a.work, f"h{h:g}")
         data = {host: host_data(d, host) for host in HOSTS}
         ca, cb = data["dealii"][1], data["fenicsx"][1]
-        k = int(np.argmax(ca["force_N_per_m"]))
-        dev = np.abs(np.interp(ca["strain"][: k + 1], cb["strain"], cb["force_N_per_m"]) - ca["force_N_per_m"][: k + 1])
-        dev = float((dev / ca["force_N_per_m"][: k + 1]).max())
-        ax.plot(ca["strain"], ca["force_N_per_m"] / 1e3, "o" + style, ms=5, mfc="none", color="C0",
+        k = int(np.argmax(ca["force_N"]))
+        dev = np.abs(np.interp(ca["strain"][: k + 1], cb["strain"], cb["force_N"]) - ca["force_N"][: k + 1])
+        dev = float((dev / ca["force_N"][: k + 1]).max())
+        ax.plot(ca["strain"], ca["force_N"] / 1e3, "o" + style, ms=5, mfc="none", color="C0",
                 label=f"{LABEL['dealii']}, h = {h:g}")
-        ax.plot(cb["strain"], cb["force_N_per_m"] / 1e3, "x" + style, ms=4, color="C3", label=f"{LABEL['fenicsx']}, h = {h:g}")
+        ax.plot(cb["strain"], cb["force_N"] / 1e3, "x" + style, ms=4, color="C3", label=f"{LABEL['fenicsx']}, h = {h:g}")
         both = np.isin(cb["strain"], ca["strain"])
-        rel = np.abs(cb["force_N_per_m"][both] - np.interp(cb["strain"][both], ca["strain"], ca["force_N_per_m"]))
-        axd.semilogy(cb["strain"][both], np.maximum(rel / cb["force_N_per_m"][both], 1e-17), "x" + style, ms=4,
+        rel = np.abs(cb["force_N"][both] - np.interp(cb["strain"][both], ca["strain"], ca["force_N"]))
+        axd.semilogy(cb["strain"][both], np.maximum(rel / cb["force_N"][both], 1e-17), "x" + style, ms=4,
                      label=f"h = {h:g}")
         if not a.table_only and h == min(a.h):  # the finest common mesh
             fields_picture(d, h, data)
@@ -138,7 +138,7 @@ def main():
             its = s["newton"]["iterations"]
             assembly = t["assembly"] - (t["material"] if host == "dealii" else 0.0)  # deal.II's includes material
             rows.append(f"| {h:g} | {LABEL[host]} | {s['mesh']['unknowns']} | {len(c['step'])} | {s['band']['step']} | "
-                        f"{c['force_N_per_m'].max() / 1e3:.4f} at {c['strain'][np.argmax(c['force_N_per_m'])]:.6f} | "
+                        f"{c['force_N'].max() / 1e3:.4f} at {c['strain'][np.argmax(c['force_N'])]:.6f} | "
                         + (f"{dev:.1e} / {fd:.1e}" if host == "fenicsx" and fd is not None else
                            f"{dev:.1e} / —" if host == "fenicsx" else "—") + f" | {its} | "
                         f"{1e3 * assembly / its:.2f} / {1e3 * t['material'] / its:.2f}"
@@ -146,7 +146,7 @@ def main():
                         f"{t['total']:.1f} s (load {s['load'].get('load_before', float('nan')):.1f}–"
                         f"{s['load'].get('load_after', float('nan')):.1f}) |")
     ax.set_xlabel("nominal axial strain Delta/H")
-    ax.set_ylabel("platen force [kN/m]")
+    ax.set_ylabel("platen force [kN]")
     ax.set_title("default FE scene: the two hosts, 2 ranks")
     ax.legend(fontsize=8)
     axd.set_xlabel("nominal axial strain Delta/H")
@@ -158,7 +158,7 @@ def main():
         plt.close(fig)
     else:
         save(fig, os.path.join(FIG, "fenicsx_load_displacement.png"), 90)
-    print("| h [diam.] | host | unknowns | steps | band step | peak force [kN/m] at Δ/H | largest difference: force to the peak / cell "
+    print("| h [diam.] | host | unknowns | steps | band step | peak force [kN] at Δ/H | largest difference: force to the peak / cell "
           "fields at the band step | Newton its | ms per iteration: assembly / material (the model batch alone) / solve | wall |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
