@@ -1,4 +1,4 @@
-#include "runtime/io/validity_json.hpp"
+#include "runtime/scene/validity_json.hpp"
 
 #include <utility>
 
