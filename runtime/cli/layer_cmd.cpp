@@ -63,7 +63,7 @@ std::string layer_footer() {
        "                        moment_balance\n"
        "                        (the layer's moment rows beside the section 5 procedure's), newton, files\n"
        "  timing.json           wall-clock seconds\n"
-       "  layer_*.png           thickness against gamma, omega and nu profiles (scripts/plot.py)\n"
+       "  layer_*.png           thickness against gamma, omega and nu profiles (runtime/plot/plot.py)\n"
        "Two runs give byte-identical CSV and summary.json. A progress line goes to stderr on a terminal.\n"
        "Interrupts (SIGINT, SIGTERM, SIGHUP): the temporary file is removed, exit 130, 143, 129.\n"
        "Exit status: 0 done, 2 bad scene or unwritable output, 3 the layer stopped before gamma_stop\n"

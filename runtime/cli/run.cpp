@@ -57,7 +57,7 @@ const char* kRunFooter =
     "                                  (the extremes of V and their gamma), runs, plots,\n"
     "                                  errors, warnings, files (byte-identical between two runs)\n"
     "  timing.json                     wall-clock seconds: timing_s of the run and of each case\n"
-    "  *.png                           by scripts/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
+    "  *.png                           by runtime/plot/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
     "                                  without matplotlib: a warning, CSV/JSON still written, exit 0\n"
     "<case> is the sweep value (e.g. 0.18) or the extra case (e.g. k_ns_0).\n"
     "Each case has a status in summary.json runs[i].status: \"ok\", \"error\" or \"iteration_limit\"\n"

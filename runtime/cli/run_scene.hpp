@@ -2,7 +2,7 @@
 // summary.json, timing.json, and PNGs by the plot script (runtime/io/plot_runner.hpp).
 //
 // Output safety:
-// - Every file is written atomically (runtime/io/atomic_file.hpp; scripts/plot.py does the same
+// - Every file is written atomically (runtime/io/atomic_file.hpp; runtime/plot/plot.py does the same
 //   for its PNGs), so no result file is ever half-written.
 // - summary.json is removed when a run starts and written only when the CSV files are; while the
 //   plot script runs it exists with plots status "pending", and timing.json is written just

@@ -133,7 +133,7 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
   static const std::vector<Field<O>> t = [] {
     std::vector<Field<O>> v;
     v.push_back(output_name_field<O>(&O::name, "a directory name of letters, digits, '.', '_', '-'"));
-    v.push_back(bool_field<O>("plots", &O::plots, "PNGs by scripts/plot_fe.py (matplotlib)"));
+    v.push_back(bool_field<O>("plots", &O::plots, "PNGs by runtime/plot/plot_fe.py (matplotlib)"));
     v.push_back(integer_field<O>("vtu_every", &O::vtu_every, "a PVTU/VTU every this many steps and at the end (0: the end only)",
                                  0, 1000000));
     v.push_back(integer_field<O>("picture_count", &O::picture_count, "field pictures at this many steps over the run", 1, 20));

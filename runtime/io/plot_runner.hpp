@@ -1,4 +1,4 @@
-// The plot script (scripts/plot.py) of a run: found, started on the output directory, bounded
+// The plot script (runtime/plot/plot.py) of a run: found, started on the output directory, bounded
 // in time, stopped by an interrupt (runtime/io/interrupts.hpp); its PNGs are its own atomic
 // writes (<name>.png.tmp renamed), each reported as a line "wrote <name>.png" on its stdout.
 #pragma once
@@ -12,7 +12,7 @@ namespace gt {
 // else python3 (from PATH).
 std::string find_python(const std::string& given);
 // The script: `given` if not empty, else $GT_PLOT_SCRIPT, else plot.py beside the executable
-// (the build tree, where the build copies scripts/plot.py), else ../share/gtshearband/plot.py
+// (the build tree, where the build copies runtime/plot/plot.py), else ../share/gtshearband/plot.py
 // relative to the executable's directory (the install); empty when neither exists.
 std::string find_plot_script(const std::string& given);
 // The time the script may take [s]: `given` if > 0, else $GT_PLOT_TIMEOUT_S if a positive

@@ -73,7 +73,7 @@ const std::vector<Field<Scene>>& scene_output_fields() {
                          "a non-empty directory name of letters, digits, '.', '_', '-' (not \".\" or \"..\")",
                          "the scene file's name without .toml"),
                      &Scene::output));
-    v.push_back(lift(bool_field<SceneOutput>("plots", &SceneOutput::plots, "PNGs by scripts/plot.py (--no-plots: none)"),
+    v.push_back(lift(bool_field<SceneOutput>("plots", &SceneOutput::plots, "PNGs by runtime/plot/plot.py (--no-plots: none)"),
                      &Scene::output));
     Field<Scene> series;
     series.name = "series";
