@@ -64,7 +64,8 @@ const std::vector<Field<L>>& layer_fields() {
           "dgamma", &L::dgamma, "nominal step of the centre gamma (control = jump: of U/H)",
           [](const L& l) { return "in [1e-06, gamma_stop = " + fmt(l.gamma_stop) + ")"; },
           [](const L& l, double v) { return v >= 1e-6 && v < l.gamma_stop; }, "gamma_stop"),
-      integer_field<L>("max_cuts", &L::max_cuts, "halvings of a step whose Newton solve fails, before the run stops",
+      integer_field<L>("max_cuts", &L::max_cuts, "halvings of the step (from dgamma) when its Newton solve fails; a step of "
+                       "dgamma/2^max_cuts that fails stops the run",
                        0, 40),
       integer_field<L>("max_steps", &L::max_steps, "bound of the number of steps (status iteration_limit)", 1, 1000000),
       integer_field<L>("newton_iterations", &L::newton_iterations, "bound of the Newton iterations of one step", 1, 1000),

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace gt::layer {
@@ -218,6 +219,10 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
   std::vector<double> du_last(L.ndof(), 0.0);
   double dTx_last = 0, dTy_last = 0, step_last = 0;
   double step = o.dgamma * unit;
+  // The smallest step: the halvings are counted from the nominal step, not per step. A count per
+  // step lets the step shrink without a floor over consecutive hard steps (each may halve again),
+  // so the march crawls at rounding-size steps that "converge" without moving, up to max_steps.
+  const double nominal = o.dgamma * std::abs(unit), step_floor = std::ldexp(nominal, -o.max_cuts);
   int easy = 0, load_sign = 0;
   for (long n = 1;; ++n) {
     const double gamma_now = res.steps.back().gamma;
@@ -247,14 +252,20 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
       load.target = target + step;
       nr = solve_level(L, ut, Txt, load, o.newton, &Tyt);
       if (nr.converged) break;
-      if (++cuts > o.max_cuts) break;
+      if (0.5 * std::abs(step) < step_floor) break;  // (a step clipped at gamma_stop below the floor: tried once)
+      ++cuts;
       step *= 0.5;
       easy = 0;
     }
     if (!nr.converged) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "no converged step at gamma = %.9g (step %ld): the last step tried, %.6g%s, is not halved "
+                    "below dgamma/2^max_cuts = %.6g (max_cuts = %d): ",
+                    gamma_now, n, std::abs(step / unit), o.control == Control::jump ? " in U/H" : "",
+                    step_floor / std::abs(unit), o.max_cuts);
       res.status = "step_failed";
-      res.message = "no converged step at gamma = " + std::to_string(gamma_now) + " after " +
-                    std::to_string(o.max_cuts) + " halvings: " + nr.why;
+      res.message = what + nr.why;
       break;
     }
     for (int i = 0; i < L.ndof(); ++i) du_last[i] = ut[i] - u[i];
@@ -288,7 +299,6 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
     if (o.progress) o.progress((rec.gamma - res.steps.front().gamma) / std::max(o.gamma_stop - res.steps.front().gamma, 1e-300),
                                "gamma " + std::to_string(rec.gamma));
     // Step growth back towards the nominal step after easy levels.
-    const double nominal = o.dgamma * std::abs(unit);
     if (nr.iterations <= 4 && ++easy >= 2 && std::abs(step) < nominal) {
       step = std::copysign(std::min(2 * std::abs(step), nominal), step);
       easy = 0;

@@ -27,7 +27,7 @@ struct MarchOptions {
   double gamma_stop = 0.4;     // stop at this centre γ (global ε11 − ε22 at y = 0)
   double diameter = 1.0;       // 2R [m], the unit of the thickness measures
   double dgamma = 1e-3;        // nominal step of the controlled quantity (γ; U or −Δ2: dgamma·H)
-  int max_cuts = 12;           // halvings of one step before giving up (minimum step dgamma/4096)
+  int max_cuts = 12;           // the smallest step is dgamma/2^max_cuts; a failed step there stops the march
   long max_steps = 100000;     // bound of the march
   NewtonOptions newton;
   std::vector<double> profile_gammas;  // centre γ at which to store profiles (the nearest step at or past)

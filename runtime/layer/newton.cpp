@@ -5,6 +5,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace gt::layer {
 
@@ -127,8 +128,10 @@ NewtonResult solve_level(Layer& L, std::vector<double>& u_io, double& Tx_io, con
     if (vert) Ty += dz[n + 1];
   }
   res.iterations = o.max_iterations;
-  res.why = "no convergence in " + std::to_string(o.max_iterations) + " Newton iterations (residual " +
-            std::to_string(res.residual) + " of the traction scale)";
+  char why[160];  // %g: a residual near the tolerance must not print as 0.000000
+  std::snprintf(why, sizeof why, "no convergence in %d Newton iterations (residual %.3g of the traction scale, tolerance %.3g)",
+                o.max_iterations, res.residual, o.tol);
+  res.why = why;
   return res;
 }
 
