@@ -271,6 +271,11 @@ def study_section(w):
     timed_out = [r["name"] for r in rows if r["status"] == "timeout"]
     if timed_out:
         w("- Not finished (stopped, no result; its timeout.txt says after how long): %s." % ", ".join(timed_out))
+    for r in rows:
+        if r["status"] not in ("ok", "timeout"):  # why, in the run's own words (summary.json message)
+            with open(os.path.join(STUDY, r["name"], "summary.json")) as fh:
+                message = json.load(fh).get("message", "")
+            w("- %s stopped at γ = %s (%s): %s." % (r["name"], f(r["gamma_final"], 4), r["status"], message))
     w("- Largest contact overlap over the study: %s R (%s, at γ = %s); at the start of the runs it is %s–%s R,"
       " already past the 0.1 R of `[analysis] overlap_warning`." % (
           f(worst["max_overlap_over_R"], 3), worst["name"], f(worst["gamma_at_max_overlap"], 3),
