@@ -1,5 +1,6 @@
 // summary.json's "validity" object (issue 21): the extremes of the validity diagnostics of a run
-// (runtime/analysis/validity.hpp), each with the shear strain where it occurred.
+// (runtime/analysis/validity.hpp), each with the shear strain where it occurred. In the scene
+// room, with the other code above analysis: the writers' room (runtime/io) stays above core only.
 #pragma once
 #include "runtime/analysis/validity.hpp"
 #include "runtime/io/json.hpp"
