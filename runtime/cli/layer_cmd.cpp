@@ -16,10 +16,12 @@
 #include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/io/run_directory.hpp"
 #include "runtime/layer/layer_fields.hpp"
 #include "runtime/layer/layer_run.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
+#include "runtime/scene/validity_json.hpp"
 
 namespace gt::cli {
 
@@ -45,20 +47,23 @@ std::string layer_footer() {
        "Output directory (each file written to <name>.tmp and renamed; summary.json last):\n"
        "  scene.toml            the scene as run, every key stated\n"
        "  layer_steps.csv       per step: gamma (centre), U, V (tangential, normal jump), V2 (global vertical\n"
-       "                        jump U sin(theta_B) + V cos(theta_B)) [m], Tx, Ty [Pa],\n"
+       "                        jump U sin(theta_B) + V cos(theta_B)) [m], Tx, Ty [N/m],\n"
        "                        newton, cuts, residual, thickness_rate_diameters (half-peak width of the\n"
        "                        step's shear increment), thickness_omega_diameters (width of omega >= 10 %\n"
        "                        of its peak), pi_over_beta_diameters (SHEARBAND.md section 4 at the layer's\n"
        "                        centre state, same reading), beta2, rate_ratio, nu_centre, snap_back,\n"
-       "                        band_m0_thickness_diameters, band_m0_moment_residual (section 5 at that gamma)\n"
+       "                        band_m0_thickness_diameters, band_m0_moment_residual (section 5 at that gamma),\n"
+       "                        the validity columns of `shearband run --help`, the worst over the layer\n"
        "  layer_profiles.csv    profile,gamma,y,y_diameters,omega,e11,e12,e21,e22,k1,k2,nu,contact_fraction\n"
        "                        (quadrature points; profiles at [layer] profiles centre strains)\n"
        "  layer_nodes.csv       profile,gamma,y,y_diameters,ux,uy,omega (nodes)\n"
        "  band_m0.csv           gamma,thickness_diameters of the section 5 procedure (compare_band_m0)\n"
-       "  summary.json          scene, parameters, options, layer, status, onset, band, moment_balance\n"
+       "  summary.json          scene, parameters, options, layer, status, onset, band, validity (the\n"
+       "                        extremes of the validity columns; a warning past [analysis] overlap_warning),\n"
+       "                        moment_balance\n"
        "                        (the layer's moment rows beside the section 5 procedure's), newton, files\n"
        "  timing.json           wall-clock seconds\n"
-       "  layer_*.png           thickness against gamma, omega and nu profiles (scripts/plot.py)\n"
+       "  layer_*.png           thickness against gamma, omega and nu profiles (runtime/plot/plot.py)\n"
        "Two runs give byte-identical CSV and summary.json. A progress line goes to stderr on a terminal.\n"
        "Interrupts (SIGINT, SIGTERM, SIGHUP): the temporary file is removed, exit 130, 143, 129.\n"
        "Exit status: 0 done, 2 bad scene or unwritable output, 3 the layer stopped before gamma_stop\n"
@@ -137,25 +142,27 @@ int layer_command(const LayerArgs& args) {
     std::fflush(stderr);
   };
   LayerRun r;
-  std::vector<std::string> files;
   try {
-    prepare_output_dir(out);
+    RunDirectory dir(out);
     r = run_layer(sc.model, sc.analysis, sc.layer, mo);
     if (tty) std::fprintf(stderr, "\r\033[K");
-    auto write = [&](const std::string& name, const std::string& text) {
-      write_file_atomic(out / name, text);
-      files.push_back(name);
-    };
+    auto write = [&](const std::string& name, const std::string& text) { dir.write(name, text); };
     const auto& m = r.march;
     const double D = r.diameter;
     Csv steps("gamma,U,V,V2,Tx,Ty,newton,cuts,residual,thickness_rate_diameters,thickness_omega_diameters,"
               "pi_over_beta_diameters,beta2,rate_ratio,nu_centre,snap_back,band_m0_thickness_diameters,"
-              "band_m0_moment_residual");
+              "band_m0_moment_residual,overlap_over_R,coordination_number,contact_fraction,sliding_fraction,"
+              "nu_to_min,nu_to_max");
+    ValidityExtremes ve(sc.analysis.overlap_warning);
     for (const auto& s : m.steps) {
+      ve.add(s.validity, s.gamma);
       steps << s.gamma << s.U << s.V << s.V2 << s.Tx << s.Ty << double(s.newton) << double(s.cuts) << s.residual
             << s.thickness_rate << s.thickness_omega << s.pi_over_beta << s.beta2 << s.rate_ratio << s.nu_centre
             << double(s.snap_back ? 1 : 0) << (r.band ? band_thickness_at(*r.band, s.gamma) : NAN)
             << (r.band ? band_moment_residual_at(*r.band, s.gamma) : NAN);
+      const Validity& v = s.validity;
+      steps << v.overlap_over_R << v.coordination_number << v.contact_fraction << v.sliding_fraction << v.nu_to_min
+            << v.nu_to_max;
       steps.end_row();
     }
     write("layer_steps.csv", steps.text());
@@ -223,6 +230,8 @@ int layer_command(const LayerArgs& args) {
     band.add("band_m0_thickness_diameters_final", Json::num(r.band && fin ? band_thickness_at(*r.band, fin->gamma) : NAN));
     if (!r.band_error.empty()) band.add("band_m0_error", Json::str(r.band_error));
     s.add("band", band);
+    s.add("validity", validity_json(ve));  // the worst over the layer's quadrature points, by step
+    if (ve.warned()) std::cerr << "shearband layer: warning: " << overlap_warning_text(ve, "") << "\n";
     // Moment balance (LAYER.md §5 last bullet): the layer's own residual beside the §5 procedure's
     // (runtime/analysis/moment_residual.hpp) for the same reading at the same centre γ.
     Json mb = Json::obj();
@@ -248,12 +257,12 @@ int layer_command(const LayerArgs& args) {
         .add("tolerance", Json::num(1e-10));
     s.add("newton", nw);
     const bool want_plots = !args.no_plots && sc.output.plots;
-    auto finish = [&](const std::string& status, const std::string& message, const std::vector<std::string>& pngs) {
+    auto finish = [&](const PlotOutcome& po) {
       Json t = s;
-      t.add("plots", plots_json(status, message, pngs));
+      t.add("plots", plots_json(po.status, po.message, po.files));
       Json fl = Json::arr();
-      for (const auto& f : files) fl.push(Json::str(f));
-      for (const auto& f : pngs) fl.push(Json::str(f));
+      for (const auto& f : dir.files()) fl.push(Json::str(f));
+      for (const auto& f : po.files) fl.push(Json::str(f));
       fl.push(Json::str("summary.json"));
       t.add("files", fl);
       write_file_atomic(out / "summary.json", t.text());
@@ -264,22 +273,10 @@ int layer_command(const LayerArgs& args) {
           .add("march_s", Json::num(r.seconds_march));
       write_file_atomic(out / "timing.json", t.text());
     };
-    std::string plots_status = "disabled";
-    if (!want_plots) {
-      timing();
-      finish("disabled", args.no_plots ? "--no-plots" : "[output] plots = false", {});
-    } else {
-      pending_summary().arm((out / "summary.json").string());
-      struct Disarm {
-        ~Disarm() { pending_summary().disarm(); }
-      } disarm;
-      finish("pending", "plotting", {});
-      const PlotOutcome po = run_plot_script(find_python(""), find_plot_script(""), out, find_plot_timeout(0));
-      plots_status = po.status;
-      timing();
-      finish(po.status, po.message, po.files);
-      if (!po.message.empty()) std::cerr << "shearband layer: warning: " << po.message << "\n";
-    }
+    const PlotOutcome po = plot_and_finish(out / "summary.json", want_plots,
+                                           args.no_plots ? "--no-plots" : "[output] plots = false",
+                                           {find_python(""), find_plot_script(""), find_plot_timeout(0), {}}, finish, timing);
+    if (po.status != "disabled" && !po.message.empty()) std::cerr << "shearband layer: warning: " << po.message << "\n";
     std::printf("shearband layer: %s reading, theta_B = %.3f deg: %s at gamma = %.4f after %zu steps (%.2f s); "
                 "thickness %.3f (half peak) / %.3f (omega) diameters; wrote %s\n",
                 spin_reading_name(r.spin), r.theta_B_deg, ok ? "done" : m.status.c_str(), fin ? fin->gamma : NAN,
@@ -289,7 +286,7 @@ int layer_command(const LayerArgs& args) {
       std::cerr << "shearband layer: stopped before gamma_stop: " << m.status << ": " << m.message << "\n";
       return 3;
     }
-    if (plots_status == "failed") return 4;
+    if (po.status == "failed") return 4;
   } catch (const std::exception& e) {
     if (tty) std::fprintf(stderr, "\r\033[K");
     std::cerr << "shearband layer: error: " << e.what() << "\n";

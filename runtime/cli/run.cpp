@@ -10,14 +10,14 @@
 #include "runtime/cli/run_scene.hpp"
 #include "runtime/core/text.hpp"
 #include "runtime/io/interrupts.hpp"
-#include "runtime/io/scene.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/scene.hpp"
+#include "runtime/scene/schema.hpp"
 
 namespace gt::cli {
 
 namespace {
 
-// The scene format: the keys come from the tables of runtime/io/schema.hpp.
+// The scene format: the keys come from the tables of runtime/scene/schema.hpp.
 std::string run_footer_head() {
   return "Scene format (TOML; the documented example is scenes/default.toml, also printed by\n"
          "--print-default). A scene states what differs from the defaults: every key left out takes\n"
@@ -37,20 +37,27 @@ const char* kRunFooter =
     "  scene.toml                      the scene as run, every key stated (after the CSV files)\n"
     "  bifurcation_curve[_<case>].csv  inclination_deg,gamma,crossing (detM0|detA|Fyy|polynomial|none)\n"
     "  sweep_minima.csv                per case: the minimum of its curve (sweeps only)\n"
-    "  homogeneous_path[_<case>].csv   gamma,e11,e22,nu,sigma11,sigma22 up to onset\n"
+    "  homogeneous_path[_<case>].csv   gamma,e11,e22,nu,sigma11,sigma22 up to onset, then V\n"
     "  band_evolution[_<case>].csv     gamma,thickness_diameters,beta,V1,V2,nu_centre,sigma..,mu..,\n"
     "                                  modes_centre (mode:from-to in degrees),moment_residual\n"
     "                                  (max over the band of |mu_y' + sigma_yx - sigma_xy| relative\n"
-    "                                  to max |sigma_yx - sigma_xy|: SHEARBAND.md 5, last bullet)\n"
+    "                                  to max |sigma_yx - sigma_xy|: SHEARBAND.md 5, last bullet), V\n"
+    "                                  (the band centre; the overlap the largest over the profile)\n"
+    "  V (validity columns)            overlap_over_R (largest -f_n/(k_n R) over the directions),\n"
+    "                                  coordination_number (3.23),contact_fraction,sliding_fraction\n"
+    "                                  (of the contacts; both fabric-weighted),nu_to_min,nu_to_max\n"
+    "                                  (distance of nu to the ends of (3.23)); the extremes in\n"
+    "                                  summary.json validity\n"
     "  profile[_<case>].csv            y,omega,nu,y_diameters,e11,e12,e21,e22,k1,k2 (final profile)\n"
     "  profile_history[_<case>].csv    step,gamma,y,y_diameters,omega (omega(y) at every band step)\n"
     "  polar_onset[_<case>].csv, polar_band[_<case>].csv\n"
     "                                  theta_deg,fn_scaled,ft_scaled,mode,f_n,f_t,M (scaled by the\n"
     "                                  fabric-weighted mean normal force of contacting directions)\n"
-    "  summary.json                    scene, parameters, options, status, onset, band, runs, plots,\n"
+    "  summary.json                    scene, parameters, options, status, onset, band, validity\n"
+    "                                  (the extremes of V and their gamma), runs, plots,\n"
     "                                  errors, warnings, files (byte-identical between two runs)\n"
     "  timing.json                     wall-clock seconds: timing_s of the run and of each case\n"
-    "  *.png                           by scripts/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
+    "  *.png                           by runtime/plot/plot.py with /usr/bin/python3 (or $GT_PYTHON);\n"
     "                                  without matplotlib: a warning, CSV/JSON still written, exit 0\n"
     "<case> is the sweep value (e.g. 0.18) or the extra case (e.g. k_ns_0).\n"
     "Each case has a status in summary.json runs[i].status: \"ok\", \"error\" or \"iteration_limit\"\n"

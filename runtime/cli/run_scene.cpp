@@ -1,6 +1,6 @@
 #include "runtime/cli/run_scene.hpp"
 #include "runtime/core/text.hpp"
-#include "runtime/io/schema.hpp"
+#include "runtime/scene/schema.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,9 +17,10 @@
 #include "runtime/cli/summary_json.hpp"
 #include "runtime/io/atomic_file.hpp"
 #include "runtime/io/csv.hpp"
-#include "runtime/io/interrupts.hpp"
 #include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
+#include "runtime/io/run_directory.hpp"
+#include "runtime/scene/validity_json.hpp"
 
 namespace gt {
 
@@ -42,16 +43,10 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     std::cerr << clear << "shearband: warning: " << w << "\n";
   };
   const std::vector<SceneCase> cases = scene_cases(sc);
-  prepare_output_dir(out_dir);
   // A summary left by an earlier run into this directory would describe other data if this run
   // is interrupted: it goes first (this run's summary is written when its CSV files are).
-  std::filesystem::remove(out_dir / "summary.json");
-  std::filesystem::remove(out_dir / "timing.json");
-  std::filesystem::remove(out_dir / "scene.toml");
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomic(out_dir / name, text);
-    if (std::find(res.files.begin(), res.files.end(), name) == res.files.end()) res.files.push_back(name);
-  };
+  RunDirectory dir(out_dir, {"summary.json", "timing.json", "scene.toml"});
+  auto write = [&](const std::string& name, const std::string& text) { dir.write(name, text); };
   const SceneOutput& out = sc.output;
   const AnalysisOptions& a = sc.analysis;
 
@@ -106,7 +101,8 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
             .add("e22", Json::num(curve.onset.e22))
             .add("nu", Json::num(curve.onset.ev.nu))
             .add("sigma11", Json::num(curve.onset.ev.s[0]))
-            .add("sigma22", Json::num(curve.onset.ev.s[3]));
+            .add("sigma22", Json::num(curve.onset.ev.s[3]))
+            .add("overlap_over_R", Json::num(largest_overlap(cs.params, curve.onset.q()).over_R));
       } else {
         warn(tag + "no band at any scanned inclination up to gamma = " + format_double(curve.path_gamma_end) +
              " (path end: " + curve.path_end + ")");
@@ -217,10 +213,13 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           run.add("polar_band", pj);
         }
       }
+      const ValidityExtremes ve = run_validity(cs.params, band_ran ? be.path : curve.path, be.steps, a.overlap_warning);
+      run.add("validity", validity_json(ve));
+      if (ve.warned()) warn(overlap_warning_text(ve, tag));
       if (out.wants("homogeneous_path")) {
         // The states the curve marched, up to the band's onset (or the curve's, or the path end).
         const std::string f = with_suffix("homogeneous_path", cs.suffix, ".csv");
-        write(f, path_csv(band_ran ? be.path : curve.path));
+        write(f, path_csv(band_ran ? be.path : curve.path, cs.params));
         files.add("homogeneous_path", Json::str(f));
       }
     } catch (const OutputError&) {
@@ -245,6 +244,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
           .add("message", Json::str(limit->message()));
       run.insert(4, "iteration_limit", l);
     }
+    if (!run.find("validity")) run.add("validity", validity_json(ValidityExtremes(a.overlap_warning)));
     if (!band.find("status")) band.add("status", Json::str("not_run"));
     if (!band.find("final_shear_strain")) band.add("final_shear_strain", Json::null());
     if (!band.find("thickness_diameters_final")) band.add("thickness_diameters_final", Json::null());
@@ -261,7 +261,7 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     if (settings.progress) settings.progress(static_cast<double>(ci + 1) / static_cast<double>(ncase), tag + "done");
   }
   if (sc.sweep && out.wants("bifurcation_curve")) write("sweep_minima.csv", minima_csv.text());
-  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/io/schema.hpp)
+  write("scene.toml", to_toml(sc));  // the scene as run, every key resolved (runtime/scene/schema.hpp)
 
   // The primary run: the one at the scene's own [model] value of the swept key, else the first.
   size_t primary = 0;
@@ -301,26 +301,30 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     summary.add("sweep", Json::null());
   }
   summary.add("primary_run", Json::num(static_cast<double>(primary)));
-  summary.add("onset", *runs.elements()[primary].find("onset")).add("band", *runs.elements()[primary].find("band"));
+  summary.add("onset", *runs.elements()[primary].find("onset")).add("band", *runs.elements()[primary].find("band"))
+      .add("validity", *runs.elements()[primary].find("validity"));
   summary.add("runs", runs);
   Json errs = Json::arr();
   for (const auto& e : res.errors) errs.push(Json::str(e));
   summary.add("errors", errs);
 
   const bool want_plots = settings.plots && out.plots;
-  auto finish_summary = [&](const std::string& status, const std::string& message, const std::vector<std::string>& pngs) {
+  auto finish_summary = [&](const PlotOutcome& po) {
+    const bool pending = po.status == "pending";
+    if (!pending && po.status != "disabled" && !po.message.empty()) warn(po.message);  // in this summary's warnings
     Json s = summary;
-    s.add("plots", plots_json(status, message, pngs));
+    s.add("plots", plots_json(po.status, po.message, po.files));
     Json warns = Json::arr();
     for (const auto& w : res.warnings) warns.push(Json::str(w));
     s.add("warnings", warns);
-    std::vector<std::string> all = res.files;
-    for (const auto& f : pngs) all.push_back(f);
+    std::vector<std::string> all = dir.files();
+    for (const auto& f : po.files) all.push_back(f);
     all.push_back("summary.json");
     Json fl = Json::arr();
     for (const auto& f : all) fl.push(Json::str(f));
     s.add("files", fl);
     write_file_atomic(out_dir / "summary.json", s.text());
+    if (pending && settings.progress) settings.progress(1.0, "plots");
   };
   // timing.json: the wall-clock times (the one output that differs between two runs), written
   // just before the final summary.json.
@@ -333,29 +337,13 @@ RunResult run_scene(const Scene& sc, const std::filesystem::path& out_dir, const
     write("timing.json", t.text());
   };
 
-  std::vector<std::string> pngs;
-  if (!want_plots) {
-    res.plots_status = "disabled";
-    write_timing();
-    finish_summary("disabled", settings.plots ? "[output] plots = false" : "--no-plots", {});
-  } else {
-    // The plot script reads summary.json; until the final one replaces it, an interrupt removes it.
-    pending_summary().arm((out_dir / "summary.json").string());
-    struct Disarm {
-      ~Disarm() { pending_summary().disarm(); }
-    } disarm_on_exit;
-    finish_summary("pending", "plotting", {});
-    if (settings.progress) settings.progress(1.0, "plots");
-    const PlotOutcome po =
-        run_plot_script(find_python(settings.python), find_plot_script(settings.plot_script), out_dir,
-                        find_plot_timeout(settings.plot_timeout_s));
-    res.plots_status = po.status;
-    pngs = po.files;
-    if (!po.message.empty()) warn(po.message);
-    write_timing();
-    finish_summary(po.status, po.message, pngs);
-  }
-  res.files.insert(res.files.end(), pngs.begin(), pngs.end());
+  const PlotOutcome po = plot_and_finish(
+      out_dir / "summary.json", want_plots, settings.plots ? "[output] plots = false" : "--no-plots",
+      {find_python(settings.python), find_plot_script(settings.plot_script), find_plot_timeout(settings.plot_timeout_s), {}},
+      finish_summary, write_timing);
+  res.plots_status = po.status;
+  res.files = dir.files();
+  res.files.insert(res.files.end(), po.files.begin(), po.files.end());
   res.files.push_back("summary.json");
   res.seconds = elapsed();
   return res;

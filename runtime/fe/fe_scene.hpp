@@ -1,5 +1,5 @@
 // The scene of `shearband-fe` (FE.md §2): [model] exactly as `shearband run` reads it
-// (runtime/io/scene.hpp, the same parser and messages), and the tables [specimen], [loading],
+// (runtime/scene/scene.hpp, the same parser and messages), and the tables [specimen], [loading],
 // [output] of the biaxial specimen, each key described once in a Field table (runtime/analysis/
 // field.hpp) that the parser, fe_to_toml and --help read. Omitted keys take the defaults below;
 // an unknown key, a wrong type or a value out of range is refused with the key, the value and
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "runtime/analysis/field.hpp"
-#include "runtime/io/scene.hpp"
+#include "runtime/scene/scene.hpp"
 
 namespace gt::fe {
 
@@ -55,6 +55,7 @@ struct FeOutputSpec {
   bool plots = true;
   int vtu_every = 10;          // a VTU every this many steps (and the last); 0: the last only
   int picture_count = 3;       // field pictures at this many steps spread over the run (≥ 1)
+  double overlap_warning = 0.1;  // warn past this largest contact overlap, in R (0: off); as [analysis] of `run`
 };
 
 struct FeScene {

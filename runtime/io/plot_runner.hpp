@@ -1,4 +1,4 @@
-// The plot script (scripts/plot.py) of a run: found, started on the output directory, bounded
+// The plot script (runtime/plot/plot.py) of a run: found, started on the output directory, bounded
 // in time, stopped by an interrupt (runtime/io/interrupts.hpp); its PNGs are its own atomic
 // writes (<name>.png.tmp renamed), each reported as a line "wrote <name>.png" on its stdout.
 #pragma once
@@ -12,7 +12,7 @@ namespace gt {
 // else python3 (from PATH).
 std::string find_python(const std::string& given);
 // The script: `given` if not empty, else $GT_PLOT_SCRIPT, else plot.py beside the executable
-// (the build tree, where the build copies scripts/plot.py), else ../share/gtshearband/plot.py
+// (the build tree, where the build copies runtime/plot/plot.py), else ../share/gtshearband/plot.py
 // relative to the executable's directory (the install); empty when neither exists.
 std::string find_plot_script(const std::string& given);
 // The time the script may take [s]: `given` if > 0, else $GT_PLOT_TIMEOUT_S if a positive
@@ -25,10 +25,10 @@ struct PlotOutcome {
   std::vector<std::string> files;  // the PNGs written, names relative to the directory
 };
 
-// Runs `python script dir`; the script prints "wrote <file>" per PNG on stdout and exits with 3
-// when matplotlib cannot be imported. A script still running after timeout_s is stopped
+// Runs `python script dir args...`; the script prints "wrote <file>" per PNG on stdout and exits
+// with 3 when matplotlib cannot be imported. A script still running after timeout_s is stopped
 // (SIGTERM, then SIGKILL 5 s later): "failed".
 PlotOutcome run_plot_script(const std::string& python, const std::string& script, const std::filesystem::path& dir,
-                            double timeout_s);
+                            double timeout_s, const std::vector<std::string>& args = {});
 
 }  // namespace gt

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace gt::layer {
@@ -35,6 +36,9 @@ double peak_width(const std::vector<double>& y, const std::vector<double>& v, do
 }
 
 namespace {
+
+// The Gauss point (reference coordinate) of quadrature point i: three per element, as layer.cpp.
+double gauss_xi(size_t i) { return (int(i % 3) - 1) * 0.7745966692414834; }
 
 struct Context {
   Layer& L;
@@ -76,6 +80,12 @@ void fill_record(Context& c, const std::vector<double>& u, double Tx, StepRecord
     om[n] = sw * u[3 * n + 2];
   }
   rec.thickness_omega = peak_width(yn, om, 0.1, P.mesh.x.front(), P.mesh.x.back()) / c.diameter;
+  if (c.o.validity)
+    for (size_t i = 0; i < qp.size(); ++i) {
+      const int e = int(i / 3);
+      const Validity v = c.o.validity(L.q_of(L.g_at(u, e, gauss_xi(i))), e);
+      rec.validity = i == 0 ? v : worst(rec.validity, v);
+    }
   // Centre state: γ and the analysis of the same reading there.
   const State q = L.q_of(L.g_at(u, ce, 0.0));
   rec.gamma = q[0] - q[3];
@@ -105,7 +115,7 @@ void moment_rows_residual(Context& c, const std::vector<double>& u, StepRecord& 
   std::vector<double> size(c.L.nodes(), 0.0);
   for (size_t i = 0; i < qp.size(); ++i) {
     const int e = int(i / 3);
-    const double xi = (int(i % 3) - 1) * 0.7745966692414834;  // the Gauss points of layer.cpp
+    const double xi = gauss_xi(i);
     const double N[3] = {0.5 * xi * (xi - 1.0), 1.0 - xi * xi, 0.5 * xi * (xi + 1.0)};
     for (int a = 0; a < 3; ++a) size[2 * e + a] += qp[i].w * std::abs(last[i].r[2]) * std::abs(N[a]);
   }
@@ -135,7 +145,7 @@ Profile make_profile(Context& c, const std::vector<double>& u, double gamma, con
   const auto& qp = L.qpoints();
   for (size_t i = 0; i < qp.size(); ++i) {
     const int e = int(i / 3);
-    const auto g = L.g_at(u, e, (int(i % 3) - 1) * 0.7745966692414834);  // the Gauss points of layer.cpp
+    const auto g = L.g_at(u, e, gauss_xi(i));
     const State q = L.q_of(g);
     p.y_qp.push_back(qp[i].y);
     p.omega_qp.push_back(g[2]);
@@ -209,6 +219,10 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
   std::vector<double> du_last(L.ndof(), 0.0);
   double dTx_last = 0, dTy_last = 0, step_last = 0;
   double step = o.dgamma * unit;
+  // The smallest step: the halvings are counted from the nominal step, not per step. A count per
+  // step lets the step shrink without a floor over consecutive hard steps (each may halve again),
+  // so the march crawls at rounding-size steps that "converge" without moving, up to max_steps.
+  const double nominal = o.dgamma * std::abs(unit), step_floor = std::ldexp(nominal, -o.max_cuts);
   int easy = 0, load_sign = 0;
   for (long n = 1;; ++n) {
     const double gamma_now = res.steps.back().gamma;
@@ -238,14 +252,20 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
       load.target = target + step;
       nr = solve_level(L, ut, Txt, load, o.newton, &Tyt);
       if (nr.converged) break;
-      if (++cuts > o.max_cuts) break;
+      if (0.5 * std::abs(step) < step_floor) break;  // (a step clipped at gamma_stop below the floor: tried once)
+      ++cuts;
       step *= 0.5;
       easy = 0;
     }
     if (!nr.converged) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "no converged step at gamma = %.9g (step %ld): the last step tried, %.6g%s, is not halved "
+                    "below dgamma/2^max_cuts = %.6g (max_cuts = %d): ",
+                    gamma_now, n, std::abs(step / unit), o.control == Control::jump ? " in U/H" : "",
+                    step_floor / std::abs(unit), o.max_cuts);
       res.status = "step_failed";
-      res.message = "no converged step at gamma = " + std::to_string(gamma_now) + " after " +
-                    std::to_string(o.max_cuts) + " halvings: " + nr.why;
+      res.message = what + nr.why;
       break;
     }
     for (int i = 0; i < L.ndof(); ++i) du_last[i] = ut[i] - u[i];
@@ -279,7 +299,6 @@ MarchResult march(Layer& L, const MarchOptions& o, const ContactFraction& contac
     if (o.progress) o.progress((rec.gamma - res.steps.front().gamma) / std::max(o.gamma_stop - res.steps.front().gamma, 1e-300),
                                "gamma " + std::to_string(rec.gamma));
     // Step growth back towards the nominal step after easy levels.
-    const double nominal = o.dgamma * std::abs(unit);
     if (nr.iterations <= 4 && ++easy >= 2 && std::abs(step) < nominal) {
       step = std::copysign(std::min(2 * std::abs(step), nominal), step);
       easy = 0;
