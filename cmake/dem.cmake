@@ -22,6 +22,16 @@ else()
   find_program(GT_DEM_PYTHON NAMES python3 REQUIRED)
 endif()
 message(STATUS "DEM tests: on, yade ${GT_YADE} (label dem)")
+# dem_contact_law: what YADE applies at one contact built by dem_common.py (force, shear force
+# and rolling moment from prescribed kinematics, to 1e-12), and that it catches the moment law off;
+# a few hundred steps of two discs, ~4 s (mostly yade's start-up).
+add_test(NAME dem_contact_law
+  COMMAND ${GT_YADE} -n -x ${CMAKE_SOURCE_DIR}/tests/dem/contact_law.py ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(dem_contact_law PROPERTIES LABELS dem TIMEOUT 60)
+# dem_rules: the onset and critical-state rules of issue 20 on hand-made inputs (standard library).
+add_test(NAME dem_rules COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_rules.py)
+set_tests_properties(dem_rules PROPERTIES LABELS dem TIMEOUT 30 ENVIRONMENT PYTHONPATH=${CMAKE_SOURCE_DIR})
 # dem_smoke: 200 discs, ~20k preparation + ~6k test steps; measured 12 s at load 3 and 38 s at
 # load 8 on the 2-core development machine.
 add_test(NAME dem_smoke
@@ -29,9 +39,10 @@ add_test(NAME dem_smoke
           --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
           --out ${CMAKE_BINARY_DIR}/dem_smoke)
 set_tests_properties(dem_smoke PROPERTIES LABELS dem TIMEOUT 300)
-# dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps) and the
-# band measure on its snapshots; measured 12-15 s at load 2. dem_band_measure: the band measure on
-# synthetic fields, no YADE (numpy; ~3 s). Both need numpy in GT_DEM_PYTHON (yade depends on it).
+# dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps), the same
+# run interrupted and resumed (the restart), and the band measure on its snapshots; measured 49 s
+# at load 15. dem_band_measure: the band measure on synthetic fields, no YADE (numpy; ~3 s). Both
+# need numpy in GT_DEM_PYTHON (yade depends on it).
 execute_process(COMMAND ${GT_DEM_PYTHON} -c "import numpy" RESULT_VARIABLE _gt_dem_numpy OUTPUT_QUIET ERROR_QUIET)
 if(_gt_dem_numpy EQUAL 0)
   add_test(NAME dem_walled_smoke
