@@ -10,9 +10,9 @@ endif()
 
 file(GLOB GT_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/core/*.cpp)
 # scene.cpp reads its keys from the schema tables (scene/schema.cpp, analysis/option_fields.cpp,
-# layer/layer_fields.cpp).
+# layer/layer_fields.cpp) through the scene room's one table reader (scene/table_reader.cpp).
 add_library(gt_fuzz_runtime STATIC ${GT_FUZZ_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/runtime/scene/scene.cpp
-            ${CMAKE_SOURCE_DIR}/runtime/scene/schema.cpp ${CMAKE_SOURCE_DIR}/runtime/analysis/option_fields.cpp
+            ${CMAKE_SOURCE_DIR}/runtime/scene/table_reader.cpp ${CMAKE_SOURCE_DIR}/runtime/scene/schema.cpp ${CMAKE_SOURCE_DIR}/runtime/analysis/option_fields.cpp
             ${CMAKE_SOURCE_DIR}/runtime/layer/layer_fields.cpp)
 get_target_property(GT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(gt_fuzz_runtime PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/runtime/include PRIVATE ${CMAKE_BINARY_DIR}/configured)
