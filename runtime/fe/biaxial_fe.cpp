@@ -151,18 +151,15 @@ std::string summary_json(const BiaxialRun& run, const FeScene& sc, const Validit
   return j.str();
 }
 
-}  // namespace
-
-BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
-  BiaxialSpecimen out;
+// The materials of a specimen (the base ν₀ and the imperfection's raised values, one material per
+// distinct ν₀), the cell → material map and the note that says which.
+void add_imperfection(const FeScene& sc, BiaxialSpecimen& out, std::function<int(double, double)>& material_of) {
   const SpecimenSpec& sp = sc.specimen;
   const LoadingSpec& ld = sc.loading;
   const ModelParams& p0 = sc.base.model;
-  out.D = 2.0 * p0.R;
   const double D = out.D, Wm = sp.W * D, Hm = sp.H * D;
   auto& mats = out.materials;
   std::vector<std::string>& notes = out.notes;
-  // Materials: the base ν₀, and the imperfection's raised ν₀ (one material per distinct value).
   auto add_material = [&](double dnu) {
     ModelParams p = p0;
     p.nu0 = p0.nu0 + dnu;
@@ -173,7 +170,6 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
     mats.push_back(std::make_unique<MicromechanicalMaterial>(p));
   };
   add_material(0.0);
-  std::function<int(double, double)> material_of;
   if (sp.imperfection == "weak_zone") {
     add_material(sp.weak_dnu0);
     const double cx = sp.weak_x * D, cy = sp.weak_y * D, r = sp.weak_radius * D;
@@ -198,17 +194,14 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
   } else {
     notes.push_back("imperfection: none (the specimen stays homogeneous)");
   }
+}
 
-  // σ⁰: the model's stress at q = 0 (isotropic; FE.md §2).
-  {
-    const double q[6] = {0, 0, 0, 0, 0, 0};
-    double s[6];
-    if (mats[0]->evaluate(q, s, nullptr, nullptr) != Status::ok)
-      throw std::runtime_error("the model cannot be evaluated at q = 0");
-    out.sigma0 = s[0];
-  }
-  const double s11 = out.sigma0;
-
+// The boundary-value problem of FE.md §2: the mesh, the platens (top: u2 = −λH), the lateral dead
+// load σ⁰ n, the materials and the solver settings.
+void set_boundary_value_problem(const FeScene& sc, BiaxialSpecimen& out, std::function<int(double, double)> material_of) {
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  const double D = out.D, Wm = sp.W * D, Hm = sp.H * D, s11 = out.sigma0;
   Problem& pb = out.problem;
   pb.mesh = {0.0, 0.0, Wm, Hm, std::max(1, static_cast<int>(std::lround(sp.W / sp.h))),
              std::max(1, static_cast<int>(std::lround(sp.H / sp.h)))};
@@ -223,18 +216,26 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
   }
   pb.tractions.push_back({Side::left, {-s11, 0.0, 0.0}});  // t = σ⁰ n, n = (−1, 0)
   pb.tractions.push_back({Side::right, {s11, 0.0, 0.0}});
-  for (const auto& m : mats) pb.materials.push_back(m.get());
-  pb.material_of = material_of;
+  for (const auto& m : out.materials) pb.materials.push_back(m.get());
+  pb.material_of = std::move(material_of);
   pb.solver = ld.solver == "gmres_amg" ? LinearSolver::gmres_amg : LinearSolver::mumps;
   pb.newton_rtol = ld.newton_rtol;
   pb.newton_max = ld.newton_max;
   pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
+}
+
+// The choices of a specimen as summary.json lists them (after the imperfection's note).
+void add_choice_notes(const FeScene& sc, BiaxialSpecimen& out) {
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  const Problem& pb = out.problem;
+  std::vector<std::string>& notes = out.notes;
   notes.push_back("elements: FE_Q(" + std::to_string(sp.u_degree) + ")^2 for u, FE_Q(" +
                   std::to_string(sp.omega_degree) + ") for omega, " + std::to_string(pb.mesh.nx) + " x " +
                   std::to_string(pb.mesh.ny) + " cells, Gauss " + std::to_string(sp.u_degree + 1) + "^2");
   notes.push_back("bottom platen: u2 = 0; top platen: u2 = -Delta (Delta prescribed, or found by the arc-length "
                   "constraint: control below); u1 = 0 at the bottom-left corner only (smooth platens)");
-  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(s11) + " N/m held), no shear");
+  notes.push_back("lateral sides: dead load t = sigma0 n (sigma11 = sigma0 = " + num(out.sigma0) + " N/m held), no shear");
   notes.push_back(sp.platens == "rough" ? "rotation: omega = 0 on both platens (rough), m = 0 on the sides"
                                         : "rotation: free, m = 0 on every side");
   notes.push_back("void ratio outside (3.23): " + ld.void_ratio_limit +
@@ -253,220 +254,311 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
   notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
   notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
                                                                                    : "GMRES + BoomerAMG"));
+}
 
+}  // namespace
+
+BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
+  BiaxialSpecimen out;
+  out.D = 2.0 * sc.base.model.R;
+  std::function<int(double, double)> material_of;
+  add_imperfection(sc, out, material_of);
+  // σ⁰: the model's stress at q = 0 (isotropic; FE.md §2).
+  const double q[6] = {0, 0, 0, 0, 0, 0};
+  double s[6];
+  if (out.materials[0]->evaluate(q, s, nullptr, nullptr) != Status::ok)
+    throw std::runtime_error("the model cannot be evaluated at q = 0");
+  out.sigma0 = s[0];
+  set_boundary_value_problem(sc, out, std::move(material_of));
+  add_choice_notes(sc, out);
   return out;
 }
 
-BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
-                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
-  const auto t_start = Clock::now();
-  BiaxialRun run;
-  MPI_Comm_size(comm, &run.ranks);
-  const bool root = rank_of(comm) == 0;
-  const SpecimenSpec& sp = sc.specimen;
-  const LoadingSpec& ld = sc.loading;
-  const BiaxialSpecimen spec = biaxial_specimen(sc);
-  run.D = spec.D;
-  run.sigma0 = spec.sigma0;
-  run.notes = spec.notes;
-  const double D = run.D, Wm = sp.W * D, Hm = sp.H * D, s11 = run.sigma0;
-  const Problem& pb = spec.problem;
+namespace {
 
-  CosseratFE fe(pb, comm);
-  run.dofs = fe.n_dofs();
-  run.cells = fe.n_cells();
-  run.t_setup = since(t_start);
-  if (root && progress)
-    std::cerr << "shearband-fe: " << run.cells << " cells, " << run.dofs << " unknowns, " << run.ranks << " rank(s), sigma0 = "
-              << s11 << " N/m\n";
-
-  const bool write = !out_dir.empty();
-  std::ostringstream curve;
-  curve << "step,strain,delta_m,force_N,mean_sigma22_N_per_m,gamma_mean,omega_max,newton,cuts,residual,"
-           "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
-           "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
-  // The validity diagnostics of a step: the worst over the cells' mean states (validity.hpp).
-  ValidityExtremes validity(sc.output.overlap_warning);
-  auto cell_validity = [&](const std::vector<CellData>& cells) {
-    Validity w;
-    for (size_t i = 0; i < cells.size(); ++i) {
-      const auto* mm = dynamic_cast<const MicromechanicalMaterial*>(pb.materials[static_cast<size_t>(cells[i].material)]);
-      if (!mm) continue;
-      Validity v;
-      try {
-        v = validity_at(mm->model(), cells[i].q);
-      } catch (const std::exception&) {  // ν outside (3.23): the overlap and ν still say where
-        v = validity_at(mm->model().params(), cells[i].q, {}, cells[i].nu);
-        v.contact_fraction = v.sliding_fraction = NAN;
-      }
-      w = i == 0 ? v : worst(w, v);
-    }
-    return w;
-  };
-  std::vector<CellData> prev = gather(fe.cell_data(), comm), before = prev;
-  std::vector<int> field_steps;
-  auto write_fields = [&](int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
-    if (!write) return;
-    const auto t0 = Clock::now();
-    if (root) {
-      char name[64];
-      std::snprintf(name, sizeof name, "fields_%04d.csv", step);
-      write_file_atomic(std::filesystem::path(out_dir) / name, fields_csv(now, before, D));
-    }
-    field_steps.push_back(step);
-    run.t_output += since(t0);
-  };
-  auto write_vtu = [&](int step) {
-    if (!write) return;
-    const auto t0 = Clock::now();
-    fe.write_vtu(out_dir, "solution", static_cast<unsigned>(step));
-    run.t_output += since(t0);
-  };
-  write_fields(0, prev, prev);
-
-  double strain = 0, ds = ld.strain_step;
-  int step = 0, cuts = 0, after_band = -1;
+// The path-following state between load steps: the load level, the step size and its cuts, the
+// arc-length control and the band's count (what a restart continues from, beside the solution).
+struct LoadPath {
+  double strain = 0;          // Δ/H of the last converged step
+  double ds = 0;              // the next Δ/H step (halved on a cut, grows back)
+  int step = 0, cuts = 0;     // converged steps; cuts of the step being attempted
+  int after_band = -1;        // steps since the band formed (-1: not formed)
   // Arc length: active or not, its length and its ceiling. auto: the last converged increment's
   // norm scaled as the Δ attempts were, 2^-max_cuts (the smallest Δ step that failed, relative
   // to it), growing to at most 2^max_cuts times it; arc_length: the first step's norm, growing to
   // at most that norm scaled to a full Δ step.
-  const bool may_arc = ld.control != "displacement";
   bool arc = false;
   double dl = 0, dl_max = 0;
   int arc_steps = 0;
-  run.status = "strain_max";
-  while (arc || strain < ld.strain_max * (1 - 1e-12)) {
-    if (arc && arc_steps >= ld.arc_steps_max) {
-      run.status = "arc_step_limit";
-      break;
-    }
-    const auto t0 = Clock::now();
-    const double target_asked = std::min(strain + ds, ld.strain_max);
-    const NewtonReport rep = arc ? fe.solve_arc_length(dl) : fe.solve(target_asked);
-    const double target = rep.lambda;
-    run.t_assembly += rep.t_assembly;
-    run.t_material += rep.t_material;
-    run.t_solve += rep.t_solve;
-    run.newton_total += rep.iterations;
-    run.linear_total += rep.linear_iterations;
-    if (rep.status != NewtonStatus::converged) {
-      ++cuts;
-      ++run.cuts_total;
-      if (root && progress)
-        std::cerr << "  step " << step + 1 << (arc ? " [arc length " + num(dl) + "]" : "") << ": strain " << target << " "
-                  << newton_status_name(rep.status) << (rep.message.empty() ? "" : " (" + rep.message + ")")
-                  << ", halving the " << (arc ? "arc length" : "step") << "\n";
-      if (cuts > ld.max_cuts) {
-        if (!arc && may_arc && step >= 1) {  // Δ control is exhausted here: arc length from the last increment
-          arc = true;
-          dl_max = std::ldexp(fe.last_increment_norm(), ld.max_cuts);
-          dl = std::ldexp(fe.last_increment_norm(), -ld.max_cuts);
-          cuts = 0;
-          if (root && progress)
-            std::cerr << "  step " << step + 1 << ": switching to arc-length control, arc length " << dl << "\n";
-          continue;
-        }
-        run.status = std::string(arc ? "arc_length_cut_limit: " : "step_cut_limit: ") + newton_status_name(rep.status) +
-                     " at strain " + num(target) + " after " + std::to_string(ld.max_cuts) + " halvings" +
-                     (rep.message.empty() ? "" : " (" + rep.message + ")");
-        break;
-      }
-      if (arc) dl *= 0.5;
-      else ds *= 0.5;
-      continue;
-    }
-    ++step;
-    StepRecord r;
-    r.step = step;
-    r.strain = target;
-    r.delta = target * Hm;
-    r.cuts = cuts;
-    r.newton = rep.iterations;
-    r.control = arc ? "arc_length" : "displacement";
-    r.arc_length = arc ? dl : 0.0;
-    r.fallbacks = rep.fallbacks;
-    if (arc) {
-      ++arc_steps;
-      if (run.switch_step < 0) run.switch_step = step;
-    }
-    r.residual = rep.residual;
-    r.force = fe.reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
-    r.force = -r.force;
-    r.mean_sigma22 = -r.force / Wm;
-    const std::vector<CellData> now = gather(fe.cell_data(), comm);
-    measure_step(r, now, prev, D, sp.h);
-    r.validity = cell_validity(now);
-    validity.add(r.validity, r.gamma_mean);
-    r.seconds = since(t0);
-    if (!run.band_formed && r.increment.localisation >= kBandLocalisation) {
-      run.band_formed = true;
-      run.band_step = step;
-      run.band_strain = target;
-      run.band_gamma = r.gamma_mean;
-      after_band = 0;
-      write_fields(step, now, prev);
-      write_vtu(step);
-    } else if (after_band >= 0) {
-      ++after_band;
-    }
-    run.steps.push_back(r);
-    if (on_step) on_step(r, fe);
-    curve << step << "," << num(r.strain) << "," << num(r.delta) << "," << num(r.force) << "," << num(r.mean_sigma22) << ","
-          << num(r.gamma_mean) << "," << num(r.omega_max) << "," << r.newton << "," << r.cuts << "," << num(r.residual) << ","
-          << num(r.increment.localisation) << "," << num(r.increment.inclination_deg) << ","
-          << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << "," << num(r.validity.overlap_over_R)
-          << "," << num(r.validity.coordination_number) << "," << num(r.validity.contact_fraction) << ","
-          << num(r.validity.sliding_fraction) << "," << num(r.validity.nu_to_min) << "," << num(r.validity.nu_to_max) << "\n";
-    if (r.force > run.force_peak) run.force_peak = r.force, run.strain_at_peak = r.strain;
-    if (root && progress)
-      std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g N/m  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
-                   step, arc ? " [arc length]" : "", target, r.mean_sigma22, r.newton, r.residual, r.increment.localisation,
-                   r.seconds);
-    const bool unloaded = arc && target <= 0;
-    const bool last = (ld.stop_after_band && after_band >= ld.steps_after_band) || target >= ld.strain_max * (1 - 1e-12) || unloaded;
-    if (unloaded) run.status = "arc_length_unloaded";
-    if (last) {
-      if (after_band >= ld.steps_after_band && ld.stop_after_band) run.status = "band_formed";
-      run.band = r.increment;
-      write_fields(step, now, prev);
-      write_vtu(step);
-      before = prev;
-      prev = now;
-      break;
-    }
-    if (sc.output.vtu_every > 0 && step % sc.output.vtu_every == 0) {
-      write_fields(step, now, prev);
-      write_vtu(step);
-    }
-    before = prev;
-    prev = now;
-    strain = target;
-    ds = std::min(ld.strain_step, 2 * ds);  // grows back after a cut
-    if (arc) dl = std::min(dl_max, 2 * dl);
-    cuts = 0;
-    // "arc_length": from the second step on (the first Δ step's increment gives the arc length).
-    if (!arc && ld.control == "arc_length") {
-      arc = true;
-      dl = fe.last_increment_norm();
-      dl_max = dl * ld.strain_step / target;  // the first step scaled to a full Δ step
-    }
+};
+
+// The biaxial test as a load-stepping program (deal.II step-44 style): the specimen and its
+// solver set up, one load step at a time (a converged step, or a cut of the step size), the
+// outputs of each step, and the summary at the end.
+class BiaxialTest {
+ public:
+  using OnStep = std::function<void(const StepRecord&, const CosseratFE&)>;
+  BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step);
+  BiaxialRun run();
+
+ private:
+  bool load_step();                         // one attempt; false when the run stops
+  bool cut_step(const NewtonReport& rep);   // a failed attempt: halve, switch to arc length, or stop
+  StepRecord record_step(const NewtonReport& rep, std::vector<CellData>& now);
+  bool finish_step(const StepRecord& r, const std::vector<CellData>& now);  // false: the last step
+  void advance_path(double target);
+  Validity cell_validity(const std::vector<CellData>& cells) const;
+  void write_fields(int step, const std::vector<CellData>& now, const std::vector<CellData>& before);
+  void write_step_outputs(int step, const std::vector<CellData>& now, const std::vector<CellData>& before);
+  void append_curve_row(const StepRecord& r);
+  void write_summary();
+
+  const Clock::time_point t_start_ = Clock::now();
+  const FeScene& sc_;
+  const SpecimenSpec& sp_;
+  const LoadingSpec& ld_;
+  const std::string out_dir_;
+  MPI_Comm comm_;
+  const bool progress_, root_, write_;
+  const OnStep& on_step_;
+  const BiaxialSpecimen spec_;  // before fe_: the problem refers to its materials
+  CosseratFE fe_;
+  BiaxialRun run_;
+  LoadPath path_;
+  std::ostringstream curve_;
+  ValidityExtremes validity_;
+  std::vector<CellData> prev_, before_;  // the cells at the last two converged steps
+  std::vector<int> field_steps_;
+};
+
+BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step)
+    : sc_(sc), sp_(sc.specimen), ld_(sc.loading), out_dir_(out_dir), comm_(comm), progress_(progress),
+      root_(rank_of(comm) == 0), write_(!out_dir.empty()), on_step_(on_step), spec_(biaxial_specimen(sc)),
+      fe_(spec_.problem, comm), validity_(sc.output.overlap_warning) {
+  MPI_Comm_size(comm, &run_.ranks);
+  run_.D = spec_.D;
+  run_.sigma0 = spec_.sigma0;
+  run_.notes = spec_.notes;
+  run_.dofs = fe_.n_dofs();
+  run_.cells = fe_.n_cells();
+  run_.t_setup = since(t_start_);
+  if (root_ && progress_)
+    std::cerr << "shearband-fe: " << run_.cells << " cells, " << run_.dofs << " unknowns, " << run_.ranks
+              << " rank(s), sigma0 = " << run_.sigma0 << " N/m\n";
+  curve_ << "step,strain,delta_m,force_N,mean_sigma22_N_per_m,gamma_mean,omega_max,newton,cuts,residual,"
+            "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
+            "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
+  prev_ = gather(fe_.cell_data(), comm);
+  before_ = prev_;
+  write_fields(0, prev_, prev_);
+  path_.ds = ld_.strain_step;
+}
+
+BiaxialRun BiaxialTest::run() {
+  run_.status = "strain_max";
+  while ((path_.arc || path_.strain < ld_.strain_max * (1 - 1e-12)) && load_step()) {
   }
   // A run stopped by the step cuts: the last converged state's fields too (prev and before hold it).
-  if (!run.steps.empty() && (field_steps.empty() || field_steps.back() != step)) {
-    write_fields(step, prev, before);
-    write_vtu(step);
-  }
-  if (!run.steps.empty() && run.band.cells == 0) run.band = run.steps.back().increment;
-  run.t_total = since(t_start);
-  run.validity = validity;
-  if (root && validity.warned()) std::cerr << "shearband-fe: warning: " << overlap_warning_text(validity, "") << "\n";
+  if (!run_.steps.empty() && (field_steps_.empty() || field_steps_.back() != path_.step))
+    write_step_outputs(path_.step, prev_, before_);
+  if (!run_.steps.empty() && run_.band.cells == 0) run_.band = run_.steps.back().increment;
+  run_.t_total = since(t_start_);
+  run_.validity = validity_;
+  if (root_ && validity_.warned()) std::cerr << "shearband-fe: warning: " << overlap_warning_text(validity_, "") << "\n";
+  if (write_ && root_) write_summary();
+  return run_;
+}
 
-  if (write && root) {
-    namespace fs = std::filesystem;
-    write_file_atomic(fs::path(out_dir) / "load_displacement.csv", curve.str());
-    write_file_atomic(fs::path(out_dir) / "summary.json", summary_json(run, sc, validity, field_steps));
+bool BiaxialTest::load_step() {
+  LoadPath& p = path_;
+  if (p.arc && p.arc_steps >= ld_.arc_steps_max) {
+    run_.status = "arc_step_limit";
+    return false;
   }
-  return run;
+  const auto t0 = Clock::now();
+  const NewtonReport rep = p.arc ? fe_.solve_arc_length(p.dl) : fe_.solve(std::min(p.strain + p.ds, ld_.strain_max));
+  run_.t_assembly += rep.t_assembly;
+  run_.t_material += rep.t_material;
+  run_.t_solve += rep.t_solve;
+  run_.newton_total += rep.iterations;
+  run_.linear_total += rep.linear_iterations;
+  if (rep.status != NewtonStatus::converged) return cut_step(rep);
+  ++p.step;
+  std::vector<CellData> now;
+  StepRecord r = record_step(rep, now);
+  r.seconds = since(t0);
+  if (!run_.band_formed && r.increment.localisation >= kBandLocalisation) {
+    run_.band_formed = true;
+    run_.band_step = p.step;
+    run_.band_strain = r.strain;
+    run_.band_gamma = r.gamma_mean;
+    p.after_band = 0;
+    write_step_outputs(p.step, now, prev_);
+  } else if (p.after_band >= 0) {
+    ++p.after_band;
+  }
+  run_.steps.push_back(r);
+  if (on_step_) on_step_(r, fe_);
+  append_curve_row(r);
+  if (r.force > run_.force_peak) run_.force_peak = r.force, run_.strain_at_peak = r.strain;
+  if (root_ && progress_)
+    std::fprintf(stderr, "  step %d%s: strain %.5f  sigma22 %.5g N/m  Newton %d  |R| %.2e  localisation %.2f  %.2f s\n",
+                 p.step, p.arc ? " [arc length]" : "", r.strain, r.mean_sigma22, r.newton, r.residual,
+                 r.increment.localisation, r.seconds);
+  return finish_step(r, now);
+}
+
+bool BiaxialTest::cut_step(const NewtonReport& rep) {
+  LoadPath& p = path_;
+  ++p.cuts;
+  ++run_.cuts_total;
+  if (root_ && progress_)
+    std::cerr << "  step " << p.step + 1 << (p.arc ? " [arc length " + num(p.dl) + "]" : "") << ": strain " << rep.lambda
+              << " " << newton_status_name(rep.status) << (rep.message.empty() ? "" : " (" + rep.message + ")")
+              << ", halving the " << (p.arc ? "arc length" : "step") << "\n";
+  if (p.cuts <= ld_.max_cuts) {
+    if (p.arc) p.dl *= 0.5;
+    else p.ds *= 0.5;
+    return true;
+  }
+  if (!p.arc && ld_.control != "displacement" && p.step >= 1) {  // Δ control is exhausted here: arc length from the last increment
+    p.arc = true;
+    p.dl_max = std::ldexp(fe_.last_increment_norm(), ld_.max_cuts);
+    p.dl = std::ldexp(fe_.last_increment_norm(), -ld_.max_cuts);
+    p.cuts = 0;
+    if (root_ && progress_) std::cerr << "  step " << p.step + 1 << ": switching to arc-length control, arc length " << p.dl << "\n";
+    return true;
+  }
+  run_.status = std::string(p.arc ? "arc_length_cut_limit: " : "step_cut_limit: ") + newton_status_name(rep.status) +
+                " at strain " + num(rep.lambda) + " after " + std::to_string(ld_.max_cuts) + " halvings" +
+                (rep.message.empty() ? "" : " (" + rep.message + ")");
+  return false;
+}
+
+// The record of a converged step: its load, the platen force and the measures of its cells (now).
+// The reaction first: it assembles, and the warm starts it leaves are those cell_data starts from.
+StepRecord BiaxialTest::record_step(const NewtonReport& rep, std::vector<CellData>& now) {
+  const LoadPath& p = path_;
+  const double Hm = sp_.H * run_.D, Wm = sp_.W * run_.D;
+  StepRecord r;
+  r.step = p.step;
+  r.strain = rep.lambda;
+  r.delta = rep.lambda * Hm;
+  r.cuts = p.cuts;
+  r.newton = rep.iterations;
+  r.control = p.arc ? "arc_length" : "displacement";
+  r.arc_length = p.arc ? p.dl : 0.0;
+  r.fallbacks = rep.fallbacks;
+  if (p.arc) {
+    ++path_.arc_steps;
+    if (run_.switch_step < 0) run_.switch_step = p.step;
+  }
+  r.residual = rep.residual;
+  r.force = -fe_.reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
+  r.mean_sigma22 = -r.force / Wm;
+  now = gather(fe_.cell_data(), comm_);
+  measure_step(r, now, prev_, run_.D, sp_.h);
+  r.validity = cell_validity(now);
+  validity_.add(r.validity, r.gamma_mean);
+  return r;
+}
+
+// After a converged step: its outputs if it is the last one (strain_max, the steps after the band,
+// or the arc length back at Δ ≤ 0) or a vtu_every step, then the path moves on.
+bool BiaxialTest::finish_step(const StepRecord& r, const std::vector<CellData>& now) {
+  const LoadPath& p = path_;
+  const bool unloaded = p.arc && r.strain <= 0;
+  const bool band_done = ld_.stop_after_band && p.after_band >= ld_.steps_after_band;
+  const bool last = band_done || r.strain >= ld_.strain_max * (1 - 1e-12) || unloaded;
+  if (unloaded) run_.status = "arc_length_unloaded";
+  if (last) {
+    if (band_done) run_.status = "band_formed";
+    run_.band = r.increment;
+  }
+  if (last || (sc_.output.vtu_every > 0 && p.step % sc_.output.vtu_every == 0)) write_step_outputs(p.step, now, prev_);
+  before_ = prev_;
+  prev_ = now;
+  if (last) return false;
+  advance_path(r.strain);
+  return true;
+}
+
+// The next step's size: Δ and arc length grow back after a cut; "arc_length" control from the
+// second step on (the first Δ step's increment gives the arc length).
+void BiaxialTest::advance_path(double target) {
+  LoadPath& p = path_;
+  p.strain = target;
+  p.ds = std::min(ld_.strain_step, 2 * p.ds);
+  if (p.arc) p.dl = std::min(p.dl_max, 2 * p.dl);
+  p.cuts = 0;
+  if (!p.arc && ld_.control == "arc_length") {
+    p.arc = true;
+    p.dl = fe_.last_increment_norm();
+    p.dl_max = p.dl * ld_.strain_step / target;  // the first step scaled to a full Δ step
+  }
+}
+
+// The validity diagnostics of a step: the worst over the cells' mean states (validity.hpp).
+Validity BiaxialTest::cell_validity(const std::vector<CellData>& cells) const {
+  Validity w;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const auto* mm =
+        dynamic_cast<const MicromechanicalMaterial*>(spec_.problem.materials[static_cast<size_t>(cells[i].material)]);
+    if (!mm) continue;
+    Validity v;
+    try {
+      v = validity_at(mm->model(), cells[i].q);
+    } catch (const std::exception&) {  // ν outside (3.23): the overlap and ν still say where
+      v = validity_at(mm->model().params(), cells[i].q, {}, cells[i].nu);
+      v.contact_fraction = v.sliding_fraction = NAN;
+    }
+    w = i == 0 ? v : worst(w, v);
+  }
+  return w;
+}
+
+void BiaxialTest::write_fields(int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
+  if (!write_) return;
+  const auto t0 = Clock::now();
+  if (root_) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fields_%04d.csv", step);
+    write_file_atomic(std::filesystem::path(out_dir_) / name, fields_csv(now, before, run_.D));
+  }
+  field_steps_.push_back(step);
+  run_.t_output += since(t0);
+}
+
+// fields_<step>.csv and solution_<step>.pvtu of a step.
+void BiaxialTest::write_step_outputs(int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
+  write_fields(step, now, before);
+  if (!write_) return;
+  const auto t0 = Clock::now();
+  fe_.write_vtu(out_dir_, "solution", static_cast<unsigned>(step));
+  run_.t_output += since(t0);
+}
+
+void BiaxialTest::append_curve_row(const StepRecord& r) {
+  curve_ << r.step << "," << num(r.strain) << "," << num(r.delta) << "," << num(r.force) << "," << num(r.mean_sigma22)
+         << "," << num(r.gamma_mean) << "," << num(r.omega_max) << "," << r.newton << "," << r.cuts << ","
+         << num(r.residual) << "," << num(r.increment.localisation) << "," << num(r.increment.inclination_deg) << ","
+         << num(r.increment.thickness) << "," << r.control << "," << num(r.arc_length) << ","
+         << num(r.validity.overlap_over_R) << "," << num(r.validity.coordination_number) << ","
+         << num(r.validity.contact_fraction) << "," << num(r.validity.sliding_fraction) << ","
+         << num(r.validity.nu_to_min) << "," << num(r.validity.nu_to_max) << "\n";
+}
+
+void BiaxialTest::write_summary() {
+  namespace fs = std::filesystem;
+  write_file_atomic(fs::path(out_dir_) / "load_displacement.csv", curve_.str());
+  write_file_atomic(fs::path(out_dir_) / "summary.json", summary_json(run_, sc_, validity_, field_steps_));
+}
+
+}  // namespace
+
+BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
+                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
+  return BiaxialTest(sc, out_dir, comm, progress, on_step).run();
 }
 
 }  // namespace gt::fe
