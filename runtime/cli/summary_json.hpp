@@ -6,6 +6,7 @@
 
 #include "runtime/analysis/polar.hpp"
 #include "runtime/io/json.hpp"
+#include "runtime/io/run_directory.hpp"  // plots_json
 #include "runtime/scene/scene.hpp"
 
 namespace gt {
@@ -17,7 +18,5 @@ Json params_json(const ModelParams& p, const Scene& sc);
 Json options_json(const Scene& sc);
 // <f_n>, the contact fraction, the fraction of directions in each mode, and the CSV file (if any).
 Json polar_json(const PolarData& d, const std::string& file);
-// summary.json's "plots": the plot runner's status, its message (if any) and the PNGs written.
-Json plots_json(const std::string& status, const std::string& message, const std::vector<std::string>& pngs);
 
 }  // namespace gt

@@ -28,12 +28,12 @@ endfunction()
 # The solver (the only deal.II translation units) and the scene/summary code (no deal.II).
 add_library(gt_fe STATIC cosserat_fe.cpp)
 gt_fe_setup(gt_fe)
-target_link_libraries(gt_fe gt_core)
+target_link_libraries(gt_fe gt_core gt_io)  # gt_io: write_file_atomic (VTU)
 
 file(READ ${CMAKE_SOURCE_DIR}/scenes/fe_default.toml GT_FE_DEFAULT_SCENE)
 configure_file(fe_default_scene.hpp.in ${CMAKE_BINARY_DIR}/configured/fe_default_scene.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/fe_default.toml)
-add_library(gt_fe_app STATIC fe_scene.cpp biaxial_fe.cpp band_measure.cpp)
+add_library(gt_fe_app STATIC fe_scene.cpp biaxial_fe.cpp band_measure.cpp checkpoint.cpp)
 target_include_directories(gt_fe_app PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/configured)
 target_link_libraries(gt_fe_app gt_fe gt_io gt_scene tomlplusplus::tomlplusplus)
 gt_fe_setup(gt_fe_app)
@@ -81,4 +81,6 @@ if(GT_BUILD_TESTS)
   gt_fe_test(fe_band_measure "[measure]" 1)
   gt_fe_test(fe_plate_hole "[hole]" 2)
   gt_fe_test(fe_arc_length "[arc]" 2)
+  gt_fe_test(fe_interrupt "[interrupt]" 1)  # starts shearband-fe on 2 ranks itself
+  gt_fe_test(fe_restart "[restart]" 1)      # starts shearband-fe on 2 and on 1 rank itself
 endif()

@@ -1,5 +1,6 @@
 // run_biaxial (biaxial_fe.hpp): FE.md §2 and the outputs of §5.
 #include "runtime/fe/biaxial_fe.hpp"
+#include "runtime/fe/checkpoint.hpp"
 
 #include "runtime/io/atomic_file.hpp"  // every result file: rank 0 only
 #include "runtime/scene/validity_json.hpp"
@@ -39,16 +40,9 @@ double shear(const std::array<double, 6>& a, const std::array<double, 6>& b) {
   return std::sqrt(d * d + s * s);
 }
 
-// Gathers every rank's cells on rank 0 (x, y, 6 q, 6 s, ω, ν, material).
+// Gathers every rank's cells on every rank (x, y, 6 q, 6 s, ω, ν, material: pack_cells).
 std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
-  constexpr int K = 17;
-  std::vector<double> flat;
-  for (const auto& c : mine) {
-    flat.insert(flat.end(), {c.x, c.y});
-    flat.insert(flat.end(), c.q.begin(), c.q.end());
-    flat.insert(flat.end(), c.s.begin(), c.s.end());
-    flat.insert(flat.end(), {c.omega, c.nu, static_cast<double>(c.material)});
-  }
+  const std::vector<double> flat = pack_cells(mine);
   int n = static_cast<int>(flat.size()), size = 1;
   MPI_Comm_size(comm, &size);
   std::vector<int> counts(static_cast<size_t>(size)), displs(static_cast<size_t>(size));
@@ -57,15 +51,7 @@ std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
   for (int r = 0; r < size; ++r) displs[static_cast<size_t>(r)] = total, total += counts[static_cast<size_t>(r)];
   std::vector<double> all(static_cast<size_t>(total));
   MPI_Allgatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  std::vector<CellData> out(static_cast<size_t>(total / K));
-  for (size_t i = 0; i < out.size(); ++i) {
-    const double* p = &all[i * K];
-    CellData& c = out[i];
-    c.x = p[0], c.y = p[1];
-    std::copy(p + 2, p + 8, c.q.begin());
-    std::copy(p + 8, p + 14, c.s.begin());
-    c.omega = p[14], c.nu = p[15], c.material = static_cast<int>(p[16]);
-  }
+  std::vector<CellData> out = unpack_cells(all.data(), static_cast<size_t>(total / kCellDoubles));
   // A rank-independent order (row by row), so that outputs compare across rank counts.
   std::sort(out.begin(), out.end(), [](const CellData& a, const CellData& b) {
     return a.y != b.y ? a.y < b.y : a.x < b.x;
@@ -104,52 +90,6 @@ void measure_step(StepRecord& r, const std::vector<CellData>& now, const std::ve
   r.increment = measure_band(inc);
 }
 
-// summary.json of a run (FE.md §5); validity: the worst diagnostics over the steps; field_steps:
-// the steps whose fields were written.
-std::string summary_json(const BiaxialRun& run, const FeScene& sc, const ValidityExtremes& validity,
-                         const std::vector<int>& field_steps) {
-  const SpecimenSpec& sp = sc.specimen;
-  const LoadingSpec& ld = sc.loading;
-  std::ostringstream j;
-  const auto& b = run.band;
-  j << "{\n  \"program\": \"shearband-fe\",\n  \"scene\": " << "\"scene.toml\",\n  \"status\": \"" << run.status << "\",\n";
-  j << "  \"mesh\": {\"cells\": " << run.cells << ", \"unknowns\": " << run.dofs << ", \"ranks\": " << run.ranks
-    << ", \"h_diameters\": " << num(sp.h) << "},\n";
-  j << "  \"sigma0_N_per_m\": " << num(run.sigma0) << ",\n";
-  j << "  \"band\": {\"formed\": " << (run.band_formed ? "true" : "false") << ", \"step\": " << run.band_step
-    << ", \"strain\": " << num(run.band_strain) << ", \"gamma\": " << num(run.band_gamma)
-    << ", \"inclination_deg\": " << num(b.inclination_deg) << ", \"inclination_folded_deg\": " << num(b.inclination_folded_deg)
-    << ", \"thickness_diameters\": " << num(b.thickness) << ", \"length_diameters\": " << num(b.length)
-    << ", \"localisation\": " << num(b.localisation) << ", \"cells\": " << b.cells
-    << ", \"contrast\": " << num(b.contrast)
-    << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
-       "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
-       "maximum across it\"},\n";
-  int arc_count = 0, fallbacks = 0;
-  for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
-  j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
-    << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
-    << ", \"linearised_constraint_iterations\": " << fallbacks
-    << ", \"force_peak_N\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
-    << ", \"last_force_N\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
-    << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
-  j << "  \"validity\": " << validity_json(validity).compact() << ",\n";
-  j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
-    << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
-  j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)
-    << ", \"material\": " << num(run.t_material) << ", \"solve\": " << num(run.t_solve) << ", \"output\": " << num(run.t_output)
-    << ", \"total\": " << num(run.t_total) << ", \"note\": \"assembly includes material (rank 0's share)\"},\n";
-  j << "  \"field_steps\": [";
-  for (size_t i = 0; i < field_steps.size(); ++i) j << (i ? ", " : "") << field_steps[i];
-  j << "],\n  \"choices\": [";
-  for (size_t i = 0; i < run.notes.size(); ++i) {
-    j << (i ? ",\n    " : "\n    ") << "\"";
-    for (char c : run.notes[i]) j << (c == '"' ? std::string("\\\"") : std::string(1, c));
-    j << "\"";
-  }
-  j << "\n  ]\n}\n";
-  return j.str();
-}
 
 // The materials of a specimen (the base ν₀ and the imperfection's raised values, one material per
 // distinct ν₀), the cell → material map and the note that says which.
@@ -276,21 +216,6 @@ BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
 
 namespace {
 
-// The path-following state between load steps: the load level, the step size and its cuts, the
-// arc-length control and the band's count (what a restart continues from, beside the solution).
-struct LoadPath {
-  double strain = 0;          // Δ/H of the last converged step
-  double ds = 0;              // the next Δ/H step (halved on a cut, grows back)
-  int step = 0, cuts = 0;     // converged steps; cuts of the step being attempted
-  int after_band = -1;        // steps since the band formed (-1: not formed)
-  // Arc length: active or not, its length and its ceiling. auto: the last converged increment's
-  // norm scaled as the Δ attempts were, 2^-max_cuts (the smallest Δ step that failed, relative
-  // to it), growing to at most 2^max_cuts times it; arc_length: the first step's norm, growing to
-  // at most that norm scaled to a full Δ step.
-  bool arc = false;
-  double dl = 0, dl_max = 0;
-  int arc_steps = 0;
-};
 
 // The biaxial test as a load-stepping program (deal.II step-44 style): the specimen and its
 // solver set up, one load step at a time (a converged step, or a cut of the step size), the
@@ -298,7 +223,8 @@ struct LoadPath {
 class BiaxialTest {
  public:
   using OnStep = std::function<void(const StepRecord&, const CosseratFE&)>;
-  BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step);
+  BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step,
+              const CheckpointPlan& plan);
   BiaxialRun run();
 
  private:
@@ -311,7 +237,9 @@ class BiaxialTest {
   void write_fields(int step, const std::vector<CellData>& now, const std::vector<CellData>& before);
   void write_step_outputs(int step, const std::vector<CellData>& now, const std::vector<CellData>& before);
   void append_curve_row(const StepRecord& r);
-  void write_summary();
+  void write_load_curve();
+  void restore(const RunCheckpoint& c);
+  void save_checkpoint();
 
   const Clock::time_point t_start_ = Clock::now();
   const FeScene& sc_;
@@ -321,26 +249,31 @@ class BiaxialTest {
   MPI_Comm comm_;
   const bool progress_, root_, write_;
   const OnStep& on_step_;
+  const CheckpointPlan plan_;
   const BiaxialSpecimen spec_;  // before fe_: the problem refers to its materials
-  CosseratFE fe_;
+  std::unique_ptr<CosseratFE> fe_;
+  double t_before_ = 0;  // a restarted run: the wall time before its checkpoint
   BiaxialRun run_;
   LoadPath path_;
   std::ostringstream curve_;
   ValidityExtremes validity_;
   std::vector<CellData> prev_, before_;  // the cells at the last two converged steps
-  std::vector<int> field_steps_;
 };
 
-BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step)
+BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step,
+                         const CheckpointPlan& plan)
     : sc_(sc), sp_(sc.specimen), ld_(sc.loading), out_dir_(out_dir), comm_(comm), progress_(progress),
-      root_(rank_of(comm) == 0), write_(!out_dir.empty()), on_step_(on_step), spec_(biaxial_specimen(sc)),
-      fe_(spec_.problem, comm), validity_(sc.output.overlap_warning) {
+      root_(rank_of(comm) == 0), write_(!out_dir.empty()), on_step_(on_step), plan_(plan), spec_(biaxial_specimen(sc)),
+      fe_(plan.restart ? std::make_unique<CosseratFE>(spec_.problem, comm, (plan.restart->dir / "mesh").string(),
+                                                      plan.restart->fe)
+                       : std::make_unique<CosseratFE>(spec_.problem, comm)),
+      validity_(sc.output.overlap_warning) {
   MPI_Comm_size(comm, &run_.ranks);
   run_.D = spec_.D;
   run_.sigma0 = spec_.sigma0;
   run_.notes = spec_.notes;
-  run_.dofs = fe_.n_dofs();
-  run_.cells = fe_.n_cells();
+  run_.dofs = fe_->n_dofs();
+  run_.cells = fe_->n_cells();
   run_.t_setup = since(t_start_);
   if (root_ && progress_)
     std::cerr << "shearband-fe: " << run_.cells << " cells, " << run_.dofs << " unknowns, " << run_.ranks
@@ -348,10 +281,63 @@ BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm
   curve_ << "step,strain,delta_m,force_N,mean_sigma22_N_per_m,gamma_mean,omega_max,newton,cuts,residual,"
             "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
             "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
-  prev_ = gather(fe_.cell_data(), comm);
+  if (plan.restart) {
+    restore(*plan.restart);
+    return;
+  }
+  prev_ = gather(fe_->cell_data(), comm);
   before_ = prev_;
   write_fields(0, prev_, prev_);
   path_.ds = ld_.strain_step;
+}
+
+// A restarted run: the path, the run so far (its load curve's rows written again from the step
+// records, the validity extremes added again in order) and the cells of the last two steps.
+void BiaxialTest::restore(const RunCheckpoint& c) {
+  const BiaxialRun here = run_;
+  run_ = c.run;
+  run_.ranks = here.ranks, run_.D = here.D, run_.sigma0 = here.sigma0, run_.notes = here.notes;
+  run_.dofs = here.dofs, run_.cells = here.cells, run_.t_setup = here.t_setup;
+  t_before_ = c.run.t_total;
+  for (const StepRecord& r : run_.steps) {
+    validity_.add(r.validity, r.gamma_mean);
+    append_curve_row(r);
+  }
+  path_ = c.path;
+  prev_ = c.prev;
+  before_ = c.before;
+  if (root_ && progress_)
+    std::cerr << "shearband-fe: restarted from " << c.dir.string() << " (saved on " << c.ranks << " rank(s)) after step "
+              << path_.step << ", strain " << path_.strain << "\n";
+}
+
+// A checkpoint after this step (checkpoint.hpp): the mesh and solutions by every rank into
+// checkpoint.new, then rank 0's files and the swap into place.
+void BiaxialTest::save_checkpoint() {
+  const auto t0 = Clock::now();
+  namespace fs = std::filesystem;
+  const fs::path fresh = fs::path(out_dir_) / "checkpoint.new";
+  if (root_) {
+    fs::remove_all(fresh);
+    fs::create_directories(fresh);
+  }
+  MPI_Barrier(comm_);
+  RunCheckpoint c;
+  c.fe = fe_->save((fresh / "mesh").string());
+  MPI_Barrier(comm_);
+  if (root_) {
+    c.scene = fe_to_toml(sc_);
+    c.path = path_;
+    c.run = run_;
+    c.run.t_total = since(t_start_) + t_before_;
+    c.prev = prev_;
+    c.before = before_;
+    c.ranks = run_.ranks;
+    write_checkpoint_files(fresh, c);
+    commit_checkpoint(out_dir_, fresh);
+  }
+  MPI_Barrier(comm_);
+  run_.t_output += since(t0);
 }
 
 BiaxialRun BiaxialTest::run() {
@@ -359,13 +345,13 @@ BiaxialRun BiaxialTest::run() {
   while ((path_.arc || path_.strain < ld_.strain_max * (1 - 1e-12)) && load_step()) {
   }
   // A run stopped by the step cuts: the last converged state's fields too (prev and before hold it).
-  if (!run_.steps.empty() && (field_steps_.empty() || field_steps_.back() != path_.step))
+  if (!run_.steps.empty() && (run_.field_steps.empty() || run_.field_steps.back() != path_.step))
     write_step_outputs(path_.step, prev_, before_);
   if (!run_.steps.empty() && run_.band.cells == 0) run_.band = run_.steps.back().increment;
-  run_.t_total = since(t_start_);
+  run_.t_total = since(t_start_) + t_before_;
   run_.validity = validity_;
   if (root_ && validity_.warned()) std::cerr << "shearband-fe: warning: " << overlap_warning_text(validity_, "") << "\n";
-  if (write_ && root_) write_summary();
+  if (write_ && root_) write_load_curve();
   return run_;
 }
 
@@ -376,7 +362,7 @@ bool BiaxialTest::load_step() {
     return false;
   }
   const auto t0 = Clock::now();
-  const NewtonReport rep = p.arc ? fe_.solve_arc_length(p.dl) : fe_.solve(std::min(p.strain + p.ds, ld_.strain_max));
+  const NewtonReport rep = p.arc ? fe_->solve_arc_length(p.dl) : fe_->solve(std::min(p.strain + p.ds, ld_.strain_max));
   run_.t_assembly += rep.t_assembly;
   run_.t_material += rep.t_material;
   run_.t_solve += rep.t_solve;
@@ -398,7 +384,7 @@ bool BiaxialTest::load_step() {
     ++p.after_band;
   }
   run_.steps.push_back(r);
-  if (on_step_) on_step_(r, fe_);
+  if (on_step_) on_step_(r, *fe_);
   append_curve_row(r);
   if (r.force > run_.force_peak) run_.force_peak = r.force, run_.strain_at_peak = r.strain;
   if (root_ && progress_)
@@ -423,8 +409,8 @@ bool BiaxialTest::cut_step(const NewtonReport& rep) {
   }
   if (!p.arc && ld_.control != "displacement" && p.step >= 1) {  // Δ control is exhausted here: arc length from the last increment
     p.arc = true;
-    p.dl_max = std::ldexp(fe_.last_increment_norm(), ld_.max_cuts);
-    p.dl = std::ldexp(fe_.last_increment_norm(), -ld_.max_cuts);
+    p.dl_max = std::ldexp(fe_->last_increment_norm(), ld_.max_cuts);
+    p.dl = std::ldexp(fe_->last_increment_norm(), -ld_.max_cuts);
     p.cuts = 0;
     if (root_ && progress_) std::cerr << "  step " << p.step + 1 << ": switching to arc-length control, arc length " << p.dl << "\n";
     return true;
@@ -454,9 +440,9 @@ StepRecord BiaxialTest::record_step(const NewtonReport& rep, std::vector<CellDat
     if (run_.switch_step < 0) run_.switch_step = p.step;
   }
   r.residual = rep.residual;
-  r.force = -fe_.reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
+  r.force = -fe_->reaction(Side::top, Component::u2);  // internal force at the top = −(platen load)
   r.mean_sigma22 = -r.force / Wm;
-  now = gather(fe_.cell_data(), comm_);
+  now = gather(fe_->cell_data(), comm_);
   measure_step(r, now, prev_, run_.D, sp_.h);
   r.validity = cell_validity(now);
   validity_.add(r.validity, r.gamma_mean);
@@ -480,6 +466,7 @@ bool BiaxialTest::finish_step(const StepRecord& r, const std::vector<CellData>& 
   prev_ = now;
   if (last) return false;
   advance_path(r.strain);
+  if (write_ && plan_.every > 0 && p.step % plan_.every == 0) save_checkpoint();
   return true;
 }
 
@@ -493,7 +480,7 @@ void BiaxialTest::advance_path(double target) {
   p.cuts = 0;
   if (!p.arc && ld_.control == "arc_length") {
     p.arc = true;
-    p.dl = fe_.last_increment_norm();
+    p.dl = fe_->last_increment_norm();
     p.dl_max = p.dl * ld_.strain_step / target;  // the first step scaled to a full Δ step
   }
 }
@@ -520,12 +507,11 @@ Validity BiaxialTest::cell_validity(const std::vector<CellData>& cells) const {
 void BiaxialTest::write_fields(int step, const std::vector<CellData>& now, const std::vector<CellData>& before) {
   if (!write_) return;
   const auto t0 = Clock::now();
-  if (root_) {
-    char name[64];
-    std::snprintf(name, sizeof name, "fields_%04d.csv", step);
-    write_file_atomic(std::filesystem::path(out_dir_) / name, fields_csv(now, before, run_.D));
-  }
-  field_steps_.push_back(step);
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%04d.csv", step);
+  if (root_) write_file_atomic(std::filesystem::path(out_dir_) / name, fields_csv(now, before, run_.D));
+  run_.files.push_back(name);
+  run_.field_steps.push_back(step);
   run_.t_output += since(t0);
 }
 
@@ -534,7 +520,8 @@ void BiaxialTest::write_step_outputs(int step, const std::vector<CellData>& now,
   write_fields(step, now, before);
   if (!write_) return;
   const auto t0 = Clock::now();
-  fe_.write_vtu(out_dir_, "solution", static_cast<unsigned>(step));
+  const std::vector<std::string> vtu = fe_->write_vtu(out_dir_, "solution", static_cast<unsigned>(step));
+  run_.files.insert(run_.files.end(), vtu.begin(), vtu.end());
   run_.t_output += since(t0);
 }
 
@@ -548,17 +535,65 @@ void BiaxialTest::append_curve_row(const StepRecord& r) {
          << num(r.validity.nu_to_min) << "," << num(r.validity.nu_to_max) << "\n";
 }
 
-void BiaxialTest::write_summary() {
-  namespace fs = std::filesystem;
-  write_file_atomic(fs::path(out_dir_) / "load_displacement.csv", curve_.str());
-  write_file_atomic(fs::path(out_dir_) / "summary.json", summary_json(run_, sc_, validity_, field_steps_));
+void BiaxialTest::write_load_curve() {
+  write_file_atomic(std::filesystem::path(out_dir_) / "load_displacement.csv", curve_.str());
+  run_.files.push_back("load_displacement.csv");
 }
 
 }  // namespace
 
+std::string fe_summary_json(const BiaxialRun& run, const FeScene& sc, const Json& plots,
+                            const std::vector<std::string>& files) {
+  const std::vector<int>& field_steps = run.field_steps;
+  const SpecimenSpec& sp = sc.specimen;
+  const LoadingSpec& ld = sc.loading;
+  std::ostringstream j;
+  const auto& b = run.band;
+  j << "{\n  \"program\": \"shearband-fe\",\n  \"scene\": " << "\"scene.toml\",\n  \"status\": \"" << run.status << "\",\n";
+  j << "  \"mesh\": {\"cells\": " << run.cells << ", \"unknowns\": " << run.dofs << ", \"ranks\": " << run.ranks
+    << ", \"h_diameters\": " << num(sp.h) << "},\n";
+  j << "  \"sigma0_N_per_m\": " << num(run.sigma0) << ",\n";
+  j << "  \"band\": {\"formed\": " << (run.band_formed ? "true" : "false") << ", \"step\": " << run.band_step
+    << ", \"strain\": " << num(run.band_strain) << ", \"gamma\": " << num(run.band_gamma)
+    << ", \"inclination_deg\": " << num(b.inclination_deg) << ", \"inclination_folded_deg\": " << num(b.inclination_folded_deg)
+    << ", \"thickness_diameters\": " << num(b.thickness) << ", \"length_diameters\": " << num(b.length)
+    << ", \"localisation\": " << num(b.localisation) << ", \"cells\": " << b.cells
+    << ", \"contrast\": " << num(b.contrast)
+    << ", \"measured\": \"the last step's shear-strain increment: the straight line of largest mean excess over the "
+       "median (Hough scan, inclination from X1; folded: min(theta, 180 - theta)), thickness the full width at half "
+       "maximum across it\"},\n";
+  int arc_count = 0, fallbacks = 0;
+  for (const auto& r : run.steps) arc_count += r.control == "arc_length", fallbacks += r.fallbacks;
+  j << "  \"control\": {\"mode\": \"" << ld.control << "\", \"first_arc_length_step\": " << run.switch_step
+    << ", \"displacement_steps\": " << run.steps.size() - static_cast<size_t>(arc_count) << ", \"arc_length_steps\": " << arc_count
+    << ", \"linearised_constraint_iterations\": " << fallbacks
+    << ", \"force_peak_N\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
+    << ", \"last_force_N\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
+    << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
+  j << "  \"validity\": " << validity_json(run.validity).compact() << ",\n";
+  j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
+    << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
+  j << "  \"time_s\": {\"setup\": " << num(run.t_setup) << ", \"assembly\": " << num(run.t_assembly)
+    << ", \"material\": " << num(run.t_material) << ", \"solve\": " << num(run.t_solve) << ", \"output\": " << num(run.t_output)
+    << ", \"total\": " << num(run.t_total) << ", \"note\": \"assembly includes material (rank 0's share)\"},\n";
+  j << "  \"field_steps\": [";
+  for (size_t i = 0; i < field_steps.size(); ++i) j << (i ? ", " : "") << field_steps[i];
+  j << "],\n  \"plots\": " << plots.compact() << ",\n  \"files\": [";
+  for (size_t i = 0; i < files.size(); ++i) j << (i ? ", " : "") << Json::str(files[i]).compact();
+  j << "],\n  \"choices\": [";
+  for (size_t i = 0; i < run.notes.size(); ++i) {
+    j << (i ? ",\n    " : "\n    ") << "\"";
+    for (char c : run.notes[i]) j << (c == '"' ? std::string("\\\"") : std::string(1, c));
+    j << "\"";
+  }
+  j << "\n  ]\n}\n";
+  return j.str();
+}
+
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
-                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step) {
-  return BiaxialTest(sc, out_dir, comm, progress, on_step).run();
+                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step,
+                       const CheckpointPlan& plan) {
+  return BiaxialTest(sc, out_dir, comm, progress, on_step, plan).run();
 }
 
 }  // namespace gt::fe

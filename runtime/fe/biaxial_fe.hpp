@@ -13,6 +13,7 @@
 #include "runtime/fe/band_measure.hpp"
 #include "runtime/fe/cosserat_fe.hpp"
 #include "runtime/fe/fe_scene.hpp"
+#include "runtime/io/json.hpp"
 
 namespace gt::fe {
 
@@ -53,6 +54,24 @@ struct BiaxialRun {
   double t_setup = 0, t_assembly = 0, t_material = 0, t_solve = 0, t_output = 0, t_total = 0;
   std::vector<std::string> notes;  // the choices made (boundary conditions, element orders, ...)
   ValidityExtremes validity;       // over the steps, by the mean γ of the cells
+  std::vector<int> field_steps;    // the steps whose fields_<step>.csv were written
+  std::vector<std::string> files;  // the files written (rank 0's list), in order
+};
+
+// The path-following state between load steps: the load level, the step size and its cuts, the
+// arc-length control and the band's count (what a restart continues from, beside the solution).
+struct LoadPath {
+  double strain = 0;          // Δ/H of the last converged step
+  double ds = 0;              // the next Δ/H step (halved on a cut, grows back)
+  int step = 0, cuts = 0;     // converged steps; cuts of the step being attempted
+  int after_band = -1;        // steps since the band formed (-1: not formed)
+  // Arc length: active or not, its length and its ceiling. auto: the last converged increment's
+  // norm scaled as the Δ attempts were, 2^-max_cuts (the smallest Δ step that failed, relative
+  // to it), growing to at most 2^max_cuts times it; arc_length: the first step's norm, growing to
+  // at most that norm scaled to a full Δ step.
+  bool arc = false;
+  double dl = 0, dl_max = 0;
+  int arc_steps = 0;
 };
 
 // A step's increment is localised (the band has formed) when its peak exceeds this multiple of
@@ -70,8 +89,22 @@ struct BiaxialSpecimen {
 };
 BiaxialSpecimen biaxial_specimen(const FeScene& sc);
 
-// Runs the scene. out_dir empty: no files. on_step (optional) sees every converged step.
+struct RunCheckpoint;  // checkpoint.hpp
+// Checkpoints and restart of run_biaxial (checkpoint.hpp).
+struct CheckpointPlan {
+  int every = 0;                          // a checkpoint every this many steps, out_dir/checkpoint (0: none)
+  const RunCheckpoint* restart = nullptr;  // continue from this checkpoint (read_checkpoint of out_dir)
+};
+
+// Runs the scene: into out_dir (empty: no files) fields_<step>.csv, solution_<step>.pvtu/.vtu and
+// load_displacement.csv, not summary.json (fe_summary_json). on_step (optional) sees every
+// converged step (after a restart: the steps after the checkpoint).
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
-                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step = {});
+                       const std::function<void(const StepRecord&, const CosseratFE&)>& on_step = {},
+                       const CheckpointPlan& plan = {});
+
+// summary.json of a run (FE.md §5) with its "plots" (plots_json) and "files" (every file of the
+// run directory, summary.json too).
+std::string fe_summary_json(const BiaxialRun& run, const FeScene& sc, const Json& plots, const std::vector<std::string>& files);
 
 }  // namespace gt::fe

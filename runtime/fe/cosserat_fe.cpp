@@ -6,6 +6,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -31,12 +32,16 @@
 #include <petscksp.h>
 
 #include "runtime/fe/mumps_solver.hpp"
+#include "runtime/io/atomic_file.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <initializer_list>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace gt::fe {
@@ -117,7 +122,8 @@ struct CosseratFE::Impl {
   QGauss<2> quad;
   QGauss<1> face_quad;
 
-  Impl(Problem pr, MPI_Comm c)
+  // restart: a mesh file of CosseratFE::save, loaded onto the same coarse mesh (empty: refined here).
+  Impl(Problem pr, MPI_Comm c, const std::string& restart = "")
       : p(std::move(pr)),
         comm(c),
         tria(c),
@@ -155,8 +161,9 @@ struct CosseratFE::Impl {
       GridGenerator::subdivided_hyper_rectangle(
           tria, {static_cast<unsigned>(m.nx >> k), static_cast<unsigned>(m.ny >> k)}, Point<2>(m.x0, m.y0),
           Point<2>(m.x0 + m.W, m.y0 + m.H), true);
-      tria.refine_global(static_cast<unsigned>(k));
+      if (restart.empty()) tria.refine_global(static_cast<unsigned>(k));
     }
+    if (!restart.empty()) tria.load(restart);  // the refinement saved, on any number of ranks
     dof.reinit(tria);
     dof.distribute_dofs(fe);
     owned = dof.locally_owned_dofs();
@@ -579,6 +586,31 @@ CosseratFE::CosseratFE(Problem p, MPI_Comm comm) : impl_(std::make_unique<Impl>(
   impl_->impose(impl_->u, 0.0);
   impl_->u_ghost = impl_->u;
 }
+CosseratFE::CosseratFE(Problem p, MPI_Comm comm, const std::string& mesh_file, const SavedState& state)
+    : impl_(std::make_unique<Impl>(std::move(p), comm, mesh_file)) {
+  Impl& m = *impl_;
+  parallel::distributed::SolutionTransfer<2, PETScWrappers::MPI::Vector> transfer(m.dof);
+  std::vector<PETScWrappers::MPI::Vector*> into = {&m.u, &m.u_prev};
+  transfer.deserialize(into);
+  for (auto* v : into) v->compress(VectorOperation::insert);
+  m.lam = state.lambda;
+  m.lam_prev = state.lambda_prev;
+  m.have_prev = state.have_prev;
+  m.u_ghost = m.u;
+}
+
+CosseratFE::SavedState CosseratFE::save(const std::string& mesh_file) const {
+  const Impl& m = *impl_;
+  // SolutionTransfer packs from ghosted vectors (the dofs of every locally owned cell).
+  PETScWrappers::MPI::Vector u(m.owned, m.relevant, m.comm), up(m.owned, m.relevant, m.comm);
+  u = m.u;
+  up = m.u_prev;
+  parallel::distributed::SolutionTransfer<2, PETScWrappers::MPI::Vector> transfer(m.dof);
+  transfer.prepare_for_serialization(std::vector<const PETScWrappers::MPI::Vector*>{&u, &up});
+  m.tria.save(mesh_file);
+  return {m.lam, m.lam_prev, m.have_prev};
+}
+
 CosseratFE::~CosseratFE() = default;
 
 NewtonReport CosseratFE::solve(double lambda) { return impl_->solve(lambda); }
@@ -751,7 +783,7 @@ std::vector<std::array<double, 6>> CosseratFE::stress_at(const std::vector<std::
   return out;
 }
 
-std::string CosseratFE::write_vtu(const std::string& dir, const std::string& stem, unsigned step) const {
+std::vector<std::string> CosseratFE::write_vtu(const std::string& dir, const std::string& stem, unsigned step) const {
   const Impl& m = *impl_;
   const auto cells = cell_data();
   const unsigned nc = m.tria.n_active_cells();
@@ -804,7 +836,25 @@ std::string CosseratFE::write_vtu(const std::string& dir, const std::string& ste
   out.add_data_vector(sliding, "sliding_fraction", DataOut<2>::type_cell_data);
   out.add_data_vector(rank, "rank", DataOut<2>::type_cell_data);
   out.build_patches(m.mapping, static_cast<unsigned>(m.p.u_degree));
-  return out.write_vtu_with_pvtu_record(dir + "/", stem, step, m.comm, 4);
+  // deal.II's write_vtu_with_pvtu_record writes in place; here each piece is written atomically
+  // (an interrupt leaves no half-written file) and the record after every piece is complete.
+  char base[64];
+  std::snprintf(base, sizeof base, "_%04u", step);
+  const std::string name = stem + base;
+  const unsigned ranks = Utilities::MPI::n_mpi_processes(m.comm), me = Utilities::MPI::this_mpi_process(m.comm);
+  std::vector<std::string> files;
+  for (unsigned r = 0; r < ranks; ++r) files.push_back(name + "." + std::to_string(r) + ".vtu");
+  std::ostringstream piece;
+  out.write_vtu(piece);
+  write_file_atomic(std::filesystem::path(dir) / files[me], piece.str());
+  MPI_Barrier(m.comm);
+  if (me == 0) {
+    std::ostringstream record;
+    out.write_pvtu_record(record, files);
+    write_file_atomic(std::filesystem::path(dir) / (name + ".pvtu"), record.str());
+  }
+  files.push_back(name + ".pvtu");
+  return files;
 }
 
 }  // namespace gt::fe

@@ -103,6 +103,20 @@ class CosseratFE {
  public:
   CosseratFE(Problem p, MPI_Comm comm);
   ~CosseratFE();
+
+  // Checkpoint and restart: the mesh and the last two converged solutions (the state and the
+  // predictors' previous one) go into mesh_file (deal.II's parallel::distributed save with
+  // SolutionTransfer: mesh_file, .info, _fixed.data); the load parameters of both are returned
+  // to be kept beside. Collective. The material workspaces are a cache (warm starts) and are
+  // not saved: a restarted object starts them cold.
+  struct SavedState {
+    double lambda = 0, lambda_prev = 0;
+    bool have_prev = false;
+  };
+  SavedState save(const std::string& mesh_file) const;
+  // A CosseratFE continued from save(mesh_file): the same Problem (coarse mesh, elements,
+  // boundary conditions), on any number of ranks.
+  CosseratFE(Problem p, MPI_Comm comm, const std::string& mesh_file, const SavedState& state);
   CosseratFE(const CosseratFE&) = delete;
   CosseratFE& operator=(const CosseratFE&) = delete;
 
@@ -133,8 +147,10 @@ class CosseratFE {
   // (σ11, σ12, σ21, σ22, μ1, μ2) of the material at points of the mesh (closures of cells: a vertex
   // is evaluated in one of its cells), every rank gets them; outside: NaN.
   std::vector<std::array<double, 6>> stress_at(const std::vector<std::array<double, 2>>& pts) const;
-  // u, ω and the cell fields to <dir>/<stem>.pvtu (+ one .vtu per rank); returns the pvtu name.
-  std::string write_vtu(const std::string& dir, const std::string& stem, unsigned step) const;
+  // u, ω and the cell fields to <dir>/<stem>_<step>.pvtu and one <stem>_<step>.<rank>.vtu per
+  // rank, each written atomically, the record last; returns every file's name (the pieces, then
+  // the record).
+  std::vector<std::string> write_vtu(const std::string& dir, const std::string& stem, unsigned step) const;
 
  private:
   struct Impl;

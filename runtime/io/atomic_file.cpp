@@ -91,11 +91,12 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   ::unlink(probe.c_str());
   pending.disarm();
   // Temporary files of an earlier run that was killed (SIGKILL leaves them): <file>.tmp of a
-  // result file. Two runs into one directory at the same time are not supported.
+  // result file (shearband-fe: its VTU pieces and records too). Two runs into one directory at the
+  // same time are not supported.
   std::vector<fs::path> stale;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string f = e.path().filename().string();
-    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp", ".toml.tmp"})
+    for (const std::string x : {".csv.tmp", ".json.tmp", ".png.tmp", ".toml.tmp", ".vtu.tmp", ".pvtu.tmp"})
       if (f.size() > x.size() && f.compare(f.size() - x.size(), x.size(), x) == 0) stale.push_back(e.path());
   }
   for (const auto& f : stale) fs::remove(f, ec);

@@ -17,7 +17,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 
 // Creates the output directory if needed and checks that a file can be created in it (throws
 // OutputError naming the directory and the reason); removes stale *.csv.tmp, *.json.tmp,
-// *.png.tmp files of a killed earlier run.
+// *.png.tmp, *.toml.tmp, *.vtu.tmp, *.pvtu.tmp files of a killed earlier run.
 void prepare_output_dir(const std::filesystem::path& dir);
 
 }  // namespace gt

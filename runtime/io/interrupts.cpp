@@ -18,21 +18,27 @@ PendingPath g_tmp;         // the temporary file being written (write_file_atomi
 PendingPath g_incomplete;  // summary.json of a run that has not finished (plots "pending")
 std::atomic<pid_t> g_child{0};
 volatile std::sig_atomic_t g_stderr_tty = 0;
+char g_program[64] = "shearband";  // the program the messages name (install_interrupt_cleanup)
 static_assert(std::atomic<pid_t>::is_always_lock_free);
 
 constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-void signal_handler(int sig) {
-  cleanup_pending_output(sig);
-  const char* m = sig == SIGINT    ? "shearband: interrupted (SIGINT): temporary files removed, exit status 130\n"
-                  : sig == SIGTERM ? "shearband: terminated (SIGTERM): temporary files removed, exit status 143\n"
-                                   : "shearband: hung up (SIGHUP): temporary files removed, exit status 129\n";
-  if (g_stderr_tty) {  // clear a progress line first
-    const ssize_t c = ::write(STDERR_FILENO, "\r\033[K", 4);
-    (void)c;
-  }
+void write_stderr(const char* m) {
   const ssize_t n = ::write(STDERR_FILENO, m, std::strlen(m));
   (void)n;
+}
+
+void signal_handler(int sig) {
+  cleanup_pending_output(sig);
+  const char* m = sig == SIGINT    ? ": interrupted (SIGINT): temporary files removed, exit status 130\n"
+                  : sig == SIGTERM ? ": terminated (SIGTERM): temporary files removed, exit status 143\n"
+                                   : ": hung up (SIGHUP): temporary files removed, exit status 129\n";
+  if (g_stderr_tty) write_stderr("\r\033[K");  // clear a progress line first
+  char line[160];  // one write: the line stays whole beside other ranks' output
+  const size_t np = std::strlen(g_program), nm = std::strlen(m);
+  std::memcpy(line, g_program, np);
+  std::memcpy(line + np, m, nm + 1);
+  write_stderr(line);
   ::_exit(128 + sig);  // 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP
 }
 
@@ -87,7 +93,8 @@ void cleanup_pending_output(int sig) noexcept {
   if (c > 0) stop_child(c, sig, 5000);
 }
 
-void install_interrupt_cleanup() {
+void install_interrupt_cleanup(const char* program) {
+  std::strncpy(g_program, program, sizeof g_program - 1);
   g_stderr_tty = ::isatty(STDERR_FILENO) == 1;
   struct sigaction sa {};
   sa.sa_handler = signal_handler;

@@ -16,9 +16,10 @@ namespace gt {
 // "pending" summary.json, if any, and stops the plotting child process, if one is running
 // (sends it `sig`, waits up to 5 s for it to exit, then kills it).
 void cleanup_pending_output(int sig) noexcept;
-// Installs SIGINT/SIGTERM/SIGHUP handlers that call cleanup_pending_output and then _exit with
+// Installs SIGINT/SIGTERM/SIGHUP handlers that call cleanup_pending_output, say so on stderr
+// ("<program>: interrupted (SIGINT): ...", program at most 63 characters) and then _exit with
 // 128 + the signal number.
-void install_interrupt_cleanup();
+void install_interrupt_cleanup(const char* program = "shearband");
 
 // A path the signal handler removes while it is armed (a fixed buffer and a flag).
 class PendingPath {

@@ -39,4 +39,14 @@ PlotOutcome plot_and_finish(const std::filesystem::path& summary, bool want, con
   return po;
 }
 
+Json plots_json(const std::string& status, const std::string& message, const std::vector<std::string>& pngs) {
+  Json p = Json::obj();
+  p.add("status", Json::str(status));
+  if (!message.empty()) p.add("message", Json::str(message));
+  Json pf = Json::arr();
+  for (const auto& f : pngs) pf.push(Json::str(f));
+  p.add("files", pf);
+  return p;
+}
+
 }  // namespace gt

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/io/json.hpp"
 #include "runtime/io/plot_runner.hpp"
 
 namespace gt {
@@ -43,5 +44,8 @@ struct PlotRequest {
 PlotOutcome plot_and_finish(const std::filesystem::path& summary, bool want, const std::string& why,
                             const PlotRequest& plots, const std::function<void(const PlotOutcome&)>& finish,
                             const std::function<void()>& before_final = {});
+
+// summary.json's "plots": the plot runner's status, its message (if any) and the PNGs written.
+Json plots_json(const std::string& status, const std::string& message, const std::vector<std::string>& pngs);
 
 }  // namespace gt

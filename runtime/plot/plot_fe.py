@@ -9,16 +9,48 @@ fields_<step>.png      per chosen step: the shear-strain increment of that step,
                        shear strain gamma and the micro-rotation omega per cell, from fields_<step>.csv
 PICTURE_COUNT (default 3) of the written field steps are drawn, spread over the run, always the
 last and the band's formation step (summary.json band.step) when there is one.
+
+The protocol of plot.py (runtime/io/plot_runner.hpp): each PNG to <name>.png.tmp and renamed,
+"wrote <name>.png" per file on stdout; exit status 0 done, 2 bad usage or unreadable output,
+3 matplotlib cannot be imported, 128 + signal on SIGINT/SIGTERM/SIGHUP (the temporary PNG being
+written is removed first).
 """
 import csv
 import json
 import os
+import signal
 import sys
 
-import matplotlib
+_pending = []  # temporary files being written
+plt = None  # matplotlib.pyplot, imported by main (exit 3 without it)
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+
+def _on_signal(signum, frame):
+    """Remove the temporary PNG being written and exit with 128 + signal at once (shearband-fe,
+    which waits for us, passes its interrupt on); a second signal cannot cut the cleanup short."""
+    for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(s, signal.SIG_IGN)
+    for tmp in list(_pending):
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+    os._exit(128 + signum)
+
+
+def save(fig, out, name):
+    final = os.path.join(out, name)
+    tmp = final + ".tmp"
+    _pending.append(tmp)
+    try:
+        fig.savefig(tmp, format="png", dpi=110)
+        os.replace(tmp, final)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        _pending.remove(tmp)
+        plt.close(fig)
+    print("wrote " + name, flush=True)
 
 
 def number(text):
@@ -63,19 +95,31 @@ def field_picture(out, step, title):
         ax.set_ylabel("y [diameters]")
         fig.colorbar(im, ax=ax, shrink=0.8)
     fig.suptitle(title)
-    name = os.path.join(out, "fields_%04d.png" % step)
-    fig.savefig(name, dpi=110)
-    plt.close(fig)
-    return name
+    save(fig, out, "fields_%04d.png" % step)
 
 
 def main():
-    if len(sys.argv) < 2:
-        print(__doc__)
+    global plt
+    if len(sys.argv) < 2 or (len(sys.argv) > 2 and not sys.argv[2].isdigit()):
+        sys.stderr.write(__doc__)
         return 2
     out = sys.argv[1]
     count = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as pyplot
+    except Exception as e:  # noqa: BLE001 - any import failure means no plots
+        sys.stderr.write("plot_fe.py: matplotlib is not available for %s (%s)\n" % (sys.executable, e))
+        return 3
+    plt = pyplot
+    try:
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.stderr.write("plot_fe.py: cannot read %s/summary.json: %s\n" % (out, e))
+        return 2
     band = summary.get("band", {})
     curve = read_csv(os.path.join(out, "load_displacement.csv"))
     fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
@@ -94,8 +138,7 @@ def main():
     ax.set_xlabel("nominal axial strain Delta/H")
     ax.set_ylabel("mean platen stress -sigma22 [N/m]")
     ax.set_title("load-displacement (%d cells, %d ranks)" % (summary["mesh"]["cells"], summary["mesh"]["ranks"]))
-    fig.savefig(os.path.join(out, "load_displacement.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "load_displacement.png")
     steps = [s for s in summary.get("field_steps", []) if s > 0]
     if steps:
         chosen = {steps[-1]}
@@ -111,4 +154,6 @@ def main():
 
 
 if __name__ == "__main__":
+    for _s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(_s, _on_signal)
     sys.exit(main())
