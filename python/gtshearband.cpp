@@ -121,10 +121,9 @@ py::list regions(const gt::Model& m, const InArray& q) {
 
 py::dict params_dict(const gt::ModelParams& p) {
   py::dict d;
-  for (const std::string& name : gt::ModelParams::names()) {
-    if (name == "law") d["law"] = p.law;
-    else d[py::str(name)] = p.get(name);
-  }
+  for (const gt::ParamInfo& i : gt::param_info())  // as describe() lists them: the law's own
+    if (gt::param_listed_under(i, p.law)) d[py::str(i.name)] = i.get(p);
+  d["law"] = p.law;
   return d;
 }
 
@@ -158,7 +157,8 @@ PYBIND11_MODULE(gtshearband, mod) {
                         "The constitutive model with fixed parameters; immutable, shareable between threads.")
       .def(py::init([](const py::kwargs& kw) { return gt::Model(params_from_kwargs(kw)); }),
            "Model(**params): keyword parameters by the names of the CLI's --set (R, k_n, k_t, k_s,\n"
-           "k_ns, mu, g, nu0, chi, f_initial, f_c, law), the paper's defaults for the rest.\n"
+           "k_ns, mu, g, nu0, chi, f_initial, f_c, eta_r, E_p, nu_p, law), the paper's defaults for\n"
+           "the rest; eta_r (law rolling_limit), E_p, nu_p (law hertz_mindlin) only with their law.\n"
            "Numbers or str: law='cohesive', f_initial='printed' | 'g_kn_R' (-g k_n R) | a number.\n"
            "Raises ValueError with the CLI's message for an unknown name or a value out of range.")
       .def("evaluate", &evaluate, py::arg("q"), py::kw_only(), py::arg("tangent") = true,
@@ -176,7 +176,7 @@ PYBIND11_MODULE(gtshearband, mod) {
            "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick'.")
       .def_property_readonly(
           "params", [](const gt::Model& m) { return params_dict(m.params()); },
-          "The parameters as a dict (f_initial as resolved, law as str).")
+          "The parameters the law lists as a dict (f_initial as resolved, law as str).")
       .def("__repr__",
            [](const gt::Model& m) {
              std::string r = "gtshearband.Model(";

@@ -65,6 +65,9 @@ const ParamText kParams[] = {
     {"chi", "the degree of contact anisotropy must be finite and in [0, 1)"},
     {"f_initial", "the initial normal contact force (compression negative) [N] must be finite and <= 0"},
     {"f_c", "the tensile strength of a contact [N] must be finite and >= 0"},
+    {"eta_r", "the rolling-moment limit of law rolling_limit (|M| <= eta_r R |f_n|) must be finite and >= 0"},
+    {"E_p", "the particle Young's modulus of law hertz_mindlin [Pa] must be finite and > 0"},
+    {"nu_p", "the particle Poisson's ratio of law hertz_mindlin must be finite and in [0, 0.5)"},
 };
 std::string param_text(const std::string& name) {
   for (const auto& p : kParams)
@@ -93,6 +96,10 @@ const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std:
     {"chi", {{"1", "1"}, {"-5e-324", "-5e-324"}, {"2", "2"}}},
     {"f_initial", {{"5e-324", "5e-324"}, {"1", "1"}}},
     {"f_c", {{"-5e-324", "-5e-324"}, {"-1", "-1"}}},
+    // The laws' own parameters: their range is checked before whether the law uses them.
+    {"eta_r", {{"-5e-324", "-5e-324"}, {"-1", "-1"}}},
+    {"E_p", {{"0", "0"}, {"-5e-324", "-5e-324"}, {"-7e10", "-7e+10"}}},
+    {"nu_p", {{"0.5", "0.5"}, {"-5e-324", "-5e-324"}, {"1", "1"}}},
 };
 
 // Values at an inclusive bound (or just inside an exclusive one) that must be accepted.
@@ -135,6 +142,15 @@ std::pair<std::string, int> edit(const std::string& key, const std::string& repl
   return {out, at};
 }
 int line_of(const std::string& key) { return edit(key, key + " = 0").second; }
+// As edit() for a [model] key; a key the default scene leaves out (a parameter of another law
+// than its "paper") is put on the line after [model].
+std::pair<std::string, int> edit_model(const std::string& key, const std::string& replacement) {
+  const std::string& base = default_text();
+  if (base.find("\n" + key + " = ") != std::string::npos) return edit(key, replacement);
+  const auto at = base.find('\n', base.find("\n[model]") + 1) + 1;
+  return {base.substr(0, at) + replacement + "\n" + base.substr(at),
+          lines_in(base.substr(0, at)) + 1};
+}
 
 // The default scene with a [sweep] table of `body`; body line k (1-based) is line sweep_line(k).
 std::string with_sweep(const std::string& body) { return default_text() + "\n[sweep]\n" + body; }
@@ -170,13 +186,13 @@ class SceneRunner {
 };
 
 const char* kModelKeys =
-    "R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c, law";
+    "R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c, eta_r, E_p, nu_p, law";
 const char* kAnalysisKeys =
     "spin, thickness, lateral, step_control, void_ratio_limit, scan_from_deg, scan_to_deg, scan_step_deg, path_dgamma, "
     "path_gamma_max, onset_tol, inclination_tol_deg, band_inclination_deg, band, band_dgamma, band_gamma_stop, "
     "profile_points, profile_extent_diameters, overlap_warning, polar, polar_points";
 const char* kTopKeys = "description, model, analysis, output, sweep";
-const char* kSweepKeys = "R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c";
+const char* kSweepKeys = "R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c, eta_r, E_p, nu_p";
 const char* kSeries =
     "\"bifurcation_curve\", \"homogeneous_path\", \"band_evolution\", \"profile\", \"profile_history\", "
     "\"polar_onset\", \"polar_band\"";
@@ -195,6 +211,14 @@ TEST_CASE("bad input, eval: every parameter at each bound and beyond", "[bad_inp
              "parameter f_initial = -inf is out of range: the initial normal contact force -g k_n R/(2 pi) of "
              "(3.2) [N] must be finite and <= 0");
   check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive)");
+  // LAWS.md: a parameter of another law, refused by name, its range first; hertz_mindlin's
+  // f_initial < 0 (the f_initial check precedes the Model's unknown-law check)
+  check_eval("--set eta_r=0.2", "parameter eta_r = 0.2 is not used by law paper: it is a parameter of law rolling_limit");
+  check_eval("--set eta_r=-1", out_of_range("eta_r", "-1"));
+  check_eval("--set law=hertz_mindlin --set f_initial=0",
+             "parameter f_initial = 0 is out of range: the initial normal contact force [N] must be < 0 under law "
+             "hertz_mindlin (the initial Hertz overlap needs compression)");
+  check_eval("--set law=rolling_limit --set eta_r=0.2", "parameter law = 'rolling_limit' is unknown (known: paper, cohesive)");
 }
 
 TEST_CASE("bad input, eval: values at an inclusive bound are accepted", "[bad_input][cli]") {
@@ -274,7 +298,7 @@ TEST_CASE("bad input, scene: every [model] parameter at each bound and beyond", 
     for (const auto& [given, shown] : values) {
       // a TOML float: the integers of the table get a ".0"
       const std::string v = given.find_first_of(".e") == std::string::npos ? given + ".0" : given;
-      const auto [text, line] = edit(name, name + " = " + v);
+      const auto [text, line] = edit_model(name, name + " = " + v);
       run.check({name + " = " + v, text, line, out_of_range(name, shown)});
     }
   // f_initial of (3.2) overflows from g and k_n: reported at the f_initial line
@@ -288,6 +312,12 @@ TEST_CASE("bad input, scene: every [model] parameter at each bound and beyond", 
              "[model] f_initial = \"twice\" is out of range: allowed \"printed\", \"g_kn_R\" or a number <= 0"});
   const auto [t4, l4] = edit("law", "law = \"magic\"");
   run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive)"});
+  // a parameter of another law (LAWS.md), at its line; a law not generated yet is unknown
+  const auto [t5, l5] = edit_model("eta_r", "eta_r = 0.2");
+  run.check({"eta_r under paper", t5, l5,
+             "parameter eta_r = 0.2 is not used by law paper: it is a parameter of law rolling_limit"});
+  const auto [t6, l6] = edit("law", "law = \"rolling_limit\"");
+  run.check({"law rolling_limit", t6, l6, "parameter law = 'rolling_limit' is unknown (known: paper, cohesive)"});
 }
 
 TEST_CASE("bad input, scene: values at an inclusive bound are accepted", "[bad_input][scene]") {
@@ -310,7 +340,7 @@ TEST_CASE("bad input, scene: NaN, +inf, -inf for every numeric key", "[bad_input
   for (const auto& p : kParams)
     for (const auto& [toml, shown] : std::vector<std::pair<std::string, std::string>>{
              {"nan", "nan"}, {"+nan", "nan"}, {"inf", "inf"}, {"+inf", "inf"}, {"-inf", "-inf"}}) {
-      const auto [text, line] = edit(p.name, std::string(p.name) + " = " + toml);
+      const auto [text, line] = edit_model(p.name, std::string(p.name) + " = " + toml);
       run.check({std::string(p.name) + " = " + toml, text, line, out_of_range(p.name, shown)});
     }
   // [analysis] floats: the range named is the key's own
@@ -554,10 +584,14 @@ TEST_CASE("bad input, scene: unknown keys at every level, with 'did you mean'", 
              sweep_line(3), "unknown key 'zzz' in [sweep] extra[0] (value 0.0)" + sweep});
   run.check({"[sweep] parameter nu", with_sweep("parameter = \"nu\"\nvalues = [0.2]\n"), sweep_line(1),
              "[sweep] parameter = \"nu\" is out of range: allowed one of the numeric [model] keys \"R\", \"k_n\", "
-             "\"k_t\", \"k_s\", \"k_ns\", \"mu\", \"g\", \"nu0\", \"chi\", \"f_initial\", \"f_c\"; did you mean \"nu0\"?"});
+             "\"k_t\", \"k_s\", \"k_ns\", \"mu\", \"g\", \"nu0\", \"chi\", \"f_initial\", \"f_c\", \"eta_r\", \"E_p\", \"nu_p\"; did you mean \"nu0\"?"});
   run.check({"[sweep] parameter law", with_sweep("parameter = \"law\"\nvalues = [0.2]\n"), sweep_line(1),
              "[sweep] parameter = \"law\" is out of range: allowed one of the numeric [model] keys \"R\", \"k_n\", "
-             "\"k_t\", \"k_s\", \"k_ns\", \"mu\", \"g\", \"nu0\", \"chi\", \"f_initial\", \"f_c\""});
+             "\"k_t\", \"k_s\", \"k_ns\", \"mu\", \"g\", \"nu0\", \"chi\", \"f_initial\", \"f_c\", \"eta_r\", \"E_p\", \"nu_p\""});
+  // a sweep over a parameter of another law: each value refused by name (LAWS.md)
+  run.check({"[sweep] parameter eta_r", with_sweep("parameter = \"eta_r\"\nvalues = [0.2]\n"), sweep_line(2),
+             "[sweep] values[0] = 0.2: parameter eta_r = 0.2 is not used by law paper: it is a parameter of law "
+             "rolling_limit"});
 }
 
 TEST_CASE("bad input, scene: a default put out of range, [output] and [sweep] values", "[bad_input][scene][cli]") {

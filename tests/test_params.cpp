@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "gt/model.hpp"
 #include "runtime/core/text.hpp"
@@ -34,7 +37,10 @@ TEST_CASE("each out-of-range parameter is refused with its name, value and range
                         {"k_s", "-1e-3", ">= 0"},   {"k_ns", "-5", ">= 0"},    {"mu", "-0.1", ">= 0"},
                         {"g", "-0.01", ">= 0"},     {"chi", "1", "in [0, 1)"}, {"chi", "-0.5", "in [0, 1)"},
                         {"nu0", "0.05", "in [0.10265"}, {"nu0", "0.45", "in [0.10265"}, {"f_c", "-1", ">= 0"},
-                        {"f_initial", "10", "<= 0"}, {"R", "inf", "finite"}, {"mu", "nan", "finite"}};
+                        {"f_initial", "10", "<= 0"}, {"R", "inf", "finite"}, {"mu", "nan", "finite"},
+                        // LAWS.md's ranges, checked before whether law paper uses them
+                        {"eta_r", "-1", ">= 0"},    {"E_p", "0", "> 0"},       {"nu_p", "0.5", "in [0, 0.5)"},
+                        {"nu_p", "-0.1", "in [0, 0.5)"}};
   for (const auto& c : cases) {
     const std::string msg = error_of(c.name, c.value);
     INFO(c.name << " = " << c.value << ": '" << msg << "'");
@@ -112,7 +118,7 @@ TEST_CASE("the parameter table drives set, get, describe and names", "[params]")
   // Each parameter set by name reads back by name and through its member, and describe() lists
   // it in table order; a value that no default has (1.25 or, for f_initial, -1.25) tells them apart.
   const auto& table = gt::param_info();
-  REQUIRE(table.size() == 11);
+  REQUIRE(table.size() == 14);
   for (const auto& info : table) {
     INFO(info.name);
     gt::ModelParams p;
@@ -135,9 +141,90 @@ TEST_CASE("the parameter table drives set, get, describe and names", "[params]")
   CHECK(gt::ModelParams::names() == names);
   std::vector<std::string> described;
   for (const auto& [k, v] : gt::ModelParams{}.describe()) described.push_back(k);
-  std::vector<std::string> expect = names;
-  expect.insert(expect.begin() + 10, "f_initial_source");  // after f_initial
+  // under law paper: all but the parameters of the other laws (LAWS.md: eta_r, E_p, nu_p)
+  std::vector<std::string> expect = {"R", "k_n", "k_t", "k_s", "k_ns", "mu", "g", "nu0", "chi", "f_initial",
+                                     "f_initial_source", "f_c", "law"};
   CHECK(described == expect);
   CHECK(gt::param_default_text(*gt::find_param_info("R")) == "0.005");
   CHECK(gt::param_default_text(*gt::find_param_info("f_initial")) == "-g k_n R/(2 pi), (3.2) as printed");
+}
+
+namespace {
+std::string validate_error(const gt::ModelParams& p) {
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("a parameter of another law is refused by name; f_c under paper stays accepted", "[params]") {
+  // Set by name, even at its default, or written to a value other than its default.
+  for (const auto& [name, value, law] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"eta_r", "0.2", "rolling_limit"}, {"eta_r", "0.1", "rolling_limit"}, {"E_p", "1e+09", "hertz_mindlin"},
+           {"nu_p", "0.25", "hertz_mindlin"}}) {
+    INFO(name << " = " << value);
+    gt::ModelParams p;
+    p.set(name, value);
+    CHECK(validate_error(p) == "parameter " + name + " = " + value + " is not used by law paper: it is a parameter of law " + law);
+    p.law = "cohesive";
+    CHECK_THAT(validate_error(p), Catch::Contains("is not used by law cohesive"));
+    p.law = law;  // its own law: accepted by validate() (whether the law exists is the Model's check)
+    CHECK(validate_error(p).empty());
+  }
+  gt::ModelParams w;
+  w.eta_r = 0.3;
+  CHECK(validate_error(w) == "parameter eta_r = 0.3 is not used by law paper: it is a parameter of law rolling_limit");
+  // f_c under law paper: accepted as before this check existed (every scene states f_c = 0.0).
+  gt::ModelParams c;
+  c.set("f_c", "5");
+  CHECK(validate_error(c).empty());
+  // A law the table does not name: left to the Model constructor, which names the known laws.
+  gt::ModelParams u;
+  u.set("eta_r", "0.2");
+  u.law = "nonsense";
+  CHECK(validate_error(u).empty());
+  CHECK_THROWS_WITH(gt::Model(u), Catch::StartsWith("parameter law = 'nonsense' is unknown (known: paper"));
+}
+
+TEST_CASE("the laws of LAWS.md: the range before the law, f_initial < 0 under hertz_mindlin", "[params]") {
+  gt::ModelParams p;
+  p.set("eta_r", "-1");  // out of range and of another law: the range is named
+  CHECK_THAT(validate_error(p), Catch::StartsWith("parameter eta_r = -1 is out of range:"));
+  gt::ModelParams h;
+  h.law = "hertz_mindlin";
+  CHECK(validate_error(h).empty());  // f_initial of (3.2) as printed is < 0
+  for (const char* f : {"0", "-0"}) {
+    h.set("f_initial", f);
+    CHECK(validate_error(h) == std::string("parameter f_initial = ") + f +
+                                   " is out of range: the initial normal contact force [N] must be < 0 under law "
+                                   "hertz_mindlin (the initial Hertz overlap needs compression)");
+  }
+  h.set("g", "0");  // f_initial of (3.2) from g = 0 is 0 (or -0): refused the same way
+  h.f_initial.reset();
+  CHECK_THAT(validate_error(h), Catch::StartsWith("parameter f_initial = "));
+  // Until the kernels of the new laws are generated, choosing one is an unknown law.
+  gt::ModelParams r;
+  r.law = "rolling_limit";
+  CHECK_THROWS_WITH(gt::Model(r), "parameter law = 'rolling_limit' is unknown (known: paper, cohesive)");
+}
+
+TEST_CASE("what each law uses: describe() lists a law's own parameters, the unused ones are named", "[params]") {
+  CHECK(gt::unused_parameters("paper") == std::vector<std::string>{"f_c"});
+  CHECK(gt::unused_parameters("cohesive").empty());
+  CHECK(gt::unused_parameters("rolling_limit") == std::vector<std::string>{"f_c"});
+  CHECK(gt::unused_parameters("hertz_mindlin") == std::vector<std::string>{"k_n", "k_t", "f_c"});  // LAWS.md §2
+  auto listed = [](const std::string& law) {
+    gt::ModelParams p;
+    p.law = law;
+    std::vector<std::string> n;
+    for (const auto& [k, v] : p.describe())
+      if (k == "eta_r" || k == "E_p" || k == "nu_p") n.push_back(k + "=" + v);
+    return n;
+  };
+  CHECK(listed("paper").empty());
+  CHECK(listed("rolling_limit") == std::vector<std::string>{"eta_r=0.1"});  // LAWS.md's defaults
+  CHECK(listed("hertz_mindlin") == std::vector<std::string>{"E_p=7e+10", "nu_p=0.25"});
 }

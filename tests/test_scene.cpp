@@ -402,8 +402,12 @@ TEST_CASE("a key left out takes its default, and to_toml states it", "[scene]") 
   CHECK(s.analysis.onset_tol == gt::AnalysisOptions{}.onset_tol);
   const std::string out = gt::to_toml(s);
   CHECK_THAT(out, Catch::Contains("\nchi = 0.0\n") && Catch::Contains("\nonset_tol = 1e-08\n"));
-  // every key of every table is stated (band_inclination_deg only when set)
-  for (const auto& p : gt::param_info()) CHECK_THAT(out, Catch::Contains("\n" + p.name + " = "));
+  // every key of every table is stated (band_inclination_deg only when set; a parameter of
+  // another law than "paper" never: it would be refused)
+  for (const auto& p : gt::param_info()) {
+    if (gt::param_listed_under(p, "paper")) CHECK_THAT(out, Catch::Contains("\n" + p.name + " = "));
+    else CHECK_THAT(out, !Catch::Contains(p.name + " = "));
+  }
   for (const auto* fields : {&gt::scene_analysis_fields(), &gt::scene_output_fields()})
     for (const auto& f : *fields)
       if (f.name != "band_inclination_deg") CHECK_THAT(out, Catch::Contains("\n" + f.name + " = "));
@@ -415,9 +419,11 @@ TEST_CASE("the defaults are the values scenes/default.toml states", "[scene]") {
   const gt::Scene s =
       gt::parse_scene("description = \"" + d.description + "\"\n[output]\nname = \"default\"\n", "other.toml");
   CHECK(gt::to_toml(s) == gt::to_toml(d));
-  // and scenes/default.toml states every key (band_inclination_deg: as the comment it is)
+  // and scenes/default.toml states every key (band_inclination_deg and the parameters of the
+  // other laws: as the comments they are)
   const std::string file(gt::default_scene_text());
-  for (const auto& p : gt::param_info()) CHECK_THAT(file, Catch::Contains("\n" + p.name + " = "));
+  for (const auto& p : gt::param_info())
+    CHECK_THAT(file, Catch::Contains((gt::param_listed_under(p, "paper") ? "\n" : "\n# ") + p.name + " = "));
   for (const auto* fields : {&gt::scene_analysis_fields(), &gt::scene_output_fields()})
     for (const auto& f : *fields) {
       INFO(f.name);

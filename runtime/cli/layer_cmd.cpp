@@ -111,8 +111,7 @@ int layer_command(const LayerArgs& args) {
   Scene sc;
   try {
     sc = args.scene.empty() ? parse_scene(default_layer_scene_text(), "<embedded default layer scene>", SceneKind::layer)
-                            : load_scene(args.scene, SceneKind::layer);
-    sc.model.validate();
+                            : load_scene(args.scene, SceneKind::layer);  // validates [model]
   } catch (const std::exception& e) {
     std::cerr << "shearband layer: error: " << e.what() << "\n";
     return 2;

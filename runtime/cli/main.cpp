@@ -52,15 +52,16 @@ std::vector<double> parse_list(const std::string& what, const std::string& text,
   return v;
 }
 
+// --set name=value pairs as the C ABI and Python give them (gt::params_from_text, f_initial's
+// readings included); their ranges are the Model constructor's check.
 gt::ModelParams parse_params(const std::vector<std::string>& sets) {
-  gt::ModelParams p;
+  std::vector<std::pair<std::string, std::string>> pairs;
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("--set expects name=value, got '" + s + "'");
-    p.set(s.substr(0, eq), s.substr(eq + 1));
+    pairs.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
-  p.validate();
-  return p;
+  return gt::params_from_text(pairs);
 }
 
 // The parameters as ModelParams::describe gives them: its numbers (shortest round-trip text,
@@ -237,9 +238,9 @@ int main(int argc, char** argv) {
   try {
     if (*eval) {
       const gt::ModelParams p = parse_params(eval_sets);
+      const gt::Model model(p);  // validates p: before the method, as the parameters come first
       const gt::MethodSpec spec = gt::MethodSpec::parse(method_text);
       const bool with_tangent = !no_tangent;
-      const gt::Model model(p);
       if (spec.method == gt::Method::multiprecision) gt::to_reference_params(p);  // law has a reference?
       std::string o;
       int failed = 0;

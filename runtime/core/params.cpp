@@ -81,35 +81,67 @@ std::optional<FInitialSpec::Kind> FInitialSpec::reading(std::string_view text) {
 }
 
 ContactParams ModelParams::contact() const {
-  return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c};
+  ContactParams c;
+  static_cast<ContactLawParams&>(c) = *this;
+  c.f_initial = f_initial_resolved();
+  return c;
 }
 
 const std::vector<ParamInfo>& param_info() {
   using P = ModelParams;
   // One row per parameter; GT_PARAM_ACCESS: the member's read and write (f_initial below).
 #define GT_PARAM_ACCESS(m) [](const P& p) { return p.m; }, [](P& p, double v) { p.m = v; }
+  // LAWS.md §2: Hertz–Mindlin takes its stiffnesses from E_p, nu_p and the overlap, not k_n, k_t.
+  const std::vector<std::string> not_hertz = {"paper", "cohesive", "rolling_limit"};
   static const std::vector<ParamInfo> t = {
-      {"R", "the particle radius [m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(R)},
-      {"k_n", "the normal contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_n)},
-      {"k_t", "the tangential contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_t)},
+      {"R", "the particle radius [m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(R), {}, false},
+      {"k_n", "the normal contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_n),
+       not_hertz, false},
+      {"k_t", "the tangential contact stiffness [N/m]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(k_t),
+       not_hertz, false},
       {"k_s", "the rolling stiffness of sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; },
-       GT_PARAM_ACCESS(k_s)},
+       GT_PARAM_ACCESS(k_s), {}, false},
       {"k_ns", "the rolling stiffness of non-sliding contacts [N m/rad]", ">= 0", [](double v) { return v >= 0; },
-       GT_PARAM_ACCESS(k_ns)},
-      {"mu", "the friction coefficient", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(mu)},
-      {"g", "the initial confinement (relative overlap)", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(g)},
+       GT_PARAM_ACCESS(k_ns), {}, false},
+      {"mu", "the friction coefficient", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(mu), {}, false},
+      {"g", "the initial confinement (relative overlap)", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(g),
+       {}, false},
       {"nu0", "the initial void ratio (where 0 <= N(nu) <= 6 in (3.23))",
        "in [" + fmt(nu_min()) + ", " + fmt(nu_max()) + "]",
-       [](double v) { return v >= nu_min() && v <= nu_max(); }, GT_PARAM_ACCESS(nu0)},
+       [](double v) { return v >= nu_min() && v <= nu_max(); }, GT_PARAM_ACCESS(nu0), {}, false},
       {"chi", "the degree of contact anisotropy", "in [0, 1)", [](double v) { return v >= 0 && v < 1; },
-       GT_PARAM_ACCESS(chi)},
+       GT_PARAM_ACCESS(chi), {}, false},
       {"f_initial", "the initial normal contact force (compression negative) [N]", "<= 0",
        [](double v) { return v <= 0; }, [](const P& p) { return p.f_initial_resolved(); },
-       [](P& p, double v) { p.f_initial = v; }},
-      {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(f_c)},
+       [](P& p, double v) { p.f_initial = v; }, {}, false},
+      {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(f_c),
+       {"cohesive"}, false},
+      {"eta_r", "the rolling-moment limit of law rolling_limit (|M| <= eta_r R |f_n|)", ">= 0",
+       [](double v) { return v >= 0; }, GT_PARAM_ACCESS(eta_r), {"rolling_limit"}, true},
+      {"E_p", "the particle Young's modulus of law hertz_mindlin [Pa]", "> 0", [](double v) { return v > 0; }, GT_PARAM_ACCESS(E_p),
+       {"hertz_mindlin"}, true},
+      {"nu_p", "the particle Poisson's ratio of law hertz_mindlin", "in [0, 0.5)", [](double v) { return v >= 0 && v < 0.5; },
+       GT_PARAM_ACCESS(nu_p), {"hertz_mindlin"}, true},
   };
 #undef GT_PARAM_ACCESS
   return t;
+}
+
+void ParamInfo::check(double v) const {
+  if (!ok(v) || !std::isfinite(v)) out_of_range(name, v, "finite and " + range, what);
+}
+
+bool param_used_by(const ParamInfo& p, const std::string& law) {
+  return p.laws.empty() || std::find(p.laws.begin(), p.laws.end(), law) != p.laws.end();
+}
+
+bool param_listed_under(const ParamInfo& p, const std::string& law) { return !p.law_only || param_used_by(p, law); }
+
+std::vector<std::string> unused_parameters(const std::string& law) {
+  std::vector<std::string> u;
+  for (const ParamInfo& p : param_info())
+    if (param_listed_under(p, law) && !param_used_by(p, law)) u.push_back(p.name);
+  return u;
 }
 
 const ParamInfo* find_param_info(const std::string& name) {
@@ -126,15 +158,35 @@ std::string param_default_text(const ParamInfo& p) {
 void ModelParams::validate() const {
   // Each check: the value, its allowed range and what it is; NaN fails every comparison and
   // ±inf is excluded explicitly, so non-finite values get the same message with the range.
-  for (const ParamInfo& p : param_info()) {
+  const auto& table = param_info();
+  for (const ParamInfo& p : table) {
     const double v = get(p.name);
-    if (p.ok(v) && std::isfinite(v)) continue;
-    // f_initial from (3.2): say that it was computed, so that the message names its inputs.
-    const std::string what = p.name == "f_initial" && !f_initial
-                                 ? "the initial normal contact force -g k_n R/(2 pi) of (3.2) [N]"
-                                 : p.what;
-    out_of_range(p.name, v, "finite and " + p.range, what);
+    if (p.name == "f_initial" && !f_initial && (!p.ok(v) || !std::isfinite(v)))
+      // f_initial from (3.2): say that it was computed, so that the message names its inputs.
+      out_of_range(p.name, v, "finite and " + p.range, "the initial normal contact force -g k_n R/(2 pi) of (3.2) [N]");
+    p.check(v);
   }
+  // A parameter of other laws, set by name or away from its default: refused, since the law
+  // would ignore it silently. Laws the table does not name are left to the Model constructor,
+  // which refuses them as unknown.
+  bool named_law = false;
+  for (const ParamInfo& p : table)
+    named_law = named_law || std::find(p.laws.begin(), p.laws.end(), law) != p.laws.end();
+  const ModelParams d;
+  for (size_t i = 0; i < table.size(); ++i) {
+    const ParamInfo& p = table[i];
+    const bool set = (named_ >> i & 1) || p.get(*this) != p.get(d);
+    if (named_law && p.law_only && set && !param_used_by(p, law)) {
+      std::string laws;
+      for (const auto& l : p.laws) laws += (laws.empty() ? "" : ", ") + l;
+      throw std::invalid_argument("parameter " + p.name + " = " + fmt(p.get(*this)) + " is not used by law " + law +
+                                  ": it is a parameter of law " + laws);
+    }
+  }
+  // LAWS.md §2: the Hertz overlap δ₀ = (|f_initial| / ((4/3) E* √R*))^(2/3) needs compression.
+  if (law == "hertz_mindlin" && !(f_initial_resolved() < 0))
+    out_of_range("f_initial", f_initial_resolved(), "< 0 under law hertz_mindlin (the initial Hertz overlap needs compression)",
+                 "the initial normal contact force [N]");
 }
 
 double ModelParams::get(const std::string& name) const {
@@ -170,7 +222,9 @@ void ModelParams::set(const std::string& name, double value) {
   if (name == "law")
     throw std::invalid_argument("parameter law is text (the name of a generated law set), not the number " +
                                 format_double(value));
-  known_param(name).set(*this, value);
+  const ParamInfo& p = known_param(name);
+  p.set(*this, value);
+  named_ |= 1ULL << (&p - param_info().data());
 }
 
 void ModelParams::set(const std::string& name, const std::string& value) {
@@ -178,7 +232,7 @@ void ModelParams::set(const std::string& name, const std::string& value) {
     law = value;
     return;
   }
-  const ParamInfo* p = &known_param(name);
+  (void)known_param(name);  // an unknown name before its value
   double v = 0;
   switch (parse_double(value, v)) {
     case ParseStatus::ok: break;
@@ -187,12 +241,13 @@ void ModelParams::set(const std::string& name, const std::string& value) {
     case ParseStatus::not_a_number:
       throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a number");
   }
-  p->set(*this, v);
+  set(name, v);
 }
 
 std::vector<std::pair<std::string, std::string>> ModelParams::describe() const {
   std::vector<std::pair<std::string, std::string>> d;
   for (const ParamInfo& p : param_info()) {
+    if (!param_listed_under(p, law)) continue;
     d.emplace_back(p.name, fmt(p.get(*this)));
     if (p.name == "f_initial")
       d.emplace_back("f_initial_source", f_initial ? "explicit" : "(3.2) as printed: -g*k_n*R/(2*pi)");

@@ -98,8 +98,7 @@ LayerRun run_layer(const ModelParams& mp, const AnalysisOptions& ao_in, const La
   run.h_min = mesh.x[mesh.central_element() + 1] - mesh.x[mesh.central_element()];
   auto base = std::make_unique<MicromechanicalMaterial>(mp);
   ModelParams mi = mp;
-  mi.nu0 = mp.nu0 * (1.0 + spec.imperfection);
-  mi.validate();
+  mi.nu0 = mp.nu0 * (1.0 + spec.imperfection);  // its range: the Model constructor's check
   auto weak = std::make_unique<MicromechanicalMaterial>(mi);
   Problem p;
   p.mesh = mesh;

@@ -44,29 +44,17 @@ std::string model_range(const std::string& key) {
 
 bool is_numeric_model_key(const std::string& key) { return find_param_info(key) != nullptr; }
 
-
-
-
-
-
-
-
-// Validate one [model] value on its own (the other parameters at their valid defaults), so that
-// the message of ModelParams::validate can be prefixed with this key's line.
+// The range of one [model] value on its own (ParamInfo::check, the check of
+// ModelParams::validate), so that its message can be prefixed with this key's line. What
+// depends on the other keys (the law's parameters, f_initial under hertz_mindlin) is checked
+// once the table is read.
 void validate_model_value(const Parser& P, const toml::node& n, const std::string& key, double v) {
-  ModelParams d;
   try {
-    d.set(key, v);
-    d.validate();
+    find_param_info(key)->check(v);
   } catch (const std::invalid_argument& e) {
     P.fail(Parser::line_of(n), e.what());
   }
 }
-
-
-
-
-
 
 std::string sanitize(const std::string& s) {
   std::string o;
@@ -374,7 +362,8 @@ std::string to_toml(const Scene& sc) {
   o << "# shearband scene (written by to_toml); format: scenes/default.toml\n";
   if (!sc.description.empty()) o << "description = " << toml_quote(sc.description) << "\n";
   o << "\n[model]\n";
-  for (const auto& k : numeric_model_keys()) o << k << " = " << toml_double(sc.model.get(k)) << "\n";
+  for (const auto& k : numeric_model_keys())  // the law's own: another law's parameter would be refused
+    if (param_listed_under(*find_param_info(k), sc.model.law)) o << k << " = " << toml_double(sc.model.get(k)) << "\n";
   o << "f_initial = "
     << (sc.f_initial.kind == FInitialSpec::Kind::value ? toml_double(sc.f_initial.value) : toml_quote(sc.f_initial.text()))
     << "\n";

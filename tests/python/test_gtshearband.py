@@ -157,11 +157,10 @@ def c_create_error(name, text):
 # One bad value, one message, whichever entry point reads it: a scene, --set, the C ABI and
 # Python all go through gt::params_from_text / ModelParams (issue 19). Each value is outside the
 # range of one parameter with the others at their defaults.
-@pytest.mark.parametrize("name,text", [("mu", "-1"), ("nu0", "0.9"), ("chi", "1"), ("k_n", "-4e7"), ("R", "0"),
-                                       ("f_initial", "5")])
-def test_one_bad_value_gives_one_message_through_scene_cli_c_and_python(name, text, tmp_path):
+def one_message_through_scene_cli_c_and_python(name, text, tmp_path):
+    """The message of name = text through the C ABI, checked equal through Python, --set and a scene."""
     msg = c_create_error(name, text)
-    assert msg.startswith(f"parameter {name} = ") and "out of range" in msg
+    assert msg.startswith(f"parameter {name} = ")
     with pytest.raises(ValueError) as e:
         gtshearband.Model(**{name: float(text)})
     assert str(e.value) == msg
@@ -172,6 +171,22 @@ def test_one_bad_value_gives_one_message_through_scene_cli_c_and_python(name, te
     scene.write_text(f"[model]\n{name} = {text}\n")
     run = subprocess.run([exe, "run", "--check", str(scene)], capture_output=True, text=True)
     assert (run.returncode, run.stderr) == (2, f"shearband run: error: {scene}, line 2: {msg}\n")
+    return msg
+
+
+@pytest.mark.parametrize("name,text", [("mu", "-1"), ("nu0", "0.9"), ("chi", "1"), ("k_n", "-4e7"), ("R", "0"),
+                                       ("f_initial", "5"), ("nu_p", "0.5"), ("eta_r", "-1"), ("E_p", "0")])
+def test_one_bad_value_gives_one_message_through_scene_cli_c_and_python(name, text, tmp_path):
+    assert "out of range" in one_message_through_scene_cli_c_and_python(name, text, tmp_path)
+
+
+# A parameter of another law (LAWS.md) under the default law "paper": refused by name, also at its
+# default value (0.25 for nu_p), through every entry point alike.
+@pytest.mark.parametrize("name,text,law", [("eta_r", "0.2", "rolling_limit"), ("E_p", "1e9", "hertz_mindlin"),
+                                           ("nu_p", "0.25", "hertz_mindlin")])
+def test_a_parameter_of_another_law_is_refused_through_scene_cli_c_and_python(name, text, law, tmp_path):
+    msg = one_message_through_scene_cli_c_and_python(name, text, tmp_path)
+    assert msg == f"parameter {name} = {float(text):g} is not used by law paper: it is a parameter of law {law}"
 
 
 def test_params_dict():
@@ -179,7 +194,8 @@ def test_params_dict():
     p = m.params
     assert p["mu"] == 0.4 and p["law"] == "cohesive" and p["R"] == 0.004
     assert p["f_initial"] == -0.05 * 4e7 * 0.004  # -g k_n R of the final R, as scenes resolve it
-    assert set(p) == set(gtshearband.parameter_names)
+    # every parameter but those of the other laws (eta_r: rolling_limit; E_p, nu_p: hertz_mindlin)
+    assert set(p) == set(gtshearband.parameter_names) - {"eta_r", "E_p", "nu_p"}
     assert gtshearband.Model(f_initial="printed").params["f_initial"] == gtshearband.Model().params["f_initial"]
     assert gtshearband.Model(f_initial=-3).params["f_initial"] == -3.0
     assert "mu=0.4" in repr(m) and "law='cohesive'" in repr(m)

@@ -38,8 +38,9 @@ double coordination_number_dnu(double nu, VoidRatioLimit l);
 struct ModelParams;
 
 // One numeric parameter: its code name, its meaning, its allowed range as messages state it, the
-// check, and how to read and write it. The one parameter table: validate(), set(), get(),
-// describe(), names(), the scene parser and the --help texts all read it (MODEL.md §2–§3, f_c).
+// check, how to read and write it, and the laws that use it. The one parameter table:
+// validate(), set(), get(), describe(), names(), the scene parser and the --help texts all read it
+// (MODEL.md §2–§3, f_c; LAWS.md for eta_r, E_p, nu_p).
 struct ParamInfo {
   std::string name;   // code name (MODEL.md §2)
   std::string what;   // meaning [unit]
@@ -47,26 +48,40 @@ struct ParamInfo {
   bool (*ok)(double);
   double (*get)(const ModelParams&);   // f_initial: as resolved
   void (*set)(ModelParams&, double);   // f_initial: the explicit value
+  std::vector<std::string> laws;       // the laws whose kernels use it; empty: every law
+  // true: a parameter of its laws only (eta_r, E_p, nu_p): set under another law it is refused
+  // by name, and describe() lists it under its laws only. false: accepted and listed under every
+  // law (f_c: every scene states f_c = 0.0 with law "paper"; k_n, k_t: the readings of
+  // f_initial in (3.2) use them under every law).
+  bool law_only = false;
+  // Throws std::invalid_argument "parameter <name> = <v> is out of range: <what> must be finite
+  // and <range>" unless v is finite and in range: the one range check (validate() calls it).
+  void check(double v) const;
 };
-// R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c (MODEL.md §2 order, then f_c).
+// R, k_n, k_t, k_s, k_ns, mu, g, nu0, chi, f_initial, f_c (MODEL.md §2 order, then f_c), then
+// eta_r (rolling_limit), E_p, nu_p (hertz_mindlin).
 const std::vector<ParamInfo>& param_info();
 const ParamInfo* find_param_info(const std::string& name);  // nullptr for law or an unknown name
 // The default of a parameter as --help and scenes state it: the number, or for f_initial the
 // rule of (3.2) as printed.
 std::string param_default_text(const ParamInfo& p);
+// Does law use p (its kernels read it)? Does describe() list p under law?
+bool param_used_by(const ParamInfo& p, const std::string& law);
+bool param_listed_under(const ParamInfo& p, const std::string& law);
+// The parameters describe() lists under law that its kernels do not use, in table order (e.g.
+// "k_n", "k_t" under hertz_mindlin, LAWS.md §2; "f_c" under paper): what summary.json states.
+std::vector<std::string> unused_parameters(const std::string& law);
 
-struct ModelParams {
-  double R = 0.005;
-  double k_n = 4e7;
-  double k_t = 4e7;
-  double k_s = 7e2;
-  double k_ns = 7e2;
-  double mu = 0.5;  // not printed in the paper's Fig. 2 list; MODEL.md §7.2
+// The parameters of a model. The contact law's are the fields of ContactLawParams (p.k_n,
+// p.mu, ...: ModelParams is one, so each is declared once), beside them the fabric and the
+// confinement (g, nu0), f_initial's reading and the law's name. A C++ user writes the fields
+// (p.k_n = 1e7) or sets them by name (p.set("k_n", 1e7), as scenes, --set, C and Python do);
+// contact() is what the kernels take, f_initial resolved. validate() is the one range check: the
+// Model constructor calls it, and a scene calls it first only to name the offending line.
+struct ModelParams : ContactLawParams {
   double g = 0.05;
   double nu0 = 0.25;
-  double chi = 0.0;
   std::optional<double> f_initial;  // unset: (3.2) as printed, −g k_n R / (2π)
-  double f_c = 0.0;                 // law "cohesive" only: tensile strength of a contact
   std::string law = "paper";        // contact-law set, see generator/laws.cpp
   // Outside the range of (3.23): not a numeric parameter (not in param_info, names or
   // describe()); set from the analysis option void_ratio_limit, which outputs state.
@@ -74,9 +89,14 @@ struct ModelParams {
 
   // f_initial as used: the explicit value, or (3.2) as printed.
   double f_initial_resolved() const;
+  // The parameters as the generated kernels take them (f_initial resolved).
   ContactParams contact() const;
 
-  // Throws std::invalid_argument naming the first offending value and its allowed range.
+  // Throws std::invalid_argument naming the first offending value and its allowed range: every
+  // parameter's range (param_info, in table order), then a parameter of another law that was
+  // set (by set() or to a value other than its default: "parameter eta_r is a parameter of law
+  // rolling_limit; law is paper"), then the checks of the law (hertz_mindlin: f_initial < 0).
+  // Whether the law exists is the Model constructor's check (its kernels).
   void validate() const;
 
   // Set one parameter by its code name (MODEL.md §2 plus f_c and law); throws
@@ -89,9 +109,13 @@ struct ModelParams {
   void set(const std::string& name, double value);
   // A numeric parameter by its code name (f_initial: as resolved); throws for law or unknown.
   double get(const std::string& name) const;
-  // (name, value) pairs of every parameter, for metadata output.
+  // (name, value) pairs of every parameter listed under the law (param_listed_under), for
+  // metadata output.
   std::vector<std::pair<std::string, std::string>> describe() const;
   static const std::vector<std::string>& names();
+
+ private:
+  unsigned long long named_ = 0;  // bit i: param_info()[i] was set by name (set())
 };
 
 // f_initial as a scene, --set, the C ABI or Python state it: a reading of (3.2) or a number.
