@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,17 +27,19 @@
 namespace {
 
 constexpr const char* kHelp =
-    "bench_fe [h ...] [--steps N] [--solver mumps|gmres_amg] [--no-solo] [--wait poll|sleep]\n"
+    "bench_fe [h ...] [--steps N] [--solver S[,S...]] [--no-solo] [--wait poll|sleep]\n"
     "  Time per Newton iteration of the default specimen (10 x 20 diameters, imperfection none, Q2/Q2:\n"
     "  3(2nx+1)(2ny+1) unknowns, nx = round(10/h), ny = round(20/h)) at element sizes h [diameters]\n"
     "  (default 1 0.5 0.25), N load steps (default 3) of Delta = 0.05 h each (Delta/H = 0.0025 h, see\n"
     "  below), on rank 0 alone and then on all ranks of mpirun (--no-solo: all ranks only); during\n"
     "  the solo run the other ranks wait in MPI_Barrier (--wait poll, the default) or sleep\n"
     "  (--wait sleep; see sleeping_barrier in the source for which is fair where).\n"
+    "  S: mumps (default), gmres_amg, gamg ([loading] solver); several, comma-separated (mumps,gamg):\n"
+    "  each h is run with each in turn, side by side (rows in that order, the solver in the last column).\n"
     "  Columns, per Newton iteration (= per linear solve; the assembly includes each step's final\n"
     "  residual check), the slowest rank:\n"
     "    assembly_ms (without the material), material_ms, solve_ms, iter_ms (their sum);\n"
-    "    lin_its: GMRES iterations per solve (0: MUMPS); out_ms: one write_vtu at the last step\n"
+    "    lin_its: GMRES iterations per linear solve (0: MUMPS); out_ms: one write_vtu at the last step\n"
     "    (cell fields, DataOut, files; MiB written in vtu_MiB); setup_s: mesh, dofs, sparsity;\n"
     "    run_s: the whole run_biaxial; rss_MiB: peak resident memory (VmHWM, reset before each run)\n"
     "    summed over ranks; above_MiB: that peak less each rank's RSS before the run; B/unknown:\n"
@@ -184,7 +187,7 @@ int main(int argc, char** argv) {
   std::vector<double> hs;
   int steps = 3;
   bool solo_too = true, sleep_wait = false;
-  std::string solver = "mumps";
+  std::vector<std::string> solvers = {"mumps"};
   for (int i = 1; i < argc; ++i) {
     char* end = nullptr;
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) {
@@ -194,9 +197,17 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) {
-      solver = argv[++i];
-      if (solver != "mumps" && solver != "gmres_amg") {
-        if (rank == 0) std::fprintf(stderr, "bench_fe: --solver %s: mumps or gmres_amg\n", solver.c_str());
+      solvers.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string s; std::getline(list, s, ',');) {
+        if (s != "mumps" && s != "gmres_amg" && s != "gamg") {
+          if (rank == 0) std::fprintf(stderr, "bench_fe: --solver %s: mumps, gmres_amg or gamg (comma-separated)\n", s.c_str());
+          return 2;
+        }
+        solvers.push_back(s);
+      }
+      if (solvers.empty()) {
+        if (rank == 0) std::fprintf(stderr, "bench_fe: --solver: at least one of mumps, gmres_amg, gamg\n");
         return 2;
       }
     } else if (!std::strcmp(argv[i], "--wait") && i + 1 < argc) {
@@ -245,17 +256,22 @@ int main(int argc, char** argv) {
   if (rank == 0) {
     char host[256] = {0};
     gethostname(host, sizeof host - 1);
+    std::string names;
+    for (const auto& s : solvers) names += (names.empty() ? "" : ",") + s;
     std::printf("bench_fe: default scene, imperfection none, %d steps of Delta = %.3g h, solver %s, %d rank(s) on %s; "
                 "OMP_NUM_THREADS=%s OPENBLAS_NUM_THREADS=%s OMPI_MCA_mpi_yield_when_idle=%s; solo wait %s; peak memory reset: %s\n",
-                steps, kDeltaOverH, solver.c_str(), size, host, env_or("OMP_NUM_THREADS", "unset"),
+                steps, kDeltaOverH, names.c_str(), size, host, env_or("OMP_NUM_THREADS", "unset"),
                 env_or("OPENBLAS_NUM_THREADS", "unset"), env_or("OMPI_MCA_mpi_yield_when_idle", "unset"), sleep_wait ? "sleep" : "poll",
                 gt::bench::reset_peak() ? "yes" : "NO (peaks cover the whole process)");
     std::printf("%6s %8s %5s %6s %4s %7s %11s %11s %10s %10s %8s %8s %7s %7s %8s %9s %9s %9s %5s %11s %s\n", "h",
                 "unknowns", "ranks", "newton", "cuts", "lin_its", "assembly_ms", "material_ms", "solve_ms", "iter_ms",
                 "out_ms", "vtu_MiB", "setup_s", "run_s", "rss_MiB", "above_MiB", "rank_max", "B/unknown", "cpu", "load",
-                "status");
+                "status solver");
   }
-  for (double h : hs) {
+  std::vector<std::pair<double, std::string>> runs;  // each h with each solver, side by side
+  for (double h : hs)
+    for (const auto& s : solvers) runs.emplace_back(h, s);
+  for (const auto& [h, solver] : runs) {
     gt::fe::FeScene sc = gt::fe::fe_default_scene();
     sc.specimen.h = h;
     sc.specimen.imperfection = "none";
@@ -272,11 +288,11 @@ int main(int argc, char** argv) {
     if (rank == 0) {
       for (const Row& r : rows)
         std::printf("%6.3g %8lu %5d %6d %4d %7.1f %11.1f %11.1f %10.1f %10.1f %8.1f %8.1f %7.2f %7.1f %8.0f %9.0f %9.0f "
-                    "%9.0f %5.2f %5.2f->%5.2f %s\n",
+                    "%9.0f %5.2f %5.2f->%5.2f %s %s\n",
                     h, r.dofs, r.ranks, r.newton, r.cuts, r.newton > 0 ? static_cast<double>(r.linear) / r.newton : 0.0,
                     r.assembly, r.material, r.solve, r.iteration(), r.output, r.vtu_mib, r.setup, r.total, r.rss,
                     r.rss_above, r.rss_max, r.rss_above * 1024.0 * 1024.0 / static_cast<double>(r.dofs), r.cpu_share, r.load0,
-                    r.load1, r.status.c_str());
+                    r.load1, r.status.c_str(), solver.c_str());
       if (rows.size() == 2) {
         const Row &a = rows[0], &b = rows[1];
         std::printf("%6.3g speedup 1 -> %d ranks: assembly %.2fx, material %.2fx, solve %.2fx, iteration %.2fx, "

@@ -81,6 +81,7 @@ if(GT_BUILD_TESTS)
   gt_fe_test(fe_band_measure "[measure]" 1)
   gt_fe_test(fe_plate_hole "[hole]" 2)
   gt_fe_test(fe_arc_length "[arc]" 2)
+  gt_fe_test(fe_gamg "[gamg]" 2)
   gt_fe_test(fe_interrupt "[interrupt]" 1)  # starts shearband-fe on 2 ranks itself
   gt_fe_test(fe_restart "[restart]" 1)      # starts shearband-fe on 2 and on 1 rank itself
 endif()

@@ -158,7 +158,9 @@ void set_boundary_value_problem(const FeScene& sc, BiaxialSpecimen& out, std::fu
   pb.tractions.push_back({Side::right, {s11, 0.0, 0.0}});
   for (const auto& m : out.materials) pb.materials.push_back(m.get());
   pb.material_of = std::move(material_of);
-  pb.solver = ld.solver == "gmres_amg" ? LinearSolver::gmres_amg : LinearSolver::mumps;
+  pb.solver = ld.solver == "gmres_amg" ? LinearSolver::gmres_amg
+              : ld.solver == "gamg"    ? LinearSolver::gamg
+                                       : LinearSolver::mumps;
   pb.newton_rtol = ld.newton_rtol;
   pb.newton_max = ld.newton_max;
   pb.arc_weight = {1.0 / D, 1.0 / D, 1.0};  // u in diameters, ω in radians
@@ -192,8 +194,11 @@ void add_choice_notes(const FeScene& sc, BiaxialSpecimen& out) {
                 "first step's norm (arc_length), is halved on non-convergence and doubled after a converged step up to "
                 "2^max_cuts times that norm (auto) or that norm scaled to a full strain_step (arc_length))");
   notes.push_back("formulation: small strain, no initial-stress terms (the spin = \"none\" reading of the analysis)");
-  notes.push_back(std::string("linear solver: ") + (pb.solver == LinearSolver::mumps ? "MUMPS (direct, non-symmetric)"
-                                                                                   : "GMRES + BoomerAMG"));
+  notes.push_back(std::string("linear solver: ") +
+                  (pb.solver == LinearSolver::mumps       ? "MUMPS (direct, non-symmetric)"
+                   : pb.solver == LinearSolver::gmres_amg ? "GMRES + BoomerAMG"
+                                                          : "GMRES + GAMG with the rigid modes (u1, u2 translations; "
+                                                            "u = theta (-y, x), omega = theta) as near-null space"));
 }
 
 }  // namespace

@@ -31,6 +31,7 @@
 
 #include <petscksp.h>
 
+#include "runtime/fe/gamg_solver.hpp"
 #include "runtime/fe/mumps_solver.hpp"
 #include "runtime/io/atomic_file.hpp"
 
@@ -119,6 +120,8 @@ struct CosseratFE::Impl {
   PETScWrappers::MPI::Vector g_ghost;                      // relevant
   std::vector<Workspace> ws;  // per active cell × quadrature point (warm starts)
   MumpsSolver mumps;          // one symbolic factorisation per run
+  GamgSolver gamg;            // [loading] solver = "gamg"
+  std::array<PETScWrappers::MPI::Vector, 3> rigid_modes;  // its near-null space
   QGauss<2> quad;
   QGauss<1> face_quad;
 
@@ -353,6 +356,19 @@ struct CosseratFE::Impl {
           rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
           return false;
         }
+      } else if (p.solver == LinearSolver::gamg) {
+        std::string what;
+        if (!gamg.has_modes() && set_rigid_modes() != 0) what = "GAMG: the near-null space could not be set";
+        bool failed = !what.empty() || gamg.setup(K.petsc_matrix(), comm, p.gmres_rtol, p.gmres_max, 200) != 0;
+        if (failed && what.empty()) what = "GAMG setup failed";
+        for (auto it = rhs.begin(); !failed && it != rhs.end(); ++it) {
+          *it->second = 0;
+          failed = gamg.solve(*it->first, *it->second, rep.linear_iterations, what) != 0;
+        }
+        if (failed) {
+          rep.message = "linear solver: " + what;
+          return false;
+        }
       } else {
         PETScWrappers::PreconditionBoomerAMG::AdditionalData ad;
         ad.symmetric_operator = false;
@@ -371,6 +387,39 @@ struct CosseratFE::Impl {
     }
     for (const auto& bx : rhs) constraints.distribute(*bx.second);
     return true;
+  }
+
+  // f(global index, component) for every locally owned dof (once per cell that holds it).
+  template <class F>
+  void for_owned_dofs(F f) const {
+    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+    for (const auto& cell : dof.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      cell->get_dof_indices(ids);
+      for (unsigned i = 0; i < ids.size(); ++i)
+        if (owned.is_element(ids[i])) f(ids[i], fe.system_to_component_index(i).first);
+    }
+  }
+
+  // The rigid modes of the operator (translations in u1 and u2, the rotation u = θ(−y, x), ω = θ
+  // about the mesh's centre) at the owned dofs, given to GAMG.
+  PetscErrorCode set_rigid_modes() {
+    std::map<types::global_dof_index, Point<2>> at;
+    DoFTools::map_dofs_to_support_points(mapping, dof, at);
+    const Point<2> c(p.mesh.x0 + 0.5 * p.mesh.W, p.mesh.y0 + 0.5 * p.mesh.H);
+    for (auto& v : rigid_modes) v.reinit(owned, comm);
+    for_owned_dofs([&](types::global_dof_index i, unsigned comp) {
+      const Tensor<1, 2> x = at.at(i) - c;
+      rigid_modes[0](i) = comp == 0 ? 1.0 : 0.0;
+      rigid_modes[1](i) = comp == 1 ? 1.0 : 0.0;
+      rigid_modes[2](i) = comp == 0 ? -x[1] : comp == 1 ? x[0] : 1.0;
+    });
+    std::vector<Vec> v;
+    for (auto& m : rigid_modes) {
+      m.compress(VectorOperation::insert);
+      v.push_back(static_cast<const Vec&>(m));
+    }
+    return gamg.set_modes(K.petsc_matrix(), comm, v);
   }
 
   // K a = R and K b = dRdl (the bordered systems of arc length and of the tangent predictor).
@@ -492,16 +541,10 @@ struct CosseratFE::Impl {
     if (z2.linfty_norm() > 1e-12 * std::max(1.0, g.linfty_norm()))
       throw std::invalid_argument("CosseratFE: arc length needs Dirichlet values affine in the load parameter");
     g_ghost = g;
-    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
-    for (const auto& cell : dof.active_cell_iterators()) {
-      if (!cell->is_locally_owned()) continue;
-      cell->get_dof_indices(ids);
-      for (unsigned i = 0; i < ids.size(); ++i) {
-        if (!owned.is_element(ids[i])) continue;
-        const double w = p.arc_weight[fe.system_to_component_index(i).first];
-        wsq(ids[i]) = w * w;
-      }
-    }
+    for_owned_dofs([&](types::global_dof_index i, unsigned comp) {
+      const double w = p.arc_weight[comp];
+      wsq(i) = w * w;
+    });
     wsq.compress(VectorOperation::insert);
     arc_ready = true;
   }

@@ -53,7 +53,8 @@ struct Traction {
   std::function<std::array<double, 3>(double x, double y, double n1, double n2)> field = {};
 };
 
-enum class LinearSolver { mumps, gmres_amg };
+// gamg: GMRES + PETSc GAMG given the rigid modes as near-null space (gamg_solver.hpp).
+enum class LinearSolver { mumps, gmres_amg, gamg };
 
 struct Problem {
   Rectangle mesh;

@@ -107,8 +107,8 @@ const std::vector<Field<LoadingSpec>>& loading_fields() {
     v.push_back(integer_field<L>("max_cuts", &L::max_cuts, "halvings of a load step before the run stops", 0, 30));
     v.push_back(choice_string<L>("lateral", &L::lateral,
                                  "lateral dead load: initial = sigma11 held at the model's stress at q = 0", {"initial"}));
-    v.push_back(choice_string<L>("solver", &L::solver, "linear solver: MUMPS direct, or GMRES with BoomerAMG",
-                                 {"mumps", "gmres_amg"}));
+    v.push_back(choice_string<L>("solver", &L::solver, "linear solver: MUMPS direct, GMRES with BoomerAMG, or GMRES with GAMG given the rigid modes",
+                                 {"mumps", "gmres_amg", "gamg"}));
     v.push_back(in_range<L>("newton_rtol", &L::newton_rtol, "Newton: |R|inf <= newton_rtol |f_int|inf", 1e-15, 1e-3));
     v.push_back(integer_field<L>("newton_max", &L::newton_max, "Newton iterations per step", 1, 200));
     v.push_back(bool_field<L>("stop_after_band", &L::stop_after_band, "stop steps_after_band steps after the band forms"));

@@ -33,7 +33,7 @@ struct LoadingSpec {
   double strain_step = 0.005;  // Δ/H per load step (cut on non-convergence)
   int max_cuts = 3;            // halvings of a step before the run stops
   std::string lateral = "initial";  // lateral dead load σ11 = σ⁰ (the model's stress at q = 0)
-  std::string solver = "mumps";     // "mumps" | "gmres_amg"
+  std::string solver = "mumps";     // "mumps" | "gmres_amg" | "gamg"
   double newton_rtol = 1e-10;  // ‖R‖∞ ≤ rtol · ‖f_int‖∞
   int newton_max = 25;
   bool stop_after_band = true;  // stop some steps after the band has formed
