@@ -19,7 +19,9 @@ using IntegrandFn = void (*)(const ContactParams&, const double* q, double c, do
 // The contact of one mode at angle θ: out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
 using ContactFn = void (*)(const ContactParams&, const double* q, double theta, double* out);
 
-struct LawKernels {
+// One generated law set. The installed headers name it only as the opaque LawHandle
+// (gt/types.hpp); the runtime calls it LawKernels.
+struct LawHandle {
   const char* name;
   const char* description;
   BoundaryFn boundary;
@@ -28,6 +30,7 @@ struct LawKernels {
   ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
 };
+using LawKernels = LawHandle;
 
 // The generated law set of that name; throws std::invalid_argument listing the known ones.
 const LawKernels& find_law(const std::string& name);

@@ -45,12 +45,16 @@ const LawKernels& find_law(const std::string& name) {
   throw std::invalid_argument("parameter law = '" + name + "' is unknown (known: " + known + ")");
 }
 
-Model::Model(ModelParams p) : Model(std::move(p), nullptr) {}
+Model::Model(ModelParams p) : p_(std::move(p)) {
+  p_.validate();  // before the law's name, as its message names the parameter
+  cp_ = p_.contact();
+  law_ = &find_law(p_.law);
+}
 
-Model::Model(ModelParams p, const LawKernels* law) : p_(std::move(p)) {
+Model::Model(ModelParams p, const LawHandle& law) : p_(std::move(p)) {
   p_.validate();
   cp_ = p_.contact();
-  law_ = law ? law : &find_law(p_.law);
+  law_ = &law;
 }
 
 namespace {
@@ -147,13 +151,13 @@ std::vector<Region> Model::regions(const State& q) const {
 Pointwise ModelInternals::pointwise(const Model& m, const State& q) {
   Pointwise w;
   w.nu_ = m.checked_void_ratio(q);
-  w.law_ = m.law_;
-  w.cp_ = m.cp_;
+  w.law_ = &m.law();
+  w.cp_ = m.contact_params();
   w.q_ = q;
-  m.law_->boundary(m.cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
-  check_boundary(w.h_, q, m.p_);
+  w.law_->boundary(w.cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
+  check_boundary(w.h_, q, m.params());
   // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
-  w.P_ = coordination_number(w.nu_, m.p_.void_ratio_limit) / (2.0 * pi * pi * m.p_.R * (1.0 + w.nu_));
+  w.P_ = coordination_number(w.nu_, m.params().void_ratio_limit) / (2.0 * pi * pi * m.params().R * (1.0 + w.nu_));
   return w;
 }
 

@@ -32,8 +32,8 @@ class Pointwise {
 
 struct ModelInternals {
   // With kernels given explicitly (for example freshly generated ones); p.law is ignored.
-  static Model with_kernels(ModelParams p, const LawKernels& law) { return Model(std::move(p), &law); }
-  static const LawKernels& kernels(const Model& m) { return *m.law_; }
+  static Model with_kernels(ModelParams p, const LawKernels& law) { return Model(std::move(p), law); }
+  static const LawKernels& kernels(const Model& m) { return m.law(); }
   // The pointwise integrand at state q (same checks on q as Model::evaluate()).
   static Pointwise pointwise(const Model& m, const State& q);
   // The one evaluation path (runtime/core/point.cpp) behind evaluate_point and evaluate:

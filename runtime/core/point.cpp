@@ -55,9 +55,9 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
                                 RegionBuffer* rb, PointInfo* info, Workspace* ws, bool allow_reduced,
                                 detail::Failure* why) noexcept {
   using F = detail::Failure;
-  const ModelParams& p_ = m.p_;
-  const ContactParams& cp_ = m.cp_;
-  const LawKernels* const law_ = m.law_;
+  const ModelParams& p_ = m.params();
+  const ContactParams& cp_ = m.contact_params();
+  const LawKernels* const law_ = &m.law();
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(q[i])) return fail(why, F::state, i, 0, q[i], Status::non_finite_input);
   // (3.25) void ratio, valid where (3.23) gives 0 <= N <= 6.

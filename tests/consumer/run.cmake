@@ -23,11 +23,12 @@ file(GLOB_RECURSE private RELATIVE "${prefix}" "${prefix}/include/*law_kernels*"
 if(private)
   message(FATAL_ERROR "private headers installed: ${private}")
 endif()
-# No internal symbol in an installed header: the text helpers, the law kernels, the pointwise
+# No internal symbol in an installed header: the text helpers, the law kernels (an installed
+# header names them only as the opaque LawHandle), the internals' access, the pointwise
 # integrand and the failure detail stay behind runtime/core's internal headers.
 file(GLOB installed_headers "${prefix}/include/gt/*")
 foreach(h ${installed_headers})
-  file(STRINGS "${h}" hits REGEX "format_double|parse_double|double_range_rule|closest_name|did_you_mean|find_law|Pointwise|detail::|#include \"(runtime|generated)/")
+  file(STRINGS "${h}" hits REGEX "format_double|parse_double|double_range_rule|closest_name|did_you_mean|find_law|LawKernels|ModelInternals|Pointwise|detail::|#include \"(runtime|generated)/")
   if(hits)
     message(FATAL_ERROR "internal symbols in the installed ${h}:\n${hits}")
   endif()

@@ -97,12 +97,15 @@ struct Batch {
   int threads = 1;
 };
 
-struct LawKernels;  // opaque here: one generated law set (runtime/core/law_kernels.hpp)
-
 class Model {
  public:
   explicit Model(ModelParams p);  // validates p; kernels of the law named by p.law
+  // Validates p; the given kernels (p.law is not looked up). A LawHandle comes only from the
+  // runtime (the registry of generated laws, or kernels its tests generate afresh).
+  Model(ModelParams p, const LawHandle& law);
   const ModelParams& params() const { return p_; }
+  const ContactParams& contact_params() const { return cp_; }  // params().contact(), computed once
+  const LawHandle& law() const { return *law_; }
   // This model (the same kernels) with another void_ratio_limit: the analysis option's.
   Model with_void_ratio_limit(VoidRatioLimit l) const {
     Model m = *this;
@@ -139,17 +142,14 @@ class Model {
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
   // what a quadrature over the regions needs. Same checks on q as evaluate().
   std::vector<Region> regions(const State& q) const;
+  // The void ratio ν (3.25) at q after evaluate()'s checks of q (finite, ν in the range of
+  // (3.23) under params().void_ratio_limit); throws as documented at evaluate().
+  double checked_void_ratio(const State& q) const;
 
  private:
-  // The kernel-level access of the runtime and its tests (runtime/core/model_internals.hpp):
-  // a model of given kernels, the pointwise integrand, the evaluation path with its failure.
-  friend struct ModelInternals;
-  Model(ModelParams p, const LawKernels* law);  // law null: the one named by p.law
   ModelParams p_;
   ContactParams cp_;
-  const LawKernels* law_;
-  // Checks q and returns ν (3.25); throws as documented at evaluate().
-  double checked_void_ratio(const State& q) const;
+  const LawHandle* law_;
 };
 
 }  // namespace gt

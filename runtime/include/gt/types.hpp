@@ -35,4 +35,8 @@ inline constexpr int kStatusCount = 7;
 const char* status_name(Status s) noexcept;     // "ok", "non_finite_input", ... (the enumerator)
 const char* status_message(Status s) noexcept;  // one sentence, for a log line
 
+// One contact law's generated kernels, opaque: only the runtime defines and hands them out (a
+// Model holds the one its law names).
+struct LawHandle;
+
 }  // namespace gt
