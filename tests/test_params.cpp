@@ -11,15 +11,19 @@
 #include "runtime/core/text.hpp"
 
 namespace {
-std::string error_of(const std::string& name, const std::string& value) {
-  gt::ModelParams p;
-  p.set(name, value);
+// validate()'s message ("" when p is valid).
+std::string validate_error(const gt::ModelParams& p) {
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
   return "";
+}
+std::string error_of(const std::string& name, const std::string& value) {
+  gt::ModelParams p;
+  p.set(name, value);
+  return validate_error(p);
 }
 }  // namespace
 
@@ -148,17 +152,6 @@ TEST_CASE("the parameter table drives set, get, describe and names", "[params]")
   CHECK(gt::param_default_text(*gt::find_param_info("R")) == "0.005");
   CHECK(gt::param_default_text(*gt::find_param_info("f_initial")) == "-g k_n R/(2 pi), (3.2) as printed");
 }
-
-namespace {
-std::string validate_error(const gt::ModelParams& p) {
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
 
 TEST_CASE("a parameter of another law is refused by name; f_c under paper stays accepted", "[params]") {
   // Set by name, even at its default, or written to a value other than its default.
