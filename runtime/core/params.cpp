@@ -175,7 +175,7 @@ void ModelParams::validate() const {
   const ModelParams d;
   for (size_t i = 0; i < table.size(); ++i) {
     const ParamInfo& p = table[i];
-    const bool set = (named_ >> i & 1) || p.get(*this) != p.get(d);
+    const bool set = ((named_ >> i) & 1) || p.get(*this) != p.get(d);
     if (named_law && p.law_only && set && !param_used_by(p, law)) {
       std::string laws;
       for (const auto& l : p.laws) laws += (laws.empty() ? "" : ", ") + l;
