@@ -73,9 +73,9 @@ bool prepare_run_directory(std::optional<gt::RunDirectory>& dir, const fs::path&
         stale.erase(std::remove_if(stale.begin(), stale.end(),
                                    [&](const std::string& f) { return std::find(kept->begin(), kept->end(), f) != kept->end(); }),
                     stale.end());
+      dir.emplace(path, stale);
       for (const char* c : {"checkpoint.new", "checkpoint", "checkpoint.old"})
         if (!kept || std::string(c) == "checkpoint.new") fs::remove_all(path / c);
-      dir.emplace(path, stale);
       dir->write("scene.toml", gt::fe::fe_to_toml(sc));
     } catch (const std::exception& e) {
       std::cerr << "shearband-fe: error: " << e.what() << "\n";
@@ -84,6 +84,35 @@ bool prepare_run_directory(std::optional<gt::RunDirectory>& dir, const fs::path&
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return ok == 1;
+}
+
+// The scene of the run (SCENE, the embedded default, or a restart's checkpoint's) and, with
+// --restart, the checkpoint it continues: a checkpoint that is missing, corrupt, of another scene
+// (but for [output] plots: a restart may add or drop --no-plots) or an --out elsewhere is
+// refused. False: refused, rank 0 has said why.
+bool resolve_scene(const std::string& scene_path, const std::string& restart, const std::string& out, bool root,
+                   gt::fe::FeScene& sc, std::optional<gt::fe::RunCheckpoint>& checkpoint) {
+  try {
+    if (restart.empty()) {
+      sc = scene_path.empty() ? gt::fe::fe_default_scene() : gt::fe::load_fe_scene(scene_path);
+      return true;
+    }
+    checkpoint = gt::fe::read_checkpoint(restart);
+    sc = scene_path.empty() ? gt::fe::parse_fe_scene(checkpoint->scene, (checkpoint->dir / "scene.toml").string())
+                            : gt::fe::load_fe_scene(scene_path);
+    gt::fe::FeScene saved = gt::fe::parse_fe_scene(checkpoint->scene, "the checkpoint's scene"), given = sc;
+    saved.output.plots = given.output.plots = true;
+    gt::fe::check_same_scene(gt::fe::fe_to_toml(saved), gt::fe::fe_to_toml(given), checkpoint->dir,
+                             scene_path.empty() ? "the checkpoint's scene" : scene_path);
+    std::error_code ec;
+    if (!out.empty() && !fs::equivalent(out, restart, ec))
+      throw gt::fe::CheckpointError("--out '" + out + "' and --restart '" + restart +
+                                    "' name different directories: a restart continues in its run directory");
+    return true;
+  } catch (const std::exception& e) {
+    if (root) std::cerr << "shearband-fe: " << e.what() << "\n";
+    return false;
+  }
 }
 
 // The plots (plot_fe.py beside the executable, the plot runner's interpreter, timeout and
@@ -138,36 +167,9 @@ int main(int argc, char** argv) {
   }
   gt::fe::FeScene sc;
   std::optional<gt::fe::RunCheckpoint> checkpoint;
-  try {
-    if (!restart.empty()) {
-      checkpoint = gt::fe::read_checkpoint(restart);
-      sc = scene_path.empty() ? gt::fe::parse_fe_scene(checkpoint->scene, (checkpoint->dir / "scene.toml").string())
-                              : gt::fe::load_fe_scene(scene_path);
-    } else {
-      sc = scene_path.empty() ? gt::fe::fe_default_scene() : gt::fe::load_fe_scene(scene_path);
-    }
-  } catch (const std::exception& e) {
-    if (root) std::cerr << "shearband-fe: " << e.what() << "\n";
-    return 2;
-  }
+  if (!resolve_scene(scene_path, restart, out, root, sc, checkpoint)) return 2;
   const bool want_plots = sc.output.plots && !no_plots;
   if (no_plots) sc.output.plots = false;
-  if (checkpoint) {
-    try {
-      // The same scene but for the plots (a restart may add or drop --no-plots).
-      gt::fe::FeScene saved = gt::fe::parse_fe_scene(checkpoint->scene, "the checkpoint's scene");
-      saved.output.plots = sc.output.plots;
-      gt::fe::check_same_scene(gt::fe::fe_to_toml(saved), gt::fe::fe_to_toml(sc), checkpoint->dir,
-                               scene_path.empty() ? "the checkpoint's scene" : scene_path);
-      std::error_code ec;
-      if (!out.empty() && !fs::equivalent(out, restart, ec))
-        throw gt::fe::CheckpointError("--out '" + out + "' and --restart '" + restart +
-                                      "' name different directories: a restart continues in its run directory");
-    } catch (const std::exception& e) {
-      if (root) std::cerr << "shearband-fe: " << e.what() << "\n";
-      return 2;
-    }
-  }
   const fs::path path = checkpoint ? fs::path(restart) : out.empty() ? fs::path("out") / sc.output.name : fs::path(out);
   // Every rank: an interrupt on any of them removes its temporary file and exits 128 + signal;
   // mpirun then stops the others (SIGTERM: the same cleanup).

@@ -3,7 +3,7 @@
 // Δ/H = 0.005. Both Newton runs stop at |R|inf <= 1e-10 |f_int|inf and GMRES solves to 1e-12 of
 // |b|, so the converged states differ by the Newton tolerance through the tangent; 1e-8 of the
 // force (the homogeneous gate's tolerance) leaves a factor 100 for its conditioning. The GMRES
-// iterations are printed (a benchmark is bench_fe --solver mumps,gamg). Cost: a few seconds.
+// iterations are printed (a benchmark is bench_fe --solver mumps,gamg). Cost: 12 s on 2 ranks at load 12.
 #include <mpi.h>
 
 #include <catch2/catch.hpp>

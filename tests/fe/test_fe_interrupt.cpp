@@ -4,8 +4,8 @@
 // temporary file and no summary.json (an earlier run's summary in the directory is removed when
 // the run starts), and keeps the files completed before (scene.toml, the step's fields and VTU).
 // Every file write pauses 100 ms before its rename (GT_TEST_WRITE_DELAY_MS), so that the signal
-// is likely to arrive while a temporary file exists. Cost: 2 runs to their first step (41 s at
-// load average 12 on 2 cores).
+// is likely to arrive while a temporary file exists. Cost: 2 runs to their first step, 10-41 s
+// at load average 12 on 2 cores.
 #include <catch2/catch.hpp>
 
 #include "tests/fe/spawn.hpp"

@@ -10,8 +10,8 @@
 // states agree to about the solve's rounding; 1e-10 leaves a factor 100 for the conditioning of
 // the tangent near the peak. The material's warm starts are a cache and start cold after a
 // restart (what remains of the difference). Refused, exit 2, by name: a restart from a
-// directory without a checkpoint, with another scene, and from a corrupt checkpoint.
-// Cost: 4 runs of 25 steps on 50 cells, 2 of them partial (seconds on an idle machine).
+// directory without a checkpoint, with another scene, into another --out, from a corrupt checkpoint.
+// Cost: 4 runs of 25 steps on 50 cells, 2 of them partial: 31-38 s at load 12 on 2 cores.
 #include <catch2/catch.hpp>
 #include <cstdio>
 
@@ -105,6 +105,11 @@ TEST_CASE("shearband-fe killed after a checkpoint continues to the same load cur
   CHECK(other.code == 2);
   CHECK(other.out.find("is of another scene") != std::string::npos);
   CHECK(other.out.find("h = 2.0") != std::string::npos);
+  const Ran elsewhere = run_command(exe + " --restart " + quoted(dir / "r2") + " --out " + quoted(dir / "elsewhere"),
+                                    dir / "elsewhere.log");
+  CHECK(elsewhere.code == 2);
+  CHECK(elsewhere.out.find("name different directories") != std::string::npos);
+  CHECK(!fs::exists(dir / "elsewhere"));
   {
     std::fstream f(dir / "corrupt" / "checkpoint" / "mesh_fixed.data", std::ios::in | std::ios::out | std::ios::binary);
     f.seekg(100);
