@@ -260,34 +260,31 @@ void commit_checkpoint(const fs::path& run_dir, const fs::path& dir) {
   fs::remove_all(old);
 }
 
-RunCheckpoint read_checkpoint(const fs::path& run_dir) {
-  RunCheckpoint c;
-  c.dir = run_dir / "checkpoint";
-  if (!fs::is_directory(c.dir) && fs::is_directory(run_dir / "checkpoint.old")) c.dir = run_dir / "checkpoint.old";
-  if (!fs::is_directory(c.dir))
-    throw CheckpointError("--restart '" + run_dir.string() +
-                          "': no checkpoint there (a run writes <out>/checkpoint with --checkpoint-every N)");
-  const std::string where = "checkpoint '" + c.dir.string() + "'";
+namespace {
+
+// state.toml of a checkpoint directory, its own checksum checked, parsed.
+toml::table read_state(const fs::path& dir, const std::string& where) {
   auto corrupt = [&](const std::string& what) { return CheckpointError(where + " is corrupt: " + what); };
   std::string text;
   try {
-    text = read_bytes(c.dir / "state.toml");
+    text = read_bytes(dir / "state.toml");
   } catch (const CheckpointError&) {
     throw corrupt("no state.toml");
   }
   const size_t eol = text.find('\n');
   if (text.rfind("# fnv1a ", 0) != 0 || eol == std::string::npos || text.substr(8, eol - 8) != hex(fnv1a(text.substr(eol + 1))))
     throw corrupt("state.toml does not match its checksum");
-  toml::table root;
   try {
-    root = toml::parse(text.substr(eol + 1), (c.dir / "state.toml").string());
+    return toml::parse(text.substr(eol + 1), (dir / "state.toml").string());
   } catch (const toml::parse_error& e) {
     throw corrupt(std::string("state.toml: ") + std::string(e.description()));
   }
-  const StateReader rd(root, where + ", state.toml");
-  if (rd.integer(root, "format") != kFormat)
-    rd.fail("format " + std::to_string(rd.integer(root, "format")) + ", this program reads " + std::to_string(kFormat));
-  const toml::table& checked = rd.table("checked");
+}
+
+// Every file [checked] lists (the required ones among them) has its size and checksum.
+void check_files(const toml::table& root, const fs::path& dir, const StateReader& rd, const std::string& where) {
+  auto corrupt = [&](const std::string& what) { return CheckpointError(where + " is corrupt: " + what); };
+  const toml::table& checked = rd.table(root, "checked");
   for (const char* name : kRequired)
     if (!checked.contains(name)) throw corrupt(std::string(name) + " is not listed in state.toml");
   for (const auto& [key, node] : checked) {
@@ -296,7 +293,7 @@ RunCheckpoint read_checkpoint(const fs::path& run_dir) {
     if (!t) rd.fail("[checked] " + name + " is not a table");
     std::string bytes;
     try {
-      bytes = read_bytes(c.dir / name);
+      bytes = read_bytes(dir / name);
     } catch (const CheckpointError&) {
       throw corrupt(name + " is missing");
     }
@@ -305,12 +302,11 @@ RunCheckpoint read_checkpoint(const fs::path& run_dir) {
       throw corrupt(name + " has " + std::to_string(bytes.size()) + " bytes, " + toml_double(size) + " written");
     if (hex(fnv1a(bytes)) != rd.text(*t, "fnv1a")) throw corrupt(name + " does not match its checksum");
   }
-  c.ranks = rd.integer(root, "ranks");
-  rd.fields(rd.table("fe"), c.fe, fe_fields());
-  rd.fields(rd.table("path"), c.path, path_fields());
-  rd.fields(rd.table("run"), c.run, run_fields());
-  for (const auto& n : rd.array(root, "field_steps")) c.run.field_steps.push_back(static_cast<int>(n.value_or(int64_t{-1})));
-  for (const auto& n : rd.array(root, "files")) c.run.files.push_back(n.value_or(std::string()));
+}
+
+// The step records of [[steps]].
+std::vector<StepRecord> read_steps(const toml::table& root, const StateReader& rd) {
+  std::vector<StepRecord> out;
   if (const toml::array* steps = root.get_as<toml::array>("steps")) {
     for (const auto& n : *steps) {
       const toml::table* t = n.as_table();
@@ -320,9 +316,34 @@ RunCheckpoint read_checkpoint(const fs::path& run_dir) {
       r.control = rd.text(*t, "control");
       rd.fields(rd.table(*t, "increment"), r.increment, band_fields());
       rd.fields(rd.table(*t, "validity"), r.validity, validity_fields());
-      c.run.steps.push_back(r);
+      out.push_back(r);
     }
   }
+  return out;
+}
+
+}  // namespace
+
+RunCheckpoint read_checkpoint(const fs::path& run_dir) {
+  RunCheckpoint c;
+  c.dir = run_dir / "checkpoint";
+  if (!fs::is_directory(c.dir) && fs::is_directory(run_dir / "checkpoint.old")) c.dir = run_dir / "checkpoint.old";
+  if (!fs::is_directory(c.dir))
+    throw CheckpointError("--restart '" + run_dir.string() +
+                          "': no checkpoint there (a run writes <out>/checkpoint with --checkpoint-every N)");
+  const std::string where = "checkpoint '" + c.dir.string() + "'";
+  const toml::table root = read_state(c.dir, where);
+  const StateReader rd(root, where + ", state.toml");
+  if (rd.integer(root, "format") != kFormat)
+    rd.fail("format " + std::to_string(rd.integer(root, "format")) + ", this program reads " + std::to_string(kFormat));
+  check_files(root, c.dir, rd, where);
+  c.ranks = rd.integer(root, "ranks");
+  rd.fields(rd.table("fe"), c.fe, fe_fields());
+  rd.fields(rd.table("path"), c.path, path_fields());
+  rd.fields(rd.table("run"), c.run, run_fields());
+  for (const auto& n : rd.array(root, "field_steps")) c.run.field_steps.push_back(static_cast<int>(n.value_or(int64_t{-1})));
+  for (const auto& n : rd.array(root, "files")) c.run.files.push_back(n.value_or(std::string()));
+  c.run.steps = read_steps(root, rd);
   if (static_cast<int>(c.run.steps.size()) != c.path.step)
     rd.fail(std::to_string(c.run.steps.size()) + " step records for step " + std::to_string(c.path.step));
   const std::string cells = read_bytes(c.dir / "cells.bin");
