@@ -12,16 +12,19 @@
 // (whose work is on two threads; it includes creating a thread per batch call).
 //   bench_material [points] [steps] [rounds]
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "gt/model.hpp"
+#include "runtime/core/batch.hpp"
 
 namespace {
 
@@ -72,13 +75,83 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// 2 threads against 1 per batch call of n points: per-call threads and the pool, each family
+// (biaxial s, biaxial s and J, general s and J). Each run visits K steps of a sequence of n
+// points (about 2^15 states a run), one batch per step, warm workspaces; wall time, the
+// variants interleaved per round, the median round.
+void threads_table(int rounds) {
+  using gt::detail::BatchThreads;
+  const int ns[] = {64, 128, 256, 1024, 4096};
+  gt::ModelParams biax;
+  gt::ModelParams gen;
+  gen.chi = 0.3, gen.k_s = 300, gen.k_ns = 900;
+  struct Family {
+    const char* name;
+    const gt::ModelParams* prm;
+    bool general, tangent;
+  };
+  const Family fams[] = {{"biaxial, s", &biax, false, false},
+                         {"biaxial, s and J", &biax, false, true},
+                         {"general, s and J", &gen, true, true}};
+  std::printf("\nthreads: 2 threads against 1 (wall time 1 thread / wall time 2 threads) per batch call of n points,\n"
+              "per-call std::threads | the pool; median of %d interleaved rounds\n", rounds);
+  std::printf("  %6s", "n");
+  for (const Family& f : fams) std::printf(" | %-22s", f.name);
+  std::printf("\n  %6s", "");
+  for (size_t k = 0; k < std::size(fams); ++k) std::printf(" | %8s %6s %6s", "1 thr us", "call", "pool");
+  std::printf("\n");
+  for (int n : ns) {
+    const int K = std::max(8, (1 << 15) / n);
+    std::printf("  %6d", n);
+    for (const Family& f : fams) {
+      const Sequence seq = make("", *f.prm, f.general, n, K, 3);
+      std::vector<gt::Workspace> ws(n);
+      std::vector<double> s(static_cast<size_t>(n) * K * 6), J(f.tangent ? static_cast<size_t>(n) * K * 36 : 0);
+      auto run = [&](int threads, BatchThreads how) {
+        std::fill(ws.begin(), ws.end(), gt::Workspace{});
+        const auto t0 = Clock::now();
+        for (int k = 0; k < K; ++k) {
+          const size_t i = static_cast<size_t>(k) * n;
+          gt::Batch b;
+          b.n = n, b.q = &seq.q[i * 6], b.s = &s[i * 6], b.J = f.tangent ? &J[i * 36] : nullptr;
+          b.ws = ws.data(), b.threads = threads;
+          gt::detail::evaluate_batch(seq.model, b, gt::Kernels::automatic, how, 1);
+        }
+        return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      };
+      std::vector<double> one, call, pool;
+      run(2, BatchThreads::pool);  // warm-up (starts the pool)
+      for (int r = 0; r < rounds; ++r) {
+        one.push_back(run(1, BatchThreads::pool));
+        call.push_back(run(2, BatchThreads::per_call));
+        pool.push_back(run(2, BatchThreads::pool));
+      }
+      const double t1 = median(one);
+      std::printf(" | %8.3f %6.2f %6.2f", t1 / (double(n) * K), t1 / median(call), t1 / median(pool));
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
     std::printf("usage: bench_material [points = 256] [steps = 100] [rounds = 15]\n"
+                "       bench_material threads [rounds = 15]\n"
                 "  cold against warm evaluate_point and evaluate_batch on path-like sequences (biaxial and\n"
-                "  general), s and s and J, the median round in µs per state; pin it (taskset -c 0).\n");
+                "  general), s and s and J, the median round in µs per state; then (or alone, `threads`)\n"
+                "  2 threads against 1 per batch call, the pool against per-call threads. Pin the first\n"
+                "  part (taskset -c 0), never the threads' table (it needs two cores).\n");
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "threads") {
+    const int rounds = argc > 2 ? std::atoi(argv[2]) : 15;
+    if (rounds < 1 || argc > 3) {
+      std::fprintf(stderr, "bench_material threads: rounds = %s: must be one integer >= 1\n", argc > 2 ? argv[2] : "");
+      return 2;
+    }
+    threads_table(rounds);
     return 0;
   }
   const int P = argc > 1 ? std::atoi(argv[1]) : 256;
@@ -168,5 +241,6 @@ int main(int argc, char** argv) {
       std::printf("  %-44s %9.3f %10.2f\n", v[k].name.c_str(), median(v[k].us), median(v[k].us) / base);
     }
   }
+  threads_table(rounds);
   return 0;
 }

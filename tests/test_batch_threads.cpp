@@ -85,7 +85,7 @@ int child(const gt::Model& m, gt::Batch b, const std::vector<double>& s_ref, std
 TEST_CASE("material point: a batch whose threads the system refuses runs them on the caller, same bits",
           "[material][batch]") {
   const gt::Model m{gt::ModelParams{}};
-  constexpr std::size_t n = 4 * 512;  // 4 threads' worth (evaluate_batch: ≥ 512 points a thread)
+  constexpr std::size_t n = 4 * 512;  // 4 threads' worth (evaluate_batch: ≥ 64 points a thread)
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
   std::vector<double> q(n * 6);

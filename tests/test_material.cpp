@@ -287,7 +287,7 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
   const gt::Model m(prm);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-1, 1);
-  // n above 3 × 512 (evaluate_batch uses a thread per 512 points at most): 3 threads do run.
+  // n above 8 × 64 (evaluate_batch uses a thread per 64 points at most): 8 chunks do run.
   constexpr int n = 1601, qs = 8, ss = 7, js = 40;
   std::vector<double> q(n * qs, -7.0);
   for (int i = 0; i < n; ++i) {
@@ -311,7 +311,7 @@ TEST_CASE("material point: batch equals single calls, any thread count and strid
   CHECK(st1[5] == gt::Status::non_finite_input);
   CHECK(st1[17] == gt::Status::void_ratio_out_of_range);
   CHECK(st1[40] == gt::Status::response_overflow);
-  for (int threads : {1, 2, 3, 0}) {
+  for (int threads : {1, 2, 3, 8, 0}) {
     std::vector<gt::Workspace> ws(n);
     std::vector<double> s(n * ss, -1.0), J(n * js, -1.0);
     std::vector<gt::Status> st(n);
@@ -586,7 +586,7 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-TEST_CASE("material point: evaluate_point and a one-thread batch allocate nothing", "[material][alloc]") {
+TEST_CASE("material point: evaluate_point and a batch allocate nothing (the pool once started)", "[material][alloc]") {
   gt::ModelParams prm;
   prm.k_s = 300, prm.k_ns = 900;
   const gt::Model m(prm);
@@ -628,6 +628,14 @@ TEST_CASE("material point: evaluate_point and a one-thread batch allocate nothin
   const gt::Status st = m.evaluate_batch(b);
   t_counting = false;
   CHECK(st == gt::Status::ok);
+  CHECK(t_allocations == 0);
+  // Two threads: the first call may start the pool's thread (allocates), later calls do not.
+  b.threads = 2;
+  REQUIRE(m.evaluate_batch(b) == gt::Status::ok);
+  t_counting = true;
+  const gt::Status st2 = m.evaluate_batch(b);
+  t_counting = false;
+  CHECK(st2 == gt::Status::ok);
   CHECK(t_allocations == 0);
 }
 #endif

@@ -4,7 +4,9 @@
 #include <functional>
 #include <thread>
 
+#include "runtime/core/batch.hpp"
 #include "runtime/core/model_internals.hpp"
+#include "runtime/core/thread_pool.hpp"
 
 namespace gt {
 
@@ -45,6 +47,8 @@ Status Model::evaluate_point(const double* q, double* s, double* J, RegionBuffer
 
 namespace {
 
+constexpr unsigned kMaxThreads = 256;  // a batch uses no more threads than this
+
 // Points [lo, hi) of the batch; the status of each to b.status, the first failure to *first.
 struct Chunk {
   std::size_t lo = 0, hi = 0;
@@ -66,47 +70,74 @@ void run_chunk(const Model& model, const Batch& b, Kernels kernels, Chunk& c) no
   }
 }
 
-}  // namespace
+// One call's chunks, as the pool's tasks see them.
+struct Chunks {
+  const Model& model;
+  const Batch& b;
+  Kernels kernels;
+  Chunk* chunk;
+};
 
-Status Model::evaluate_batch(const Batch& b, Kernels kernels) const noexcept {
-  if (b.n == 0) return Status::ok;
-  if (!b.q || !b.s || b.q_stride < 6 || b.s_stride < 6 || (b.J && b.J_stride < 36) || b.threads < 0)
-    return Status::invalid_argument;
-  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : unsigned(b.threads);
-  // A thread is created per call (tens of µs, more under load), a point costs ~0.3-1.5 µs: no
-  // thread for fewer than kMinPointsPerThread points, so that creating it stays a small part
-  // of its chunk's work (bench_material: 256 points on 2 threads were slower than on one).
-  // Results do not depend on the thread count, only the time does.
-  constexpr std::size_t kMinPointsPerThread = 512;
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, b.n / kMinPointsPerThread)));
-  if (threads <= 1) {
-    Chunk c{0, b.n};
-    run_chunk(*this, b, kernels, c);
-    return c.first;
-  }
-  // Contiguous chunks, one per thread (the calling thread takes chunk 0); each point is
-  // independent, so the results do not depend on the thread count. A fixed array of chunks
-  // (at most kMaxThreads; more threads than that are not used) keeps this allocation-free
-  // but for the threads themselves.
-  constexpr unsigned kMaxThreads = 256;
-  threads = std::min(threads, kMaxThreads);
-  Chunk chunks[kMaxThreads];
-  for (unsigned t = 0; t < threads; ++t) chunks[t] = Chunk{b.n * t / threads, b.n * (t + 1) / threads};
-  std::thread pool[kMaxThreads];
+void run_chunk_task(void* ctx, unsigned t) noexcept {
+  const Chunks& c = *static_cast<const Chunks*>(ctx);
+  run_chunk(c.model, c.b, c.kernels, c.chunk[t]);
+}
+
+// The chunks 1.. on std::threads started here (chunk 0 and any whose thread could not be
+// started on the calling thread): what evaluate_batch did before the pool.
+void run_per_call_threads(const Model& m, const Batch& b, Kernels kernels, Chunk* chunks, unsigned threads) noexcept {
+  std::thread started_threads[kMaxThreads];
   unsigned started = 1;  // chunk 0 is the caller's
   try {
     for (; started < threads; ++started)
-      pool[started] = std::thread(run_chunk, std::cref(*this), std::cref(b), kernels, std::ref(chunks[started]));
+      started_threads[started] = std::thread(run_chunk, std::cref(m), std::cref(b), kernels, std::ref(chunks[started]));
   } catch (...) {
     // std::thread failed (std::system_error, or bad_alloc): the chunks from `started` on run
     // here, after chunk 0, in the same way.
   }
-  run_chunk(*this, b, kernels, chunks[0]);
-  for (unsigned t = started; t < threads; ++t) run_chunk(*this, b, kernels, chunks[t]);
-  for (unsigned t = 1; t < started; ++t) pool[t].join();
+  run_chunk(m, b, kernels, chunks[0]);
+  for (unsigned t = started; t < threads; ++t) run_chunk(m, b, kernels, chunks[t]);
+  for (unsigned t = 1; t < started; ++t) started_threads[t].join();
+}
+
+}  // namespace
+
+Status detail::evaluate_batch(const Model& m, const Batch& b, Kernels kernels, BatchThreads how,
+                              std::size_t min_points_per_thread) noexcept {
+  if (b.n == 0) return Status::ok;
+  if (!b.q || !b.s || b.q_stride < 6 || b.s_stride < 6 || (b.J && b.J_stride < 36) || b.threads < 0)
+    return Status::invalid_argument;
+  unsigned threads = b.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : unsigned(b.threads);
+  // No thread for fewer than min_points_per_thread points: waking it and handing over the
+  // chunk must stay a small part of the chunk's work. Results do not depend on the thread
+  // count, only the time does.
+  const std::size_t per_thread = std::max<std::size_t>(1, min_points_per_thread);
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, b.n / per_thread)));
+  if (threads <= 1) {
+    Chunk c{0, b.n};
+    run_chunk(m, b, kernels, c);
+    return c.first;
+  }
+  // Contiguous chunks, one per thread asked (the calling thread takes chunk 0); each point is
+  // independent, so the results do not depend on the thread count nor on which thread runs a
+  // chunk. A fixed array of chunks (at most kMaxThreads; more threads than that are not used)
+  // keeps this allocation-free.
+  threads = std::min(threads, kMaxThreads);
+  Chunk chunks[kMaxThreads];
+  for (unsigned t = 0; t < threads; ++t) chunks[t] = Chunk{b.n * t / threads, b.n * (t + 1) / threads};
+  if (how == BatchThreads::pool) {
+    Chunks c{m, b, kernels, chunks};
+    run_tasks(run_chunk_task, &c, threads);
+  } else {
+    run_per_call_threads(m, b, kernels, chunks, threads);
+  }
   for (unsigned t = 0; t < threads; ++t)
     if (chunks[t].first != Status::ok) return chunks[t].first;  // chunks in index order
   return Status::ok;
+}
+
+Status Model::evaluate_batch(const Batch& b, Kernels kernels) const noexcept {
+  return detail::evaluate_batch(*this, b, kernels, detail::BatchThreads::pool, detail::kMinPointsPerThread);
 }
 
 }  // namespace gt

@@ -93,7 +93,7 @@ struct Batch {
   int* status_code = nullptr;  // the same statuses as int (C and Python callers); null: none
   Workspace* ws = nullptr;
   // 1: the calling thread; 0: std::thread::hardware_concurrency(); else at most that many, and
-  // no more than one per 512 points (creating a thread costs more than a few hundred points).
+  // no more than one per 64 points (handing a chunk to another thread costs a few points).
   int threads = 1;
 };
 
@@ -129,9 +129,12 @@ class Model {
   // n evaluate_point calls (bitwise identical to them, whatever the thread count). Returns ok
   // when every point is ok, else the status of the first point (in index order) that is not;
   // invalid_argument (nothing evaluated) for null q or s with n > 0, or a stride too small.
-  // With threads > 1 the points go in contiguous chunks to that many std::threads (the caller
-  // runs the first chunk); if creating a thread fails, the threads started are joined and the
-  // chunks left are evaluated on the calling thread (never std::terminate). Threads allocate.
+  // With threads > 1 the points go in that many contiguous chunks (the partition depends only on
+  // n and the thread count), run by the calling thread (the first chunk, then any left) and by
+  // a process-wide pool of worker threads, started on first use, kept until exit and shared by
+  // every model and calling thread (at most hardware_concurrency() - 1 of them). Only starting
+  // pool threads allocates; if the system refuses them, the calling thread evaluates the chunks
+  // (never std::terminate). Safe to call from several threads at once, and in a forked child.
   Status evaluate_batch(const Batch& b, Kernels kernels = Kernels::automatic) const noexcept;
   // The contact of direction θ (rad) at state q. Same checks on q as evaluate() (finite,
   // void ratio in range, finite boundary functions).
