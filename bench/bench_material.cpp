@@ -140,9 +140,9 @@ int main(int argc, char** argv) {
     std::printf("usage: bench_material [points = 256] [steps = 100] [rounds = 15]\n"
                 "       bench_material threads [rounds = 15]\n"
                 "  cold against warm evaluate_point and evaluate_batch on path-like sequences (biaxial and\n"
-                "  general), s and s and J, the median round in µs per state; then (or alone, `threads`)\n"
-                "  2 threads against 1 per batch call, the pool against per-call threads. Pin the first\n"
-                "  part (taskset -c 0), never the threads' table (it needs two cores).\n");
+                "  general), s and s and J, the median round in µs per state; pin it (taskset -c 0).\n"
+                "  threads: 2 threads against 1 per batch call of 64 to 4096 points, the pool against\n"
+                "  per-call threads, wall time (never pin it: it needs two cores).\n");
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "threads") {
@@ -241,6 +241,5 @@ int main(int argc, char** argv) {
       std::printf("  %-44s %9.3f %10.2f\n", v[k].name.c_str(), median(v[k].us), median(v[k].us) / base);
     }
   }
-  threads_table(rounds);
   return 0;
 }

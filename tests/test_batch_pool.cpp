@@ -1,7 +1,8 @@
 // The worker pool behind evaluate_batch (runtime/core/thread_pool.hpp): pool threads do take
 // tasks, every task runs exactly once when several user threads call at once, batches from
 // concurrent callers give the one-thread bytes, and a forked child (whose parent's pool threads
-// do not exist in it) makes its own pool, gets the same bytes and exits (the pool joined).
+// do not exist in it) makes its own pool that works, gets the same bytes and exits (its pool
+// joined at exit).
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -65,20 +66,19 @@ struct Case {
   }
 };
 
-}  // namespace
-
-TEST_CASE("batch pool: a pool thread takes the task the caller does not reach", "[material][batch]") {
+// run_tasks of two tasks where task 0 (the caller's) waits for task 1 to start: only a pool
+// thread can start it then. The thread that ran task 1. The wait is bounded (10 s, far above a
+// wake-up) so that a pool that does not work fails instead of hanging.
+std::thread::id second_task_thread() {
   struct Ctx {
     std::atomic<bool> second_started{false};
-    std::thread::id ran_on[2];
+    std::thread::id second;
   } ctx;
-  // Task 0 (the caller's) waits for task 1 to start: only a pool thread can start it then.
-  // The wait is bounded (10 s, far above a wake-up) so a broken pool fails instead of hanging.
   gt::detail::run_tasks(
       [](void* c, unsigned i) noexcept {
         Ctx& x = *static_cast<Ctx*>(c);
-        x.ran_on[i] = std::this_thread::get_id();
         if (i == 1) {
+          x.second = std::this_thread::get_id();
           x.second_started = true;
           return;
         }
@@ -87,12 +87,18 @@ TEST_CASE("batch pool: a pool thread takes the task the caller does not reach", 
           std::this_thread::yield();
       },
       &ctx, 2);
-  CHECK(ctx.ran_on[0] == std::this_thread::get_id());
+  return ctx.second;
+}
+
+}  // namespace
+
+TEST_CASE("batch pool: a pool thread takes the task the caller does not reach", "[material][batch]") {
+  const std::thread::id second = second_task_thread();
   if (std::thread::hardware_concurrency() >= 2) {
-    CHECK(ctx.ran_on[1] != std::this_thread::get_id());
+    CHECK(second != std::this_thread::get_id());
     CHECK(gt::detail::pool_threads() >= 1);
   } else {  // one hardware thread: no pool thread, the caller runs both
-    CHECK(ctx.ran_on[1] == std::this_thread::get_id());
+    CHECK(second == std::this_thread::get_id());
   }
 }
 
@@ -147,14 +153,16 @@ TEST_CASE("batch pool: a forked child makes its own pool, gets the same bytes an
     int rc = 0;
     if (c.run(2, s, J, st) != c.first) rc = 11;
     else if (!c.same(s, J, st)) rc = 12;
-    else if (std::thread::hardware_concurrency() >= 2 && gt::detail::pool_threads() < 1) rc = 13;
+    // The parent's pool thread is not in the child: without a pool of its own the caller would
+    // run every chunk (right bytes, no second thread).
+    else if (std::thread::hardware_concurrency() >= 2 && second_task_thread() == std::this_thread::get_id()) rc = 13;
     std::exit(rc);  // static destructors: the child's pool stops and is joined
   }
   int wst = 0;
   REQUIRE(waitpid(pid, &wst, 0) == pid);
   INFO("child: exited " << WIFEXITED(wst) << ", code " << WEXITSTATUS(wst) << ", signal "
                         << (WIFSIGNALED(wst) ? WTERMSIG(wst) : 0)
-                        << " (11: batch status, 12: bytes differ, 13: no pool thread in the child; signal 14: hung)");
+                        << " (11: batch status, 12: bytes differ, 13: no pool thread ran in the child; signal 14: hung)");
   CHECK(WIFEXITED(wst));
   CHECK(WEXITSTATUS(wst) == 0);
 }
