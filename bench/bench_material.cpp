@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iterator>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -77,8 +78,11 @@ double median(std::vector<double> v) {
 
 // 2 threads against 1 per batch call of n points: per-call threads and the pool, each family
 // (biaxial s, biaxial s and J, general s and J). Each run visits K steps of a sequence of n
-// points (about 2^15 states a run), one batch per step, warm workspaces; wall time, the
-// variants interleaved per round, the median round.
+// points (about 2^15 states a run), one batch per step, warm workspaces; wall time of every
+// call, the variants interleaved per round. Two estimates from the same calls: the median
+// round (what this machine's load gave), and the sum over the calls of each call's fastest
+// round (the call index k is the same states in every round: its fastest round is the one
+// least disturbed by other processes; on a loaded machine the closer to free cores).
 void threads_table(int rounds) {
   using gt::detail::BatchThreads;
   const int ns[] = {64, 128, 256, 1024, 4096};
@@ -93,43 +97,76 @@ void threads_table(int rounds) {
   const Family fams[] = {{"biaxial, s", &biax, false, false},
                          {"biaxial, s and J", &biax, false, true},
                          {"general, s and J", &gen, true, true}};
-  std::printf("\nthreads: 2 threads against 1 (wall time 1 thread / wall time 2 threads) per batch call of n points,\n"
-              "per-call std::threads | the pool; median of %d interleaved rounds\n", rounds);
-  std::printf("  %6s", "n");
-  for (const Family& f : fams) std::printf(" | %-22s", f.name);
-  std::printf("\n  %6s", "");
-  for (size_t k = 0; k < std::size(fams); ++k) std::printf(" | %8s %6s %6s", "1 thr us", "call", "pool");
-  std::printf("\n");
+  // [n][family][estimate]: µs per state of 1 thread, speed-ups of per-call threads and the pool
+  struct Cell {
+    double us1, call, pool;
+  };
+  std::vector<std::array<std::array<Cell, 2>, 3>> cells;
   for (int n : ns) {
     const int K = std::max(8, (1 << 15) / n);
-    std::printf("  %6d", n);
-    for (const Family& f : fams) {
+    cells.emplace_back();
+    for (size_t fi = 0; fi < std::size(fams); ++fi) {
+      const Family& f = fams[fi];
       const Sequence seq = make("", *f.prm, f.general, n, K, 3);
       std::vector<gt::Workspace> ws(n);
       std::vector<double> s(static_cast<size_t>(n) * K * 6), J(f.tangent ? static_cast<size_t>(n) * K * 36 : 0);
+      // the wall time of each call of one run, µs
       auto run = [&](int threads, BatchThreads how) {
+        std::vector<double> us(K);
         std::fill(ws.begin(), ws.end(), gt::Workspace{});
-        const auto t0 = Clock::now();
         for (int k = 0; k < K; ++k) {
           const size_t i = static_cast<size_t>(k) * n;
           gt::Batch b;
           b.n = n, b.q = &seq.q[i * 6], b.s = &s[i * 6], b.J = f.tangent ? &J[i * 36] : nullptr;
           b.ws = ws.data(), b.threads = threads;
+          const auto t0 = Clock::now();
           gt::detail::evaluate_batch(seq.model, b, gt::Kernels::automatic, how, 1);
+          us[k] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         }
-        return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        return us;
       };
-      std::vector<double> one, call, pool;
-      run(2, BatchThreads::pool);  // warm-up (starts the pool)
+      std::vector<std::vector<double>> t[3];  // 1 thread, per-call threads, pool: [round][call]
+      run(2, BatchThreads::pool);             // warm-up (starts the pool)
       for (int r = 0; r < rounds; ++r) {
-        one.push_back(run(1, BatchThreads::pool));
-        call.push_back(run(2, BatchThreads::per_call));
-        pool.push_back(run(2, BatchThreads::pool));
+        t[0].push_back(run(1, BatchThreads::pool));
+        t[1].push_back(run(2, BatchThreads::per_call));
+        t[2].push_back(run(2, BatchThreads::pool));
       }
-      const double t1 = median(one);
-      std::printf(" | %8.3f %6.2f %6.2f", t1 / (double(n) * K), t1 / median(call), t1 / median(pool));
+      double med[3], best[3];
+      for (int v = 0; v < 3; ++v) {
+        std::vector<double> totals;
+        for (const auto& round : t[v]) totals.push_back(std::accumulate(round.begin(), round.end(), 0.0));
+        med[v] = median(totals);
+        best[v] = 0;
+        for (int k = 0; k < K; ++k) {
+          double b = t[v][0][k];
+          for (const auto& round : t[v]) b = std::min(b, round[k]);
+          best[v] += b;
+        }
+      }
+      const double states = double(n) * K;
+      cells.back()[fi][0] = {med[0] / states, med[0] / med[1], med[0] / med[2]};
+      cells.back()[fi][1] = {best[0] / states, best[0] / best[1], best[0] / best[2]};
     }
+  }
+  const char* estimate[2] = {"the median round", "each call's fastest round, summed"};
+  for (int e = 0; e < 2; ++e) {
+    std::printf("\nthreads (%s of %d interleaved rounds): 2 threads against 1 per batch call of n points,\n"
+                "wall time 1 thread / wall time 2 threads; call: per-call std::threads, pool: the worker pool\n",
+                estimate[e], rounds);
+    std::printf("  %6s", "n");
+    for (const Family& f : fams) std::printf(" | %-22s", f.name);
+    std::printf("\n  %6s", "");
+    for (size_t k = 0; k < std::size(fams); ++k) std::printf(" | %8s %6s %6s", "1 thr us", "call", "pool");
     std::printf("\n");
+    for (size_t i = 0; i < std::size(ns); ++i) {
+      std::printf("  %6d", ns[i]);
+      for (size_t fi = 0; fi < std::size(fams); ++fi) {
+        const Cell& c = cells[i][fi][e];
+        std::printf(" | %8.3f %6.2f %6.2f", c.us1, c.call, c.pool);
+      }
+      std::printf("\n");
+    }
   }
 }
 
