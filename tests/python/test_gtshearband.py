@@ -4,6 +4,7 @@ Run by ctest with PYTHONPATH at the built module, GT_CAPI_LIB at libgtshearband.
 GT_SHEARBAND_EXE at the shearband program."""
 import ctypes
 import os
+import signal
 import subprocess
 import threading
 import time
@@ -192,6 +193,36 @@ def test_threads_do_not_change_results():
     for threads in (0, 2, 3):
         s, J = m.evaluate(q, threads=threads)
         assert np.array_equal(s, s1) and np.array_equal(J, J1)
+
+
+def test_threads_from_python_threads_at_once_and_after_fork():
+    # The batch's worker pool is the process's: Python threads calling at once share it, and a
+    # forked child (which has none of its parent's threads) makes its own. The same bytes as
+    # one thread everywhere; the child is ended by SIGALRM if it hangs (exit status not 0).
+    m = gtshearband.Model()
+    q = random_states(1000, seed=4)
+    s1, J1 = m.evaluate(q, threads=1)
+    same = []
+
+    def user(threads):
+        for _ in range(10):
+            s, J = m.evaluate(q, threads=threads)
+            same.append(np.array_equal(s, s1) and np.array_equal(J, J1))
+
+    users = [threading.Thread(target=user, args=(t,)) for t in (2, 3)]
+    for t in users:
+        t.start()
+    user(2)
+    for t in users:
+        t.join()
+    assert len(same) == 30 and all(same)
+    pid = os.fork()
+    if pid == 0:
+        signal.alarm(60)
+        s, J = m.evaluate(q, threads=2)
+        os._exit(0 if np.array_equal(s, s1) and np.array_equal(J, J1) else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
 
 
 def test_the_gil_is_released_during_a_batch():
