@@ -94,10 +94,10 @@ std::thread::id second_task_thread() {
 
 TEST_CASE("batch pool: a pool thread takes the task the caller does not reach", "[material][batch]") {
   const std::thread::id second = second_task_thread();
-  if (std::thread::hardware_concurrency() >= 2) {
+  if (gt::detail::pool_cpus() >= 2) {
     CHECK(second != std::this_thread::get_id());
     CHECK(gt::detail::pool_threads() >= 1);
-  } else {  // one hardware thread: no pool thread, the caller runs both
+  } else {  // one CPU (taskset -c 0): no pool thread, the caller runs both
     CHECK(second == std::this_thread::get_id());
   }
 }
@@ -155,7 +155,7 @@ TEST_CASE("batch pool: a forked child makes its own pool, gets the same bytes an
     else if (!c.same(s, J, st)) rc = 12;
     // The parent's pool thread is not in the child: without a pool of its own the caller would
     // run every chunk (right bytes, no second thread).
-    else if (std::thread::hardware_concurrency() >= 2 && second_task_thread() == std::this_thread::get_id()) rc = 13;
+    else if (gt::detail::pool_cpus() >= 2 && second_task_thread() == std::this_thread::get_id()) rc = 13;
     std::exit(rc);  // static destructors: the child's pool stops and is joined
   }
   int wst = 0;

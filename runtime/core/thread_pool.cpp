@@ -8,6 +8,7 @@
 #include "runtime/core/thread_pool.hpp"
 
 #include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <algorithm>
@@ -59,11 +60,11 @@ struct Job {
 
 class Pool {
  public:
-  explicit Pool(unsigned hardware) : cap_(hardware == 0 ? kMaxPoolThreads : std::min(hardware - 1, kMaxPoolThreads)) {}
+  explicit Pool(unsigned cpus) : cap_(cpus == 0 ? kMaxPoolThreads : std::min(cpus - 1, kMaxPoolThreads)) {}
   Pool(const Pool&) = delete;
   Pool& operator=(const Pool&) = delete;
 
-  // Starts pool threads up to min(want, hardware threads - 1); returns how many run.
+  // Starts pool threads up to min(want, CPUs - 1); returns how many run.
   unsigned grow(unsigned want) noexcept {
     want = std::min(want, cap_);
     if (started_.load(std::memory_order_acquire) >= want) return started_.load(std::memory_order_relaxed);
@@ -200,6 +201,15 @@ void forget_pool_in_child() noexcept {
   }
 }
 
+// The CPUs this process may run on (its affinity mask: taskset, cpusets, an MPI rank bound to
+// its cores), else the hardware threads: pool threads beyond it would share a CPU with the
+// caller and spin against it.
+unsigned cpus() noexcept {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::thread::hardware_concurrency();
+}
+
 Pool* pool() noexcept {
   Pool* p = g_pool.load(std::memory_order_acquire);
   if (p) return p;
@@ -207,7 +217,7 @@ Pool* pool() noexcept {
   // threads it does not have: no pool then, the callers run their tasks.
   static const bool forks_handled = pthread_atfork(nullptr, nullptr, forget_pool_in_child) == 0;
   if (!forks_handled) return nullptr;
-  Pool* fresh = new (std::nothrow) Pool(std::thread::hardware_concurrency());
+  Pool* fresh = new (std::nothrow) Pool(cpus());
   if (!fresh) return nullptr;
   if (!g_pool.compare_exchange_strong(p, fresh)) {
     delete fresh;  // another thread made it first
@@ -236,6 +246,8 @@ void run_tasks(Task task, void* ctx, unsigned count) noexcept {
   Job job{task, ctx, count};
   p->run(job);
 }
+
+unsigned pool_cpus() noexcept { return cpus(); }
 
 unsigned pool_threads() noexcept {
   const Pool* p = g_pool.load(std::memory_order_acquire);

@@ -130,11 +130,11 @@ class Model {
   // when every point is ok, else the status of the first point (in index order) that is not;
   // invalid_argument (nothing evaluated) for null q or s with n > 0, or a stride too small.
   // With threads > 1 the points go in that many contiguous chunks (the partition depends only on
-  // n and the thread count), run by the calling thread (the first chunk, then any left) and by
-  // a process-wide pool of worker threads, started on first use, kept until exit and shared by
-  // every model and calling thread (at most hardware_concurrency() - 1 of them). Only starting
-  // pool threads allocates; if the system refuses them, the calling thread evaluates the chunks
-  // (never std::terminate). Safe to call from several threads at once, and in a forked child.
+  // n and the thread count), run by the calling thread (the first chunk, then any left) and by a
+  // process-wide pool of threads, started on first use, kept until exit, shared by all callers:
+  // one fewer than the CPUs of the process's affinity mask (none under taskset -c 0). Only
+  // starting pool threads allocates; if the system refuses them, the calling thread runs the
+  // chunks (never std::terminate). Safe from several threads at once, and in a forked child.
   Status evaluate_batch(const Batch& b, Kernels kernels = Kernels::automatic) const noexcept;
   // The contact of direction θ (rad) at state q. Same checks on q as evaluate() (finite,
   // void ratio in range, finite boundary functions).
