@@ -162,7 +162,8 @@ TEST_CASE("batch pool: a forked child makes its own pool, gets the same bytes an
   REQUIRE(waitpid(pid, &wst, 0) == pid);
   INFO("child: exited " << WIFEXITED(wst) << ", code " << WEXITSTATUS(wst) << ", signal "
                         << (WIFSIGNALED(wst) ? WTERMSIG(wst) : 0)
-                        << " (11: batch status, 12: bytes differ, 13: no pool thread ran in the child; signal 14: hung)");
+                        << " (11: batch status, 12: bytes differ, 13: no pool thread ran in the child;"
+                           " signal 14: hung)");
   CHECK(WIFEXITED(wst));
   CHECK(WEXITSTATUS(wst) == 0);
 }

@@ -3,8 +3,8 @@
 // A call posts a Job (on the caller's stack) to a list of jobs with tasks left; pool threads
 // and the caller claim tasks from it under one mutex; each finished task is counted in the job.
 // Pool threads spin a short while for the next job before they sleep (a finite-element loop
-// calls the batch again within microseconds, and a futex wake-up costs tens of them on a busy
-// machine); the caller spins a short while for the last task, then sleeps.
+// calls the batch again soon, and waking a sleeping thread takes a system call on each side and
+// the scheduler's delay); the caller spins a short while for the last task, then sleeps.
 #include "runtime/core/thread_pool.hpp"
 
 #include <pthread.h>
@@ -53,9 +53,9 @@ struct Job {
   Task task;
   void* ctx;
   unsigned count;
-  unsigned next = 1;              // the next task nobody has claimed (under Pool::m); 0 is the caller's
+  unsigned next = 1;              // the next task nobody has claimed (under Pool::m_); 0 is the caller's
   std::atomic<unsigned> done{0};  // tasks finished by pool threads
-  Job* link = nullptr;            // the next job with unclaimed tasks (under Pool::m)
+  Job* link = nullptr;            // the next job with unclaimed tasks (under Pool::m_)
 };
 
 class Pool {
