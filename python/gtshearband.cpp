@@ -169,8 +169,8 @@ PYBIND11_MODULE(gtshearband, mod) {
            "evaluated raises ValueError with the status message, unless return_status=True:\n"
            "then a status (int, or an int32 array of shape (n,); 0 = ok, see Status) is appended\n"
            "and s, J of points that are not ok are unspecified. threads: 1 the calling thread,\n"
-           "0 all hardware threads, k that many (results do not depend on it). The GIL is\n"
-           "released during the evaluation.")
+           "0 all hardware threads, k at most that many (one per 64 points; results do not\n"
+           "depend on it). The GIL is released during the evaluation.")
       .def("regions", &regions, py::arg("q"),
            "regions(q): the contact-mode regions at state q (6,): a list of (from, to, mode)\n"
            "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick'.")

@@ -79,7 +79,8 @@ GT_API const char* gt_model_law(const gt_model* m);
 GT_API int gt_model_evaluate(const gt_model* m, const double* q, double* s, double* J);
 
 /* n points: q[6 n] in, s[6 n] out, J[36 n] or NULL, status[n] (one per point) or NULL.
-   threads: 1 the calling thread, 0 all hardware threads, k > 1 that many. Results are bitwise
+   threads: 1 the calling thread, 0 all hardware threads, k > 1 at most that many (one per 64
+   points, and no more than the CPUs the process may run on). Results are bitwise
    equal to n gt_model_evaluate calls whatever the thread count. Returns GT_STATUS_OK when every
    point is ok, else the status of the first point (in index order) that is not. */
 GT_API int gt_model_evaluate_batch(const gt_model* m, size_t n, const double* q, double* s, double* J,
