@@ -29,6 +29,15 @@ add_test(NAME dem_contact_law
   COMMAND ${GT_YADE} -n -x ${CMAKE_SOURCE_DIR}/tests/dem/contact_law.py ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(dem_contact_law PROPERTIES LABELS dem TIMEOUT 60)
+# the same for the other laws of LAWS.md (issue 22): rolling_limit (the cap, its radius, the
+# incremental moment) and hertz_mindlin (Hertz force, Mindlin stiffness, the incremental tangential
+# force against the secant form, the moment); ~4 s each, mostly yade's start-up.
+foreach(_gt_law rolling_limit hertz_mindlin)
+  add_test(NAME dem_contact_law_${_gt_law}
+    COMMAND ${GT_YADE} -n -x ${CMAKE_SOURCE_DIR}/tests/dem/contact_law_${_gt_law}.py ${CMAKE_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(dem_contact_law_${_gt_law} PROPERTIES LABELS dem TIMEOUT 60)
+endforeach()
 # dem_rules: the onset and critical-state rules of issue 20 on hand-made inputs (standard library).
 add_test(NAME dem_rules COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/test_dem_rules.py)
 set_tests_properties(dem_rules PROPERTIES LABELS dem TIMEOUT 30 ENVIRONMENT PYTHONPATH=${CMAKE_SOURCE_DIR})
@@ -39,6 +48,15 @@ add_test(NAME dem_smoke
           --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
           --out ${CMAKE_BINARY_DIR}/dem_smoke)
 set_tests_properties(dem_smoke PROPERTIES LABELS dem TIMEOUT 300)
+# the same run under the other laws (issue 22); measured 11 s (rolling_limit) and 15 s
+# (hertz_mindlin, more steps: dt of the Hertz stiffness) at load 3.
+foreach(_gt_law rolling_limit hertz_mindlin)
+  add_test(NAME dem_smoke_${_gt_law}
+    COMMAND ${GT_DEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/dem/smoke.py --law ${_gt_law}
+            --yade ${GT_YADE} --script ${CMAKE_SOURCE_DIR}/verification/dem/periodic_biaxial.py
+            --out ${CMAKE_BINARY_DIR}/dem_smoke_${_gt_law})
+  set_tests_properties(dem_smoke_${_gt_law} PROPERTIES LABELS dem TIMEOUT 300)
+endforeach()
 # dem_walled_smoke: the walled specimen (300 discs, ~25k preparation + 5k test steps), the same
 # run interrupted and resumed (the restart), and the band measure on its snapshots; measured 49 s
 # at load 15. dem_band_measure: the band measure on synthetic fields, no YADE (numpy; ~3 s). Both

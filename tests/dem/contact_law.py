@@ -16,7 +16,9 @@
 import os, sys
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), '..', '..')
 sys.path.insert(0, os.path.join(root, 'verification', 'dem'))
+sys.path.insert(0, os.path.join(root, 'tests', 'dem'))
 import dem_common as dc
+import prescribed as pr
 from yade import utils
 
 # Relative tolerance 1e-12 (issue 20): the expected values are exact; YADE's side rounds about
@@ -30,14 +32,8 @@ delta0 = 2.0 ** -20                          # initial overlap [m]
 v = 4.0                                      # approach speed [m/s]: 2^-22 m per step
 w1, w2 = 256.0, -512.0                       # angular velocities [rad/s]: 2^-16, -2^-15 rad per step
 
-failures = []
-def check(cond, what):
-    print(('ok:   ' if cond else 'FAIL: ') + what)
-    if not cond:
-        failures.append(what)
-
-def rel(got, want):
-    return abs(got - want) / abs(want)
+check = pr.Checks('dem_contact_law')
+rel = pr.rel
 
 def run(moment_law):
     O.reset()
@@ -98,5 +94,4 @@ print('moment law off (YADE default): M = %r (rel. error %.3g), T1 rel. error %.
       % (off['M'], e_M, e_T1, rel(off['f_n'], f_n), rel(off['f_t'], f_t)))
 check(e_M > 0.5 and e_T1 > TOL, 'with always_use_moment_law off the missing moment is caught (M error %.3g, torque error %.3g)'
       % (e_M, e_T1))
-print('dem_contact_law: %s' % ('FAILED' if failures else 'passed'))
-sys.exit(1 if failures else 0)
+check.exit()

@@ -56,6 +56,146 @@ def interaction_loop(yade_ns, walls=False, moment_law=True):
             **dict(LAW_SETTINGS, always_use_moment_law=moment_law))])
 
 
+# ---------------------------------------------------------------- the other contact laws
+# LAWS.md §1-2, issue 22: `--law paper|rolling_limit|hertz_mindlin`, each built here only.
+#
+# rolling_limit (LAWS.md §1): the paper's mapping (above) with a rolling limit. YADE's Ip2 sets
+# maxRollPl = min(etaRoll_1 R1, etaRoll_2 R2) and the Law2 caps |moment_bending| at
+# maxRollPl |f_n|: a CohFrictMat user's etaRoll = eta_r gives the cap eta_r min(R1, R2) |f_n|,
+# 0.85..1.15 (mean 0.95) of LAWS.md's eta_r R |f_n| for a +-15 % spread (R the mean radius).
+# Mapped per disc, etaRoll_i = eta_r R / R_i, the cap is eta_r R |f_n| for every pair. The moment is
+# the incremental form (useIncrementalForm True: YADE's total form with a cap logs a warning at every
+# contact and step, as it is not irreversible): each step adds K_r times the relative turn and the
+# sum is scaled back to the cap when it exceeds it (elastic-perfectly plastic), so after a rolling
+# slip m != K_r theta_roll, and unloading from the cap goes down at once (LAWS.md's M of the total
+# relative rotation would stay at the cap); on a monotonic path the two agree.
+#
+# hertz_mindlin (LAWS.md §2): FrictMat(young = E_p, poisson = nu_p) + Ip2_FrictMat_FrictMat_MindlinPhys
+# + Law2_ScGeom_MindlinPhys_Mindlin. YADE 2023.02a's Ip2 for the pair:
+#   E* = E1 E2 / ((1 - nu1^2) E2 + (1 - nu2^2) E1) = E_p / (2 (1 - nu_p^2)),  R* = R1 R2 / (R1 + R2),
+#   kno = (4/3) E* sqrt(R*),  kso = 2 sqrt(4 R*) G / (2 - nu),  G = E_p / (2 (1 + nu_p))
+# and its Law2 f_n = -kno delta^(3/2), k_t = kso sqrt(delta) = 8 G* sqrt(R* delta) (LAWS.md's
+# G* = E_p / (4 (2 - nu_p)(1 + nu_p)); equal radii: R* = R/2 as LAWS.md), but applied incrementally:
+# f_t += k_t(delta now) du_t each step, Coulomb-capped. LAWS.md's secant f_t = k_t(delta) Du_t equals it
+# while delta stays constant under tangential loading; when delta changes at a given Du_t YADE keeps
+# the force it had, the secant form rescales it by sqrt(delta_new/delta_old). The Mindlin law carries
+# a rolling moment only with includeMoment = True; then K_r = the Ip2's krot for every pair (= k_r:
+# k_s = k_ns = k_r, LAWS.md (3.4)-(3.5) unchanged), incremental, and no cap (Ip2 eta = 0). With
+# YADE's default includeMoment = False the discs would roll freely (k_s = k_ns = 0), which is not
+# LAWS.md's law, so the moment is on.
+LAWS = ('paper', 'rolling_limit', 'hertz_mindlin')
+LAW_PARAMS = {'rolling_limit': {'eta_r': 0.1}, 'hertz_mindlin': {'E_p': 7e10, 'nu_p': 0.25}}
+LAW_SETTINGS_INCREMENTAL = {'always_use_moment_law': True, 'useIncrementalForm': True}
+MINDLIN_SETTINGS = {'includeMoment': True}
+
+
+class LawError(ValueError):
+    """A law name or parameter out of range: (name, value, allowed)."""
+
+
+class ContactLaw:
+    """One of LAWS with its parameters; builds the YADE material and functors and says what YADE
+    applies. k_n, k_t are the paper law's (unused by hertz_mindlin), R the model's radius (the mean)."""
+
+    def __init__(self, name, k_n, k_t, k_r, R, **params):
+        if name not in LAWS:
+            raise LawError('--law', name, ' | '.join(LAWS))
+        for key, value in params.items():
+            if value is not None and key not in LAW_PARAMS.get(name, {}):
+                raise LawError('--' + key, value, 'only with --law %s' % ' or '.join(
+                    n for n in LAWS if key in LAW_PARAMS.get(n, {})))
+        p = dict(LAW_PARAMS.get(name, {}))
+        p.update({k: v for k, v in params.items() if v is not None})
+        if name == 'rolling_limit' and not p['eta_r'] >= 0:
+            raise LawError('--eta_r', p['eta_r'], '>= 0')
+        if name == 'hertz_mindlin':
+            if not p['E_p'] > 0:
+                raise LawError('--E_p', p['E_p'], '> 0')
+            if not 0 <= p['nu_p'] < 0.5:
+                raise LawError('--nu_p', p['nu_p'], '0 <= nu_p < 0.5')
+        self.name, self.params = name, p
+        self.k_n, self.k_t, self.k_r, self.R = k_n, k_t, k_r, R
+
+    # -- what YADE is given
+    def material(self, yade_ns, mu, r, density):
+        if self.name == 'hertz_mindlin':
+            return yade_ns['FrictMat'](young=self.params['E_p'], poisson=self.params['nu_p'],
+                                       frictionAngle=math.atan(mu), density=density)
+        m = make_material(yade_ns, self.k_n, self.k_t, self.k_r, mu, r, density)
+        if self.name == 'rolling_limit':
+            m.etaRoll = self.params['eta_r'] * self.R / r
+        return m
+
+    def settings(self):
+        return {'paper': LAW_SETTINGS, 'rolling_limit': LAW_SETTINGS_INCREMENTAL,
+                'hertz_mindlin': MINDLIN_SETTINGS}[self.name]
+
+    def interaction_loop(self, yade_ns, walls=False, moment_law=True):
+        if self.name == 'paper':
+            return interaction_loop(yade_ns, walls, moment_law)
+        ig2 = [yade_ns['Ig2_Sphere_Sphere_ScGeom6D']()]
+        if walls:
+            ig2.append(yade_ns['Ig2_Box_Sphere_ScGeom6D']())
+        if self.name == 'rolling_limit':
+            return yade_ns['InteractionLoop'](
+                ig2, [yade_ns['Ip2_CohFrictMat_CohFrictMat_CohFrictPhys']()],
+                [yade_ns['Law2_ScGeom6D_CohFrictPhys_CohesionMoment'](
+                    **dict(LAW_SETTINGS_INCREMENTAL, always_use_moment_law=moment_law))])
+        return yade_ns['InteractionLoop'](
+            ig2, [yade_ns['Ip2_FrictMat_FrictMat_MindlinPhys'](krot=self.k_r, eta=0.0)],
+            [yade_ns['Law2_ScGeom_MindlinPhys_Mindlin'](includeMoment=moment_law)])
+
+    def time_step(self, utils, p0, r_min, density):
+        """0.4 of the p-wave step of the smallest disc (the paper's laws: utils.PWaveTimeStep());
+        Hertz: the same formula, r sqrt(rho r^3 / k) with k the Hertz tangent stiffness of two
+        smallest discs at 10 times the contact force scale p0 2R (so the step stays stable when the
+        forces grow 10-fold; the stiffness grows as f^(1/3))."""
+        if self.name != 'hertz_mindlin':
+            return 0.4 * utils.PWaveTimeStep()
+        kno = self.hertz_kno(r_min, r_min)
+        d_ref = (10.0 * p0 * 2.0 * self.R / kno) ** (2.0 / 3.0)
+        k_ref = 1.5 * kno * math.sqrt(d_ref)
+        return 0.4 * math.sqrt(density * r_min ** 3 / k_ref)
+
+    # -- what YADE applies (for the checks)
+    def hertz_kno(self, r1, r2):
+        E, nu = self.params['E_p'], self.params['nu_p']
+        return 4.0 / 3.0 * E / (2.0 * (1.0 - nu * nu)) * math.sqrt(r1 * r2 / (r1 + r2))
+
+    def hertz_kso(self, r1, r2):
+        E, nu = self.params['E_p'], self.params['nu_p']
+        return 4.0 * math.sqrt(r1 * r2 / (r1 + r2)) * E / (2.0 * (1.0 + nu)) / (2.0 - nu)
+
+    def kr(self, r1, r2):
+        """The rolling stiffness YADE gives the pair."""
+        return self.k_r if self.name == 'hertz_mindlin' else expected_kr(self.k_r, r1, r2)
+
+    def cap_per_fn(self):
+        """The rolling moment cap over |f_n| (eta_r R), None without a cap."""
+        return self.params['eta_r'] * self.R if self.name == 'rolling_limit' else None
+
+    def mapping(self):
+        if self.name == 'hertz_mindlin':
+            return {'law': 'FrictMat + Ip2_FrictMat_FrictMat_MindlinPhys + Law2_ScGeom_MindlinPhys_Mindlin',
+                    'young': 'E_p', 'poisson': 'nu_p', 'frictionAngle': 'atan(mu)',
+                    'Ip2': {'krot': 'k_r', 'eta': 0.0}, 'law_settings': MINDLIN_SETTINGS,
+                    'pair': 'kno = 4/3 E* sqrt(R*), kso = 8 G* sqrt(R*), E* = E_p/(2(1-nu_p^2)), '
+                            'G* = E_p/(4(2-nu_p)(1+nu_p)), R* = R1 R2/(R1+R2); K_r = k_r every pair',
+                    'restriction': 'tangential force incremental (YADE) against the secant form of LAWS.md: '
+                                   'equal while the overlap is constant under tangential loading; '
+                                   'rolling moment incremental, no cap; k_s = k_ns = k_r'}
+        m = {'young': 'k_n/R_i', 'poisson': 'k_t/k_n', 'alphaKr': 'k_r/(k_t R_i^2)',
+             'frictionAngle': 'atan(mu)', 'etaRoll': -1, 'momentRotationLaw': True,
+             'law': 'CohFrictMat + Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment',
+             'law_settings': self.settings(),
+             'restriction': 'one rolling stiffness: k_s = k_ns = k_r; K_r = k_r 2 R1 R2/(R1^2+R2^2) per pair'}
+        if self.name == 'rolling_limit':
+            m['etaRoll'] = 'eta_r R/R_i (cap eta_r R |f_n| for every pair; etaRoll = eta_r would give eta_r min(R1,R2) |f_n|)'
+            m['restriction'] += ('; the moment is incremental (elastic-perfectly plastic at the cap), '
+                                 'LAWS.md caps K_r times the total relative rotation: equal on monotonic paths')
+        return m
+
+
 # ---------------------------------------------------------------- 2D measurements
 # Discs are spheres in the plane z = const with blockedDOFs 'zXY'. Stresses are 2D (force per
 # length): sigma = -(1/A) sum_c F_c (x) l_c, F_c the force on body 2, l_c the branch vector
@@ -158,10 +298,12 @@ def measure(O, area_solid, n_bins=18, slide_tol=1e-6):
     return row, out_bins
 
 
-def stiffness_record(O, k_n, k_t, k_r, ids=None):
+def stiffness_record(O, k_n, k_t, k_r, ids=None, law=None):
     """Stiffnesses YADE uses, read back from every interaction (between the bodies ids only, when
-    given: not the walls), against the mapping."""
-    kn = []; kt = []; kr_rel = []; kr_abs = []
+    given: not the walls), against the mapping (of law, a ContactLaw; None: the paper's)."""
+    if law is not None and law.name == 'hertz_mindlin':
+        return hertz_stiffness_record(O, law, ids)
+    kn = []; kt = []; kr_rel = []; kr_abs = []; cap = []
     for i in O.interactions:
         if not i.isReal or (ids is not None and (i.id1 not in ids or i.id2 not in ids)):
             continue
@@ -171,13 +313,34 @@ def stiffness_record(O, k_n, k_t, k_r, ids=None):
         kn.append(i.phys.kn / k_n - 1.0)
         kt.append(i.phys.ks / k_t - 1.0)
         kr_rel.append(i.phys.kr / expected_kr(k_r, r1, r2) - 1.0)
-    return {'n_interactions': len(kn),
+        if law is not None and law.cap_per_fn() is not None:
+            cap.append(i.phys.maxRollPl / law.cap_per_fn() - 1.0)
+    extra = {}
+    if law is not None and law.cap_per_fn() is not None:
+        extra = {'max_rel_err_maxRollPl_vs_eta_r_R': max(abs(x) for x in cap) if cap else None}
+    return dict(extra, **{'n_interactions': len(kn),
             'max_rel_err_kn': max(abs(x) for x in kn) if kn else None,
             'max_rel_err_kt': max(abs(x) for x in kt) if kt else None,
             'max_rel_err_kr_vs_pair_formula': max(abs(x) for x in kr_rel) if kr_rel else None,
             'kr_over_k_r_min': min(kr_abs) if kr_abs else None,
             'kr_over_k_r_mean': sum(kr_abs) / len(kr_abs) if kr_abs else None,
-            'kr_over_k_r_max': max(kr_abs) if kr_abs else None}
+            'kr_over_k_r_max': max(kr_abs) if kr_abs else None})
+
+
+def hertz_stiffness_record(O, law, ids=None):
+    """hertz_mindlin: the Hertz and Mindlin coefficients (kno, kso), K_r and tan(phi) YADE holds
+    for every pair, against the formulas of LAWS.md §2 (see ContactLaw)."""
+    kno = []; kso = []; kr = []
+    for i in O.interactions:
+        if not i.isReal or (ids is not None and (i.id1 not in ids or i.id2 not in ids)):
+            continue
+        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+        kno.append(i.phys.kno / law.hertz_kno(r1, r2) - 1.0)
+        kso.append(i.phys.kso / law.hertz_kso(r1, r2) - 1.0)
+        kr.append(i.phys.kr / law.k_r - 1.0)
+    worst = lambda xs: max(abs(x) for x in xs) if xs else None
+    return {'n_interactions': len(kno), 'max_rel_err_kno': worst(kno), 'max_rel_err_kso': worst(kso),
+            'max_rel_err_kr': worst(kr)}
 
 
 def z_angle(q):
@@ -200,15 +363,31 @@ def rolling(O, i):
         st = O.bodies[k].state
         return z_angle(st.ori) - st.angVel[2] * O.dt
     th = (turned(i.id2) - z_angle(i.geom.initialOrientation2)) - (turned(i.id1) - z_angle(i.geom.initialOrientation1))
-    return -i.phys.moment_bending[2], wrap(th)
+    return -bending(i.phys)[2], wrap(th)
 
 
-def rolling_check(O, k_r, ids=None):
+def bending(phys):
+    """The contact's bending moment (CohFrictPhys.moment_bending, MindlinPhys.momentBend; both
+    laws put -it on body 1 and +it on body 2)."""
+    return phys.moment_bending if hasattr(phys, 'moment_bending') else phys.momentBend
+
+
+# the rolling limit's check: a moment at the cap is scaled to it (one rounding, ~1e-16), so 1e-9
+# separates "at the cap" from "below it" and bounds |m| / cap with room for rounding
+CAP_TOL = 1e-9
+
+
+def rolling_check(O, k_r, ids=None, law=None):
     """The rolling moment YADE applied at every disc-disc contact against the mapping:
     max_rel_error = max |m_roll - K_r theta_roll| / max |m_roll| with K_r = expected_kr (None when
     no contact has a moment: the moment law is off), mean_abs_moment_over_R_fn = mean over the
     contacts of |m_roll| / (R |f_n|), R the pair's mean radius (how much the moments matter
-    against the forces: the moment law applied makes it > 0)."""
+    against the forces: the moment law applied makes it > 0). law (a ContactLaw; None: the
+    paper's): rolling_limit: max_rel_error does not hold after a rolling slip (incremental moment),
+    so None, and instead max |m_roll| / (maxRollPl |f_n|) (<= 1 + CAP_TOL) and the fraction of contacts
+    at the cap; hertz_mindlin: K_r = k_r, and max_rel_error includes the creation step (see 'when')."""
+    if law is not None and law.name != 'paper':
+        return rolling_check_law(O, law, ids)
     err = []; ratio = []; m_max = 0.0; th_abs = []
     for i in O.interactions:
         if not i.isReal or i.geom.penetrationDepth <= 0:
@@ -230,16 +409,70 @@ def rolling_check(O, k_r, ids=None):
             'law': dict(LAW_SETTINGS), 'when': 'the last output state'}
 
 
-def interactions_text(O, ids=None):
+def rolling_check_law(O, law, ids=None):
+    """rolling_check under rolling_limit or hertz_mindlin (the incremental moments)."""
+    err = []; ratio = []; m_max = 0.0; th_abs = []; over_cap = []; at_cap = 0
+    for i in O.interactions:
+        if not i.isReal or i.geom.penetrationDepth <= 0:
+            continue
+        if ids is not None and (i.id1 not in ids or i.id2 not in ids):
+            continue
+        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+        m, th = rolling(O, i)
+        fn = i.phys.normalForce.norm()
+        err.append(abs(m - law.kr(r1, r2) * th))
+        m_max = max(m_max, abs(m))
+        ratio.append(abs(m) / (0.5 * (r1 + r2) * fn) if fn > 0 else 0.0)
+        th_abs.append(abs(th))
+        if law.name == 'rolling_limit':
+            cap = i.phys.maxRollPl * fn
+            over_cap.append(abs(m) / cap if cap > 0 else (0.0 if m == 0 else float('inf')))
+            at_cap += cap > 0 and abs(m) >= cap * (1 - CAP_TOL)
+    n = len(err)
+    out = {'n_contacts': n, 'max_abs_moment': m_max,
+           'mean_abs_moment_over_R_fn': sum(ratio) / n if n else None,
+           'mean_abs_theta_roll': sum(th_abs) / n if n else None,
+           'law': dict(law.settings(), name=law.name, **law.params)}
+    if law.name == 'rolling_limit':
+        out.update({
+            'max_rel_error': None, 'max_abs_moment_over_cap': max(over_cap) if n else None,
+            'fraction_at_cap': at_cap / n if n else None, 'cap_tolerance': CAP_TOL,
+            'when': 'the last output state. The moment is incremental and capped at maxRollPl |f_n| = '
+                    'eta_r R |f_n| (elastic-perfectly plastic): once a contact has rolled at the cap, '
+                    'm_roll != K_r theta_roll, so the check is |m_roll| <= cap (1 + cap_tolerance) at every '
+                    'contact (max_abs_moment_over_cap) and the fraction of contacts at the cap '
+                    '(|m_roll| >= cap (1 - cap_tolerance)); max_rel_error does not apply (None)'})
+    else:
+        out.update({
+            'max_rel_error': max(err) / m_max if n and m_max > 0 else None,
+            'when': 'the last output state. The moment is incremental with K_r = k_r and no cap: YADE adds '
+                    'K_r times each step\'s relative turn from the step the contact is created on, and that '
+                    'first step\'s turn is already in the orientations the contact starts from (theta_roll '
+                    'counts from there), so m_roll - K_r theta_roll = K_r times the relative turn of one step '
+                    'at the contact\'s creation; max_rel_error measures that, it is not rounding'})
+    return out
+
+
+def interactions_text(O, ids=None, law=None):
     """Every real interaction (between the bodies ids only, when given: not the walls): radii,
-    k_n, k_t, k_r and tan(friction) as YADE holds them, and the rolling moment m_roll [N m] and
-    relative rotation theta_roll [rad] of rolling()."""
-    lines = ['id1,id2,r1,r2,kn,ks,kr,tan_phi,m_roll,theta_roll']
+    k_n, k_t, k_r and tan(friction) as YADE holds them (hertz_mindlin: kn, ks the tangent stiffnesses
+    at the current overlap), and the rolling moment m_roll [N m] and relative rotation theta_roll
+    [rad] of rolling(); under another law than the paper's (law, a ContactLaw) also f_n [N, < 0 in
+    compression] and, under rolling_limit, the moment cap m_cap = maxRollPl |f_n| [N m]."""
+    extra = law is not None and law.name != 'paper'
+    capped = extra and law.cap_per_fn() is not None
+    lines = ['id1,id2,r1,r2,kn,ks,kr,tan_phi,m_roll,theta_roll' + (',f_n' if extra else '') + (',m_cap' if capped else '')]
     for i in O.interactions:
         if i.isReal and (ids is None or (i.id1 in ids and i.id2 in ids)):
-            lines.append('%d,%d,%r,%r,%r,%r,%r,%r,%r,%r' % (
+            row = '%d,%d,%r,%r,%r,%r,%r,%r,%r,%r' % (
                 (i.id1, i.id2, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius,
-                 i.phys.kn, i.phys.ks, i.phys.kr, i.phys.tangensOfFrictionAngle) + rolling(O, i)))
+                 i.phys.kn, i.phys.ks, i.phys.kr, i.phys.tangensOfFrictionAngle) + rolling(O, i))
+            if extra:
+                fn = i.phys.normalForce.norm() if i.geom.penetrationDepth > 0 else 0.0
+                row += ',%r' % -fn
+                if capped:
+                    row += ',%r' % (i.phys.maxRollPl * fn)
+            lines.append(row)
     return '\n'.join(lines) + '\n'
 
 

@@ -30,6 +30,10 @@ ap.add_argument('--density', type=float, default=2650.0, help='particle density 
 ap.add_argument('--damping', type=float, default=0.1, help='local damping of the test (0.2 in preparation)')
 ap.add_argument('--outputs', type=int, default=80, help='number of output states over the test')
 ap.add_argument('--prep_max_steps', type=int, default=400000, help='preparation step limit')
+ap.add_argument('--law', default='paper', help='contact law (LAWS.md, dem_common.ContactLaw): ' + ' | '.join(dc.LAWS))
+ap.add_argument('--eta_r', type=float, help='rolling_limit: moment cap eta_r R |f_n| (default %g)' % dc.LAW_PARAMS['rolling_limit']['eta_r'])
+ap.add_argument('--E_p', type=float, help="hertz_mindlin: particle Young's modulus [Pa] (default %g)" % dc.LAW_PARAMS['hertz_mindlin']['E_p'])
+ap.add_argument('--nu_p', type=float, help="hertz_mindlin: particle Poisson's ratio (default %g)" % dc.LAW_PARAMS['hertz_mindlin']['nu_p'])
 args = ap.parse_args(sys.argv[1:])
 
 def bad(name, value, allowed):
@@ -44,6 +48,11 @@ if args.k_r < 0: bad('--k_r', args.k_r, '>= 0')
 if args.mu < 0 or args.mu_prep < 0: bad('--mu/--mu_prep', (args.mu, args.mu_prep), '>= 0')
 if not (0 <= args.damping < 1): bad('--damping', args.damping, '0 <= damping < 1')
 if args.outputs < 2: bad('--outputs', args.outputs, '>= 2')
+try:
+    law = dc.ContactLaw(args.law, args.k_n, args.k_t, args.k_r, args.R,
+                        eta_r=args.eta_r, E_p=args.E_p, nu_p=args.nu_p)
+except dc.LawError as e:
+    bad(*e.args)
 os.makedirs(args.out, exist_ok=True)
 t_start = time.time()
 load_start = open('/proc/loadavg').read().split()[:3]
@@ -62,7 +71,7 @@ if made != args.n:
     sys.stderr.write('periodic_biaxial: the cloud holds %d discs, not --n = %d\n' % (made, args.n))
     sys.exit(1)
 for c, r in cloud:
-    mid = O.materials.append(dc.make_material(globals(), args.k_n, args.k_t, args.k_r, args.mu_prep, r, args.density))
+    mid = O.materials.append(law.material(globals(), args.mu_prep, r, args.density))
     b = utils.sphere(c, r, material=mid)
     O.bodies.append(b)
 for b in O.bodies:
@@ -71,10 +80,10 @@ area_solid = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
 
 newton = NewtonIntegrator(damping=0.2)
 O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-             dc.interaction_loop(globals()), newton]
+             law.interaction_loop(globals()), newton]
 # dt: 0.4 of the p-wave step of the smallest disc (the rotational modes with k_t and k_r at the
-# paper's values are within a factor 2 of the translational one)
-O.dt = 0.4 * utils.PWaveTimeStep()
+# paper's values are within a factor 2 of the translational one); Hertz: dem_common.ContactLaw.time_step
+O.dt = law.time_step(utils, args.p0, min(b.shape.radius for b in O.bodies), args.density)
 
 # ---------------------------------------------------------------- strain-rate servo
 # The cell's velocity gradient is set every step. A stress-controlled direction follows
@@ -87,6 +96,14 @@ def affine_stiffness():
     H = O.cell.hSize
     A = H[0, 0] * H[1, 1]
     k1 = k2 = 0.0
+    if law.name == 'hertz_mindlin':    # the tangent normal stiffness of each contact (MindlinPhys.kn)
+        for i in O.interactions:
+            if i.isReal and i.geom.penetrationDepth > 0:
+                n = i.geom.normal
+                l = O.bodies[i.id2].state.pos + H * i.cellDist - O.bodies[i.id1].state.pos
+                k1 += i.phys.kn * (n[0] * l[0]) ** 2
+                k2 += i.phys.kn * (n[1] * l[1]) ** 2
+        return k1 / A, k2 / A
     for c in dc.contacts(O):
         k1 += args.k_n * (c[2] * c[6]) ** 2
         k2 += args.k_n * (c[3] * c[7]) ** 2
@@ -145,7 +162,7 @@ for i in O.interactions:
         i.phys.tangensOfFrictionAngle = args.mu
 newton.damping = args.damping
 prep_steps += settle(args.prep_max_steps, 'equilibrium at the test friction')
-stiff = dc.stiffness_record(O, args.k_n, args.k_t, args.k_r)
+stiff = dc.stiffness_record(O, args.k_n, args.k_t, args.k_r, law=law)
 init_row, _ = dc.measure(O, area_solid)
 
 # ---------------------------------------------------------------- the biaxial test
@@ -208,13 +225,9 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
         'radius_mean': sum(b.shape.radius for b in O.bodies) / len(O.bodies),
         'area_solid': area_solid, 'dt': O.dt, 'rate': rate, 'steps_test': steps_total,
         'steps_preparation': prep_steps,
-        'mapping': {'young': 'k_n/R_i', 'poisson': 'k_t/k_n', 'alphaKr': 'k_r/(k_t R_i^2)',
-                    'frictionAngle': 'atan(mu)', 'etaRoll': -1, 'momentRotationLaw': True,
-                    'law': 'CohFrictMat + Ip2_CohFrictMat_CohFrictMat_CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment',
-                    'law_settings': dc.LAW_SETTINGS,
-                    'restriction': 'one rolling stiffness: k_s = k_ns = k_r; K_r = k_r 2 R1 R2/(R1^2+R2^2) per pair'},
+        'mapping': law.mapping(), 'law': dict(law.params, name=law.name),
         'stiffness_check': stiff, 'initial_state': init_row,
-        'rolling_check': dc.rolling_check(O, args.k_r),
+        'rolling_check': dc.rolling_check(O, args.k_r, law=law),
         'stress_vs_yade_getStress_rel_p0': stress_check,
         'sliding_tolerance': '|f_t| >= mu |f_n| (1 - 1e-6): the law rescales sliding contacts to mu f_n',
         'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},
@@ -223,7 +236,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
 dc.write_atomic(os.path.join(args.out, 'series.csv'), dc.csv_text(rows, cols))
 dc.write_atomic(os.path.join(args.out, 'sliding_bins.csv'),
                 dc.csv_text(bin_rows, ['step', 'gamma', 'theta_deg', 'n', 'sliding_plus', 'sliding_minus']))
-dc.write_atomic(os.path.join(args.out, 'interactions.csv'), dc.interactions_text(O))
+dc.write_atomic(os.path.join(args.out, 'interactions.csv'), dc.interactions_text(O, law=law))
 dc.write_json(os.path.join(args.out, 'run.json'), meta)
 print('periodic_biaxial: %d discs, nu0 %.4f, Z %.3f, f_mean %.1f N, %d test steps, %.0f s; wrote %s'
       % (len(O.bodies), init_row['void_ratio'], init_row['Z'], init_row['fn_mean'], steps_total,
