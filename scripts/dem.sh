@@ -2,7 +2,8 @@
 # The DEM validation (issue 13): YADE periodic biaxial runs and the model side by side at matched
 # parameters; writes verification/DEM.md and its PNGs in verification/dem/.
 #
-# Usage: scripts/dem.sh [--report-only | --runs-only] [--walled | --walled-only] [OUTDIR]   (default OUTDIR: out/dem)
+# Usage: scripts/dem.sh [--report-only | --runs-only] [--walled | --walled-only] [--laws | --laws-only] [OUTDIR]
+#        (default OUTDIR: out/dem)
 #   1. runs verification/dem/periodic_biaxial.py (`yade -n -x`, default priority) for each case below
 #      (dense and loose, seeds 1..3; two at a time, one core each) into OUTDIR/<case> (run.json,
 #      series.csv, sliding_bins.csv, interactions.csv); a case with OUTDIR/<case>/run.json is kept (delete
@@ -15,6 +16,12 @@
 #      (shearband-fe, SHEARBAND_FE); the report includes every verification/dem/runs/walled_s<seed>
 #      (the band measures and the FE results are kept there); with --runs-only it stops after the runs;
 #      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
+#      --laws also runs the periodic cases under the other contact laws of LAWS.md (issue 22):
+#      <law>_dense_s<seed> and <law>_loose_s<seed> for rolling_limit (eta_r 0.1) and hertz_mindlin
+#      (glass: E_p 7e10, nu_p 0.25), seeds LAWS_SEEDS (default 1), to 20 % axial strain, into
+#      LAWS_OUTDIR/<case> (default out/dem_laws; a case with run.json is kept); --laws-only: those
+#      only (the paper law's from OUTDIR or the committed runs); the report includes every
+#      verification/dem/runs/{rolling_limit,hertz_mindlin}_* (section "Other contact laws");
 #   2. copies each run's run.json, series.csv, sliding_bins.csv to verification/dem/runs/<case>
 #      (small; interactions.csv stays in OUTDIR) and runs /usr/bin/python3 -m verification.reports.dem_report,
 #      which runs the model (`shearband path`, `shearband eval`) and writes the report.
@@ -29,12 +36,15 @@ report_only=0
 runs_only=0
 walled=0
 periodic=1
+laws=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --report-only) report_only=1; shift ;;
     --runs-only) runs_only=1; shift ;;
     --walled) walled=1; shift ;;
     --walled-only) walled=1; periodic=0; shift ;;
+    --laws) laws=1; shift ;;
+    --laws-only) laws=1; periodic=0; shift ;;
     *) break ;;
   esac
 done
@@ -57,14 +67,26 @@ for seed in 1 2 3; do
   cases+=("dense_s$seed:--n 2000 --seed $seed --mu_prep 0.1 --strain 0.3"
           "loose_s$seed:--n 2000 --seed $seed --mu_prep 0.5 --strain 0.3")
 done
+# the other contact laws (issue 22): the same discs and test, law arguments of dem_common.ContactLaw;
+# 20 % axial strain (the report cuts the paper law's runs at the same strain)
+law_cases=()
+for seed in ${LAWS_SEEDS:-1}; do
+  for law in "rolling_limit:--law rolling_limit --eta_r 0.1" "hertz_mindlin:--law hertz_mindlin --E_p 7e10 --nu_p 0.25"; do
+    law_cases+=("${law%%:*}_dense_s$seed:--n 2000 --seed $seed --mu_prep 0.1 --strain 0.2 ${law#*:}"
+                "${law%%:*}_loose_s$seed:--n 2000 --seed $seed --mu_prep 0.5 --strain 0.2 ${law#*:}")
+  done
+done
+lawdir="${LAWS_OUTDIR:-out/dem_laws}"
 mkdir -p "$outdir"
 runs=()
-# the periodic cases two at a time, one core each (the machine has 2)
-if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
+# periodic cases (name:arguments) into DIR, two at a time, one core each (the machine has 2); a case
+# with DIR/<case>/run.json is kept
+run_periodic() {
+  local dir="$1"; shift
+  local t0 k j c name args todo=() pids names
   t0=$(date +%s)
-  todo=()
-  for c in "${cases[@]}"; do
-    if [ -f "$outdir/${c%%:*}/run.json" ]; then echo "dem: case ${c%%:*}: finished before, kept"; else todo+=("$c"); fi
+  for c in "$@"; do
+    if [ -f "$dir/${c%%:*}/run.json" ]; then echo "dem: case ${c%%:*}: finished before, kept"; else todo+=("$c"); fi
   done
   k=0
   while [ "$k" -lt "${#todo[@]}" ]; do
@@ -73,18 +95,30 @@ if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
       name="${c%%:*}"; args="${c#*:}"
       echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
       # shellcheck disable=SC2086
-      "$yade" -n -x verification/dem/periodic_biaxial.py --out "$outdir/$name" $args \
-        > "$outdir.$name.log" 2>&1 &
+      "$yade" -n -x verification/dem/periodic_biaxial.py --out "$dir/$name" $args \
+        > "$dir.$name.log" 2>&1 &
       pids+=("$!"); names+=("$name")
     done
     for j in "${!pids[@]}"; do
       if ! wait "${pids[$j]}"; then
-        tail -n 20 "$outdir.${names[$j]}.log" >&2; echo "dem: case ${names[$j]} failed" >&2; exit 2
+        tail -n 20 "$dir.${names[$j]}.log" >&2; echo "dem: case ${names[$j]} failed" >&2; exit 2
       fi
     done
     k=$((k + 2))
   done
-  echo "dem: the periodic cases took $(( $(date +%s) - t0 )) s, two at a time (load $(cut -d' ' -f1-3 /proc/loadavg))"
+  echo "dem: the periodic cases in $dir took $(( $(date +%s) - t0 )) s, two at a time (load $(cut -d' ' -f1-3 /proc/loadavg))"
+}
+if [ "$report_only" = 0 ] && [ "$periodic" = 1 ]; then
+  run_periodic "$outdir" "${cases[@]}"
+fi
+if [ "$report_only" = 0 ] && [ "$laws" = 1 ]; then
+  mkdir -p "$lawdir"
+  run_periodic "$lawdir" "${law_cases[@]}"
+  for c in "${law_cases[@]}"; do
+    name="${c%%:*}"
+    mkdir -p "verification/dem/runs/$name"
+    cp "$lawdir/$name/run.json" "$lawdir/$name/series.csv" "$lawdir/$name/sliding_bins.csv" "verification/dem/runs/$name/"
+  done
 fi
 # the periodic runs into verification/dem/runs (not for --walled-only --runs-only: they may be running)
 if [ "$periodic" = 1 ] || [ "$runs_only" = 0 ]; then
@@ -101,6 +135,10 @@ if [ "$periodic" = 1 ] || [ "$runs_only" = 0 ]; then
   done
 fi
 if [ "$runs_only" = 1 ] && [ "$walled" = 0 ]; then exit 0; fi
+# every committed run under another law (issue 22)
+for w in verification/dem/runs/rolling_limit_* verification/dem/runs/hertz_mindlin_*; do
+  if [ -f "$w/run.json" ]; then runs+=("$w"); fi
+done
 # the walled specimen (the band): WALLED_N discs (default 12000) to 15 % axial strain, seeds
 # WALLED_SEEDS (default 1 2 3), at most two at a time under nice -n 5; each run saves its state at
 # every snapshot, and a run found interrupted (OUTDIR/walled_s<seed>/checkpoint.json) is resumed,

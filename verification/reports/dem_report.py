@@ -28,10 +28,18 @@ die = functools.partial(common.die, "dem_report")
 N_BINS = 18
 
 
+def law_sets(meta):
+    """The model's parameters of a run's contact law (LAWS.md names; run.json 'law', issue 22):
+    {} for the paper's (and for the runs from before it)."""
+    p = dict(meta.get("law", {}))
+    name = p.pop("name", "paper")
+    return {} if name == "paper" else dict({"law": name}, **p)
+
+
 def model_params(meta, nu0, f_init):
     a = meta["args"]
-    return {"R": meta["radius_mean"], "k_n": a["k_n"], "k_t": a["k_t"], "k_s": a["k_r"],
-            "k_ns": a["k_r"], "mu": a["mu"], "nu0": nu0, "f_initial": f_init}
+    return dict({"R": meta["radius_mean"], "k_n": a["k_n"], "k_t": a["k_t"], "k_s": a["k_r"],
+                 "k_ns": a["k_r"], "mu": a["mu"], "nu0": nu0, "f_initial": f_init}, **law_sets(meta))
 
 
 def sets(p):
@@ -753,6 +761,9 @@ def main():
     started = time.time()
     os.makedirs(plotdir, exist_ok=True)
     walled = [r for r in runs if json.load(open(os.path.join(r, "run.json")))["program"].endswith("walled_biaxial.py")]
+    # the runs under the other contact laws (issue 22): their own section, beside the paper law's
+    laws = [r for r in runs if r not in walled and law_sets(json.load(open(os.path.join(r, "run.json"))))]
+    runs = [r for r in runs if r not in laws]
     # a run without rolling_check is from before issue 20 (the discs rolled freely): a contrast only
     free = [r for r in runs if r not in walled and "rolling_check" not in json.load(open(os.path.join(r, "run.json")))]
     seen = set()
@@ -769,6 +780,9 @@ def main():
     L = write_report(cases, report, plotdir, started, contrast)
     L += findings(cases, bool(walled))
     rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
+    if laws:
+        from verification.reports import dem_laws_report  # imports this module
+        L += dem_laws_report.section(exe, laws, cases, plotdir, rel)
     if walled:
         from verification.reports import dem_walled_report  # the band
         res = []
