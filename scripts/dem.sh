@@ -69,11 +69,13 @@ for seed in 1 2 3; do
 done
 # the other contact laws (issue 22): the same discs and test, law arguments of dem_common.ContactLaw;
 # 20 % axial strain (the report cuts the paper law's runs at the same strain)
+# (dense under both laws first: they run two at a time)
 law_cases=()
 for seed in ${LAWS_SEEDS:-1}; do
-  for law in "rolling_limit:--law rolling_limit --eta_r 0.1" "hertz_mindlin:--law hertz_mindlin --E_p 7e10 --nu_p 0.25"; do
-    law_cases+=("${law%%:*}_dense_s$seed:--n 2000 --seed $seed --mu_prep 0.1 --strain 0.2 ${law#*:}"
-                "${law%%:*}_loose_s$seed:--n 2000 --seed $seed --mu_prep 0.5 --strain 0.2 ${law#*:}")
+  for prep in "dense:--mu_prep 0.1" "loose:--mu_prep 0.5"; do
+    for law in "rolling_limit:--law rolling_limit --eta_r 0.1" "hertz_mindlin:--law hertz_mindlin --E_p 7e10 --nu_p 0.25"; do
+      law_cases+=("${law%%:*}_${prep%%:*}_s$seed:--n 2000 --seed $seed ${prep#*:} --strain 0.2 ${law#*:}")
+    done
   done
 done
 lawdir="${LAWS_OUTDIR:-out/dem_laws}"

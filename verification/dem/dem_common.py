@@ -372,6 +372,17 @@ def bending(phys):
     return phys.moment_bending if hasattr(phys, 'moment_bending') else phys.momentBend
 
 
+def disc_contacts(O, ids=None):
+    """(interaction, R1, R2) of every real contact (penetration > 0), between the bodies ids only
+    when given (not the walls)."""
+    for i in O.interactions:
+        if not i.isReal or i.geom.penetrationDepth <= 0:
+            continue
+        if ids is not None and (i.id1 not in ids or i.id2 not in ids):
+            continue
+        yield i, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+
+
 # the rolling limit's check: a moment at the cap is scaled to it (one rounding, ~1e-16), so 1e-9
 # separates "at the cap" from "below it" and bounds |m| / cap with room for rounding
 CAP_TOL = 1e-9
@@ -389,12 +400,7 @@ def rolling_check(O, k_r, ids=None, law=None):
     if law is not None and law.name != 'paper':
         return rolling_check_law(O, law, ids)
     err = []; ratio = []; m_max = 0.0; th_abs = []
-    for i in O.interactions:
-        if not i.isReal or i.geom.penetrationDepth <= 0:
-            continue
-        if ids is not None and (i.id1 not in ids or i.id2 not in ids):
-            continue
-        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+    for i, r1, r2 in disc_contacts(O, ids):
         m, th = rolling(O, i)
         err.append(abs(m - expected_kr(k_r, r1, r2) * th))
         m_max = max(m_max, abs(m))
@@ -412,12 +418,7 @@ def rolling_check(O, k_r, ids=None, law=None):
 def rolling_check_law(O, law, ids=None):
     """rolling_check under rolling_limit or hertz_mindlin (the incremental moments)."""
     err = []; ratio = []; m_max = 0.0; th_abs = []; over_cap = []; at_cap = 0
-    for i in O.interactions:
-        if not i.isReal or i.geom.penetrationDepth <= 0:
-            continue
-        if ids is not None and (i.id1 not in ids or i.id2 not in ids):
-            continue
-        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+    for i, r1, r2 in disc_contacts(O, ids):
         m, th = rolling(O, i)
         fn = i.phys.normalForce.norm()
         err.append(abs(m - law.kr(r1, r2) * th))

@@ -4,6 +4,8 @@
 # DIR/series.csv (one row per output state), DIR/sliding_bins.csv (sliding fraction by contact
 # direction) and DIR/interactions.csv (radii, the stiffnesses YADE uses and the rolling moment and
 # relative rotation of every contact, at the end; run.json's rolling_check sums them up). Compression along X2 at a constant rate, sigma11 held (SHEARBAND.md §1).
+# --law rolling_limit | hertz_mindlin (with --eta_r, or --E_p and --nu_p): the other contact laws of
+# LAWS.md, as dem_common.ContactLaw builds them (default paper: the mapping of MODEL.md §5).
 # Preparation: isotropic compression to the confinement with a small friction mu_prep (frictionless
 # preparation with rolling springs creeps without converging, issue 13), then the test's mu.
 import argparse, math, os, sys, time
