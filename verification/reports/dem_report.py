@@ -44,8 +44,8 @@ def model_params(meta, nu0, f_init):
 
 def sets(p):
     out = []
-    for k, v in p.items():
-        out += ["--set", "%s=%r" % (k, v)]
+    for k, v in p.items():   # numbers to all digits (repr), names (the law) as they are
+        out += ["--set", ("%s=%s" if isinstance(v, str) else "%s=%r") % (k, v)]
     return out
 
 
@@ -91,6 +91,10 @@ def model_path(exe, p, gamma_max, steps=300):
 
 
 def interp(rows, key, g):
+    # `shearband path` prints gamma to 6 digits: a path run to the DEM's last gamma may end up to
+    # 5e-6 of it short, which is the same state
+    if rows and rows[-1]["gamma"] < g <= rows[-1]["gamma"] * (1 + 1e-5):
+        g = rows[-1]["gamma"]
     for a, b in zip(rows, rows[1:]):
         if a["gamma"] <= g <= b["gamma"]:
             w = (g - a["gamma"]) / (b["gamma"] - a["gamma"]) if b["gamma"] > a["gamma"] else 0.0
@@ -370,7 +374,7 @@ def quantities(c):
         mod[k] = {"ratio_pk": interp(mr, "ratio", pk["gamma"]), "ratio_01": interp(mr, "ratio", 0.1),
                   "lnA_end": interp(mr, "lnA", end["gamma"]), "nu_end": interp(mr, "nu", end["gamma"]),
                   "dilatancy": lsq_slope([r["gamma"] for r in mq], [r["lnA"] for r in mq])
-                  if len(mq) >= 3 and mr[-1]["gamma"] >= end["gamma"] - 1e-9 else float("nan")}
+                  if len(mq) >= 3 and mr[-1]["gamma"] >= end["gamma"] * (1 - 1e-5) else float("nan")}
     return dem, mod
 
 
