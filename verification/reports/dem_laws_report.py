@@ -201,7 +201,7 @@ def section(exe, law_dirs, paper_cases, plotdir, rel):
         L += [""] + ["Model, %s: law not available in this build (`shearband eval --set law=%s ...`: %s); the "
                      "lead regenerates this page once the kernels have the law." % (l, l, avail[l][1])
                      for l, _, _ in by_law if not avail[l][0]]
-        png = plot(g, paper, cs, plotdir)
+        png = plot(g, [cut(p, e22) for p in paper], cs, plotdir)
         L += ["", "![%s under each law](%s/%s)" % (g, rel, png), ""]
     L += ["Cost of each run (two at a time on the 2-core machine, with other work on it):", ""]
     L += cost_rows(runs) + [""]
