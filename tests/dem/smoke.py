@@ -45,7 +45,7 @@ R = 0.005                               # the script's default mean radius (the 
 if a.law == 'rolling_limit':
     cmd += ['--law', a.law, '--eta_r', str(eta_r)]
 elif a.law == 'hertz_mindlin':
-    cmd += ['--law', a.law, '--E_p', str(E_p), '--nu_p', str(nu_p)]
+    cmd += ['--law', a.law, '--E_p', str(E_p), '--nu_p', str(nu_p), '--record_creation_turns']
 print('smoke:', ' '.join(cmd))
 res = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=280)
 check(res.returncode == 0, 'the DEM run exits with 0 (got %d): %s' % (res.returncode, res.stderr[-2000:]))
@@ -131,6 +131,14 @@ if a.law == 'hertz_mindlin':
     sc = meta.get('stiffness_check', {})
     check(all(sc.get(k) is not None and sc[k] <= tol_stiff for k in ('max_rel_err_kno', 'max_rel_err_kso', 'max_rel_err_kr')),
           'run.json: kno, kso, K_r of every pair match LAWS.md to %g (%r)' % (tol_stiff, sc))
+    # the incremental moment is K_r (theta_roll + the relative turn of the contact's first step)
+    # (dem_common.CreationTurns, recorded during the run): one rounding per step in YADE's sum, about
+    # 3e4 steps of 1.1e-16 of the moment, 3e-12 (measured 4.7e-12 in a 200-disc run); 1e-10 leaves 20
+    tol_c = 1e-10
+    ec = roll.get('max_rel_error_creation_corrected')
+    check(ec is not None and ec <= tol_c and roll.get('n_contacts_creation_recorded') == roll.get('n_contacts'),
+          'run.json: m_roll = K_r (theta_roll + creation turn) at all %r contacts to %g of max |m_roll| (got %r; '
+          'without the creation turn %r)' % (roll.get('n_contacts'), tol_c, ec, roll.get('max_rel_error')))
 check((roll.get('mean_abs_moment_over_R_fn') or 0) > 0 and (roll.get('mean_abs_theta_roll') or 0) > 0,
       'run.json: the contacts carry rolling moments, mean |m|/(R |f_n|) = %r > 0' % roll.get('mean_abs_moment_over_R_fn'))
 check('2023' in meta.get('versions', {}).get('yade', '') or meta.get('versions', {}).get('yade', '').startswith('Yade'),

@@ -388,7 +388,7 @@ def disc_contacts(O, ids=None):
 CAP_TOL = 1e-9
 
 
-def rolling_check(O, k_r, ids=None, law=None):
+def rolling_check(O, k_r, ids=None, law=None, creation=None):
     """The rolling moment YADE applied at every disc-disc contact against the mapping:
     max_rel_error = max |m_roll - K_r theta_roll| / max |m_roll| with K_r = expected_kr (None when
     no contact has a moment: the moment law is off), mean_abs_moment_over_R_fn = mean over the
@@ -398,7 +398,7 @@ def rolling_check(O, k_r, ids=None, law=None):
     so None, and instead max |m_roll| / (maxRollPl |f_n|) (<= 1 + CAP_TOL) and the fraction of contacts
     at the cap; hertz_mindlin: K_r = k_r, and max_rel_error includes the creation step (see 'when')."""
     if law is not None and law.name != 'paper':
-        return rolling_check_law(O, law, ids)
+        return rolling_check_law(O, law, ids, creation)
     err = []; ratio = []; m_max = 0.0; th_abs = []
     for i, r1, r2 in disc_contacts(O, ids):
         m, th = rolling(O, i)
@@ -415,11 +415,43 @@ def rolling_check(O, k_r, ids=None, law=None):
             'law': dict(LAW_SETTINGS), 'when': 'the last output state'}
 
 
-def rolling_check_law(O, law, ids=None):
-    """rolling_check under rolling_limit or hertz_mindlin (the incremental moments)."""
-    err = []; ratio = []; m_max = 0.0; th_abs = []; over_cap = []; at_cap = 0
+class CreationTurns:
+    """Test instrumentation of the incremental moments (a python pass over the interactions at every
+    step: for runs of a few hundred discs). Run by a PyRunner between the InteractionLoop and the
+    NewtonIntegrator, it records for every contact the relative turn (w2 - w1) dt of the step it
+    became real in, the angular velocities the law used in that step (NewtonIntegrator has not yet
+    changed them): YADE's incremental moment holds K_r times that turn beyond K_r theta_roll."""
+
+    def __init__(self, O):
+        self.O, self.turns = O, {}
+
+    def watch(self):
+        O, it = self.O, self.O.iter
+        for i in O.interactions:
+            if not i.isReal:
+                continue
+            rec = self.turns.get((i.id1, i.id2))
+            if rec is None or rec[1] != it - 1:      # new, or real again after a break
+                w = O.bodies[i.id2].state.angVel[2] - O.bodies[i.id1].state.angVel[2]
+                self.turns[(i.id1, i.id2)] = [w * O.dt, it]
+            else:
+                rec[1] = it
+
+    def turn(self, i):
+        rec = self.turns.get((i.id1, i.id2))
+        return rec[0] if rec is not None and rec[1] == self.O.iter - 1 else None
+
+
+def rolling_check_law(O, law, ids=None, creation=None):
+    """rolling_check under rolling_limit or hertz_mindlin (the incremental moments); creation: a
+    CreationTurns that watched the run (hertz_mindlin: adds max_rel_error_creation_corrected,
+    max |m_roll - K_r (theta_roll + the creation step's turn)| / max |m_roll|, which is rounding)."""
+    err = []; ratio = []; m_max = 0.0; th_abs = []; over_cap = []; at_cap = 0; err_c = []
     for i, r1, r2 in disc_contacts(O, ids):
         m, th = rolling(O, i)
+        t_c = creation.turn(i) if creation is not None else None
+        if t_c is not None:
+            err_c.append(abs(m - law.kr(r1, r2) * (th + t_c)))
         fn = i.phys.normalForce.norm()
         err.append(abs(m - law.kr(r1, r2) * th))
         m_max = max(m_max, abs(m))
@@ -451,6 +483,9 @@ def rolling_check_law(O, law, ids=None):
                     'first step\'s turn is already in the orientations the contact starts from (theta_roll '
                     'counts from there), so m_roll - K_r theta_roll = K_r times the relative turn of one step '
                     'at the contact\'s creation; max_rel_error measures that, it is not rounding'})
+        if creation is not None:
+            out['max_rel_error_creation_corrected'] = max(err_c) / m_max if err_c and m_max > 0 else None
+            out['n_contacts_creation_recorded'] = len(err_c)
     return out
 
 

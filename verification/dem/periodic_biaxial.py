@@ -36,6 +36,9 @@ ap.add_argument('--law', default='paper', help='contact law (LAWS.md, dem_common
 ap.add_argument('--eta_r', type=float, help='rolling_limit: moment cap eta_r R |f_n| (default %g)' % dc.LAW_PARAMS['rolling_limit']['eta_r'])
 ap.add_argument('--E_p', type=float, help="hertz_mindlin: particle Young's modulus [Pa] (default %g)" % dc.LAW_PARAMS['hertz_mindlin']['E_p'])
 ap.add_argument('--nu_p', type=float, help="hertz_mindlin: particle Poisson's ratio (default %g)" % dc.LAW_PARAMS['hertz_mindlin']['nu_p'])
+ap.add_argument('--record_creation_turns', action='store_true',
+                help="tests: record each contact's relative turn at its creation (dem_common.CreationTurns; "
+                     "a python pass over the interactions every step, for a few hundred discs)")
 args = ap.parse_args(sys.argv[1:])
 
 def bad(name, value, allowed):
@@ -83,6 +86,10 @@ area_solid = sum(math.pi * b.shape.radius ** 2 for b in O.bodies)
 newton = NewtonIntegrator(damping=0.2)
 O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
              law.interaction_loop(globals()), newton]
+creation = None
+if args.record_creation_turns:
+    creation = dc.CreationTurns(O)
+    O.engines = O.engines[:-1] + [PyRunner(command='creation.watch()', iterPeriod=1), newton]
 # dt: 0.4 of the p-wave step of the smallest disc (the rotational modes with k_t and k_r at the
 # paper's values are within a factor 2 of the translational one); Hertz: dem_common.ContactLaw.time_step
 O.dt = law.time_step(utils, args.p0, min(b.shape.radius for b in O.bodies), args.density)
@@ -229,7 +236,7 @@ meta = {'program': 'verification/dem/periodic_biaxial.py', 'args': vars(args),
         'steps_preparation': prep_steps,
         'mapping': law.mapping(), 'law': dict(law.params, name=law.name),
         'stiffness_check': stiff, 'initial_state': init_row,
-        'rolling_check': dc.rolling_check(O, args.k_r, law=law),
+        'rolling_check': dc.rolling_check(O, args.k_r, law=law, creation=creation),
         'stress_vs_yade_getStress_rel_p0': stress_check,
         'sliding_tolerance': '|f_t| >= mu |f_n| (1 - 1e-6): the law rescales sliding contacts to mu f_n',
         'wall_seconds': {'preparation': t_test - t_start, 'test': t_end - t_test},

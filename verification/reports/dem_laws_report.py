@@ -164,8 +164,10 @@ def section(exe, law_dirs, paper_cases, plotdir, rel):
          "|m_roll| ≤ cap (1 + 10⁻⁹) at every contact and the fraction of contacts at the cap (m_roll = "
          "K_r θ_roll does not hold after a rolling slip); under hertz_mindlin m_roll − K_r θ_roll is K_r "
          "times the relative turn of the step the contact formed in (YADE's increment counts it, the "
-         "orientations the contact starts from already hold it; shown exactly by the prescribed test), so "
-         "that column measures it and is not rounding.", ""]
+         "orientations the contact starts from already hold it), so that column measures it and is not "
+         "rounding; the prescribed test shows it exactly, and `dem_smoke_hertz_mindlin` records every "
+         "contact's turn at creation during a 200-disc run (`--record_creation_turns`) and checks "
+         "m_roll = K_r (θ_roll + that turn) at every contact to 1e-10 of the largest moment.", ""]
     L += rolling_rows(runs) + [""]
     groups = {}
     for c in runs:
