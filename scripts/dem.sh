@@ -18,7 +18,7 @@
 #      --walled-only: the walled case only, the periodic cases from OUTDIR or the committed runs;
 #      --laws also runs the periodic cases under the other contact laws of LAWS.md (issue 22):
 #      <law>_dense_s<seed> and <law>_loose_s<seed> for rolling_limit (eta_r 0.1) and hertz_mindlin
-#      (glass: E_p 7e10, nu_p 0.25), seeds LAWS_SEEDS (default 1), to 20 % axial strain, into
+#      (glass: E_p 7e10, nu_p 0.25), seeds LAWS_SEEDS (default 1), to 15 % axial strain, into
 #      LAWS_OUTDIR/<case> (default out/dem_laws; a case with run.json is kept); --laws-only: those
 #      only (the paper law's from OUTDIR or the committed runs); the report includes every
 #      verification/dem/runs/{rolling_limit,hertz_mindlin}_* (section "Other contact laws");
@@ -68,13 +68,13 @@ for seed in 1 2 3; do
           "loose_s$seed:--n 2000 --seed $seed --mu_prep 0.5 --strain 0.3")
 done
 # the other contact laws (issue 22): the same discs and test, law arguments of dem_common.ContactLaw;
-# 20 % axial strain (the report cuts the paper law's runs at the same strain)
+# 15 % axial strain, past the paper law's dense peak (eps22 = -0.11); the report cuts the paper law's runs there too
 # (dense under both laws first: they run two at a time)
 law_cases=()
 for seed in ${LAWS_SEEDS:-1}; do
   for prep in "dense:--mu_prep 0.1" "loose:--mu_prep 0.5"; do
     for law in "rolling_limit:--law rolling_limit --eta_r 0.1" "hertz_mindlin:--law hertz_mindlin --E_p 7e10 --nu_p 0.25"; do
-      law_cases+=("${law%%:*}_${prep%%:*}_s$seed:--n 2000 --seed $seed ${prep#*:} --strain 0.2 ${law#*:}")
+      law_cases+=("${law%%:*}_${prep%%:*}_s$seed:--n 2000 --seed $seed ${prep#*:} --strain 0.15 ${law#*:}")
     done
   done
 done
