@@ -81,32 +81,27 @@ done
 lawdir="${LAWS_OUTDIR:-out/dem_laws}"
 mkdir -p "$outdir"
 runs=()
-# periodic cases (name:arguments) into DIR, two at a time, one core each (the machine has 2); a case
-# with DIR/<case>/run.json is kept
+# periodic cases (name:arguments) into DIR, two at a time, one core each (the machine has 2): the
+# next case starts as soon as one ends; a case with DIR/<case>/run.json is kept
 run_periodic() {
   local dir="$1"; shift
-  local t0 k j c name args todo=() pids names
+  local t0 c name args active=0
   t0=$(date +%s)
   for c in "$@"; do
-    if [ -f "$dir/${c%%:*}/run.json" ]; then echo "dem: case ${c%%:*}: finished before, kept"; else todo+=("$c"); fi
+    name="${c%%:*}"; args="${c#*:}"
+    if [ -f "$dir/$name/run.json" ]; then echo "dem: case $name: finished before, kept"; continue; fi
+    if [ "$active" -ge 2 ]; then
+      wait -n || { echo "dem: a periodic case failed (logs $dir.*.log)" >&2; exit 2; }
+      active=$((active - 1))
+    fi
+    echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
+    # shellcheck disable=SC2086
+    "$yade" -n -x verification/dem/periodic_biaxial.py --out "$dir/$name" $args > "$dir.$name.log" 2>&1 &
+    active=$((active + 1))
   done
-  k=0
-  while [ "$k" -lt "${#todo[@]}" ]; do
-    pids=(); names=()
-    for c in "${todo[@]:$k:2}"; do
-      name="${c%%:*}"; args="${c#*:}"
-      echo "dem: case $name: yade periodic_biaxial.py $args (load $(cut -d' ' -f1-3 /proc/loadavg))"
-      # shellcheck disable=SC2086
-      "$yade" -n -x verification/dem/periodic_biaxial.py --out "$dir/$name" $args \
-        > "$dir.$name.log" 2>&1 &
-      pids+=("$!"); names+=("$name")
-    done
-    for j in "${!pids[@]}"; do
-      if ! wait "${pids[$j]}"; then
-        tail -n 20 "$dir.${names[$j]}.log" >&2; echo "dem: case ${names[$j]} failed" >&2; exit 2
-      fi
-    done
-    k=$((k + 2))
+  while [ "$active" -gt 0 ]; do
+    wait -n || { echo "dem: a periodic case failed (logs $dir.*.log)" >&2; exit 2; }
+    active=$((active - 1))
   done
   echo "dem: the periodic cases in $dir took $(( $(date +%s) - t0 )) s, two at a time (load $(cut -d' ' -f1-3 /proc/loadavg))"
 }
