@@ -93,16 +93,19 @@ struct Batch {
   int* status_code = nullptr;  // the same statuses as int (C and Python callers); null: none
   Workspace* ws = nullptr;
   // 1: the calling thread; 0: std::thread::hardware_concurrency(); else at most that many, and
-  // no more than one per 512 points (creating a thread costs more than a few hundred points).
+  // no more than one per 64 points (handing a chunk to another thread costs a few points).
   int threads = 1;
 };
-
-struct LawKernels;  // opaque here: one generated law set (runtime/core/law_kernels.hpp)
 
 class Model {
  public:
   explicit Model(ModelParams p);  // validates p; kernels of the law named by p.law
+  // Validates p; the given kernels (p.law is not looked up). A LawHandle comes only from the
+  // runtime (the registry of generated laws, or kernels its tests generate afresh).
+  Model(ModelParams p, const LawHandle& law);
   const ModelParams& params() const { return p_; }
+  const ContactParams& contact_params() const { return cp_; }  // params().contact(), computed once
+  const LawHandle& law() const { return *law_; }
   // This model (the same kernels) with another void_ratio_limit: the analysis option's.
   Model with_void_ratio_limit(VoidRatioLimit l) const {
     Model m = *this;
@@ -129,9 +132,12 @@ class Model {
   // n evaluate_point calls (bitwise identical to them, whatever the thread count). Returns ok
   // when every point is ok, else the status of the first point (in index order) that is not;
   // invalid_argument (nothing evaluated) for null q or s with n > 0, or a stride too small.
-  // With threads > 1 the points go in contiguous chunks to that many std::threads (the caller
-  // runs the first chunk); if creating a thread fails, the threads started are joined and the
-  // chunks left are evaluated on the calling thread (never std::terminate). Threads allocate.
+  // With threads > 1 the points go in that many contiguous chunks (the partition depends only on
+  // n and the thread count), run by the calling thread (the first chunk, then any left) and by a
+  // process-wide pool of threads, started on first use, kept until exit, shared by all callers:
+  // one fewer than the CPUs of the process's affinity mask (none under taskset -c 0). Only
+  // starting pool threads allocates; if the system refuses them, the calling thread runs the
+  // chunks (never std::terminate). Safe from several threads at once, and in a forked child.
   Status evaluate_batch(const Batch& b, Kernels kernels = Kernels::automatic) const noexcept;
   // The contact of direction θ (rad) at state q. Same checks on q as evaluate() (finite,
   // void ratio in range, finite boundary functions).
@@ -139,17 +145,14 @@ class Model {
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
   // what a quadrature over the regions needs. Same checks on q as evaluate().
   std::vector<Region> regions(const State& q) const;
+  // The void ratio ν (3.25) at q after evaluate()'s checks of q (finite, ν in the range of
+  // (3.23) under params().void_ratio_limit); throws as documented at evaluate().
+  double checked_void_ratio(const State& q) const;
 
  private:
-  // The kernel-level access of the runtime and its tests (runtime/core/model_internals.hpp):
-  // a model of given kernels, the pointwise integrand, the evaluation path with its failure.
-  friend struct ModelInternals;
-  Model(ModelParams p, const LawKernels* law);  // law null: the one named by p.law
   ModelParams p_;
   ContactParams cp_;
-  const LawKernels* law_;
-  // Checks q and returns ν (3.25); throws as documented at evaluate().
-  double checked_void_ratio(const State& q) const;
+  const LawHandle* law_;
 };
 
 }  // namespace gt
