@@ -28,16 +28,24 @@ die = functools.partial(common.die, "dem_report")
 N_BINS = 18
 
 
+def law_sets(meta):
+    """The model's parameters of a run's contact law (LAWS.md names; run.json 'law', issue 22):
+    {} for the paper's (and for the runs from before it)."""
+    p = dict(meta.get("law", {}))
+    name = p.pop("name", "paper")
+    return {} if name == "paper" else dict({"law": name}, **p)
+
+
 def model_params(meta, nu0, f_init):
     a = meta["args"]
-    return {"R": meta["radius_mean"], "k_n": a["k_n"], "k_t": a["k_t"], "k_s": a["k_r"],
-            "k_ns": a["k_r"], "mu": a["mu"], "nu0": nu0, "f_initial": f_init}
+    return dict({"R": meta["radius_mean"], "k_n": a["k_n"], "k_t": a["k_t"], "k_s": a["k_r"],
+                 "k_ns": a["k_r"], "mu": a["mu"], "nu0": nu0, "f_initial": f_init}, **law_sets(meta))
 
 
 def sets(p):
     out = []
-    for k, v in p.items():
-        out += ["--set", "%s=%r" % (k, v)]
+    for k, v in p.items():   # numbers to all digits (repr), names (the law) as they are
+        out += ["--set", ("%s=%s" if isinstance(v, str) else "%s=%r") % (k, v)]
     return out
 
 
@@ -83,6 +91,10 @@ def model_path(exe, p, gamma_max, steps=300):
 
 
 def interp(rows, key, g):
+    # `shearband path` prints gamma to 6 digits: a path run to the DEM's last gamma may end up to
+    # 5e-6 of it short, which is the same state
+    if rows and rows[-1]["gamma"] < g <= rows[-1]["gamma"] * (1 + 1e-5):
+        g = rows[-1]["gamma"]
     for a, b in zip(rows, rows[1:]):
         if a["gamma"] <= g <= b["gamma"]:
             w = (g - a["gamma"]) / (b["gamma"] - a["gamma"]) if b["gamma"] > a["gamma"] else 0.0
@@ -362,7 +374,7 @@ def quantities(c):
         mod[k] = {"ratio_pk": interp(mr, "ratio", pk["gamma"]), "ratio_01": interp(mr, "ratio", 0.1),
                   "lnA_end": interp(mr, "lnA", end["gamma"]), "nu_end": interp(mr, "nu", end["gamma"]),
                   "dilatancy": lsq_slope([r["gamma"] for r in mq], [r["lnA"] for r in mq])
-                  if len(mq) >= 3 and mr[-1]["gamma"] >= end["gamma"] - 1e-9 else float("nan")}
+                  if len(mq) >= 3 and mr[-1]["gamma"] >= end["gamma"] * (1 - 1e-5) else float("nan")}
     return dem, mod
 
 
@@ -753,6 +765,9 @@ def main():
     started = time.time()
     os.makedirs(plotdir, exist_ok=True)
     walled = [r for r in runs if json.load(open(os.path.join(r, "run.json")))["program"].endswith("walled_biaxial.py")]
+    # the runs under the other contact laws (issue 22): their own section, beside the paper law's
+    laws = [r for r in runs if r not in walled and law_sets(json.load(open(os.path.join(r, "run.json"))))]
+    runs = [r for r in runs if r not in laws]
     # a run without rolling_check is from before issue 20 (the discs rolled freely): a contrast only
     free = [r for r in runs if r not in walled and "rolling_check" not in json.load(open(os.path.join(r, "run.json")))]
     seen = set()
@@ -769,6 +784,9 @@ def main():
     L = write_report(cases, report, plotdir, started, contrast)
     L += findings(cases, bool(walled))
     rel = os.path.relpath(plotdir, os.path.dirname(os.path.abspath(report)))
+    if laws:
+        from verification.reports import dem_laws_report  # imports this module
+        L += dem_laws_report.section(exe, laws, cases, plotdir, rel)
     if walled:
         from verification.reports import dem_walled_report  # the band
         res = []
