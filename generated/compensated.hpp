@@ -32,6 +32,11 @@ inline constexpr CompensatedKernels kCompensatedKernels[] = {
       &cohesive::full::compensated_region_stick<::gt::dd::DD>},
      {nullptr, &cohesive::kappa0_chi0::compensated_region_slide_plus<::gt::dd::DD>, &cohesive::kappa0_chi0::compensated_region_slide_minus<::gt::dd::DD>,
       &cohesive::kappa0_chi0::compensated_region_stick<::gt::dd::DD>}},
+    {&rolling_limit::full::compensated_boundary_functions<::gt::dd::DD>,
+     {nullptr, &rolling_limit::full::compensated_region_slide_plus<::gt::dd::DD>, &rolling_limit::full::compensated_region_slide_minus<::gt::dd::DD>,
+      &rolling_limit::full::compensated_region_stick<::gt::dd::DD>},
+     {nullptr, &rolling_limit::kappa0_chi0::compensated_region_slide_plus<::gt::dd::DD>, &rolling_limit::kappa0_chi0::compensated_region_slide_minus<::gt::dd::DD>,
+      &rolling_limit::kappa0_chi0::compensated_region_stick<::gt::dd::DD>}},
 };
 static_assert(std::size(kCompensatedKernels) == std::size(kLaws));
 

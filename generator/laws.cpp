@@ -10,6 +10,8 @@
 //  * f_n, f_t, M and the boundary functions are polynomials in c = cos θ and s = sin θ;
 //  * the mode rule is fixed (laws.hpp): contact ⇔ h_c < 0; slide+ ⇔ h_plus ≥ 0;
 //    slide− ⇔ h_minus ≤ 0; otherwise stick — write h_c, h_plus, h_minus accordingly;
+//  * a second yield condition (LawSet::rolling, laws.hpp) has the same form per tangential
+//    mode; the modes are then the product (tangential × rolling) and roll[r][m] the responses;
 //  * for the κ = 0 kernel variant the law must be symmetric under θ → θ + π at κ = 0
 //    (true for any law built on the kinematics below); a test compares the variants.
 // A new parameter is a new field of gt/contact_params.hpp and a new symbol in
@@ -87,11 +89,36 @@ LawSet cohesive(const Symbols& S) {
   return L;
 }
 
+// LAWS.md §1: the paper's law with the rolling moment capped at η_r R |f_n| (YADE's
+// CohFrictMat etaRoll). A second yield condition on the trial moment M_trial = k Δω, with
+// k = k_s in sliding and k_ns in non-sliding contacts (3.4)–(3.5):
+//   roll+ ⇔ g_+ = k Δω + η_r R f_n ≥ 0 (M = +η_r R|f_n|),  roll− ⇔ g_− = k Δω − η_r R f_n ≤ 0
+//   (M = −η_r R|f_n|), else rolling stick (M = k Δω). Forces are the paper's in every mode.
+LawSet rolling_limit(const Symbols& S) {
+  LawSet L = paper(S);
+  const Kinematics K = kinematics(S);
+  const ex f_trial = S.f_initial + S.k_n * K.du_n;
+  const ex cap = S.eta_r * S.R * f_trial;  // −η_r R |f_n| in contact (f_n < 0)
+  L.name = "rolling_limit";
+  L.description = "the paper's law with the rolling moment capped at eta_r*R*|f_n| (LAWS.md 1)";
+  YieldCondition Y;
+  const ex k_of[kModes] = {0, S.k_s, S.k_s, S.k_ns};  // (3.4) sliding, (3.5) non-sliding
+  for (int m = slide_plus; m <= stick; ++m) {
+    Y.pair[m] = {k_of[m] * K.dw + cap, k_of[m] * K.dw - cap};
+    L.roll[roll_stick][m] = L.mode[m];
+    L.roll[roll_plus][m] = {L.mode[m].f_n, L.mode[m].f_t, -cap};  // M = +η_r R |f_n|
+    L.roll[roll_minus][m] = {L.mode[m].f_n, L.mode[m].f_t, cap};  // M = −η_r R |f_n|
+  }
+  Y.kappa0_factor = S.eta_r * S.R;  // Δω = 0 at κ = 0: g_± = ±η_r R f_n
+  L.rolling.push_back(Y);
+  return L;
+}
+
 }  // namespace
 
 // (2.4) with the reference direction m = e₁: Φ = N/(2π) (1 + χ cos 2θ), cos 2θ = c² − s².
 ex fabric_shape(const Symbols& S) { return 1 + S.chi * (S.c * S.c - S.s * S.s); }
 
-std::vector<LawSet> law_sets(const Symbols& S) { return {paper(S), cohesive(S)}; }
+std::vector<LawSet> law_sets(const Symbols& S) { return {paper(S), cohesive(S), rolling_limit(S)}; }
 
 }  // namespace gen

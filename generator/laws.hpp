@@ -20,12 +20,34 @@ struct ContactResponse {
   GiNaC::ex f_n, f_t, M;
 };
 
+// A yield condition beyond the tangential one (LAWS.md §1, the rolling limit): in contact,
+// roll_plus ⇔ g_plus ≥ 0, roll_minus ⇔ g_minus ≤ 0, else roll_stick. Its pair may depend on the
+// tangential mode (k = k_s in sliding, k_ns in non-sliding contacts): pair[m] for m = slide_plus,
+// slide_minus, stick; the generator emits each distinct function once.
+enum RollMode { roll_stick = 0, roll_plus = 1, roll_minus = 2 };
+inline constexpr int kRollModes = 3;
+inline const char* const kRollModeName[kRollModes] = {"roll_stick", "roll_plus", "roll_minus"};
+struct YieldPair {
+  GiNaC::ex plus, minus;
+};
+struct YieldCondition {
+  YieldPair pair[kModes];  // pair[none] unused
+  // A parameter expression F with pair[m].plus|_{κ=0} = F h_c and pair[m].minus|_{κ=0} = −F h_c
+  // (the generator checks it): where F > 0, at κ = 0 every contact (h_c < 0) roll-sticks, so the
+  // runtime skips the condition there and the law's κ = 0 response is that of its roll_stick modes.
+  GiNaC::ex kappa0_factor;
+};
+
 struct LawSet {
   std::string name;         // selects the law at run time (`--set law=NAME`)
   std::string description;  // one line, copied into the generated banner
   GiNaC::ex du_n, du_t, dw;  // relative motion at the contact (reported pointwise)
   GiNaC::ex h_c, h_plus, h_minus;
-  ContactResponse mode[kModes];  // mode[none] is all zero
+  ContactResponse mode[kModes];  // mode[none] is all zero; with `rolling`, the roll_stick modes
+  // At most one more yield condition (the runtime's product of modes is tangential × rolling):
+  // empty for the laws with one. roll[r][m]: the response of mode m in rolling mode r (r ≥ 1).
+  std::vector<YieldCondition> rolling;
+  ContactResponse roll[kRollModes][kModes];
 };
 
 // The fabric Φ(θ)/(N/2π) = 1 + χ cos 2θ of (2.4).

@@ -280,6 +280,74 @@ std::string psi_file(Context& C) {
   return o.str();
 }
 
+// The outputs of boundary functions hs (degree <= 2): h[5f + c], the harmonic coefficients
+// (1, cos θ, sin θ, cos 2θ, sin 2θ) of hs[f], then dh_dq[(5f + c)*6 + j] from outs[split] on.
+std::vector<Output> boundary_outputs(const std::vector<ex>& hs, const Symbols& S, size_t& split) {
+  const auto q = S.q();
+  std::vector<Output> outs, derivs;
+  for (size_t f = 0; f < hs.size(); ++f) {
+    const Harmonics H = to_harmonics(hs[f], S, 2);
+    const ex coef[5] = {H.a[0], H.a[1], H.b[1], H.a[2], H.b[2]};
+    for (size_t c = 0; c < 5; ++c) {
+      outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
+      for (size_t j = 0; j < 6; ++j)
+        derivs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
+                          expand(coef[c].diff(ex_to<symbol>(q[j])))});
+    }
+  }
+  split = outs.size();
+  outs.insert(outs.end(), derivs.begin(), derivs.end());
+  return outs;
+}
+
+// The second yield condition of L (LAWS.md §1): its distinct boundary functions g (the pair of
+// slide+ and slide− is one, k = k_s), which pair each tangential mode uses, and the κ = 0
+// factor, checked: g_+|_{κ=0} = F h_c and g_−|_{κ=0} = −F h_c for every pair.
+std::string rolling_functions(Context& C, const LawSet& L) {
+  const Symbols& S = C.S;
+  if (L.rolling.size() > 1)
+    throw std::invalid_argument("law '" + L.name + "' declares " + std::to_string(L.rolling.size()) +
+                                " yield conditions beyond the tangential one; the runtime's product of modes takes 1");
+  const YieldCondition& Y = L.rolling[0];
+  const lst kappa_zero{S.k1 == 0, S.k2 == 0};
+  std::vector<ex> g;
+  int pair[kModes] = {-1, -1, -1, -1};
+  for (int m = slide_plus; m <= stick; ++m) {
+    const YieldPair& P = Y.pair[m];
+    if (!expand(P.plus.subs(kappa_zero) - Y.kappa0_factor * L.h_c).is_zero() ||
+        !expand(P.minus.subs(kappa_zero) + Y.kappa0_factor * L.h_c).is_zero())
+      throw std::invalid_argument("law '" + L.name + "': the rolling pair of mode " + kModeName[m] +
+                                  " is not +-kappa0_factor * h_c at kappa = 0");
+    for (size_t f = 0; f < g.size() && pair[m] < 0; f += 2)
+      if (expand(g[f] - P.plus).is_zero() && expand(g[f + 1] - P.minus).is_zero())
+        pair[m] = static_cast<int>(f);
+    if (pair[m] < 0) {
+      pair[m] = static_cast<int>(g.size());
+      g.push_back(P.plus);
+      g.push_back(P.minus);
+    }
+  }
+  std::ostringstream o;
+  o << "// The second yield condition (rolling): " << g.size() << " boundary functions g_f, f = 2p (g_+) and 2p + 1\n"
+       "// (g_-) of pair p; a contact of tangential mode m uses the pair starting at kRollingPair[m].\n"
+       "// In contact: roll_plus <=> g_+ >= 0, roll_minus <=> g_- <= 0, else roll_stick.\n";
+  o << "inline constexpr int kRollingFunctions = " << g.size() << ";\n";
+  o << "inline constexpr int kRollingPair[4] = {" << pair[0] << ", " << pair[1] << ", " << pair[2] << ", " << pair[3]
+    << "};\n\n";
+  size_t split = 0;
+  const std::vector<Output> outs = boundary_outputs(g, S, split);
+  o << function(C,
+                "// g_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ + h[5f+4] sin 2θ;\n"
+                "// dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j (dh_dq may be null: then only h is computed).\n",
+                "rolling_boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
+                L.name + "::rolling_boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only");
+  o << function(C,
+                "// F with g_+ = F h_c, g_- = -F h_c at κ = 0: where F > 0 every contact roll-sticks at κ = 0.\n",
+                "kappa0_stick_factor(const ContactParams& p, double* out)", L.name + "::kappa0_stick_factor",
+                {{"*out", expand(Y.kappa0_factor)}});
+  return o.str();
+}
+
 // ---- generated/<law>/full.hpp and kappa0_chi0.hpp ---------------------------------------
 std::string law_file(Context& C, const LawSet& L, bool reduced) {
   const Symbols& S = C.S;
@@ -303,20 +371,8 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
   if (!reduced) {
     // Boundary functions h_c, h_+, h_- (MODEL.md §6): harmonics 0..2 and their q-derivatives.
     // Values first, then the derivatives (skipped when dh_dq is null).
-    std::vector<Output> outs, derivs;
-    const ex hs[3] = {L.h_c, L.h_plus, L.h_minus};
-    for (int f = 0; f < 3; ++f) {
-      const Harmonics H = to_harmonics(hs[f], S, 2);
-      const ex coef[5] = {H.a[0], H.a[1], H.b[1], H.a[2], H.b[2]};
-      for (int c = 0; c < 5; ++c) {
-        outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
-        for (int j = 0; j < 6; ++j)
-          derivs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
-                            expand(coef[c].diff(ex_to<symbol>(q[j])))});
-      }
-    }
-    const size_t split = outs.size();
-    outs.insert(outs.end(), derivs.begin(), derivs.end());
+    size_t split = 0;
+    const std::vector<Output> outs = boundary_outputs({L.h_c, L.h_plus, L.h_minus}, S, split);
     o << function(C,
                   "// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ\n"
                   "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n"
@@ -329,10 +385,14 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   "compensated_boundary_functions(const ContactParams& p, const double* q, T* h, T* dh_dq)",
                   L.name + "::compensated_boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only",
                   "T");
+    if (!L.rolling.empty()) o << rolling_functions(C, L);
   }
   const lst q_zero{S.e11 == 0, S.e12 == 0, S.e21 == 0, S.e22 == 0, S.k1 == 0, S.k2 == 0};
-  for (int m = slide_plus; m <= stick; ++m) {
-    const auto w = integrands(S, L.mode[m]);
+  // The kernels of one contact mode: region, and in the full variant contact and integrand;
+  // `extras`: also mean and compensated (the roll_stick modes, as of the laws with one yield
+  // condition; a rolling mode never covers the whole circle in contact, as Δω changes sign).
+  auto mode_kernels = [&](const std::string& mode, const ContactResponse& r, bool extras) {
+    const auto w = integrands(S, r);
     const bool affine = affine_in_q(w, q);
     std::array<Harmonics, 6> H, H0;  // H0: harmonic 0 only (a region covering the period)
     for (int i = 0; i < 6; ++i) {
@@ -340,7 +400,6 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
       H0[i] = H[i];
       for (int k = 1; k <= K; ++k) H0[i].a[k] = H0[i].b[k] = 0;
     }
-    const std::string mode = kModeName[m];
     const std::string kernel_args = "(const ContactParams& p, const double* q, const double* B, double* s, double* ds_dq)";
     const std::string affine_doc = affine ? "// w is affine in q: s = s|_{q=0} + Σ_j q_j ∂s/∂q_j, from the derivatives.\n" : "";
     const KernelForm region = kernel_outputs(H, q, q_zero, reduced, restrict, affine, "s", true);
@@ -351,29 +410,30 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   "// Linear in B. ds_dq may be null: then only s is computed.\n" + affine_doc,
                   "region_" + mode + kernel_args, L.name + "::" + variant + "::region_" + mode, region.outs,
                   region.prologue, region.split, region.guard);
-    // The same integral over a region covering the whole period: there every B[k], k >= 1, the
-    // variant uses is 0 (over [0, 2π); over [0, π) the odd sines are not, but the κ = 0 variant
-    // has no odd harmonics), so only the mean, harmonic 0, is left.
-    const KernelForm mean = kernel_outputs(H0, q, q_zero, reduced, restrict, affine, "s", true);
-    o << function(C,
-                  "// Mode " + mode + ": region_" + mode + " for a region covering the whole period, where\n"
-                  "// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.\n" + affine_doc,
-                  "mean_" + mode + kernel_args, L.name + "::" + variant + "::mean_" + mode, mean.outs, mean.prologue,
-                  mean.split, mean.guard);
-    // The values of region_<mode> computed in T (compensated.cpp: T = double-double): near
-    // total loss of contact every force is a small difference f_initial + k_n Δu_n, which
-    // double leaves with ~eps |f_initial| / |f_n| relative error.
-    KernelForm compensated = kernel_outputs(H, q, q_zero, reduced, restrict, affine, "s", true);
-    for (auto& line : compensated.prologue)
-      for (const std::string from : {"double* ", "double "})
-        if (line.rfind(from, 0) == 0) line = "T" + line.substr(6);
-    o << function(C,
-                  "// Mode " + mode + ": region_" + mode + " computed in T, from B in T (ds_dq may be null).\n",
-                  "compensated_region_" + mode + "(const ContactParams& p, const double* q, const T* B, T* s, T* ds_dq)",
-                  L.name + "::" + variant + "::compensated_region_" + mode, compensated.outs, compensated.prologue,
-                  compensated.split, compensated.guard, "T");
+    if (extras) {
+      // The same integral over a region covering the whole period: there every B[k], k >= 1, the
+      // variant uses is 0 (over [0, 2π); over [0, π) the odd sines are not, but the κ = 0 variant
+      // has no odd harmonics), so only the mean, harmonic 0, is left.
+      const KernelForm mean = kernel_outputs(H0, q, q_zero, reduced, restrict, affine, "s", true);
+      o << function(C,
+                    "// Mode " + mode + ": region_" + mode + " for a region covering the whole period, where\n"
+                    "// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.\n" + affine_doc,
+                    "mean_" + mode + kernel_args, L.name + "::" + variant + "::mean_" + mode, mean.outs, mean.prologue,
+                    mean.split, mean.guard);
+      // The values of region_<mode> computed in T (compensated.cpp: T = double-double): near
+      // total loss of contact every force is a small difference f_initial + k_n Δu_n, which
+      // double leaves with ~eps |f_initial| / |f_n| relative error.
+      KernelForm compensated = kernel_outputs(H, q, q_zero, reduced, restrict, affine, "s", true);
+      for (auto& line : compensated.prologue)
+        for (const std::string from : {"double* ", "double "})
+          if (line.rfind(from, 0) == 0) line = "T" + line.substr(6);
+      o << function(C,
+                    "// Mode " + mode + ": region_" + mode + " computed in T, from B in T (ds_dq may be null).\n",
+                    "compensated_region_" + mode + "(const ContactParams& p, const double* q, const T* B, T* s, T* ds_dq)",
+                    L.name + "::" + variant + "::compensated_region_" + mode, compensated.outs, compensated.prologue,
+                    compensated.split, compensated.guard, "T");
+    }
     if (!reduced) {
-      const ContactResponse& r = L.mode[m];
       const std::vector<Output> contact = {{"out[0]", expand(L.du_n)}, {"out[1]", expand(L.du_t)},
                                            {"out[2]", expand(L.dw)},   {"out[3]", expand(r.f_n)},
                                            {"out[4]", expand(r.f_t)},  {"out[5]", expand(r.M)}};
@@ -395,7 +455,14 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                     "integrand_" + mode + "(const ContactParams& p, const double* q, double c, double s, double* w)",
                     L.name + "::integrand_" + mode, point, {}, 3, "// (2.1)–(2.2) from the contact's f_n, f_t, M");
     }
-  }
+  };
+  for (int m = slide_plus; m <= stick; ++m) mode_kernels(kModeName[m], L.mode[m], true);
+  // The rolling modes of a second yield condition (full variant only: at κ = 0 the runtime
+  // skips the condition where its kappa0_factor > 0, and does not take the κ = 0 variant else).
+  if (!reduced && !L.rolling.empty())
+    for (int r = roll_plus; r <= roll_minus; ++r)
+      for (int m = slide_plus; m <= stick; ++m)
+        mode_kernels(std::string(kModeName[m]) + "_" + kRollModeName[r], L.roll[r][m], false);
   o << "}  // namespace " << C.ns << "::" << L.name << "::" << variant << "\n";
   return o.str();
 }
@@ -407,6 +474,25 @@ std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
   for (const auto& L : laws)
     o << "#include \"" << L.name << "/full.hpp\"\n#include \"" << L.name << "/kappa0_chi0.hpp\"\n";
   o << "\nnamespace " << C.ns << " {\n\n";
+  // The second yield condition of a law that has one (laws.hpp, LawSet::rolling).
+  for (const auto& L : laws) {
+    if (L.rolling.empty()) continue;
+    const std::string f = L.name + "::full::";
+    o << "inline constexpr ::gt::RollingKernels kRolling_" << L.name << " = {\n"
+      << "    &" << f << "rolling_boundary_functions, " << f << "kRollingFunctions,\n"
+      << "    {" << f << "kRollingPair[0], " << f << "kRollingPair[1], " << f << "kRollingPair[2], " << f
+      << "kRollingPair[3]},\n";
+    for (const std::string kind : {"region", "integrand", "contact"}) {
+      o << "    {";
+      for (int r = roll_plus; r <= roll_minus; ++r) {
+        o << (r == roll_plus ? "{nullptr" : ",\n     {nullptr");
+        for (int m = slide_plus; m <= stick; ++m) o << ", &" << f << kind << "_" << kModeName[m] << "_" << kRollModeName[r];
+        o << "}";
+      }
+      o << "},\n";
+    }
+    o << "    &" << f << "kappa0_stick_factor};\n\n";
+  }
   o << "inline constexpr ::gt::LawKernels kLaws[] = {\n";
   for (const auto& L : laws) {
     const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
@@ -414,7 +500,8 @@ std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
       << "     {nullptr, &" << f << "region_slide_plus, &" << f << "region_slide_minus, &" << f << "region_stick},\n"
       << "     {nullptr, &" << f << "integrand_slide_plus, &" << f << "integrand_slide_minus, &" << f << "integrand_stick},\n"
       << "     {nullptr, &" << f << "contact_slide_plus, &" << f << "contact_slide_minus, &" << f << "contact_stick},\n"
-      << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick}},\n";
+      << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick},\n"
+      << "     " << (L.rolling.empty() ? "nullptr" : "&kRolling_" + L.name) << "},\n";
   }
   o << "};\n\n";
   o << "// Per law set (same order as kLaws): the kernels for a region covering the whole period\n"

@@ -17,10 +17,13 @@ struct Symbols {
   // contact parameters (gt/contact_params.hpp)
   GiNaC::realsymbol R{"R"}, k_n{"k_n"}, k_t{"k_t"}, k_s{"k_s"}, k_ns{"k_ns"}, mu{"mu"},
       chi{"chi"}, f_initial{"f_initial"}, f_c{"f_c"};
+  // Declared after the others: GiNaC orders symbols by creation, so the earlier laws' output
+  // does not change.
+  GiNaC::realsymbol eta_r{"eta_r"};
 
   std::array<GiNaC::ex, 6> q() const { return {e11, e12, e21, e22, k1, k2}; }
   std::vector<GiNaC::realsymbol> params() const {
-    return {R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c};
+    return {R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c, eta_r};
   }
 };
 

@@ -194,7 +194,7 @@ TEST_CASE("bad input, eval: every parameter at each bound and beyond", "[bad_inp
   check_eval("--set g=1e300 --set k_n=1e10",
              "parameter f_initial = -inf is out of range: the initial normal contact force -g k_n R/(2 pi) of "
              "(3.2) [N] must be finite and <= 0");
-  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive)");
+  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive, rolling_limit)");
 }
 
 TEST_CASE("bad input, eval: values at an inclusive bound are accepted", "[bad_input][cli]") {
@@ -287,7 +287,7 @@ TEST_CASE("bad input, scene: every [model] parameter at each bound and beyond", 
   run.check({"f_initial reading", t3, l3,
              "[model] f_initial = \"twice\" is out of range: allowed \"printed\", \"g_kn_R\" or a number <= 0"});
   const auto [t4, l4] = edit("law", "law = \"magic\"");
-  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive)"});
+  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive, rolling_limit)"});
 }
 
 TEST_CASE("bad input, scene: values at an inclusive bound are accepted", "[bad_input][scene]") {

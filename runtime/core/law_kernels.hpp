@@ -19,14 +19,31 @@ using IntegrandFn = void (*)(const ContactParams&, const double* q, double c, do
 // The contact of one mode at angle θ: out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
 using ContactFn = void (*)(const ContactParams&, const double* q, double theta, double* out);
 
+// A second yield condition (LAWS.md §1, the rolling limit), whose modes multiply the
+// tangential ones: its boundary functions g (5 coefficients each, as BoundaryFn), the pair a
+// tangential mode m uses (g[pair[m]] = g_+, g[pair[m] + 1] = g_-; in contact roll_plus ⇔ g_+ ≥ 0,
+// roll_minus ⇔ g_- ≤ 0, else roll_stick) and the kernels of the rolling modes, [roll − 1][m].
+// kappa0_stick writes F: where F > 0 every contact roll-sticks at κ = 0 (g_± = ±F h_c there).
+struct RollingKernels {
+  BoundaryFn boundary;
+  int functions;
+  int pair[4];
+  RegionFn region[2][4];
+  IntegrandFn integrand[2][4];
+  ContactFn contact[2][4];
+  void (*kappa0_stick)(const ContactParams&, double* F);
+};
+inline constexpr int kMaxRollingFunctions = 4;
+
 struct LawKernels {
   const char* name;
   const char* description;
   BoundaryFn boundary;
-  RegionFn region[4];  // indexed by Mode; [0] (no contact) is null
+  RegionFn region[4];  // indexed by Mode; [0] (no contact) is null. With `rolling`: roll_stick
   IntegrandFn integrand[4];
   ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
+  const RollingKernels* rolling;   // null: one yield condition
 };
 
 // The generated law set of that name; throws std::invalid_argument listing the known ones.

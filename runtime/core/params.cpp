@@ -81,7 +81,7 @@ std::optional<FInitialSpec::Kind> FInitialSpec::reading(std::string_view text) {
 }
 
 ContactParams ModelParams::contact() const {
-  return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c};
+  return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c, eta_r};
 }
 
 const std::vector<ParamInfo>& param_info() {

@@ -15,6 +15,7 @@ struct ContactParams {
   double chi = 0.0;        // degree of initial contact anisotropy, 0 <= chi < 1
   double f_initial = 0.0;  // initial normal contact force [N] (compressive < 0), resolved
   double f_c = 0.0;        // tensile strength of a contact [N] (law "cohesive" only)
+  double eta_r = 0.1;      // rolling-moment limit |M| <= eta_r R |f_n| (law "rolling_limit" only)
 };
 
 }  // namespace gt

@@ -67,6 +67,9 @@ struct ModelParams {
   double chi = 0.0;
   std::optional<double> f_initial;  // unset: (3.2) as printed, −g k_n R / (2π)
   double f_c = 0.0;                 // law "cohesive" only: tensile strength of a contact
+  // law "rolling_limit" only (LAWS.md §1), >= 0. Not yet a named parameter (param_info: the
+  // params work of issue 19 adds it); set directly.
+  double eta_r = 0.1;
   std::string law = "paper";        // contact-law set, see generator/laws.cpp
   // Outside the range of (3.23): not a numeric parameter (not in param_info, names or
   // describe()); set from the analysis option void_ratio_limit, which outputs state.
