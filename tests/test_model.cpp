@@ -27,7 +27,9 @@ gt::State random_state(std::mt19937_64& rng, bool curvature) {
 
 TEST_CASE("tangent equals a central-difference Jacobian (double)", "[model][tangent]") {
   std::mt19937_64 rng(7);
-  for (const char* law : {"paper", "cohesive"}) {
+  // rolling_limit (default η_r = 0.1): with these curvatures k Δω exceeds the cap η_r R |f_n|
+  // on part of the circle, so its rolling modes and their boundaries are in the test.
+  for (const char* law : {"paper", "cohesive", "rolling_limit"}) {
     gt::ModelParams p;
     p.law = law;
     if (std::string(law) == "cohesive") p.f_c = 500.0;

@@ -11,6 +11,7 @@
 
 #include "generated/registry.hpp"
 #include "runtime/core/regions.hpp"
+#include "runtime/core/rolling.hpp"
 #include "runtime/core/text.hpp"
 
 namespace gt {
@@ -23,6 +24,15 @@ const char* mode_name(Mode m) {
     case Mode::slide_plus: return "slide+";
     case Mode::slide_minus: return "slide-";
     case Mode::stick: return "stick";
+  }
+  return "?";
+}
+
+const char* roll_mode_name(RollMode r) {
+  switch (r) {
+    case RollMode::stick: return "roll_stick";
+    case RollMode::plus: return "roll_plus";
+    case RollMode::minus: return "roll_minus";
   }
   return "?";
 }
@@ -79,6 +89,8 @@ std::string state_text(const State& q) {
 }
 
 const char* const kH[3] = {"h_c", "h_+", "h_-"};
+// Boundary function f: h_c, h_+, h_- (f < 3), then the rolling ones g_0, g_1, ... (rolling.hpp).
+std::string boundary_name(int f) { return f < 3 ? kH[f] : "g_" + std::to_string(f - 3); }
 
 [[noreturn]] void non_finite_state(int i, double v) {
   throw std::invalid_argument(std::string("state ") + kQ[i] + " = " + format_double(v) + " is not finite");
@@ -101,7 +113,7 @@ const char* const kH[3] = {"h_c", "h_+", "h_-"};
     case F::state: non_finite_state(why.i, why.value);
     case F::void_ratio: void_ratio_outside(why.value, p.void_ratio_limit);
     case F::boundary:
-      overflows(std::string("boundary function ") + kH[why.i / 5] + " coefficient " + std::to_string(why.i % 5),
+      overflows("boundary function " + boundary_name(why.i / 5) + " coefficient " + std::to_string(why.i % 5),
                 why.value, q, p);
     case F::response: overflows(std::string("response ") + kS[why.i], why.value, q, p);
     case F::tangent: overflows("tangent d" + std::string(kS[why.i]) + "/d" + kQ[why.j], why.value, q, p);
@@ -109,7 +121,7 @@ const char* const kH[3] = {"h_c", "h_+", "h_-"};
     case F::roots:
     case F::none: break;
   }
-  throw std::runtime_error(std::string("the roots of boundary function ") + kH[why.i % 3] + " at the state (" +
+  throw std::runtime_error("the roots of boundary function " + (why.i < 3 ? boundary_name(why.i) : "g (rolling)") + " at the state (" +
                            state_text(q) + ") exceed the root finder's bounded list of split points");
 }
 
@@ -131,6 +143,8 @@ double Model::checked_void_ratio(const State& q) const {
   return nu;
 }
 
+bool Model::has_rolling_limit() const { return law_->rolling != nullptr; }
+
 std::vector<Region> Model::regions(const State& q) const {
   checked_void_ratio(q);
   double h[15];
@@ -141,8 +155,44 @@ std::vector<Region> Model::regions(const State& q) const {
   const int nc = cold_cuts(B, kTwoPi, cuts);
   RegionList list;
   find_regions(B, kTwoPi, cuts, nc, list);
+  if (law_->rolling && !rolling_inactive(*law_->rolling, cp_, q.data())) {  // the product regions
+    RollingData G;
+    int bad = 0;
+    if (!G.compute(*law_->rolling, cp_, q.data(), false, bad))
+      explain(detail::Failure{detail::Failure::boundary, 15 + bad, 0, G.g[bad]}, q, p_);
+    RegionList product;
+    bool dropped = false;
+    if (!split_rolling(G, list, product, nullptr, dropped))
+      explain(detail::Failure{detail::Failure::roots, 3, 0, 0.0}, q, p_);
+    return std::vector<Region>(product.r, product.r + product.n);
+  }
   return std::vector<Region>(list.r, list.r + list.n);
 }
+
+namespace {
+// The rolling mode at θ in contact of tangential mode m, from the rolling functions' values g
+// (Pointwise, Model::contact): RollMode::stick for a law without a rolling limit or where it is
+// inactive (g null).
+RollMode roll_from(const LawKernels* law, const double* g, Mode m, double theta) {
+  if (!law->rolling || !g || m == Mode::none) return RollMode::stick;
+  RollingData G;
+  G.k = law->rolling;
+  for (int f = 0; f < law->rolling->functions; ++f) {
+    for (int c = 0; c < 5; ++c) G.p[f][c] = g[5 * f + c];
+    G.u[f] = sign_copy(G.p[f]);
+  }
+  return roll_at(G, m, TrigAngle(theta));
+}
+
+// g of the law's rolling functions at q into g; false when there are none or they are inactive.
+bool rolling_values(const LawKernels* law, const ContactParams& cp, const State& q, const ModelParams& p, double* g) {
+  if (!law->rolling || rolling_inactive(*law->rolling, cp, q.data())) return false;
+  law->rolling->boundary(cp, q.data(), g, nullptr);
+  for (int k = 0; k < 5 * law->rolling->functions; ++k)
+    if (!std::isfinite(g[k])) explain(detail::Failure{detail::Failure::boundary, 15 + k, 0, g[k]}, q, p);
+  return true;
+}
+}  // namespace
 
 Pointwise ModelInternals::pointwise(const Model& m, const State& q) {
   Pointwise w;
@@ -152,6 +202,7 @@ Pointwise ModelInternals::pointwise(const Model& m, const State& q) {
   w.q_ = q;
   m.law_->boundary(m.cp_, q.data(), w.h_, nullptr);  // the mode rule needs values only
   check_boundary(w.h_, q, m.p_);
+  w.rolling_ = rolling_values(m.law_, m.cp_, q, m.p_, w.g_);
   // the prefactor of (3.17)–(3.18): 1/(πR(1+ν)) · N/(2π)
   w.P_ = coordination_number(w.nu_, m.p_.void_ratio_limit) / (2.0 * pi * pi * m.p_.R * (1.0 + w.nu_));
   return w;
@@ -159,16 +210,23 @@ Pointwise ModelInternals::pointwise(const Model& m, const State& q) {
 
 Mode Pointwise::mode(double theta) const { return mode_at(BoundaryData{h_, nullptr}, theta); }
 
-void Pointwise::integrand(double theta, Mode m, double* w) const {
+RollMode Pointwise::roll(double theta, Mode m) const { return roll_from(law_, rolling_ ? g_ : nullptr, m, theta); }
+
+void Pointwise::integrand(double theta, Mode m, double* w, RollMode r) const {
   if (m == Mode::none) {
     for (int i = 0; i < 6; ++i) w[i] = 0.0;
     return;
   }
-  law_->integrand[static_cast<int>(m)](cp_, q_.data(), std::cos(theta), std::sin(theta), w);
+  const IntegrandFn f = r == RollMode::stick ? law_->integrand[static_cast<int>(m)]
+                                             : law_->rolling->integrand[static_cast<int>(r) - 1][static_cast<int>(m)];
+  f(cp_, q_.data(), std::cos(theta), std::sin(theta), w);
   for (int i = 0; i < 6; ++i) w[i] *= P_;
 }
 
-void Pointwise::integrand(double theta, double* w) const { integrand(theta, mode(theta), w); }
+void Pointwise::integrand(double theta, double* w) const {
+  const Mode m = mode(theta);
+  integrand(theta, m, w, roll(theta, m));
+}
 
 Contact Model::contact(const State& q, double theta) const {
   checked_void_ratio(q);  // the same checks as evaluate: finite q, ν in the range of (3.23)
@@ -177,10 +235,15 @@ Contact Model::contact(const State& q, double theta) const {
   check_boundary(h, q, p_);
   Contact c;
   c.mode = mode_at(BoundaryData{h, nullptr}, theta);
+  double g[5 * kMaxRollingFunctions];
+  const bool rolling = rolling_values(law_, cp_, q, p_, g);
+  c.roll = roll_from(law_, rolling ? g : nullptr, c.mode, theta);
   // Δu and Δω do not depend on the mode: take them from any mode's kernel.
   const Mode m = c.mode == Mode::none ? Mode::stick : c.mode;
   double out[6];
-  law_->contact[static_cast<int>(m)](cp_, q.data(), theta, out);
+  (c.roll == RollMode::stick ? law_->contact[static_cast<int>(m)]
+                             : law_->rolling->contact[static_cast<int>(c.roll) - 1][static_cast<int>(m)])(cp_, q.data(),
+                                                                                                         theta, out);
   c.du_n = out[0], c.du_t = out[1], c.dw = out[2];
   if (c.mode != Mode::none) c.f_n = out[3], c.f_t = out[4], c.M = out[5];
   return c;

@@ -16,8 +16,10 @@ namespace gt {
 class Pointwise {
  public:
   Mode mode(double theta) const;                          // the mode rule of MODEL.md §6
-  void integrand(double theta, double* w) const;          // w[6] at θ, mode by the rule
-  void integrand(double theta, Mode m, double* w) const;  // w[6] at θ with the mode given
+  RollMode roll(double theta, Mode m) const;              // the rolling mode (LAWS.md §1) in mode m
+  void integrand(double theta, double* w) const;          // w[6] at θ, (mode, roll) by the rules
+  // w[6] at θ with the mode given (and the rolling mode, for a law with a rolling limit)
+  void integrand(double theta, Mode m, double* w, RollMode r = RollMode::stick) const;
   double prefactor() const { return P_; }
   double nu() const { return nu_; }
 
@@ -27,6 +29,8 @@ class Pointwise {
   ContactParams cp_{};
   State q_{};
   double h_[15]{};
+  bool rolling_ = false;                     // the law's rolling condition is active at q_
+  double g_[5 * kMaxRollingFunctions]{};     // its boundary functions (rolling.hpp)
   double P_ = 0, nu_ = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "runtime/core/compensated.hpp"
 #include "runtime/core/model_internals.hpp"
 #include "runtime/core/regions.hpp"
+#include "runtime/core/rolling.hpp"
 #include "runtime/core/warm_roots.hpp"
 
 namespace gt {
@@ -79,7 +80,11 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
 
   // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
   // κ = 0 kernels (the paper's (3.20)–(3.21)). Otherwise the general kernels on [0, 2π).
-  const bool reduced = allow_reduced && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0;
+  // A law with a rolling limit (LAWS.md §1): its condition is skipped where it is inactive (κ = 0,
+  // rolling_inactive), and the κ = 0 kernels (its roll_stick modes only) are taken only then.
+  const RollingKernels* const rk = law_->rolling;
+  const bool rolling = rk && !rolling_inactive(*rk, cp_, q);
+  const bool reduced = allow_reduced && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0 && !rolling;
   const double period = reduced ? pi : kTwoPi;
   // The cuts: the roots of h_c, h_+, h_-, warm from the workspace's certificates where they
   // hold, else cold (and anchored anew in the workspace).
@@ -129,17 +134,36 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
       regions.n = 1;
       from_signs = true;
     } else {
-      from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, &basis);
+      from_signs = clear && regions_from_signs(period, cuts, nc, owners, regions, rolling ? nullptr : &basis);
     }
   }
-  if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
+  if (!from_signs) find_regions(B, period, cuts, nc, regions, rolling ? nullptr : &basis);
+  // With a rolling limit: the product regions, the tangential ones cut at the roots of their g
+  // pair, and their basis per product mode (rolling.hpp).
+  RollingData G;
+  RegionList product;
+  ProductBasis pbasis;
+  if (rolling) {
+    int bad = 0;
+    if (!G.compute(*rk, cp_, q, with_tangent, bad))
+      return fail(why, F::boundary, 15 + bad, 0, G.g[bad], Status::response_overflow);
+    bool dropped = false;
+    if (!split_rolling(G, regions, product, &pbasis, dropped))
+      return fail(why, F::roots, 3, 0, 0.0, Status::iteration_limit);
+  }
+  const RegionList& regs = rolling ? product : regions;
+  // The region kernel of a product mode (the roll_stick ones are the law's own).
+  auto region_kernel = [&](Mode m, RollMode r) {
+    return r == RollMode::stick ? (reduced ? law_->region_kappa0_chi0 : law_->region)[static_cast<int>(m)]
+                                : rk->region[static_cast<int>(r) - 1][static_cast<int>(m)];
+  };
   double raw[6] = {0}, rawJ[36], leibniz[36];
   if (with_tangent) std::fill(leibniz, leibniz + 36, 0.0);
-  if (regions.n == 1) {
+  if (regs.n == 1 && regs.r[0].roll == RollMode::stick) {
     // One region covering the period (all contacts in one mode, the common case): its exact
     // basis and the mean kernel, which reads B[0] only (the region kernel for kernels given
     // explicitly). Written to raw, rawJ directly: no basis per mode to clear and sum.
-    const Mode m = regions.r[0].mode;
+    const Mode m = regs.r[0].mode;
     if (m == Mode::none) {
       if (with_tangent) std::fill(rawJ, rawJ + 36, 0.0);
     } else {
@@ -154,24 +178,38 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   } else {
     // The first mode's kernel writes raw, rawJ; the others add to them.
     bool first = true;
-    for (int m = 1; m < 4; ++m) {
-      if (!basis.used[m]) continue;
-      const RegionFn kernel = (reduced ? law_->region_kappa0_chi0 : law_->region)[m];
+    auto add = [&](RegionFn kernel, const double* Bv) {
       if (first) {
-        kernel(cp_, q, basis.B[m], raw, with_tangent ? rawJ : nullptr);
+        kernel(cp_, q, Bv, raw, with_tangent ? rawJ : nullptr);
         first = false;
-        continue;
+        return;
       }
       double s_r[6], ds_r[36];
-      kernel(cp_, q, basis.B[m], s_r, with_tangent ? ds_r : nullptr);
+      kernel(cp_, q, Bv, s_r, with_tangent ? ds_r : nullptr);
       for (int i = 0; i < 6; ++i) raw[i] += s_r[i];
       if (with_tangent)
         for (int i = 0; i < 36; ++i) rawJ[i] += ds_r[i];
+    };
+    if (!rolling) {
+      for (int m = 1; m < 4; ++m)
+        if (basis.used[m]) add((reduced ? law_->region_kappa0_chi0 : law_->region)[m], basis.B[m]);
+    } else if (regs.n == 1) {  // one rolling mode all round (η_r = 0 at κ = 0): the exact basis
+      double Bv[NB];
+      full_period_basis(period, Bv);
+      if (regs.r[0].mode != Mode::none) add(region_kernel(regs.r[0].mode, regs.r[0].roll), Bv);
+    } else {
+      for (int m = 1; m < 4; ++m)
+        for (int r = 0; r < 3; ++r)
+          if (pbasis.used[m][r]) add(region_kernel(static_cast<Mode>(m), static_cast<RollMode>(r)), pbasis.B[m][r]);
     }
     if (first && with_tangent) std::fill(rawJ, rawJ + 36, 0.0);  // every region out of contact
   }
+  // Where rolling slides, the compensated path (which knows the tangential modes only) is not
+  // taken: near total loss of contact with κ ≠ 0 the double path's error ~eps |f_initial|/|f_n|.
+  bool rolls = false;
+  for (int i = 0; rolling && i < regs.n; ++i) rolls = rolls || regs.r[i].roll != RollMode::stick;
   // The compensated path replaces s, its q-derivatives and the Leibniz terms.
-  const bool compensated = compensate && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
+  const bool compensated = compensate && !rolls && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
                                                               with_tangent ? rawJ : nullptr, leibniz);
   if (reduced)
     for (double& v : raw) v *= 2.0;  // rawJ's factor 2 is applied where J is assembled (exact)
@@ -180,21 +218,29 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   if (with_tangent) {
     // Leibniz terms: a boundary θ_b between modes L (before) and R (after) contributes
     // (w_L − w_R)(θ_b) ⊗ dθ_b/dq, with dθ_b/dq = −(∂h/∂q)/(∂h/∂θ) for the h that changes sign.
+    auto integrand = [&](const Region& X) {
+      return X.roll == RollMode::stick ? law_->integrand[static_cast<int>(X.mode)]
+                                       : rk->integrand[static_cast<int>(X.roll) - 1][static_cast<int>(X.mode)];
+    };
     auto boundary_term = [&](const Region& L, const Region& R) {
       // fmod(L.to, 2π) for L.to in [0, 4π): exact either way, so the same double
       const TrigAngle theta(L.to >= kTwoPi ? L.to - kTwoPi : L.to);
-      const int f = owner(L.mode, R.mode);
-      const double dh_dtheta = trig_deriv(B.poly(f), theta);
+      // The function that changes sign there: a tangential one, or between rolling modes of
+      // one tangential mode a g function.
+      const bool by_roll = L.mode == R.mode;
+      const int f = by_roll ? G.owner(L.mode, L.roll, R.roll) : owner(L.mode, R.mode);
+      const TrigPoly2& hp = by_roll ? G.p[f] : B.poly(f);
+      const double dh_dtheta = trig_deriv(hp, theta);
       // The integrands w_L, w_R at θ_b, from the generated pointwise integrands.
       double wl[6] = {0}, wr[6] = {0};
-      if (L.mode != Mode::none) law_->integrand[static_cast<int>(L.mode)](cp_, q, theta.C, theta.S, wl);
-      if (R.mode != Mode::none) law_->integrand[static_cast<int>(R.mode)](cp_, q, theta.C, theta.S, wr);
+      if (L.mode != Mode::none) integrand(L)(cp_, q, theta.C, theta.S, wl);
+      if (R.mode != Mode::none) integrand(R)(cp_, q, theta.C, theta.S, wr);
       double dw[6];
       for (int k = 0; k < 6; ++k) dw[k] = wl[k] - wr[k];
       // ∂h/∂q_j at θ_b for the six j at once (dh_dq holds them side by side), each as
       // trig_eval sums it; where it is below trig_eval's rounding bound (or not finite),
       // trig_eval itself (its double-double sign): the same values bit for bit.
-      const double* d = B.dh_dq + 5 * f * 6;
+      const double* d = (by_roll ? G.dg_dq : B.dh_dq) + 5 * f * 6;
       double v[6], bound[6];
       for (int j = 0; j < 6; ++j) {
         v[j] = d[j] + d[6 + j] * theta.C + d[12 + j] * theta.S + d[18 + j] * theta.C2 + d[24 + j] * theta.S2;
@@ -202,15 +248,17 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
                    (std::abs(d[j]) + std::abs(d[6 + j]) + std::abs(d[12 + j]) + std::abs(d[18 + j]) + std::abs(d[24 + j]));
       }
       for (int j = 0; j < 6; ++j) {
-        const double dq = (std::abs(v[j]) > bound[j] && std::isfinite(v[j])) ? v[j] : trig_eval(B.dpoly(f, j), theta);
+        const double dq = (std::abs(v[j]) > bound[j] && std::isfinite(v[j]))
+                              ? v[j]
+                              : trig_eval(TrigPoly2{d[j], d[6 + j], d[12 + j], d[18 + j], d[24 + j]}, theta);
         const double dtheta = -dq / dh_dtheta;
         if (dtheta == 0.0) continue;
         for (int k = 0; k < 6; ++k) leibniz[6 * k + j] += dw[k] * dtheta;
       }
     };
-    const int n = regions.n;
+    const int n = regs.n;
     if (n > 1 && !compensated) {
-      for (int i = 0; i < n; ++i) boundary_term(regions.r[i], regions.r[(i + 1) % n]);
+      for (int i = 0; i < n; ++i) boundary_term(regs.r[i], regs.r[(i + 1) % n]);
       // The boundaries of [0, π) and the same at θ_b + π, where the modes are the same. At
       // κ = 0, χ = 0 (the symmetry the κ = 0 kernels rest on), under θ → θ + π the σ integrands
       // and ∂h/∂ε are even, the μ integrands and ∂h/∂κ odd: the second copy doubles the
@@ -257,7 +305,7 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   }
   if (rb) {
     Region full[2 * kMaxCuts];
-    const int n = full_circle(regions, reduced, full);
+    const int n = full_circle(regs, reduced, full);
     rb->count = n;
     if (n > rb->capacity || !rb->data) return Status::region_capacity;
     std::copy(full, full + n, rb->data);

@@ -16,19 +16,25 @@ namespace gt::core {
 
 inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// The mode rule needs signs only: with tiny or huge coefficients (absurd but valid parameters
+// such as k_n = 1e-319) h would underflow to 0 or overflow between roots, so decide on h scaled
+// by a power of two (exact) to max |c_k| in [1, 2), as trig_roots does.
+inline TrigPoly2 sign_copy(const TrigPoly2& p) {
+  double m = 0;
+  for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(p[c]));
+  TrigPoly2 u = p;
+  if (m > 0 && std::isfinite(m) && !(m > 1e-250 && m < 1e250)) {
+    const int e = std::ilogb(m);
+    for (int c = 0; c < 5; ++c) u[c] = std::scalbn(p[c], -e);
+  }
+  return u;
+}
+
 struct BoundaryData {
   BoundaryData(const double* h_, const double* dh_dq_) : h(h_), dh_dq(dh_dq_) {
     for (int f = 0; f < 3; ++f) {
-      double m = 0;
-      for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(p[f][c] = h[5 * f + c]));
-      // The mode rule needs signs only: with tiny or huge coefficients (absurd but valid
-      // parameters such as k_n = 1e-319) h would underflow to 0 or overflow between roots, so
-      // decide on h scaled by a power of two (exact) to max |c_k| in [1, 2), as trig_roots does.
-      u[f] = p[f];
-      if (m > 0 && std::isfinite(m) && !(m > 1e-250 && m < 1e250)) {
-        const int e = std::ilogb(m);
-        for (int c = 0; c < 5; ++c) u[f][c] = std::scalbn(p[f][c], -e);
-      }
+      for (int c = 0; c < 5; ++c) p[f][c] = h[5 * f + c];
+      u[f] = sign_copy(p[f]);
     }
   }
   const double* h;      // 3 × 5 harmonic coefficients of h_c, h_+, h_-
@@ -64,8 +70,13 @@ inline int owner(Mode a, Mode b) {
 // A fixed-capacity region list (no allocation): at most one region per cut, and the cuts are
 // the roots of three boundary functions.
 constexpr int kMaxCuts = 3 * kMaxTrigRoots;
+// (A union: Region's default member initializer would otherwise store into every element of r
+// at each construction, on the hot path.)
 struct RegionList {
-  Region r[kMaxCuts];
+  RegionList() {}
+  union {
+    Region r[kMaxCuts];
+  };
   int n = 0;
 };
 
@@ -96,17 +107,20 @@ struct ModeBasis {
   }
 };
 
+// The product mode (tangential, rolling) of two regions is the same.
+inline bool same_mode(const Region& a, const Region& b) { return a.mode == b.mode && a.roll == b.roll; }
+
 // Regions r[0, n) in circular order over one period: neighbours of the same mode merged, the last
 // into the first across θ = 0 (keeping `from` in [0, period)), a single region made the whole
 // period, and the list sorted by `from` (small_sort is stable). Returns the new count.
 inline int merge_regions(Region* r, int n, double period) {
   int w = 0;
   for (int i = 0; i < n; ++i) {
-    if (w > 0 && r[w - 1].mode == r[i].mode) r[w - 1].to = r[i].to;
+    if (w > 0 && same_mode(r[w - 1], r[i])) r[w - 1].to = r[i].to;
     else r[w++] = r[i];
   }
   n = w;
-  if (n > 1 && r[0].mode == r[n - 1].mode) {
+  if (n > 1 && same_mode(r[0], r[n - 1])) {
     r[0].from = r[n - 1].from;
     r[0].to += period;
     --n;
@@ -116,7 +130,7 @@ inline int merge_regions(Region* r, int n, double period) {
     }
   }
   if (n == 1) {
-    r[0] = {0.0, period, r[0].mode};
+    r[0] = {0.0, period, r[0].mode, r[0].roll};
     return 1;
   }
   small_sort(r, n, [](const Region& x, const Region& y) { return x.from < y.from; });
@@ -273,9 +287,9 @@ inline int full_circle(const RegionList& r, bool reduced, Region* full) {
   int n = 0;
   if (reduced && r.n > 1) {
     for (int i = 0; i < r.n; ++i) full[n++] = r.r[i];
-    for (int i = 0; i < r.n; ++i) full[n++] = {r.r[i].from + pi, r.r[i].to + pi, r.r[i].mode};
+    for (int i = 0; i < r.n; ++i) full[n++] = {r.r[i].from + pi, r.r[i].to + pi, r.r[i].mode, r.r[i].roll};
   } else if (reduced) {
-    full[n++] = Region{0.0, kTwoPi, r.r[0].mode};
+    full[n++] = Region{0.0, kTwoPi, r.r[0].mode, r.r[0].roll};
   } else {
     for (int i = 0; i < r.n; ++i) full[n++] = r.r[i];
   }

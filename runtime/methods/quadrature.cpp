@@ -80,7 +80,7 @@ Response integrate(const Model& model, const State& q, const MethodSpec& spec, M
     if (r.mode == Mode::none) continue;
     auto f = [&](double theta) {
       Vec6 w;
-      pw.integrand(theta, r.mode, w.v);
+      pw.integrand(theta, r.mode, w.v, r.roll);
       w.v[4] /= R;
       w.v[5] /= R;
       ++out.integrand_calls;

@@ -13,6 +13,7 @@ namespace gt {
 // forces (3.1)–(3.5), all from the generated law set (the law lives in generator/laws.cpp only).
 struct Contact {
   Mode mode = Mode::none;
+  RollMode roll = RollMode::stick;    // with a rolling limit (LAWS.md §1); else stick
   double du_n = 0, du_t = 0, dw = 0;  // relative displacements and rotation
   double f_n = 0, f_t = 0, M = 0;     // normal, tangential force [N] and moment [N m]
 };
@@ -21,7 +22,7 @@ struct Evaluation {
   Response s{};
   Tangent J{};
   Tangent J_leibniz{};          // the part of J from moving region boundaries (diagnostic)
-  std::vector<Region> regions;  // cover the circle, adjacent regions differ in mode
+  std::vector<Region> regions;  // cover the circle, adjacent regions differ in (mode, roll)
   double nu = 0.0;              // void ratio at this state, (3.25)
   bool reduced_kernel = false;  // true when the κ = 0, χ = 0 kernel variant was used
 };
@@ -62,6 +63,8 @@ struct RegionBuffer {
 // O(1) of J's scale per radian of the boundary, so boundaries 1-2 ulp apart give J up to ~6 eps
 // apart (verification/PERFORMANCE.md, 2026-12-20 (2)). strict searches those functions cold when
 // J is asked; the others are continuous there and J is stationary in their boundaries.
+// A law with a rolling limit (LAWS.md §1): its rolling boundary functions are always searched
+// cold (they are not kept here, nor counted in PointInfo::cold_functions).
 struct Workspace {
   bool valid = false;
   bool strict = false;
@@ -139,6 +142,9 @@ class Model {
   // The contact-mode regions over the whole circle [0, 2π) (general path, no kernels):
   // what a quadrature over the regions needs. Same checks on q as evaluate().
   std::vector<Region> regions(const State& q) const;
+  // Whether the law has a rolling-moment limit (LAWS.md §1): regions and contacts then carry a
+  // rolling mode (Region::roll, Contact::roll); otherwise it is always RollMode::stick.
+  bool has_rolling_limit() const;
 
  private:
   // The kernel-level access of the runtime and its tests (runtime/core/model_internals.hpp):

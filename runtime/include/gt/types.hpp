@@ -13,10 +13,16 @@ using Tangent = std::array<std::array<double, 6>, 6>;  // J[i][j] = ∂s_i/∂q_
 enum class Mode { none = 0, slide_plus = 1, slide_minus = 2, stick = 3 };
 const char* mode_name(Mode m);  // "none", "slide+", "slide-", "stick"
 
+// The rolling mode of a contact under a law with a rolling-moment limit (LAWS.md §1); the
+// mode of a contact is then the product (mode, roll). Laws without one: always stick.
+enum class RollMode { stick = 0, plus = 1, minus = 2 };
+const char* roll_mode_name(RollMode r);  // "roll_stick", "roll_plus", "roll_minus"
+
 struct Region {
   double from;  // rad, in [0, 2π)
   double to;    // rad, from < to <= from + 2π (a region may straddle θ = 0)
   Mode mode;
+  RollMode roll = RollMode::stick;  // the rolling mode (laws with a rolling limit)
 };
 
 // The outcome of one evaluation. The numbers are part of the C ABI (gt/material.h): append

@@ -1,0 +1,142 @@
+// The product of modes (tangential × rolling) of a law with a second yield condition, the
+// rolling limit of LAWS.md §1: its boundary functions g, the rolling mode rule, and the contact
+// regions of the tangential rule split at the roots of the g pair each tangential mode uses.
+// The g functions are always searched cold (no certificate in the Workspace: its 120 doubles
+// hold the three tangential functions' slots). Internal to runtime/core (point.cpp, model.cpp).
+#pragma once
+#include "runtime/core/regions.hpp"
+#include "runtime/core/warm_roots.hpp"
+
+namespace gt::core {
+
+// The g functions at one state, as BoundaryData holds h.
+struct RollingData {
+  const RollingKernels* k = nullptr;
+  double g[5 * kMaxRollingFunctions];
+  double dg_dq[30 * kMaxRollingFunctions];
+  TrigPoly2 p[kMaxRollingFunctions];  // g as polynomials
+  TrigPoly2 u[kMaxRollingFunctions];  // scaled by powers of two, for the signs (sign_copy)
+  // False (with `bad` the first non-finite coefficient) when a coefficient is not finite.
+  bool compute(const RollingKernels& rk, const ContactParams& cp, const double* q, bool with_tangent, int& bad) {
+    k = &rk;
+    rk.boundary(cp, q, g, with_tangent ? dg_dq : nullptr);
+    for (int f = 0; f < rk.functions; ++f) {
+      for (int c = 0; c < 5; ++c) {
+        if (!std::isfinite(g[5 * f + c])) {
+          bad = 5 * f + c;
+          return false;
+        }
+        p[f][c] = g[5 * f + c];
+      }
+      u[f] = sign_copy(p[f]);
+    }
+    return true;
+  }
+  // The g function that changes sign between two rolling modes of tangential mode m.
+  int owner(Mode m, RollMode a, RollMode b) const {
+    return k->pair[static_cast<int>(m)] + ((a == RollMode::plus || b == RollMode::plus) ? 0 : 1);
+  }
+};
+
+// Whether the rolling condition is skipped at q: at κ = 0 with F > 0 every contact roll-sticks
+// (g_± = ±F h_c there, so g_+ < 0 < g_- wherever h_c < 0): the law is that of its roll_stick
+// modes, exactly.
+inline bool rolling_inactive(const RollingKernels& rk, const ContactParams& cp, const double* q) {
+  if (q[4] != 0.0 || q[5] != 0.0) return false;
+  double F = 0.0;
+  rk.kappa0_stick(cp, &F);
+  return F > 0.0;
+}
+
+// The rolling mode rule of LAWS.md §1 at a direction in contact of tangential mode m.
+inline RollMode roll_at(const RollingData& G, Mode m, const TrigAngle& a) {
+  if (m == Mode::none) return RollMode::stick;
+  const int f = G.k->pair[static_cast<int>(m)];
+  if (trig_eval(G.u[f], a) >= 0) return RollMode::plus;
+  if (trig_eval(G.u[f + 1], a) <= 0) return RollMode::minus;
+  return RollMode::stick;
+}
+
+// The harmonic basis summed per product mode [mode][roll].
+struct ProductBasis {
+  double B[4][3][NB];
+  bool used[4][3] = {};
+  void add(Mode mode, RollMode roll, const double* Bv) {
+    const int m = static_cast<int>(mode), r = static_cast<int>(roll);
+    if (!used[m][r]) std::copy(Bv, Bv + NB, B[m][r]);
+    else
+      for (int k = 0; k < NB; ++k) B[m][r][k] += Bv[k];
+    used[m][r] = true;
+  }
+};
+
+// The product regions over [0, 2π): each contact region of T (the tangential regions, merged,
+// in order) cut at the roots of its g pair inside it, each piece given its rolling mode at its
+// midpoint (never from the order of the roots), equal neighbours merged (across θ = 0 too).
+// With basis, the harmonic basis of every piece in contact is added to it (not when one region
+// is left: the caller uses the exact basis of the whole period). False when a root search
+// overflowed its bounded list (dropped) or the pieces exceed the list's capacity.
+inline bool split_rolling(const RollingData& G, const RegionList& T, RegionList& out, ProductBasis* basis,
+                          bool& dropped) {
+  double roots[kMaxRollingFunctions][kMaxTrigRoots];
+  int nroots[kMaxRollingFunctions];
+  dropped = false;
+  for (int f = 0; f < G.k->functions; ++f) {
+    nroots[f] = warm::cold_roots(G.p[f], false, roots[f], nullptr, dropped);
+    if (dropped) return false;
+  }
+  out.n = 0;
+  auto append = [&](double a, double b, Mode m, RollMode r) {
+    if (out.n > 0 && out.r[out.n - 1].mode == m && out.r[out.n - 1].roll == r) {
+      out.r[out.n - 1].to = b;
+      return true;
+    }
+    if (out.n == kMaxCuts) return false;
+    out.r[out.n++] = {a, b, m, r};
+    return true;
+  };
+  for (int i = 0; i < T.n; ++i) {
+    const Region& R = T.r[i];
+    if (R.mode == Mode::none) {
+      if (!append(R.from, R.to, R.mode, RollMode::stick)) return false;
+      continue;
+    }
+    // The roots of the pair inside (from, to); a region may straddle θ = 0 (to > 2π).
+    double x[4 * kMaxTrigRoots];
+    int nx = 0;
+    const int f0 = G.k->pair[static_cast<int>(R.mode)];
+    for (int f = f0; f < f0 + 2; ++f)
+      for (int k = 0; k < nroots[f]; ++k)
+        for (const double t : {roots[f][k], roots[f][k] + kTwoPi})
+          if (t > R.from && t < R.to) x[nx++] = t;
+    small_sort(x, nx, [](double a, double b) { return a < b; });
+    double a = R.from;
+    for (int k = 0; k <= nx; ++k) {
+      const double b = k < nx ? x[k] : R.to;
+      if (!(b > a)) continue;
+      const TrigAngle mid(0.5 * (a + b));
+      const RollMode r = roll_at(G, R.mode, mid);
+      if (basis) {
+        double Bv[NB];
+        generated::harmonic_basis(a, b, mid.S, mid.C, Bv);
+        basis->add(R.mode, r, Bv);
+      }
+      if (!append(a, b, R.mode, r)) return false;
+      a = b;
+    }
+  }
+  out.n = merge_regions(out.r, out.n, kTwoPi);
+  // A piece of a region straddling θ = 0 may lie past 2π whole: from in [0, 2π) as for every
+  // region list (exact: from, to < 4π), in ascending order again.
+  bool moved = false;
+  for (int i = 0; i < out.n; ++i)
+    if (out.r[i].from >= kTwoPi) {
+      out.r[i].from -= kTwoPi;
+      out.r[i].to -= kTwoPi;
+      moved = true;
+    }
+  if (moved) small_sort(out.r, out.n, [](const Region& x, const Region& y) { return x.from < y.from; });
+  return true;
+}
+
+}  // namespace gt::core
