@@ -49,8 +49,12 @@ static_assert(boost::is_floating_point<__float128>::value,
 #include <sstream>
 #include <stdexcept>
 
+#include "reference_rolling.hpp"
+
 namespace gt::ref {
 namespace {
+
+using rolling::Roll;
 
 namespace bmp = boost::multiprecision;
 
@@ -249,8 +253,9 @@ const SampleTable<Real>& default_samples() {
 template <class Real>
 struct Ctx {
   // parameters
-  Real R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c, f_cut;
+  Real R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c, f_cut, eta_r;
   bool cohesive = false;
+  bool rolling = false;  // law rolling_limit: the moment limit of reference_rolling.hpp
   // state
   Real e11, e12, e21, e22, k1, k2;
   // derived
@@ -272,6 +277,8 @@ void check_params(const Params& p) {
   if (!finite(p.nu0) || p.nu0 <= -1) throw std::invalid_argument("gt::ref: nu0 must be > -1");
   if (p.law == Law::cohesive && (!finite(p.f_c) || p.f_c < 0))
     throw std::invalid_argument("gt::ref: f_c must be >= 0 for the cohesive law");
+  if (p.law == Law::rolling_limit && (!finite(p.eta_r) || p.eta_r < 0))
+    throw std::invalid_argument("gt::ref: eta_r must be >= 0 for the rolling_limit law");
 }
 
 template <class Real>
@@ -306,6 +313,8 @@ Ctx<Real> make_ctx(const Params& p, const std::array<Real, 6>& q) {
   k.cohesive = p.law == Law::cohesive;
   k.f_c = k.cohesive ? Real(p.f_c) : Real(0);
   k.f_cut = k.f_c;  // contact iff f_trial < f_cut (0 for the paper law)
+  k.rolling = p.law == Law::rolling_limit;
+  k.eta_r = k.rolling ? Real(p.eta_r) : Real(0);
   k.e11 = q[0];
   k.e12 = q[1];
   k.e21 = q[2];
@@ -363,13 +372,24 @@ S capacity(const Ctx<Real>& k, const S& f_trial) {
 }
 
 // The boundary functions: g_c = f_trial − f_cut (contact iff < 0), g_+ = k_tΔu_t − T
-// (slide+ iff >= 0), g_- = k_tΔu_t + T (slide- iff <= 0).
+// (slide+ iff >= 0), g_- = k_tΔu_t + T (slide- iff <= 0); for the rolling_limit law then the
+// four of reference_rolling.hpp (zero otherwise, and not searched: functions()).
+constexpr int kFunctions = 7;
+template <class Real>
+int functions(const Ctx<Real>& k) {
+  return k.rolling ? 7 : 3;
+}
 template <class Real, class S>
-std::array<S, 3> boundary(const Ctx<Real>& k, const S& du_n, const S& du_t) {
+std::array<S, kFunctions> boundary(const Ctx<Real>& k, const S& du_n, const S& du_t, const S& dw) {
   const S f_trial = k.f_initial + k.k_n * du_n;
   const S T = capacity(k, f_trial);
   const S ft = k.k_t * du_t;
-  return {f_trial - k.f_cut, ft - T, ft + T};
+  std::array<S, kFunctions> g{f_trial - k.f_cut, ft - T, ft + T};
+  if (k.rolling) {
+    const std::array<S, 4> r = rolling::boundary(k.eta_r, k.R, k.k_s, k.k_ns, f_trial, dw);
+    for (int i = 0; i < 4; ++i) g[3 + i] = r[i];
+  }
+  return g;
 }
 
 // The law (3.1), (3.3) at one direction: which mode holds.
@@ -423,13 +443,15 @@ Kin<Real> kinematics_at(const Ctx<Real>& k, const Real& theta) {
 // Taylor coefficients a_j = g^(j)(θ)/j!, j = 0..4, of the three boundary functions at one
 // point (positive multiples of the derivatives: same signs and zeros).
 template <class Real>
-using Coefs = std::array<std::array<Real, kJetOrder + 1>, 3>;
+using Coefs = std::array<std::array<Real, kJetOrder + 1>, kFunctions>;
 
 template <class Real>
 Coefs<Real> coefs_from(const Ctx<Real>& k, const BasisJets<Real>& b) {
   const Kin<Jet<Real>> kin = kinematics(k, b.c, b.s, b.c2, b.cs, b.s2);
-  const std::array<Jet<Real>, 3> g = boundary(k, kin.du_n, kin.du_t);
-  return {g[0].a, g[1].a, g[2].a};
+  const std::array<Jet<Real>, kFunctions> g = boundary(k, kin.du_n, kin.du_t, kin.dw);
+  Coefs<Real> a;
+  for (int m = 0; m < kFunctions; ++m) a[m] = g[m].a;
+  return a;
 }
 
 template <class Real>
@@ -450,7 +472,7 @@ class RootFinder {
     // maximum. For a trigonometric polynomial of degree d sampled at spacing h the true
     // maximum exceeds the sampled one by at most a factor 1/cos(d h/2) (≈ 1.001 for d = 2,
     // h = 2π/128), so the factor 2 is a wide margin, valid for any degree d < n/6.
-    for (int m = 0; m < 3; ++m)
+    for (int m = 0; m < functions(k_); ++m)
       for (int j = 0; j <= kJetOrder; ++j) {
         Real mx = 0;
         for (int i = 0; i < n_; ++i) mx = std::max(mx, Real(abs(a_[i][m][j])));
@@ -533,7 +555,7 @@ class RootFinder {
   Real value(int m, int k, const Real& theta) const {
     if (k == 0) {
       const Kin<Real> kin = kinematics_at(k_, theta);
-      return boundary(k_, kin.du_n, kin.du_t)[m];
+      return boundary(k_, kin.du_n, kin.du_t, kin.dw)[m];
     }
     return coefs_at(theta)[m][k];
   }
@@ -554,7 +576,7 @@ class RootFinder {
   const SampleTable<Real>* table_ = nullptr;
   SampleTable<Real> own_;  // only for a non-default number of samples
   std::vector<Coefs<Real>> a_;
-  std::array<std::array<Real, kJetOrder + 1>, 3> bound_;
+  std::array<std::array<Real, kJetOrder + 1>, kFunctions> bound_;
   Real tol_;
 };
 
@@ -562,7 +584,25 @@ template <class Real>
 struct RegionR {
   Real from, to;
   Mode mode;
+  Roll roll = Roll::stick;  // the rolling_limit law's rolling mode (stick for the others)
+  bool same_mode(const RegionR& o) const { return mode == o.mode && roll == o.roll; }
 };
+
+// The moment of a contact under the rolling_limit law (reference_rolling.hpp) from the paper's
+// forces (f.M = k Δω, the trial moment): its rolling mode, and f.M replaced by the limited one.
+template <class Real>
+Roll apply_rolling(const Ctx<Real>& k, Mode mode, Forces<Real>& f) {
+  if (!k.rolling || mode == Mode::none) return Roll::stick;
+  const rolling::Moment<Real> m = rolling::limit(k.eta_r, k.R, f.f_n, f.M);
+  f.M = m.M;
+  return m.roll;
+}
+
+// "slide+" etc., and for the rolling_limit law "slide+ roll_plus" etc.
+template <class Real>
+std::string region_mode_name(const Ctx<Real>& k, Mode m, Roll r) {
+  return k.rolling ? std::string(mode_name(m)) + " " + rolling::roll_name(r) : std::string(mode_name(m));
+}
 
 // Regions: all roots of the three boundary functions, sub-intervals classified by evaluating
 // the law at their midpoints (never by the order of the roots), equal neighbours merged.
@@ -573,34 +613,37 @@ std::vector<RegionR<Real>> build_regions(const Ctx<Real>& k, int samples) {
   std::vector<Real> roots;
   {
     RootFinder<Real> finder(k, samples);
-    for (int m = 0; m < 3; ++m) finder.roots(m, roots);
+    for (int m = 0; m < functions(k); ++m) finder.roots(m, roots);
   }
   std::sort(roots.begin(), roots.end());
   roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
 
-  auto mode_at = [&k](const Real& theta) {
+  // [a, b) classified at θ (the midpoint): the mode, and for the rolling_limit law the rolling mode.
+  auto region_at = [&k](const Real& a, const Real& b, const Real& theta) {
     const Kin<Real> kin = kinematics_at(k, theta);
-    return classify(k, kin.du_n, kin.du_t);
+    const Mode mode = classify(k, kin.du_n, kin.du_t);
+    Forces<Real> f = forces(k, mode, kin);
+    return RegionR<Real>{a, b, mode, apply_rolling(k, mode, f)};
   };
   std::vector<RegionR<Real>> raw;
   if (roots.empty()) {
-    raw.push_back({Real(0), k.two_pi, mode_at(k.pi)});
+    raw.push_back(region_at(Real(0), k.two_pi, k.pi));
     return raw;
   }
   const std::size_t n = roots.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Real a = roots[i];
     const Real b = i + 1 < n ? roots[i + 1] : roots[0] + k.two_pi;
-    raw.push_back({a, b, mode_at(Real((a + b) / 2))});
+    raw.push_back(region_at(a, b, Real((a + b) / 2)));
   }
   std::vector<RegionR<Real>> merged;
   for (const RegionR<Real>& r : raw) {
-    if (!merged.empty() && merged.back().mode == r.mode)
+    if (!merged.empty() && merged.back().same_mode(r))
       merged.back().to = r.to;
     else
       merged.push_back(r);
   }
-  if (merged.size() > 1 && merged.front().mode == merged.back().mode) {
+  if (merged.size() > 1 && merged.front().same_mode(merged.back())) {
     // the last region continues through θ = 2π into the first one
     merged.front().from = merged.back().from;
     merged.front().to += k.two_pi;
@@ -650,10 +693,11 @@ void integrate(const Ctx<Real>& k, const std::vector<RegionR<Real>>& regs, const
 
   // One node: the law for the region's mode, and all six integrands of (2.1)-(2.2)
   // (without the common factor, which is applied once per call), weighted by w Φ/Φ̄.
-  auto node = [&](Mode mode, const Real& c, const Real& s, const Real& w) {
+  auto node = [&](Mode mode, Roll roll, const Real& c, const Real& s, const Real& w) {
     const Real c2 = c * c, cs = c * s, s2 = s * s;
     const Kin<Real> kin = kinematics(k, c, s, c2, cs, s2);
-    const Forces<Real> f = forces(k, mode, kin);
+    Forces<Real> f = forces(k, mode, kin);
+    if (k.rolling) f.M = rolling::moment(roll, k.eta_r, k.R, f.f_n, f.M);  // the region's rolling mode
     const Real wphi = w * (1 + k.chi * (c2 - s2));  // Φ ∝ 1 + χ cos 2θ
     const Real f1 = f.f_n * c - f.f_t * s;          // f_a = f_n n_a + f_t t_a
     const Real f2 = f.f_n * s + f.f_t * c;
@@ -686,12 +730,12 @@ void integrate(const Ctx<Real>& k, const std::vector<RegionR<Real>>& regs, const
       sin_cos(mid, sm, cm);
       for (unsigned j = 0; j < H; ++j) {
         if (N % 2 == 1 && j == 0) {
-          node(r.mode, cm, sm, W[0]);
+          node(r.mode, r.roll, cm, sm, W[0]);
           continue;
         }
         const Real cc = cm * cd[j], ss = sm * sd[j], sc = sm * cd[j], cs = cm * sd[j];
-        node(r.mode, Real(cc - ss), Real(sc + cs), W[j]);  // θ = mid + hw x_j
-        node(r.mode, Real(cc + ss), Real(sc - cs), W[j]);  // θ = mid − hw x_j
+        node(r.mode, r.roll, Real(cc - ss), Real(sc + cs), W[j]);  // θ = mid + hw x_j
+        node(r.mode, r.roll, Real(cc + ss), Real(sc - cs), W[j]);  // θ = mid − hw x_j
       }
     }
     for (int i = 0; i < 6; ++i) out[i] += acc[i] * hw;
@@ -758,10 +802,11 @@ std::vector<Region> regions_double(const Params& p, const std::array<double, 6>&
       to -= two_pi;
     }
     if (!(to > from)) continue;
-    if (!out.empty() && out.back().mode == mode_name(r.mode))
+    const std::string name = region_mode_name(k, r.mode, r.roll);
+    if (!out.empty() && out.back().mode == name)
       out.back().to = to;
     else
-      out.push_back({from, to, mode_name(r.mode)});
+      out.push_back({from, to, name});
   }
   if (out.size() > 1 && out.front().mode == out.back().mode) {
     out.back().to = out.front().to + two_pi;
@@ -771,7 +816,7 @@ std::vector<Region> regions_double(const Params& p, const std::array<double, 6>&
     out[0].from = 0;
     out[0].to = two_pi;
   }
-  if (out.empty()) out.push_back({0.0, two_pi, mode_name(regs.front().mode)});
+  if (out.empty()) out.push_back({0.0, two_pi, region_mode_name(k, regs.front().mode, regs.front().roll)});
   return out;
 }
 
@@ -782,7 +827,7 @@ std::vector<detail::RegionDigits> regions_digits_impl(const Params& p,
   const Ctx<Real> k = make_ctx<Real>(p, to_real<Real>(q));
   std::vector<detail::RegionDigits> out;
   for (const RegionR<Real>& r : build_regions(k, o.samples))
-    out.push_back({to_digits(r.from), to_digits(r.to), mode_name(r.mode)});
+    out.push_back({to_digits(r.from), to_digits(r.to), region_mode_name(k, r.mode, r.roll)});
   return out;
 }
 
@@ -794,10 +839,11 @@ detail::PointDigits point_impl(const Params& p, const std::array<double, 6>& q, 
   sin_cos(th, s, c);
   const Kin<Real> kin = kinematics_at(k, th);
   const Mode mode = classify(k, kin.du_n, kin.du_t);
-  const Forces<Real> f = forces(k, mode, kin);
+  Forces<Real> f = forces(k, mode, kin);
+  const Roll roll = apply_rolling(k, mode, f);
   const Real f1 = f.f_n * c - f.f_t * s, f2 = f.f_n * s + f.f_t * c;
   const Real perm = f1 * s - f2 * c;  // e_bφ3 f_b n_φ
-  return {mode_name(mode),     to_digits(kin.du_n), to_digits(kin.du_t), to_digits(kin.dw),
+  return {region_mode_name(k, mode, roll),     to_digits(kin.du_n), to_digits(kin.du_t), to_digits(kin.dw),
           to_digits(f.f_n),    to_digits(f.f_t),    to_digits(f.M),      to_digits(perm)};
 }
 

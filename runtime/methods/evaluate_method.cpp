@@ -15,10 +15,14 @@ ref::Params to_reference_params(const ModelParams& p) {
   r.chi = p.chi;
   r.f_initial = p.f_initial_resolved();
   r.f_c = p.f_c;
+  r.eta_r = p.eta_r;
   r.nu0 = p.nu0;
   if (p.law == "paper") r.law = ref::Law::paper;
   else if (p.law == "cohesive") r.law = ref::Law::cohesive;
-  else throw std::invalid_argument("law = '" + p.law + "' has no multiprecision reference (known: paper, cohesive)");
+  else if (p.law == "rolling_limit") r.law = ref::Law::rolling_limit;
+  else
+    throw std::invalid_argument("law = '" + p.law +
+                                "' has no multiprecision reference (known: paper, cohesive, rolling_limit)");
   return r;
 }
 

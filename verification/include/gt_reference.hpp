@@ -21,6 +21,7 @@ namespace gt::ref {
 enum class Law {
   paper,     // (3.1)-(3.5): contact iff f_initial + k_n Δu_n < 0, Coulomb friction μ|f_n|
   cohesive,  // contact iff f_trial < f_c (tension up to f_c >= 0), friction μ(f_c − f_n)
+  rolling_limit,  // the paper's law with |M| <= η_r R |f_n| (LAWS.md §1, reference_rolling.hpp)
 };
 
 // Parameters, already resolved (f_initial is a number). Defaults: the paper's Fig. 2 set,
@@ -35,6 +36,7 @@ struct Params {
   double chi = 0.0;      // fabric anisotropy, Φ = N/(2π)(1 + χ cos 2θ), |χ| < 1
   double f_initial = -0.05 * 4e7 * 0.005 / (2.0 * 3.14159265358979323846);  // [N]
   double f_c = 0.0;      // tensile strength of a contact [N], law cohesive only, >= 0
+  double eta_r = 0.1;    // rolling-moment limit, law rolling_limit only, >= 0
   double nu0 = 0.25;     // initial void ratio, ν = ν0 + (1+ν0)(ε11+ε22) (3.25)
   Law law = Law::paper;
 };
@@ -45,7 +47,8 @@ enum class Precision {
 };
 
 // One contact-mode region: θ in [from, to), from in [0, 2π), to > from (to may exceed 2π
-// when the region straddles θ = 0). mode is "none" | "slide+" | "slide-" | "stick".
+// when the region straddles θ = 0). mode is "none" | "slide+" | "slide-" | "stick"; for the
+// rolling_limit law followed by " roll_stick" | " roll_plus" | " roll_minus" ("none roll_stick").
 // Regions are listed in increasing θ, cover the circle, and neighbours differ in mode.
 struct Region {
   double from, to;
