@@ -95,47 +95,42 @@ inline bool split_rolling(const RollingData& G, const RegionList& T, RegionList&
     out.r[out.n++] = {a, b, m, r};
     return true;
   };
-  for (int i = 0; i < T.n; ++i) {
-    const Region& R = T.r[i];
-    if (R.mode == Mode::none) {
-      if (!append(R.from, R.to, R.mode, RollMode::stick)) return false;
-      continue;
-    }
-    // The roots of the pair inside (from, to); a region may straddle θ = 0 (to > 2π).
-    double x[4 * kMaxTrigRoots];
+  // The segments to cut, in circular order from θ = 0: a region straddling θ = 0 (the last of T,
+  // to > 2π) as its part [0, next from) first and [from, 2π) last, so that every piece has its
+  // ends among the tangential cuts and the roots themselves (no angle shifted by 2π and back:
+  // neighbours keep bit-equal boundaries); merge_regions joins the two parts again.
+  auto cut = [&](double from, double to, Mode mode) {
+    if (mode == Mode::none) return append(from, to, mode, RollMode::stick);
+    double x[2 * kMaxTrigRoots];  // the roots of the pair inside (from, to)
     int nx = 0;
-    const int f0 = G.k->pair[static_cast<int>(R.mode)];
+    const int f0 = G.k->pair[static_cast<int>(mode)];
     for (int f = f0; f < f0 + 2; ++f)
       for (int k = 0; k < nroots[f]; ++k)
-        for (const double t : {roots[f][k], roots[f][k] + kTwoPi})
-          if (t > R.from && t < R.to) x[nx++] = t;
+        if (roots[f][k] > from && roots[f][k] < to) x[nx++] = roots[f][k];
     small_sort(x, nx, [](double a, double b) { return a < b; });
-    double a = R.from;
+    double a = from;
     for (int k = 0; k <= nx; ++k) {
-      const double b = k < nx ? x[k] : R.to;
+      const double b = k < nx ? x[k] : to;
       if (!(b > a)) continue;
       const TrigAngle mid(0.5 * (a + b));
-      const RollMode r = roll_at(G, R.mode, mid);
+      const RollMode r = roll_at(G, mode, mid);
       if (basis) {
         double Bv[NB];
         generated::harmonic_basis(a, b, mid.S, mid.C, Bv);
-        basis->add(R.mode, r, Bv);
+        basis->add(mode, r, Bv);
       }
-      if (!append(a, b, R.mode, r)) return false;
+      if (!append(a, b, mode, r)) return false;
       a = b;
     }
-  }
+    return true;
+  };
+  const Region& last = T.r[T.n - 1];
+  const bool straddles = T.n > 1 && last.to > kTwoPi;
+  if (straddles && !cut(0.0, T.r[0].from, last.mode)) return false;
+  for (int i = 0; i < T.n - (straddles ? 1 : 0); ++i)
+    if (!cut(T.r[i].from, T.r[i].to, T.r[i].mode)) return false;
+  if (straddles && !cut(last.from, kTwoPi, last.mode)) return false;
   out.n = merge_regions(out.r, out.n, kTwoPi);
-  // A piece of a region straddling θ = 0 may lie past 2π whole: from in [0, 2π) as for every
-  // region list (exact: from, to < 4π), in ascending order again.
-  bool moved = false;
-  for (int i = 0; i < out.n; ++i)
-    if (out.r[i].from >= kTwoPi) {
-      out.r[i].from -= kTwoPi;
-      out.r[i].to -= kTwoPi;
-      moved = true;
-    }
-  if (moved) small_sort(out.r, out.n, [](const Region& x, const Region& y) { return x.from < y.from; });
   return true;
 }
 
