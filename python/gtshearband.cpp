@@ -115,7 +115,11 @@ py::list regions(const gt::Model& m, const InArray& q) {
   }
   if (st != gt::Status::ok) raise_status(st, q.data(), -1);
   py::list out;
-  for (int i = 0; i < rb.count; ++i) out.append(py::make_tuple(buf[i].from, buf[i].to, gt::mode_name(buf[i].mode)));
+  // A law with a rolling limit: (from, to, mode, roll), roll "roll_stick" | "roll_plus" | "roll_minus".
+  for (int i = 0; i < rb.count; ++i)
+    out.append(m.has_rolling_limit() ? py::make_tuple(buf[i].from, buf[i].to, gt::mode_name(buf[i].mode),
+                                                      gt::roll_mode_name(buf[i].roll))
+                                     : py::make_tuple(buf[i].from, buf[i].to, gt::mode_name(buf[i].mode)));
   return out;
 }
 
@@ -173,7 +177,9 @@ PYBIND11_MODULE(gtshearband, mod) {
            "released during the evaluation.")
       .def("regions", &regions, py::arg("q"),
            "regions(q): the contact-mode regions at state q (6,): a list of (from, to, mode)\n"
-           "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick'.")
+           "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick';\n"
+           "for a law with a rolling limit (rolling_limit) (from, to, mode, roll), roll 'roll_stick',\n"
+           "'roll_plus' or 'roll_minus'.")
       .def_property_readonly(
           "params", [](const gt::Model& m) { return params_dict(m.params()); },
           "The parameters as a dict (f_initial as resolved, law as str).")

@@ -112,6 +112,11 @@ const char* gt_mode_name(int mode) {
   return gt::mode_name(static_cast<gt::Mode>(mode));
 }
 
+const char* gt_roll_mode_name(int roll) {
+  if (roll < GT_ROLL_STICK || roll > GT_ROLL_MINUS) return "unknown_roll_mode";
+  return gt::roll_mode_name(static_cast<gt::RollMode>(roll));
+}
+
 gt_model* gt_model_create(const char* const* names, const double* values, int n, char* err, size_t err_len) {
   return create_from(names, values, n, err, err_len, [&](int i, std::string& text) -> std::string {
     if (std::strcmp(names[i], "law") == 0) return "parameter law is text: give it to gt_model_create_text";
@@ -155,6 +160,11 @@ int gt_model_evaluate_batch(const gt_model* m, size_t n, const double* q, double
 
 int gt_model_regions(const gt_model* m, const double* q, double* from, double* to, int* mode, int capacity,
                      int* count) {
+  return gt_model_regions_roll(m, q, from, to, mode, nullptr, capacity, count);
+}
+
+int gt_model_regions_roll(const gt_model* m, const double* q, double* from, double* to, int* mode, int* roll,
+                          int capacity, int* count) {
   if (!m || !q || !count || capacity < 0 || (capacity > 0 && (!from || !to || !mode))) return kInvalid;
   // The regions land in gt::Region's layout first: a stack buffer, or the heap when the caller
   // asks for more than it holds and the state needs more.
@@ -179,6 +189,7 @@ int gt_model_regions(const gt_model* m, const double* q, double* from, double* t
     from[i] = buf.data[i].from;
     to[i] = buf.data[i].to;
     mode[i] = static_cast<int>(buf.data[i].mode);
+    if (roll) roll[i] = static_cast<int>(buf.data[i].roll);
   }
   return GT_STATUS_OK;
 }

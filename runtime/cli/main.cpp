@@ -274,11 +274,14 @@ int main(int argc, char** argv) {
         if (with_tangent) j.add("tangent_source", Json::str(spec.tangent_source()));
         if (spec.method != gt::Method::fixed) {  // the regions the method integrates over
           Json regions = Json::arr();
-          for (const auto& rg : model.regions(q))
-            regions.push(Json::obj()
-                             .add("from", Json::num(rg.from))
-                             .add("to", Json::num(rg.to))
-                             .add("mode", Json::str(gt::mode_name(rg.mode))));
+          for (const auto& rg : model.regions(q)) {
+            Json one = Json::obj()
+                           .add("from", Json::num(rg.from))
+                           .add("to", Json::num(rg.to))
+                           .add("mode", Json::str(gt::mode_name(rg.mode)));
+            if (model.has_rolling_limit()) one.add("roll", Json::str(gt::roll_mode_name(rg.roll)));
+            regions.push(one);
+          }
           j.add("regions", regions);
         }
         j.add("parameters", params_json(p));

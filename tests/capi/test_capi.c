@@ -230,6 +230,24 @@ static void test_regions(void) {
   CHECK_STR(gt_mode_name(GT_MODE_STICK), "stick");
   CHECK_STR(gt_mode_name(GT_MODE_SLIDE_PLUS), "slide+");
   CHECK_STR(gt_mode_name(4), "unknown_mode");
+  /* A law with a rolling limit: gt_model_regions_roll gives each region's rolling mode too; with
+     this curvature k dw exceeds the cap eta_r R |f_n| (default eta_r = 0.1) on part of the circle. */
+  const char* law_name[1] = {"law"};
+  const char* law_value[1] = {"rolling_limit"};
+  gt_model* r = gt_model_create_text(law_name, law_value, 1, NULL, 0);
+  CHECK(r != NULL);
+  const double curved[6] = {2e-3, 1e-3, -5e-4, -3e-3, 0.3, -0.2};
+  int roll[64], rolled = 0;
+  CHECK(gt_model_regions_roll(r, curved, from, to, mode, roll, 64, &count) == GT_STATUS_OK);
+  for (int k = 0; k < count; ++k) rolled += roll[k] != GT_ROLL_STICK;
+  CHECK(rolled > 0);
+  CHECK(gt_model_regions_roll(m, curved, from, to, mode, roll, 64, &count) == GT_STATUS_OK);
+  for (int k = 0; k < count; ++k) CHECK(roll[k] == GT_ROLL_STICK); /* the paper's law */
+  CHECK(gt_model_regions_roll(r, curved, from, to, mode, NULL, 64, &count) == GT_STATUS_OK);
+  CHECK_STR(gt_roll_mode_name(GT_ROLL_PLUS), "roll_plus");
+  CHECK_STR(gt_roll_mode_name(GT_ROLL_STICK), "roll_stick");
+  CHECK_STR(gt_roll_mode_name(3), "unknown_roll_mode");
+  gt_model_destroy(r);
   gt_model_destroy(m);
 }
 

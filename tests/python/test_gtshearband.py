@@ -236,6 +236,17 @@ def test_regions_cover_the_circle():
     assert all(mode in ("none", "slide+", "slide-", "stick") for _, _, mode in r)
 
 
+def test_regions_rolling_limit():
+    # A law with a rolling limit: (from, to, mode, roll); with this curvature k dw exceeds the cap
+    # eta_r R |f_n| (default eta_r = 0.1) on part of the circle.
+    q = np.array([2e-3, 1e-3, -5e-4, -3e-3, 0.3, -0.2])
+    r = gtshearband.Model(law="rolling_limit").regions(q)
+    assert all(len(x) == 4 for x in r)
+    assert {x[3] for x in r} <= {"roll_stick", "roll_plus", "roll_minus"}
+    assert any(x[3] != "roll_stick" for x in r)
+    assert all(len(x) == 3 for x in gtshearband.Model().regions(q))  # the paper's law: as before
+
+
 def test_docstrings():
     for f in (gtshearband.Model, gtshearband.Model.evaluate, gtshearband.Model.regions, gtshearband.status_message):
         assert f.__doc__ and len(f.__doc__) > 40

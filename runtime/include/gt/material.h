@@ -52,6 +52,10 @@ GT_API const char* gt_status_name(int status);
 /* Contact modes of the regions on the circle of contact directions (gt::Mode's numbers). */
 enum { GT_MODE_NONE = 0, GT_MODE_SLIDE_PLUS = 1, GT_MODE_SLIDE_MINUS = 2, GT_MODE_STICK = 3 };
 GT_API const char* gt_mode_name(int mode); /* "none", "slide+", "slide-", "stick" */
+/* Rolling modes of a law with a rolling-moment limit (law "rolling_limit", gt::RollMode's
+   numbers): a region's mode is then the pair (mode, roll). Other laws: always GT_ROLL_STICK. */
+enum { GT_ROLL_STICK = 0, GT_ROLL_PLUS = 1, GT_ROLL_MINUS = 2 };
+GT_API const char* gt_roll_mode_name(int roll); /* "roll_stick", "roll_plus", "roll_minus" */
 
 typedef struct gt_model gt_model;
 
@@ -90,6 +94,9 @@ GT_API int gt_model_evaluate_batch(const gt_model* m, size_t n, const double* q,
    (also when it exceeds capacity, then GT_STATUS_REGION_CAPACITY is returned). */
 GT_API int gt_model_regions(const gt_model* m, const double* q, double* from, double* to, int* mode,
                             int capacity, int* count);
+/* The same with roll[i] the rolling mode of region i (GT_ROLL_...) too; roll may be NULL. */
+GT_API int gt_model_regions_roll(const gt_model* m, const double* q, double* from, double* to, int* mode,
+                                 int* roll, int capacity, int* count);
 
 /* Warm-start memory for n material points (point i: index i), for consecutive states of the
    same points (load steps, Newton iterations). Created empty: the first call at each point is
