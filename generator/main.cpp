@@ -341,6 +341,10 @@ std::string rolling_functions(Context& C, const LawSet& L) {
                 "// dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j (dh_dq may be null: then only h is computed).\n",
                 "rolling_boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
                 L.name + "::rolling_boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only");
+  o << function(C, "// rolling_boundary_functions computed in T (compensated.cpp: T = double-double).\n",
+                "compensated_rolling_boundary_functions(const ContactParams& p, const double* q, T* h, T* dh_dq)",
+                L.name + "::compensated_rolling_boundary_functions", outs, {}, split,
+                "if (!dh_dq) return;  // values only", "T");
   o << function(C,
                 "// F with g_+ = F h_c, g_- = -F h_c at κ = 0: where F > 0 every contact roll-sticks at κ = 0.\n",
                 "kappa0_stick_factor(const ContactParams& p, double* out)", L.name + "::kappa0_stick_factor",
@@ -388,10 +392,10 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
     if (!L.rolling.empty()) o << rolling_functions(C, L);
   }
   const lst q_zero{S.e11 == 0, S.e12 == 0, S.e21 == 0, S.e22 == 0, S.k1 == 0, S.k2 == 0};
-  // The kernels of one contact mode: region, and in the full variant contact and integrand;
-  // `extras`: also mean and compensated (the roll_stick modes, as of the laws with one yield
+  // The kernels of one contact mode: region, compensated, and in the full variant contact and
+  // integrand; `mean`: also the mean kernel (the roll_stick modes, as of the laws with one yield
   // condition; a rolling mode never covers the whole circle in contact, as Δω changes sign).
-  auto mode_kernels = [&](const std::string& mode, const ContactResponse& r, bool extras) {
+  auto mode_kernels = [&](const std::string& mode, const ContactResponse& r, bool mean_kernel) {
     const auto w = integrands(S, r);
     const bool affine = affine_in_q(w, q);
     std::array<Harmonics, 6> H, H0;  // H0: harmonic 0 only (a region covering the period)
@@ -410,7 +414,7 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                   "// Linear in B. ds_dq may be null: then only s is computed.\n" + affine_doc,
                   "region_" + mode + kernel_args, L.name + "::" + variant + "::region_" + mode, region.outs,
                   region.prologue, region.split, region.guard);
-    if (extras) {
+    if (mean_kernel) {
       // The same integral over a region covering the whole period: there every B[k], k >= 1, the
       // variant uses is 0 (over [0, 2π); over [0, π) the odd sines are not, but the κ = 0 variant
       // has no odd harmonics), so only the mean, harmonic 0, is left.
@@ -420,6 +424,8 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
                     "// B[k] = 0 for every harmonic k >= 1 of this variant: reads B[0] only.\n" + affine_doc,
                     "mean_" + mode + kernel_args, L.name + "::" + variant + "::mean_" + mode, mean.outs, mean.prologue,
                     mean.split, mean.guard);
+    }
+    {
       // The values of region_<mode> computed in T (compensated.cpp: T = double-double): near
       // total loss of contact every force is a small difference f_initial + k_n Δu_n, which
       // double leaves with ~eps |f_initial| / |f_n| relative error.
@@ -536,6 +542,10 @@ std::string compensated_file(const Context& C, const std::vector<LawSet>& laws) 
        "  CompensatedBoundaryFn boundary;\n"
        "  CompensatedRegionFn full[4];         // indexed by Mode; [0] (no contact) is null\n"
        "  CompensatedRegionFn kappa0_chi0[4];\n"
+       "  // A law with a rolling limit (null otherwise): its g functions, and its rolling modes'\n"
+       "  // region kernels [roll - 1][mode] (full variant).\n"
+       "  CompensatedBoundaryFn rolling_boundary;\n"
+       "  CompensatedRegionFn roll[2][4];\n"
        "};\n";
   o << "inline constexpr CompensatedKernels kCompensatedKernels[] = {\n";
   const std::string T = "<::gt::dd::DD>";
@@ -544,7 +554,19 @@ std::string compensated_file(const Context& C, const std::vector<LawSet>& laws) 
     o << "    {&" << f << "compensated_boundary_functions" << T << ",\n";
     for (const std::string& v : {f, r})
       o << "     {nullptr, &" << v << "compensated_region_slide_plus" << T << ", &" << v << "compensated_region_slide_minus" << T
-        << ",\n      &" << v << "compensated_region_stick" << T << "}" << (v == f ? ",\n" : "},\n");
+        << ",\n      &" << v << "compensated_region_stick" << T << "}" << ",\n";
+    if (L.rolling.empty()) {
+      o << "     nullptr, {{nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}}},\n";
+      continue;
+    }
+    o << "     &" << f << "compensated_rolling_boundary_functions" << T << ",\n     {";
+    for (int k = roll_plus; k <= roll_minus; ++k) {
+      o << (k == roll_plus ? "{nullptr" : ",\n      {nullptr");
+      for (int m = slide_plus; m <= stick; ++m)
+        o << ", &" << f << "compensated_region_" << kModeName[m] << "_" << kRollModeName[k] << T;
+      o << "}";
+    }
+    o << "}},\n";
   }
   o << "};\nstatic_assert(std::size(kCompensatedKernels) == std::size(kLaws));\n\n}  // namespace " << C.ns << "\n";
   return o.str();

@@ -132,17 +132,22 @@ TEST_CASE("rolling_limit hard case: tangency of g_±", "[rolling][hard]") {
 TEST_CASE("rolling_limit hard case: near loss of contact, every contact rolls", "[rolling][hard][contact]") {
   // The contact family of test_hard_cases (contact survives in sectors ~2√δ wide around
   // θ = π/2, 3π/2, with forces ~δ f_initial) with curvature: there |f_n| is small and
-  // k Δω ≠ 0, so every contact rolls (M = ±η_r R |f_n|). The compensated path does not cover
-  // rolling regions (point.cpp): double errs by ~0.7 eps |f_initial|/|f_n| (PERFORMANCE.md), so
-  // the family stops at δ = 1e-1, where that is below 1e-13 (study: 1e-2 gives ~3e-14 too).
+  // k Δω ≠ 0, so every contact rolls (M = ±η_r R |f_n|). Each term of the integrals is
+  // ~|f_initial|, their sum ~δ |f_initial|: the compensated path (double-double, rolling cuts
+  // and kernels included) must keep 1e-13 down to δ = 1e-12. The tangent with the referee's
+  // step 1e-30 (its s has a term ~δ^{3/2}: test_hard_cases' contact family), on fewer δ.
   const gt::ModelParams p = rolling(0.1);
   const double c0 = -p.f_initial_resolved() / (2 * p.R * p.k_n);
-  for (double d : {0.5, 1e-1}) {
-    const auto r = check(p, {1e-2, 0, 0, c0 * (1 - d), 0.3, -0.2}, true);
+  for (double d = 0.5; d >= 0.9e-12; d /= 10) {
+    const bool tangent = d > 0.4 || d < 1e-11 || std::abs(d - 5e-6) < 1e-7;
+    const auto r = check(p, {1e-2, 0, 0, c0 * (1 - d), 0.3, -0.2}, tangent, 1e-30);
+    bool contact = false;
     for (const auto& g : r.ev.regions) {
-      INFO(name(g) << " [" << g.from << ", " << g.to << ")");
+      INFO("delta " << d << ": " << name(g) << " [" << g.from << ", " << g.to << ")");
       if (d <= 1e-1) CHECK((g.mode == gt::Mode::none || g.roll != gt::RollMode::stick));
+      contact |= g.mode != gt::Mode::none;
     }
+    CHECK(contact);  // the family keeps a contact sector (not an empty integral)
   }
 }
 

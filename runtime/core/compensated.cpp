@@ -8,6 +8,7 @@
 
 #include "generated/compensated.hpp"
 #include "runtime/core/double_double.hpp"
+#include "runtime/core/rolling.hpp"
 
 namespace gt::core {
 
@@ -90,24 +91,32 @@ void point_basis_dd(DD theta, DD* B) {
 struct Interval {
   DD from, to;
   Mode mode;
+  RollMode roll;
 };
+
+constexpr int kMaxAllCuts = kMaxCuts + kMaxRollingFunctions * kMaxTrigRoots;
 
 }  // namespace
 
 bool compensated_response(const LawKernels* law, const ContactParams& cp, const double* q, const BoundaryData& B,
                           bool reduced, const double* cuts_in, const int* cut_owner, int nc, double* raw, double* rawJ,
-                          double* leibniz) {
+                          double* leibniz, const RollingData* G, const RollingRoots* rr) {
   const generated::CompensatedKernels* ck = nullptr;
   for (size_t i = 0; i < std::size(generated::kLaws); ++i)
     if (law == &generated::kLaws[i]) ck = &generated::kCompensatedKernels[i];
-  if (!ck) return false;
+  if (!ck || (G && (!ck->rolling_boundary || !rr || reduced))) return false;
   const bool with_tangent = rawJ != nullptr;
   DD h[15], dh[90];
   ck->boundary(cp, q, h, with_tangent ? dh : nullptr);
+  DD g[5 * kMaxRollingFunctions], dg[30 * kMaxRollingFunctions];
+  if (G) ck->rolling_boundary(cp, q, g, with_tangent ? dg : nullptr);
   const double period = reduced ? std::numbers::pi : kTwoPi;
   const DD period_dd = reduced ? kPiDD : kTwoPiDD;
-  DD cuts[kMaxCuts];
+  DD cuts[kMaxAllCuts];
   for (int i = 0; i < nc; ++i) cuts[i] = polish(h + 5 * cut_owner[i], cuts_in[i], period);
+  if (G)  // the roots of the g functions, polished on g
+    for (int f = 0; f < G->k->functions; ++f)
+      for (int k = 0; k < rr->n[f]; ++k) cuts[nc++] = polish(g + 5 * f, rr->r[f][k], period);
   auto less = [](DD x, DD y) { return x.hi < y.hi || (x.hi == y.hi && x.lo < y.lo); };
   small_sort(cuts, nc, less);
   nc = static_cast<int>(std::unique(cuts, cuts + nc, [](DD x, DD y) { return x.hi == y.hi && x.lo == y.lo; }) - cuts);
@@ -115,14 +124,16 @@ bool compensated_response(const LawKernels* law, const ContactParams& cp, const 
   // The modes between consecutive cuts as find_regions decides them (the mode rule at the
   // midpoint, on the double h: its signs there are those of the exact h away from the cuts),
   // neighbours of the same mode merged (for the Leibniz terms).
-  DD Bsum[4][NB];
-  bool used[4] = {false, false, false, false};
-  auto add = [&](Mode mode, const DD* Bv) {
-    const int m = static_cast<int>(mode);
-    for (int k = 0; k < NB; ++k) Bsum[m][k] = used[m] ? Bsum[m][k] + Bv[k] : Bv[k];
-    used[m] = true;
+  DD Bsum[4][3][NB];
+  bool used[4][3] = {};
+  auto add = [&](Mode mode, RollMode roll, const DD* Bv) {
+    const int m = static_cast<int>(mode), r = static_cast<int>(roll);
+    for (int k = 0; k < NB; ++k) Bsum[m][r][k] = used[m][r] ? Bsum[m][r][k] + Bv[k] : Bv[k];
+    used[m][r] = true;
   };
-  Interval regions[kMaxCuts];
+  // The product mode at θ: the tangential rule, then (with a rolling limit) the rolling rule.
+  auto roll_of = [&](Mode mode, double theta) { return G ? roll_at(*G, mode, TrigAngle(theta)) : RollMode::stick; };
+  Interval regions[kMaxAllCuts];
   int nr = 0;
   DD Bv[NB];
   if (nc == 0) {  // one mode over the whole period: its exact basis
@@ -130,29 +141,38 @@ bool compensated_response(const LawKernels* law, const ContactParams& cp, const 
     if (mode != Mode::none) {
       Bv[0] = period_dd;
       for (int k = 1; k <= K; ++k) Bv[k] = 0.0, Bv[K + k] = (reduced && k % 2 == 1) ? DD(2.0) / DD(k) : DD(0.0);
-      add(mode, Bv);
+      add(mode, roll_of(mode, 0.0), Bv);
     }
   }
   for (int i = 0; i < nc; ++i) {
     const DD a = cuts[i];
     const DD b = (i + 1 < nc) ? cuts[i + 1] : cuts[0] + period_dd;
-    const Mode mode = mode_at(B, static_cast<double>(0.5 * (a + b)));
-    if (nr > 0 && regions[nr - 1].mode == mode) regions[nr - 1].to = b;
-    else regions[nr++] = {a, b, mode};
+    const double mid = static_cast<double>(0.5 * (a + b));
+    const Mode mode = mode_at(B, mid);
+    const RollMode roll = roll_of(mode, mid);
+    if (nr > 0 && regions[nr - 1].mode == mode && regions[nr - 1].roll == roll) regions[nr - 1].to = b;
+    else regions[nr++] = {a, b, mode, roll};
     if (mode == Mode::none) continue;
     harmonic_basis_dd(a, b, Bv);
-    add(mode, Bv);
+    add(mode, roll, Bv);
   }
-  if (nr > 1 && regions[0].mode == regions[nr - 1].mode) regions[0].from = regions[--nr].from;  // across θ = 0
+  if (nr > 1 && regions[0].mode == regions[nr - 1].mode && regions[0].roll == regions[nr - 1].roll)
+    regions[0].from = regions[--nr].from;  // across θ = 0
+  // The compensated kernel of a product mode (the roll_stick ones are the law's own).
+  auto kernel = [&](Mode m, RollMode r) {
+    return r == RollMode::stick ? (reduced ? ck->kappa0_chi0 : ck->full)[static_cast<int>(m)]
+                                : ck->roll[static_cast<int>(r) - 1][static_cast<int>(m)];
+  };
   DD sum[6], sumJ[36];
-  for (int m = 1; m < 4; ++m) {
-    if (!used[m]) continue;
-    DD s[6], ds[36];
-    (reduced ? ck->kappa0_chi0 : ck->full)[m](cp, q, Bsum[m], s, with_tangent ? ds : nullptr);
-    for (int i = 0; i < 6; ++i) sum[i] += s[i];
-    if (with_tangent)
-      for (int i = 0; i < 36; ++i) sumJ[i] += ds[i];
-  }
+  for (int m = 1; m < 4; ++m)
+    for (int r = 0; r < 3; ++r) {
+      if (!used[m][r]) continue;
+      DD s[6], ds[36];
+      kernel(static_cast<Mode>(m), static_cast<RollMode>(r))(cp, q, Bsum[m][r], s, with_tangent ? ds : nullptr);
+      for (int i = 0; i < 6; ++i) sum[i] += s[i];
+      if (with_tangent)
+        for (int i = 0; i < 36; ++i) sumJ[i] += ds[i];
+    }
   // Double-double overflows earlier than double (Dekker's splitting at ~1e300): a non-finite
   // result keeps the double one (absurd but valid inputs are reported as double reports them).
   auto finite = [](const DD* v, int n) {
@@ -176,16 +196,24 @@ bool compensated_response(const LawKernels* law, const ContactParams& cp, const 
     const Interval& L = regions[i];
     const Interval& R = regions[(i + 1) % nr];
     const DD theta = L.to.hi >= kTwoPi ? L.to - kTwoPiDD : L.to;
-    const int f = owner(L.mode, R.mode);
+    // The function changing sign: tangential, or between rolling modes of one tangential mode g.
+    const bool by_roll = L.mode == R.mode;
+    const int f = by_roll ? G->owner(L.mode, L.roll, R.roll) : owner(L.mode, R.mode);
+    const DD* hf = by_roll ? g + 5 * f : h + 5 * f;
+    const DD* dhf = by_roll ? dg : dh;
     DD v, dh_dtheta;
-    eval(h + 5 * f, theta, v, dh_dtheta);
+    eval(hf, theta, v, dh_dtheta);
     DD Bp[NB], wl[6], wr[6];
     point_basis_dd(theta, Bp);
-    if (L.mode != Mode::none) ck->full[static_cast<int>(L.mode)](cp, q, Bp, wl, nullptr);
-    if (R.mode != Mode::none) ck->full[static_cast<int>(R.mode)](cp, q, Bp, wr, nullptr);
+    auto integrand = [&](const Interval& X, DD* w) {  // the general kernels' integrand, any variant
+      (X.roll == RollMode::stick ? ck->full[static_cast<int>(X.mode)]
+                                 : ck->roll[static_cast<int>(X.roll) - 1][static_cast<int>(X.mode)])(cp, q, Bp, w, nullptr);
+    };
+    if (L.mode != Mode::none) integrand(L, wl);
+    if (R.mode != Mode::none) integrand(R, wr);
     for (int j = 0; j < 6; ++j) {
       DD d[5];
-      for (int c = 0; c < 5; ++c) d[c] = dh[(5 * f + c) * 6 + j];
+      for (int c = 0; c < 5; ++c) d[c] = dhf[(5 * f + c) * 6 + j];
       DD dv, unused;
       eval(d, theta, dv, unused);
       if (dv.hi == 0.0) continue;

@@ -43,8 +43,13 @@ inline bool needs_compensation(const TrigPoly2& hc, const ContactParams& cp) {
 // registry) or double-double overflowed (raw, rawJ untouched then; when only the q-derivatives
 // overflowed, raw written and rawJ, leibniz untouched; when only the Leibniz terms overflowed,
 // raw and rawJ written and leibniz untouched).
+// With a rolling limit (G, rr: its g functions and their roots, rolling.hpp; never with the κ = 0
+// variant) the regions are the product ones, cut at the roots of the g functions too, each
+// polished on g in double-double, and the rolling modes' compensated kernels are used.
+struct RollingData;
+struct RollingRoots;
 bool compensated_response(const LawKernels* law, const ContactParams& cp, const double* q, const BoundaryData& B,
                           bool reduced, const double* cuts, const int* cut_owner, int nc, double* raw, double* rawJ,
-                          double* leibniz);
+                          double* leibniz, const RollingData* G = nullptr, const RollingRoots* rr = nullptr);
 
 }  // namespace gt::core

@@ -161,8 +161,8 @@ std::vector<Region> Model::regions(const State& q) const {
     if (!G.compute(*law_->rolling, cp_, q.data(), false, bad))
       explain(detail::Failure{detail::Failure::boundary, 15 + bad, 0, G.g[bad]}, q, p_);
     RegionList product;
-    bool dropped = false;
-    if (!split_rolling(G, list, product, nullptr, dropped))
+    RollingRoots rr;
+    if (!rolling_roots(G, list, rr) || !split_rolling(G, rr, list, product, nullptr))
       explain(detail::Failure{detail::Failure::roots, 3, 0, 0.0}, q, p_);
     return std::vector<Region>(product.r, product.r + product.n);
   }

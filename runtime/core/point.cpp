@@ -141,14 +141,14 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   // With a rolling limit: the product regions, the tangential ones cut at the roots of their g
   // pair, and their basis per product mode (rolling.hpp).
   RollingData G;
+  RollingRoots rroots;
   RegionList product;
   ProductBasis pbasis;
   if (rolling) {
     int bad = 0;
     if (!G.compute(*rk, cp_, q, with_tangent, bad))
       return fail(why, F::boundary, 15 + bad, 0, G.g[bad], Status::response_overflow);
-    bool dropped = false;
-    if (!split_rolling(G, regions, product, &pbasis, dropped))
+    if (!rolling_roots(G, regions, rroots) || !split_rolling(G, rroots, regions, product, &pbasis))
       return fail(why, F::roots, 3, 0, 0.0, Status::iteration_limit);
   }
   const RegionList& regs = rolling ? product : regions;
@@ -204,13 +204,11 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
     }
     if (first && with_tangent) std::fill(rawJ, rawJ + 36, 0.0);  // every region out of contact
   }
-  // Where rolling slides, the compensated path (which knows the tangential modes only) is not
-  // taken: near total loss of contact with κ ≠ 0 the double path's error ~eps |f_initial|/|f_n|.
-  bool rolls = false;
-  for (int i = 0; rolling && i < regs.n; ++i) rolls = rolls || regs.r[i].roll != RollMode::stick;
-  // The compensated path replaces s, its q-derivatives and the Leibniz terms.
-  const bool compensated = compensate && !rolls && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
-                                                              with_tangent ? rawJ : nullptr, leibniz);
+  // The compensated path replaces s, its q-derivatives and the Leibniz terms (with a rolling
+  // limit, from the product regions of the tangential and the rolling cuts).
+  const bool compensated = compensate && compensated_response(law_, cp_, q, B, reduced, cuts_in, owners.f, nc, raw,
+                                                              with_tangent ? rawJ : nullptr, leibniz,
+                                                              rolling ? &G : nullptr, rolling ? &rroots : nullptr);
   if (reduced)
     for (double& v : raw) v *= 2.0;  // rawJ's factor 2 is applied where J is assembled (exact)
 

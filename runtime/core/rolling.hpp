@@ -70,21 +70,47 @@ struct ProductBasis {
   }
 };
 
+// The roots on [0, 2π), cold, of the g functions that the tangential regions T use: those of the
+// pairs of the tangential modes in contact there (the others get none: no region asks for them);
+// a function equal to one searched already (k_s = k_ns makes both pairs one) takes its roots.
+// False when a search overflowed its bounded list.
+struct RollingRoots {
+  double r[kMaxRollingFunctions][kMaxTrigRoots];
+  int n[kMaxRollingFunctions];
+};
+inline bool rolling_roots(const RollingData& G, const RegionList& T, RollingRoots& out) {
+  bool needed[kMaxRollingFunctions] = {};
+  for (int i = 0; i < T.n; ++i)
+    if (T.r[i].mode != Mode::none) {
+      const int f = G.k->pair[static_cast<int>(T.r[i].mode)];
+      needed[f] = needed[f + 1] = true;
+    }
+  bool dropped = false;
+  for (int f = 0; f < G.k->functions; ++f) {
+    out.n[f] = 0;
+    if (!needed[f]) continue;
+    int same = -1;
+    for (int e = 0; e < f && same < 0; ++e)
+      if (needed[e] && G.p[e] == G.p[f]) same = e;
+    if (same >= 0) {
+      std::copy(out.r[same], out.r[same] + out.n[same], out.r[f]);
+      out.n[f] = out.n[same];
+      continue;
+    }
+    out.n[f] = warm::cold_roots(G.p[f], false, out.r[f], nullptr, dropped);
+    if (dropped) return false;
+  }
+  return true;
+}
+
 // The product regions over [0, 2π): each contact region of T (the tangential regions, merged,
 // in order) cut at the roots of its g pair inside it, each piece given its rolling mode at its
 // midpoint (never from the order of the roots), equal neighbours merged (across θ = 0 too).
 // With basis, the harmonic basis of every piece in contact is added to it (not when one region
-// is left: the caller uses the exact basis of the whole period). False when a root search
-// overflowed its bounded list (dropped) or the pieces exceed the list's capacity.
-inline bool split_rolling(const RollingData& G, const RegionList& T, RegionList& out, ProductBasis* basis,
-                          bool& dropped) {
-  double roots[kMaxRollingFunctions][kMaxTrigRoots];
-  int nroots[kMaxRollingFunctions];
-  dropped = false;
-  for (int f = 0; f < G.k->functions; ++f) {
-    nroots[f] = warm::cold_roots(G.p[f], false, roots[f], nullptr, dropped);
-    if (dropped) return false;
-  }
+// is left: the caller uses the exact basis of the whole period). False when the pieces exceed
+// the list's capacity. rr: the roots of the g functions (rolling_roots).
+inline bool split_rolling(const RollingData& G, const RollingRoots& rr, const RegionList& T, RegionList& out,
+                          ProductBasis* basis) {
   out.n = 0;
   auto append = [&](double a, double b, Mode m, RollMode r) {
     if (out.n > 0 && out.r[out.n - 1].mode == m && out.r[out.n - 1].roll == r) {
@@ -105,8 +131,8 @@ inline bool split_rolling(const RollingData& G, const RegionList& T, RegionList&
     int nx = 0;
     const int f0 = G.k->pair[static_cast<int>(mode)];
     for (int f = f0; f < f0 + 2; ++f)
-      for (int k = 0; k < nroots[f]; ++k)
-        if (roots[f][k] > from && roots[f][k] < to) x[nx++] = roots[f][k];
+      for (int k = 0; k < rr.n[f]; ++k)
+        if (rr.r[f][k] > from && rr.r[f][k] < to) x[nx++] = rr.r[f][k];
     small_sort(x, nx, [](double a, double b) { return a < b; });
     double a = from;
     for (int k = 0; k <= nx; ++k) {
