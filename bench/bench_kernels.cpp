@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <iterator>
 #include <numbers>
@@ -90,12 +91,23 @@ struct Pass {
   double ns() const { return states ? 1e9 * best / static_cast<double>(states) : 0.0; }
 };
 
-void rounds(std::vector<Pass>& passes, int n) {
+// cpu: time the passes in this thread's CPU time (clock_gettime), which a preemption does not
+// count: on a loaded machine the wall time of a pass of a few ms can include another process's
+// time slices in every round alike (seen: one pass 7x slower in all rounds of a run, at random).
+double thread_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+void rounds(std::vector<Pass>& passes, int n, bool cpu = false) {
   for (int r = 0; r < n; ++r)
     for (Pass& p : passes) {
       const auto t0 = Clock::now();
+      const double c0 = cpu ? thread_seconds() : 0.0;
       p.run();
-      p.best = std::min(p.best, std::chrono::duration<double>(Clock::now() - t0).count());
+      const double t = cpu ? thread_seconds() - c0 : std::chrono::duration<double>(Clock::now() - t0).count();
+      p.best = std::min(p.best, t);
     }
 }
 
@@ -277,6 +289,47 @@ int main(int argc, char** argv) {
     const double ratio = (k % 2) ? headline[k].ns() / headline[k - 1].ns() : 1.0;
     std::printf("%-44s %10.3f %10.2f%s\n", headline[k].name.c_str(), 1e-3 * headline[k].ns(), ratio,
                 k < 6 ? ((k % 2) ? "  (s and J / s)" : "") : ((k % 2) ? "  (kappa0 / general)" : ""));
+  }
+
+  // ---------------------------------------------------------------- the rolling_limit law
+  // LAWS.md §1 against the paper's law on the same states (the cohesive ones taken as the
+  // paper's), eta_r = 0.1, interleaved. Target (issue 22): s and J <= 1.3x the paper's law.
+  {
+    std::vector<gt::Model> paper, roll;
+    int rolling_states = 0;
+    for (int i = 0; i < n; ++i) {
+      gt::ModelParams p = samples[i].p;
+      p.law = "paper";
+      paper.emplace_back(p);
+      p.law = "rolling_limit";
+      p.eta_r = 0.1;
+      roll.emplace_back(p);
+      for (const auto& r : roll.back().evaluate(samples[i].q, false).regions)
+        if (r.roll != gt::RollMode::stick) {
+          ++rolling_states;
+          break;
+        }
+    }
+    auto law_pass = [&](const std::string& name, const std::vector<gt::Model>& ms, bool J) {
+      return Pass{name, all.size(), [&ms, &samples, J] {
+                    double acc = 0;
+                    for (size_t i = 0; i < ms.size(); ++i) {
+                      const auto ev = ms[i].evaluate(samples[i].q, J);
+                      acc += J ? ev.J[0][0] : ev.s[0];
+                    }
+                    g_sink = g_sink + acc;
+                  }};
+    };
+    std::vector<Pass> laws = {law_pass("paper, s only", paper, false), law_pass("rolling_limit, s only", roll, false),
+                              law_pass("paper, s and J", paper, true), law_pass("rolling_limit, s and J", roll, true)};
+    rounds(laws, nrounds, true);
+    std::printf("\nrolling_limit (eta_r = 0.1) against the paper's law, all %d states (%d with a rolling region), "
+                "%d interleaved rounds, fastest in thread CPU time; target: s and J <= 1.3x\n",
+                n, rolling_states, nrounds);
+    std::printf("%-44s %10s %10s\n", "law, variant", "us/state", "ratio");
+    for (size_t k = 0; k < laws.size(); ++k)
+      std::printf("%-44s %10.3f %10.2f%s\n", laws[k].name.c_str(), 1e-3 * laws[k].ns(),
+                  (k % 2) ? laws[k].ns() / laws[k - 1].ns() : 1.0, (k % 2) ? "  (rolling_limit / paper)" : "");
   }
 
   // ---------------------------------------------------------------- compensated path

@@ -15,8 +15,10 @@ struct Sample {
   const char* kind;
 };
 
-// A state drawn from one of six families, with parameters varied too.
-inline Sample draw(std::mt19937_64& rng, int n) {
+// A state drawn from one of six families, with parameters varied too. With law (a name), every
+// state has that law; for "rolling_limit" η_r is drawn too, log-uniform in [0.01, 1], after the
+// rest (the states and parameters are those of the default draw).
+inline Sample draw(std::mt19937_64& rng, int n, const char* law = nullptr) {
   std::uniform_real_distribution<double> U(-1.0, 1.0), U01(0.0, 1.0);
   auto logu = [&](double lo, double hi) { return lo * std::pow(hi / lo, U01(rng)); };
   Sample s;
@@ -54,6 +56,10 @@ inline Sample draw(std::mt19937_64& rng, int n) {
       s.p.chi = 0.5 * U01(rng);
       s.q = {a * U(rng), a * U(rng), a * U(rng), a * U(rng), a / s.p.R * U(rng), a / s.p.R * U(rng)};
       break;
+  }
+  if (law) {
+    s.p.law = law;
+    if (s.p.law == "rolling_limit") s.p.eta_r = logu(0.01, 1.0);
   }
   return s;
 }
