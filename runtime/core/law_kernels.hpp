@@ -35,7 +35,9 @@ struct RollingKernels {
 };
 inline constexpr int kMaxRollingFunctions = 4;
 
-struct LawKernels {
+// One generated law set. The installed headers name it only as the opaque LawHandle
+// (gt/types.hpp); the runtime calls it LawKernels.
+struct LawHandle {
   const char* name;
   const char* description;
   BoundaryFn boundary;
@@ -45,6 +47,7 @@ struct LawKernels {
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
   const RollingKernels* rolling;   // null: one yield condition
 };
+using LawKernels = LawHandle;
 
 // The generated law set of that name; throws std::invalid_argument listing the known ones.
 const LawKernels& find_law(const std::string& name);
