@@ -6,6 +6,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -30,13 +31,18 @@
 
 #include <petscksp.h>
 
+#include "runtime/fe/gamg_solver.hpp"
 #include "runtime/fe/mumps_solver.hpp"
+#include "runtime/io/atomic_file.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <initializer_list>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace gt::fe {
@@ -114,10 +120,13 @@ struct CosseratFE::Impl {
   PETScWrappers::MPI::Vector g_ghost;                      // relevant
   std::vector<Workspace> ws;  // per active cell × quadrature point (warm starts)
   MumpsSolver mumps;          // one symbolic factorisation per run
+  GamgSolver gamg;            // [loading] solver = "gamg"
+  std::array<PETScWrappers::MPI::Vector, 3> rigid_modes;  // its near-null space
   QGauss<2> quad;
   QGauss<1> face_quad;
 
-  Impl(Problem pr, MPI_Comm c)
+  // restart: a mesh file of CosseratFE::save, loaded onto the same coarse mesh (empty: refined here).
+  Impl(Problem pr, MPI_Comm c, const std::string& restart = "")
       : p(std::move(pr)),
         comm(c),
         tria(c),
@@ -155,8 +164,9 @@ struct CosseratFE::Impl {
       GridGenerator::subdivided_hyper_rectangle(
           tria, {static_cast<unsigned>(m.nx >> k), static_cast<unsigned>(m.ny >> k)}, Point<2>(m.x0, m.y0),
           Point<2>(m.x0 + m.W, m.y0 + m.H), true);
-      tria.refine_global(static_cast<unsigned>(k));
+      if (restart.empty()) tria.refine_global(static_cast<unsigned>(k));
     }
+    if (!restart.empty()) tria.load(restart);  // the refinement saved, on any number of ranks
     dof.reinit(tria);
     dof.distribute_dofs(fe);
     owned = dof.locally_owned_dofs();
@@ -346,6 +356,19 @@ struct CosseratFE::Impl {
           rep.message = "linear solver: " + (what.empty() ? std::string("MUMPS factorisation failed") : what);
           return false;
         }
+      } else if (p.solver == LinearSolver::gamg) {
+        std::string what;
+        if (!gamg.has_modes() && set_rigid_modes() != 0) what = "GAMG: the near-null space could not be set";
+        bool failed = !what.empty() || gamg.setup(K.petsc_matrix(), comm, p.gmres_rtol, p.gmres_max, 200) != 0;
+        if (failed && what.empty()) what = "GAMG setup failed";
+        for (auto it = rhs.begin(); !failed && it != rhs.end(); ++it) {
+          *it->second = 0;
+          failed = gamg.solve(*it->first, *it->second, rep.linear_iterations, what) != 0;
+        }
+        if (failed) {
+          rep.message = "linear solver: " + what;
+          return false;
+        }
       } else {
         PETScWrappers::PreconditionBoomerAMG::AdditionalData ad;
         ad.symmetric_operator = false;
@@ -364,6 +387,39 @@ struct CosseratFE::Impl {
     }
     for (const auto& bx : rhs) constraints.distribute(*bx.second);
     return true;
+  }
+
+  // f(global index, component) for every locally owned dof (once per cell that holds it).
+  template <class F>
+  void for_owned_dofs(F f) const {
+    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+    for (const auto& cell : dof.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      cell->get_dof_indices(ids);
+      for (unsigned i = 0; i < ids.size(); ++i)
+        if (owned.is_element(ids[i])) f(ids[i], fe.system_to_component_index(i).first);
+    }
+  }
+
+  // The rigid modes of the operator (translations in u1 and u2, the rotation u = θ(−y, x), ω = θ
+  // about the mesh's centre) at the owned dofs, given to GAMG.
+  PetscErrorCode set_rigid_modes() {
+    std::map<types::global_dof_index, Point<2>> at;
+    DoFTools::map_dofs_to_support_points(mapping, dof, at);
+    const Point<2> c(p.mesh.x0 + 0.5 * p.mesh.W, p.mesh.y0 + 0.5 * p.mesh.H);
+    for (auto& v : rigid_modes) v.reinit(owned, comm);
+    for_owned_dofs([&](types::global_dof_index i, unsigned comp) {
+      const Tensor<1, 2> x = at.at(i) - c;
+      rigid_modes[0](i) = comp == 0 ? 1.0 : 0.0;
+      rigid_modes[1](i) = comp == 1 ? 1.0 : 0.0;
+      rigid_modes[2](i) = comp == 0 ? -x[1] : comp == 1 ? x[0] : 1.0;
+    });
+    std::vector<Vec> v;
+    for (auto& m : rigid_modes) {
+      m.compress(VectorOperation::insert);
+      v.push_back(static_cast<const Vec&>(m));
+    }
+    return gamg.set_modes(K.petsc_matrix(), comm, v);
   }
 
   // K a = R and K b = dRdl (the bordered systems of arc length and of the tangent predictor).
@@ -485,16 +541,10 @@ struct CosseratFE::Impl {
     if (z2.linfty_norm() > 1e-12 * std::max(1.0, g.linfty_norm()))
       throw std::invalid_argument("CosseratFE: arc length needs Dirichlet values affine in the load parameter");
     g_ghost = g;
-    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
-    for (const auto& cell : dof.active_cell_iterators()) {
-      if (!cell->is_locally_owned()) continue;
-      cell->get_dof_indices(ids);
-      for (unsigned i = 0; i < ids.size(); ++i) {
-        if (!owned.is_element(ids[i])) continue;
-        const double w = p.arc_weight[fe.system_to_component_index(i).first];
-        wsq(ids[i]) = w * w;
-      }
-    }
+    for_owned_dofs([&](types::global_dof_index i, unsigned comp) {
+      const double w = p.arc_weight[comp];
+      wsq(i) = w * w;
+    });
     wsq.compress(VectorOperation::insert);
     arc_ready = true;
   }
@@ -579,6 +629,31 @@ CosseratFE::CosseratFE(Problem p, MPI_Comm comm) : impl_(std::make_unique<Impl>(
   impl_->impose(impl_->u, 0.0);
   impl_->u_ghost = impl_->u;
 }
+CosseratFE::CosseratFE(Problem p, MPI_Comm comm, const std::string& mesh_file, const SavedState& state)
+    : impl_(std::make_unique<Impl>(std::move(p), comm, mesh_file)) {
+  Impl& m = *impl_;
+  parallel::distributed::SolutionTransfer<2, PETScWrappers::MPI::Vector> transfer(m.dof);
+  std::vector<PETScWrappers::MPI::Vector*> into = {&m.u, &m.u_prev};
+  transfer.deserialize(into);
+  for (auto* v : into) v->compress(VectorOperation::insert);
+  m.lam = state.lambda;
+  m.lam_prev = state.lambda_prev;
+  m.have_prev = state.have_prev;
+  m.u_ghost = m.u;
+}
+
+CosseratFE::SavedState CosseratFE::save(const std::string& mesh_file) const {
+  const Impl& m = *impl_;
+  // SolutionTransfer packs from ghosted vectors (the dofs of every locally owned cell).
+  PETScWrappers::MPI::Vector u(m.owned, m.relevant, m.comm), up(m.owned, m.relevant, m.comm);
+  u = m.u;
+  up = m.u_prev;
+  parallel::distributed::SolutionTransfer<2, PETScWrappers::MPI::Vector> transfer(m.dof);
+  transfer.prepare_for_serialization(std::vector<const PETScWrappers::MPI::Vector*>{&u, &up});
+  m.tria.save(mesh_file);
+  return {m.lam, m.lam_prev, m.have_prev};
+}
+
 CosseratFE::~CosseratFE() = default;
 
 NewtonReport CosseratFE::solve(double lambda) { return impl_->solve(lambda); }
@@ -751,7 +826,7 @@ std::vector<std::array<double, 6>> CosseratFE::stress_at(const std::vector<std::
   return out;
 }
 
-std::string CosseratFE::write_vtu(const std::string& dir, const std::string& stem, unsigned step) const {
+std::vector<std::string> CosseratFE::write_vtu(const std::string& dir, const std::string& stem, unsigned step) const {
   const Impl& m = *impl_;
   const auto cells = cell_data();
   const unsigned nc = m.tria.n_active_cells();
@@ -804,7 +879,25 @@ std::string CosseratFE::write_vtu(const std::string& dir, const std::string& ste
   out.add_data_vector(sliding, "sliding_fraction", DataOut<2>::type_cell_data);
   out.add_data_vector(rank, "rank", DataOut<2>::type_cell_data);
   out.build_patches(m.mapping, static_cast<unsigned>(m.p.u_degree));
-  return out.write_vtu_with_pvtu_record(dir + "/", stem, step, m.comm, 4);
+  // deal.II's write_vtu_with_pvtu_record writes in place; here each piece is written atomically
+  // (an interrupt leaves no half-written file) and the record after every piece is complete.
+  char base[64];
+  std::snprintf(base, sizeof base, "_%04u", step);
+  const std::string name = stem + base;
+  const unsigned ranks = Utilities::MPI::n_mpi_processes(m.comm), me = Utilities::MPI::this_mpi_process(m.comm);
+  std::vector<std::string> files;
+  for (unsigned r = 0; r < ranks; ++r) files.push_back(name + "." + std::to_string(r) + ".vtu");
+  std::ostringstream piece;
+  out.write_vtu(piece);
+  write_file_atomic(std::filesystem::path(dir) / files[me], piece.str());
+  MPI_Barrier(m.comm);
+  if (me == 0) {
+    std::ostringstream record;
+    out.write_pvtu_record(record, files);
+    write_file_atomic(std::filesystem::path(dir) / (name + ".pvtu"), record.str());
+  }
+  files.push_back(name + ".pvtu");
+  return files;
 }
 
 }  // namespace gt::fe
