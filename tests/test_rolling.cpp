@@ -231,7 +231,7 @@ TEST_CASE("rolling_limit: warm start and batch equal the cold single calls", "[r
   // calls bit for bit.
   const gt::Model m(rolling(0.1));
   gt::Workspace ws;
-  constexpr int n = 1100;  // >= 2 × 512: evaluate_batch starts a second thread
+  constexpr int n = 1100;  // several chunks: evaluate_batch uses a second thread (one per 64 points)
   std::vector<double> q(6 * n), s(6 * n), J(36 * n);
   int warm = 0, rolled = 0;
   for (int i = 0; i < n; ++i) {
