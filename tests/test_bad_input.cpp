@@ -210,7 +210,7 @@ TEST_CASE("bad input, eval: every parameter at each bound and beyond", "[bad_inp
   check_eval("--set g=1e300 --set k_n=1e10",
              "parameter f_initial = -inf is out of range: the initial normal contact force -g k_n R/(2 pi) of "
              "(3.2) [N] must be finite and <= 0");
-  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive)");
+  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive, rolling_limit)");
   // LAWS.md: a parameter of another law, refused by name, its range first; hertz_mindlin's
   // f_initial < 0 (the f_initial check precedes the Model's unknown-law check)
   check_eval("--set eta_r=0.2", "parameter eta_r = 0.2 is not used by law paper: it is a parameter of law rolling_limit");
@@ -218,7 +218,11 @@ TEST_CASE("bad input, eval: every parameter at each bound and beyond", "[bad_inp
   check_eval("--set law=hertz_mindlin --set f_initial=0",
              "parameter f_initial = 0 is out of range: the initial normal contact force [N] must be < 0 under law "
              "hertz_mindlin (the initial Hertz overlap needs compression)");
-  check_eval("--set law=rolling_limit --set eta_r=0.2", "parameter law = 'rolling_limit' is unknown (known: paper, cohesive)");
+  check_eval("--set law=rolling_limit --set eta_r=-0.5", out_of_range("eta_r", "-0.5"));
+  // under its own law eta_r is taken
+  const Run ok = shearband("eval --set law=rolling_limit --set eta_r=0.2");
+  CHECK(ok.status == 0);
+  CHECK(ok.err.empty());
 }
 
 TEST_CASE("bad input, eval: values at an inclusive bound are accepted", "[bad_input][cli]") {
@@ -311,13 +315,11 @@ TEST_CASE("bad input, scene: every [model] parameter at each bound and beyond", 
   run.check({"f_initial reading", t3, l3,
              "[model] f_initial = \"twice\" is out of range: allowed \"printed\", \"g_kn_R\" or a number <= 0"});
   const auto [t4, l4] = edit("law", "law = \"magic\"");
-  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive)"});
-  // a parameter of another law (LAWS.md), at its line; a law not generated yet is unknown
+  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive, rolling_limit)"});
+  // a parameter of another law (LAWS.md), at its line
   const auto [t5, l5] = edit_model("eta_r", "eta_r = 0.2");
   run.check({"eta_r under paper", t5, l5,
              "parameter eta_r = 0.2 is not used by law paper: it is a parameter of law rolling_limit"});
-  const auto [t6, l6] = edit("law", "law = \"rolling_limit\"");
-  run.check({"law rolling_limit", t6, l6, "parameter law = 'rolling_limit' is unknown (known: paper, cohesive)"});
 }
 
 TEST_CASE("bad input, scene: values at an inclusive bound are accepted", "[bad_input][scene]") {
