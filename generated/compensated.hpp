@@ -32,6 +32,7 @@ inline constexpr CompensatedKernels kCompensatedKernels[] = {
       &cohesive::full::compensated_region_stick<::gt::dd::DD>},
      {nullptr, &cohesive::kappa0_chi0::compensated_region_slide_plus<::gt::dd::DD>, &cohesive::kappa0_chi0::compensated_region_slide_minus<::gt::dd::DD>,
       &cohesive::kappa0_chi0::compensated_region_stick<::gt::dd::DD>}},
+    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // hertz_mindlin: quadrature
 };
 static_assert(std::size(kCompensatedKernels) == std::size(kLaws));
 

@@ -10,6 +10,7 @@
 #include "paper/kappa0_chi0.hpp"
 #include "cohesive/full.hpp"
 #include "cohesive/kappa0_chi0.hpp"
+#include "hertz_mindlin/full.hpp"
 
 namespace gt::generated {
 
@@ -18,12 +19,23 @@ inline constexpr ::gt::LawKernels kLaws[] = {
      {nullptr, &paper::full::region_slide_plus, &paper::full::region_slide_minus, &paper::full::region_stick},
      {nullptr, &paper::full::integrand_slide_plus, &paper::full::integrand_slide_minus, &paper::full::integrand_stick},
      {nullptr, &paper::full::contact_slide_plus, &paper::full::contact_slide_minus, &paper::full::contact_stick},
-     {nullptr, &paper::kappa0_chi0::region_slide_plus, &paper::kappa0_chi0::region_slide_minus, &paper::kappa0_chi0::region_stick}},
+     {nullptr, &paper::kappa0_chi0::region_slide_plus, &paper::kappa0_chi0::region_slide_minus, &paper::kappa0_chi0::region_stick},
+     {nullptr, nullptr, nullptr, nullptr},
+     "closed form"},
     {"cohesive", "cohesive contact: tension up to f_c, Coulomb capacity mu*(f_c - f_n)", &cohesive::full::boundary_functions,
      {nullptr, &cohesive::full::region_slide_plus, &cohesive::full::region_slide_minus, &cohesive::full::region_stick},
      {nullptr, &cohesive::full::integrand_slide_plus, &cohesive::full::integrand_slide_minus, &cohesive::full::integrand_stick},
      {nullptr, &cohesive::full::contact_slide_plus, &cohesive::full::contact_slide_minus, &cohesive::full::contact_stick},
-     {nullptr, &cohesive::kappa0_chi0::region_slide_plus, &cohesive::kappa0_chi0::region_slide_minus, &cohesive::kappa0_chi0::region_stick}},
+     {nullptr, &cohesive::kappa0_chi0::region_slide_plus, &cohesive::kappa0_chi0::region_slide_minus, &cohesive::kappa0_chi0::region_stick},
+     {nullptr, nullptr, nullptr, nullptr},
+     "closed form"},
+    {"hertz_mindlin", "Hertz normal force, Mindlin tangential stiffness (secant), Coulomb friction (LAWS.md 2)", &hertz_mindlin::full::boundary_functions,
+     {nullptr, nullptr, nullptr, nullptr},
+     {nullptr, &hertz_mindlin::full::integrand_slide_plus, &hertz_mindlin::full::integrand_slide_minus, &hertz_mindlin::full::integrand_stick},
+     {nullptr, &hertz_mindlin::full::contact_slide_plus, &hertz_mindlin::full::contact_slide_minus, &hertz_mindlin::full::contact_stick},
+     {nullptr, nullptr, nullptr, nullptr},
+     {nullptr, &hertz_mindlin::full::quadrature_slide_plus, &hertz_mindlin::full::quadrature_slide_minus, &hertz_mindlin::full::quadrature_stick},
+     "quadrature: integrands contain delta^(3/2), delta^(1/2)"},
 };
 
 // Per law set (same order as kLaws): the kernels for a region covering the whole period
@@ -37,6 +49,7 @@ inline constexpr MeanKernels kMeanKernels[] = {
      {nullptr, &paper::kappa0_chi0::mean_slide_plus, &paper::kappa0_chi0::mean_slide_minus, &paper::kappa0_chi0::mean_stick}},
     {{nullptr, &cohesive::full::mean_slide_plus, &cohesive::full::mean_slide_minus, &cohesive::full::mean_stick},
      {nullptr, &cohesive::kappa0_chi0::mean_slide_plus, &cohesive::kappa0_chi0::mean_slide_minus, &cohesive::kappa0_chi0::mean_stick}},
+    {{nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // hertz_mindlin: quadrature
 };
 
 }  // namespace gt::generated

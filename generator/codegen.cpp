@@ -181,7 +181,7 @@ void collect_symbols(const ex& e, std::set<std::string>& used) {
 
 Body make_body(const std::vector<Output>& outs,
                const std::vector<std::pair<std::string, std::string>>& inputs, size_t split,
-               const std::string& guard, const std::string& scalar) {
+               const std::string& guard, const std::string& scalar, const std::string& temp_prefix) {
   Body body;
   if (guard.empty() || split > outs.size()) split = outs.size();
   body.guard = split < outs.size() ? guard : "";
@@ -210,7 +210,7 @@ Body make_body(const std::vector<Output>& outs,
     if (is_leaf(e) || pr.temps.count(e)) return;
     for (const ex& c : canon.children(e)) emit(c);
     if (repeated.count(e)) {
-      const std::string name = "t" + std::to_string(pr.temps.size());
+      const std::string name = temp_prefix + std::to_string(pr.temps.size());
       lines->push_back("const " + scalar + " " + name + " = " + pr.print_node(e) + ";");
       pr.temps.emplace(e, name);
     }

@@ -43,10 +43,12 @@ struct Body {
 // first part computes only the temporaries it needs, the second the remaining ones.
 // scalar: the type of the temporaries; other than "double" (a template parameter) every
 // constant must be exactly a double and no division is allowed, so that the kernel computes
-// in the precision of that type (the compensated kernels).
+// in the precision of that type (the compensated kernels). temp_prefix names the temporaries
+// (two bodies in one function need different ones).
 Body make_body(const std::vector<Output>& outs,
                const std::vector<std::pair<std::string, std::string>>& inputs,
-               size_t split = 0, const std::string& guard = "", const std::string& scalar = "double");
+               size_t split = 0, const std::string& guard = "", const std::string& scalar = "double",
+               const std::string& temp_prefix = "t");
 
 // Indented text of a body with its three sections.
 std::string render(const Body& b, const std::string& indent = "  ");

@@ -7,7 +7,9 @@
 // region integrals of (3.17)–(3.18), their q-derivatives and the boundary functions.
 //
 // Rules a law must follow:
-//  * f_n, f_t, M and the boundary functions are polynomials in c = cos θ and s = sin θ;
+//  * the boundary functions are polynomials in c = cos θ and s = sin θ, and so are f_n, f_t, M
+//    for closed-form region integrals; a law may instead write them with rd = √overlap (set
+//    LawSet::overlap), and then gets the quadrature path (hertz_mindlin);
 //  * the mode rule is fixed (laws.hpp): contact ⇔ h_c < 0; slide+ ⇔ h_plus ≥ 0;
 //    slide− ⇔ h_minus ≤ 0; otherwise stick — write h_c, h_plus, h_minus accordingly;
 //  * for the κ = 0 kernel variant the law must be symmetric under θ → θ + π at κ = 0
@@ -87,11 +89,44 @@ LawSet cohesive(const Symbols& S) {
   return L;
 }
 
+// Hertz normal force, Mindlin tangential stiffness (secant form), Coulomb friction (LAWS.md §2).
+// Discs as spheres in one plane, R* = R/2; with δ = δ₀ − Δu_n and rd = √δ:
+//   f_n = −(4/3) E* √R* δ^(3/2),  k_t = 8 G* √(R* δ),  f_t = k_t Δu_t (stick), ∓ μ f_n (slide±)
+// E*, G*, √R*, δ₀ are the generator's derived symbols (main.cpp defines them from E_p, nu_p, R,
+// f_initial). The boundary functions are those of the paper's form divided by (4/3)√R* √δ > 0,
+// so they stay degree-2 trigonometric polynomials.
+LawSet hertz_mindlin(const Symbols& S) {
+  const Kinematics K = kinematics(S);
+  const ex delta = S.delta0 - K.du_n;                               // overlap δ(θ)
+  const ex f_n = -ex(4) / 3 * S.E_star * S.sqrt_R_star * pow(S.rd, 3);  // Hertz, δ^(3/2)
+  const ex k_t = 8 * S.G_star * S.sqrt_R_star * S.rd;                  // Mindlin, 8 G* √(R* δ)
+  LawSet L;
+  L.name = "hertz_mindlin";
+  L.du_n = K.du_n, L.du_t = K.du_t, L.dw = K.dw;
+  L.description = "Hertz normal force, Mindlin tangential stiffness (secant), Coulomb friction (LAWS.md 2)";
+  L.h_c = K.du_n - S.delta0;                             // contact ⇔ δ > 0
+  L.h_plus = 6 * S.G_star * K.du_t - S.mu * S.E_star * delta;   // k_t Δu_t ≥ μ|f_n|, ÷ (4/3)√R*√δ
+  L.h_minus = 6 * S.G_star * K.du_t + S.mu * S.E_star * delta;  // k_t Δu_t ≤ −μ|f_n|
+  L.mode[none] = {0, 0, 0};
+  L.mode[slide_plus] = {f_n, -S.mu * f_n, S.k_s * K.dw};  // f_t = +μ|f_n|, (3.4)
+  L.mode[slide_minus] = {f_n, S.mu * f_n, S.k_s * K.dw};  // f_t = −μ|f_n|, (3.4)
+  L.mode[stick] = {f_n, k_t * K.du_t, S.k_ns * K.dw};     // f_t = k_t(δ) Δu_t, (3.5)
+  L.overlap = delta;
+  L.non_polynomial = "integrands contain delta^(3/2), delta^(1/2)";
+  return L;
+}
+
 }  // namespace
+
+bool has_closed_form(const LawSet& L, const Symbols& S) {
+  for (const ContactResponse& r : L.mode)
+    if (r.f_n.has(S.rd) || r.f_t.has(S.rd) || r.M.has(S.rd)) return false;
+  return true;
+}
 
 // (2.4) with the reference direction m = e₁: Φ = N/(2π) (1 + χ cos 2θ), cos 2θ = c² − s².
 ex fabric_shape(const Symbols& S) { return 1 + S.chi * (S.c * S.c - S.s * S.s); }
 
-std::vector<LawSet> law_sets(const Symbols& S) { return {paper(S), cohesive(S)}; }
+std::vector<LawSet> law_sets(const Symbols& S) { return {paper(S), cohesive(S), hertz_mindlin(S)}; }
 
 }  // namespace gen

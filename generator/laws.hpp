@@ -15,7 +15,8 @@ inline constexpr int kModes = 4;
 inline const char* const kModeName[kModes] = {"none", "slide_plus", "slide_minus", "stick"};
 
 // Contact force (normal, tangential) and moment of one mode, as functions of (c, s), q and
-// the parameters. Each must be a polynomial in c and s (a trigonometric polynomial in θ).
+// the parameters: polynomials in c and s (a trigonometric polynomial in θ), or, for a law with
+// an overlap, polynomials in c, s and rd = √overlap (then no closed form: quadrature path).
 struct ContactResponse {
   GiNaC::ex f_n, f_t, M;
 };
@@ -26,7 +27,17 @@ struct LawSet {
   GiNaC::ex du_n, du_t, dw;  // relative motion at the contact (reported pointwise)
   GiNaC::ex h_c, h_plus, h_minus;
   ContactResponse mode[kModes];  // mode[none] is all zero
+  // A law whose responses contain S.rd = √overlap (overlap a polynomial in c, s, > 0 in
+  // contact): its integrands are not trigonometric polynomials, so the generator emits the
+  // pointwise integrands and their q-derivatives for the runtime's quadrature path instead of
+  // region integrals. non_polynomial says what, for the banner.
+  GiNaC::ex overlap = 0;
+  std::string non_polynomial;
 };
+
+// Whether the region integrals of L have closed forms: every response a polynomial in c, s
+// (no S.rd); otherwise the quadrature path.
+bool has_closed_form(const LawSet& L, const Symbols& S);
 
 // The fabric Φ(θ)/(N/2π) = 1 + χ cos 2θ of (2.4).
 GiNaC::ex fabric_shape(const Symbols& S);

@@ -10,6 +10,7 @@
 // evaluated in sum-to-product form (generated/basis.hpp), so a region 1e-12 rad wide keeps full
 // relative accuracy. The same coefficients times the point basis (1, cos kθ, sin kθ) give the
 // integrand at one angle, needed for the Leibniz terms of moving boundaries.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +47,14 @@ struct Context {
                           "const double " + std::string(kQName[i]) + " = q[" + std::to_string(i) + "];");
     for (const auto& p : S.params())
       inputs.emplace_back(p.get_name(), "const double " + p.get_name() + " = p." + p.get_name() + ";");
+    // LAWS.md §2: E* = E_p/(2(1 − ν_p²)), G* = E_p/(4(2 − ν_p)(1 + ν_p)), R* = R/2 and the initial
+    // overlap δ₀ = (|f_initial| / ((4/3) E* √R*))^(2/3), each from the fields directly.
+    const std::string E_star = "p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))";
+    inputs.emplace_back("E_star", "const double E_star = " + E_star + ";");
+    inputs.emplace_back("G_star", "const double G_star = p.E_p / (4.0 * (2.0 - p.nu_p) * (1.0 + p.nu_p));");
+    inputs.emplace_back("sqrt_R_star", "const double sqrt_R_star = std::sqrt(0.5 * p.R);");
+    inputs.emplace_back("delta0", "const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (" + E_star +
+                                      ") * std::sqrt(0.5 * p.R)), 2.0));");
   }
 };
 
@@ -280,6 +289,37 @@ std::string psi_file(Context& C) {
   return o.str();
 }
 
+// Boundary functions h_c, h_+, h_- (MODEL.md §6): harmonics 0..2 and their q-derivatives.
+// Values first (outs[0, split)), then the derivatives (skipped when dh_dq is null).
+std::vector<Output> boundary_outputs(Context& C, const LawSet& L, size_t& split) {
+  const Symbols& S = C.S;
+  const auto q = S.q();
+  std::vector<Output> outs, derivs;
+  const ex hs[3] = {L.h_c, L.h_plus, L.h_minus};
+  for (int f = 0; f < 3; ++f) {
+    const Harmonics H = to_harmonics(hs[f], S, 2);
+    const ex coef[5] = {H.a[0], H.a[1], H.b[1], H.a[2], H.b[2]};
+    for (int c = 0; c < 5; ++c) {
+      outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
+      for (int j = 0; j < 6; ++j)
+        derivs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
+                          expand(coef[c].diff(ex_to<symbol>(q[j])))});
+    }
+  }
+  split = outs.size();
+  outs.insert(outs.end(), derivs.begin(), derivs.end());
+  return outs;
+}
+
+std::string boundary_function(Context& C, const LawSet& L, const std::vector<Output>& outs, size_t split) {
+  return function(C,
+                  "// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ\n"
+                  "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n"
+                  "// dh_dq may be null: then only h is computed.\n",
+                  "boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
+                  L.name + "::boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only");
+}
+
 // ---- generated/<law>/full.hpp and kappa0_chi0.hpp ---------------------------------------
 std::string law_file(Context& C, const LawSet& L, bool reduced) {
   const Symbols& S = C.S;
@@ -301,28 +341,9 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
   o << "\nnamespace " << C.ns << "::" << L.name << "::" << variant << " {\n\n";
 
   if (!reduced) {
-    // Boundary functions h_c, h_+, h_- (MODEL.md §6): harmonics 0..2 and their q-derivatives.
-    // Values first, then the derivatives (skipped when dh_dq is null).
-    std::vector<Output> outs, derivs;
-    const ex hs[3] = {L.h_c, L.h_plus, L.h_minus};
-    for (int f = 0; f < 3; ++f) {
-      const Harmonics H = to_harmonics(hs[f], S, 2);
-      const ex coef[5] = {H.a[0], H.a[1], H.b[1], H.a[2], H.b[2]};
-      for (int c = 0; c < 5; ++c) {
-        outs.push_back({"h[" + std::to_string(5 * f + c) + "]", coef[c]});
-        for (int j = 0; j < 6; ++j)
-          derivs.push_back({"dh_dq[" + std::to_string((5 * f + c) * 6 + j) + "]",
-                            expand(coef[c].diff(ex_to<symbol>(q[j])))});
-      }
-    }
-    const size_t split = outs.size();
-    outs.insert(outs.end(), derivs.begin(), derivs.end());
-    o << function(C,
-                  "// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ\n"
-                  "// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.\n"
-                  "// dh_dq may be null: then only h is computed.\n",
-                  "boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq)",
-                  L.name + "::boundary_functions", outs, {}, split, "if (!dh_dq) return;  // values only");
+    size_t split = 0;
+    const std::vector<Output> outs = boundary_outputs(C, L, split);
+    o << boundary_function(C, L, outs, split);
     o << function(C,
                   "// boundary_functions computed in T (compensated.cpp: T = double-double), for h_c near\n"
                   "// total loss of contact, where f_initial and k_n Δu_n cancel. dh_dq may be null.\n",
@@ -400,21 +421,167 @@ std::string law_file(Context& C, const LawSet& L, bool reduced) {
   return o.str();
 }
 
+// ---- generated/<law>/full.hpp of a law without closed forms (the quadrature path) ----------
+// The responses contain rd = √δ (δ = LawSet::overlap), so each direction is computed in two
+// stages: δ and rd (temporaries "r"), then the rest in terms of rd (temporaries "t").
+struct Staged {
+  std::vector<std::string> inputs;  // the defining lines both stages use, in Context order
+  std::string text;                 // the per-direction code
+  OpCount ops;
+};
+
+Staged staged_body(Context& C, const LawSet& L, const std::vector<Output>& outs, size_t split,
+                   const std::string& guard, const std::string& indent) {
+  Body b1 = make_body({{"const double delta", expand(L.overlap)}}, C.inputs, 0, "", "double", "r");
+  Body b2 = make_body(outs, C.inputs, split, guard);
+  Staged st;
+  for (const auto& [symbol, line] : C.inputs)
+    if (std::find(b1.inputs.begin(), b1.inputs.end(), line) != b1.inputs.end() ||
+        std::find(b2.inputs.begin(), b2.inputs.end(), line) != b2.inputs.end())
+      st.inputs.push_back(line);
+  b1.inputs.clear();
+  b2.inputs.clear();
+  bool inverse = false;  // 1/rd once, where used
+  for (const Output& o : outs) inverse = inverse || o.rhs.has(C.S.ird);
+  st.text = render(b1, indent) + indent + "const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)\n" +
+            (inverse ? indent + "const double ird = 1.0 / rd;\n" : "") + render(b2, indent);
+  st.ops = {b1.ops.add + b2.ops.add, b1.ops.mul + b2.ops.mul, b1.ops.div + b2.ops.div};
+  return st;
+}
+
+std::string staged_function(Context& C, const std::string& doc, const std::string& signature, const std::string& name,
+                            const std::vector<std::string>& prologue, const Staged& st, const std::string& body) {
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-44s per direction %5ld add %5ld mul %3ld div + 1 sqrt\n", name.c_str(), st.ops.add,
+                st.ops.mul, st.ops.div);
+  C.summary << line;
+  std::string out = doc + "inline void " + signature + " {\n  // inputs\n";
+  for (const auto& l : st.inputs) out += "  " + l + "\n";
+  for (const auto& l : prologue) out += "  " + l + "\n";
+  return out + body + "}\n\n";
+}
+
+std::string quadrature_law_file(Context& C, const LawSet& L) {
+  const Symbols& S = C.S;
+  const auto q = S.q();
+  std::ostringstream o;
+  o << banner("Law \"" + L.name + "\": quadrature path (" + L.non_polynomial +
+                  ", so the region integrals have no closed form): pointwise integrands, their q-derivatives and "
+                  "the boundary functions.",
+              "Law: " + L.description);
+  o << "#include <cmath>\n\n#include \"gt/contact_params.hpp\"\n";
+  o << "\nnamespace " << C.ns << "::" << L.name << "::full {\n\n";
+  size_t split = 0;
+  const std::vector<Output> hb = boundary_outputs(C, L, split);
+  o << boundary_function(C, L, hb, split);
+  const realsymbol fn("f_n"), ft("f_t"), mc("M");
+  const auto wf = integrands(S, ContactResponse{fn, ft, mc});  // (2.1)–(2.2) in f_n, f_t, M
+  for (int m = slide_plus; m <= stick; ++m) {
+    const ContactResponse& r = L.mode[m];
+    const std::string mode = kModeName[m];
+    {  // the contact at one direction
+      const std::vector<Output> outs = {{"out[0]", expand(L.du_n)}, {"out[1]", expand(L.du_t)}, {"out[2]", expand(L.dw)},
+                                        {"out[3]", expand(r.f_n)},  {"out[4]", expand(r.f_t)},  {"out[5]", expand(r.M)}};
+      const Staged st = staged_body(C, L, outs, 0, "", "  ");
+      o << staged_function(C, "// Mode " + mode + ": the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).\n",
+                           "contact_" + mode + "(const ContactParams& p, const double* q, double theta, double* out)",
+                           L.name + "::contact_" + mode,
+                           {"const double c = std::cos(theta);", "const double s = std::sin(theta);"}, st, st.text);
+    }
+    std::vector<Output> values = {{"const double f_n", expand(r.f_n)}, {"const double f_t", expand(r.f_t)},
+                                  {"const double M", expand(r.M)}};
+    const size_t n_first = values.size();
+    std::vector<Output> w_out;
+    for (int i = 0; i < 6; ++i) w_out.push_back({"w[" + std::to_string(i) + "]", expand(wf[i])});
+    {  // the integrand at one direction (Leibniz terms)
+      std::vector<Output> outs = values;
+      outs.insert(outs.end(), w_out.begin(), w_out.end());
+      const Staged st = staged_body(C, L, outs, n_first, "// (2.1)–(2.2) from the contact's f_n, f_t, M", "  ");
+      o << staged_function(C,
+                           "// Mode " + mode + ": the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)\n"
+                           "// without the prefactor (Leibniz boundary terms).\n",
+                           "integrand_" + mode + "(const ContactParams& p, const double* q, double c, double s, double* w)",
+                           L.name + "::integrand_" + mode, {}, st, st.text);
+    }
+    // The quadrature kernel: weighted sums of w and ∂w/∂q over the nodes. w depends on q only
+    // through f_n, f_t, M, so ∂w_i/∂q_j = Σ_X ∂w_i/∂X · dX/dq_j, X = f_n, f_t, M, with the total
+    // dX/dq_j = ∂X/∂q_j + ∂X/∂rd · ∂rd/∂q_j and ∂rd/∂q_j = ∂δ/∂q_j / (2 rd).
+    // Not expanded: products of the factors (stiffness × relative motion) cost fewer operations.
+    const std::vector<Output> forces = {{"const double f_n", r.f_n}, {"const double f_t", r.f_t}, {"const double M", r.M}};
+    std::vector<Output> derivs = forces;
+    const ex X[3] = {r.f_n, r.f_t, r.M};
+    const char* xname[3] = {"df_n", "df_t", "dM"};
+    std::vector<realsymbol> dX;
+    for (int x = 0; x < 3; ++x)
+      for (int j = 0; j < 6; ++j) {
+        const symbol& qj = ex_to<symbol>(q[j]);
+        const ex d = X[x].diff(qj) + X[x].diff(S.rd) * L.overlap.diff(qj) * S.ird / 2;
+        const std::string nm = std::string(xname[x]) + std::to_string(j);
+        dX.emplace_back(nm);
+        derivs.push_back({"const double " + nm, d});
+      }
+    const size_t n_stage = derivs.size();
+    std::vector<Output> vd;
+    for (int i = 0; i < 6; ++i) vd.push_back({"v[" + std::to_string(i) + "]", wf[i]});
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        ex d = 0;
+        const ex sym[3] = {fn, ft, mc};
+        for (int x = 0; x < 3; ++x) d += wf[i].diff(ex_to<symbol>(sym[x])) * dX[6 * x + j];
+        vd.push_back({"dv[" + std::to_string(6 * i + j) + "]", d});
+      }
+    std::vector<Output> vals = forces;
+    for (int i = 0; i < 6; ++i) vals.push_back({"v[" + std::to_string(i) + "]", wf[i]});
+    derivs.insert(derivs.end(), vd.begin(), vd.end());
+    const Staged sv = staged_body(C, L, vals, n_first, "// (2.1)–(2.2)", "      ");
+    const Staged sd = staged_body(C, L, derivs, n_stage, "// (2.1)–(2.2) and their q-derivatives", "    ");
+    Staged st = sd;  // inputs: those of the tangent variant include the values'
+    for (const auto& l : sv.inputs)
+      if (std::find(st.inputs.begin(), st.inputs.end(), l) == st.inputs.end()) st.inputs.push_back(l);
+    const std::string loop_head = "  for (int k = 0; k < n; ++k) {\n    const double c = cos_t[k];\n    const double s = sin_t[k];\n";
+    const std::string body = "  double v[6];\n  if (!dacc) {\n"
+                             "    for (int k = 0; k < n; ++k) {\n      const double c = cos_t[k];\n      const double s = sin_t[k];\n" +
+                             sv.text + "      for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];\n    }\n    return;\n  }\n"
+                             "  double dv[36];\n" + loop_head + sd.text +
+                             "    for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];\n"
+                             "    for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];\n  }\n";
+    o << staged_function(C,
+                         "// Mode " + mode + ": acc[i] += Σ_k wt[k] w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k) over the\n"
+                         "// n directions (c, s) = (cos_t[k], sin_t[k]) (the runtime's nodes and weights of a region in this\n"
+                         "// mode), w_i as integrand_" + mode + ". dacc may be null: then only acc is computed.\n",
+                         "quadrature_" + mode +
+                             "(const ContactParams& p, const double* q, int n, const double* cos_t, const double* sin_t,\n"
+                             "                const double* wt, double* acc, double* dacc)",
+                         L.name + "::quadrature_" + mode, {}, st, body);
+  }
+  o << "}  // namespace " << C.ns << "::" << L.name << "::full\n";
+  return o.str();
+}
+
 std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
   std::ostringstream o;
   o << banner("Registry of the generated law sets, looked up by name at run time.", "");
   o << "#include \"runtime/core/law_kernels.hpp\"\n";
-  for (const auto& L : laws)
-    o << "#include \"" << L.name << "/full.hpp\"\n#include \"" << L.name << "/kappa0_chi0.hpp\"\n";
+  for (const auto& L : laws) {
+    o << "#include \"" << L.name << "/full.hpp\"\n";
+    if (has_closed_form(L, C.S)) o << "#include \"" << L.name << "/kappa0_chi0.hpp\"\n";
+  }
   o << "\nnamespace " << C.ns << " {\n\n";
   o << "inline constexpr ::gt::LawKernels kLaws[] = {\n";
+  const std::string none4 = "{nullptr, nullptr, nullptr, nullptr}";
   for (const auto& L : laws) {
+    const bool closed = has_closed_form(L, C.S);
     const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
+    auto modes = [&](const std::string& ns, const std::string& kernel) {
+      return "{nullptr, &" + ns + kernel + "_slide_plus, &" + ns + kernel + "_slide_minus, &" + ns + kernel + "_stick}";
+    };
     o << "    {\"" << L.name << "\", \"" << L.description << "\", &" << f << "boundary_functions,\n"
-      << "     {nullptr, &" << f << "region_slide_plus, &" << f << "region_slide_minus, &" << f << "region_stick},\n"
-      << "     {nullptr, &" << f << "integrand_slide_plus, &" << f << "integrand_slide_minus, &" << f << "integrand_stick},\n"
-      << "     {nullptr, &" << f << "contact_slide_plus, &" << f << "contact_slide_minus, &" << f << "contact_stick},\n"
-      << "     {nullptr, &" << r << "region_slide_plus, &" << r << "region_slide_minus, &" << r << "region_stick}},\n";
+      << "     " << (closed ? modes(f, "region") : none4) << ",\n"
+      << "     " << modes(f, "integrand") << ",\n"
+      << "     " << modes(f, "contact") << ",\n"
+      << "     " << (closed ? modes(r, "region") : none4) << ",\n"
+      << "     " << (closed ? none4 : modes(f, "quadrature")) << ",\n"
+      << "     \"" << (closed ? "closed form" : "quadrature: " + L.non_polynomial) << "\"},\n";
   }
   o << "};\n\n";
   o << "// Per law set (same order as kLaws): the kernels for a region covering the whole period\n"
@@ -426,6 +593,11 @@ std::string registry_file(const Context& C, const std::vector<LawSet>& laws) {
   o << "inline constexpr MeanKernels kMeanKernels[] = {\n";
   for (const auto& L : laws) {
     const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
+    if (!has_closed_form(L, C.S)) {
+      o << "    {{nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // " << L.name
+        << ": quadrature\n";
+      continue;
+    }
     o << "    {{nullptr, &" << f << "mean_slide_plus, &" << f << "mean_slide_minus, &" << f << "mean_stick},\n"
       << "     {nullptr, &" << r << "mean_slide_plus, &" << r << "mean_slide_minus, &" << r << "mean_stick}},\n";
   }
@@ -454,6 +626,11 @@ std::string compensated_file(const Context& C, const std::vector<LawSet>& laws) 
   const std::string T = "<::gt::dd::DD>";
   for (const auto& L : laws) {
     const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
+    if (!has_closed_form(L, C.S)) {
+      o << "    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // " << L.name
+        << ": quadrature\n";
+      continue;
+    }
     o << "    {&" << f << "compensated_boundary_functions" << T << ",\n";
     for (const std::string& v : {f, r})
       o << "     {nullptr, &" << v << "compensated_region_slide_plus" << T << ", &" << v << "compensated_region_slide_minus" << T
@@ -518,6 +695,10 @@ int run(int argc, char** argv) {
   write(out / "basis.hpp", basis_file(C));
   write(out / "psi.hpp", psi_file(C));
   for (const auto& L : laws) {
+    if (!has_closed_form(L, C.S)) {  // the quadrature path: pointwise kernels only
+      write(out / L.name / "full.hpp", quadrature_law_file(C, L));
+      continue;
+    }
     write(out / L.name / "full.hpp", law_file(C, L, false));
     write(out / L.name / "kappa0_chi0.hpp", law_file(C, L, true));
   }

@@ -16,11 +16,17 @@ struct Symbols {
   GiNaC::realsymbol e11{"e11"}, e12{"e12"}, e21{"e21"}, e22{"e22"}, k1{"k1"}, k2{"k2"};
   // contact parameters (gt/contact_params.hpp)
   GiNaC::realsymbol R{"R"}, k_n{"k_n"}, k_t{"k_t"}, k_s{"k_s"}, k_ns{"k_ns"}, mu{"mu"},
-      chi{"chi"}, f_initial{"f_initial"}, f_c{"f_c"};
+      chi{"chi"}, f_initial{"f_initial"}, f_c{"f_c"}, E_p{"E_p"}, nu_p{"nu_p"};
+  // Constants derived from the parameters (law hertz_mindlin, LAWS.md §2), each defined in the
+  // emitted C++ from the fields of ContactParams (main.cpp's inputs).
+  GiNaC::realsymbol E_star{"E_star"}, G_star{"G_star"}, sqrt_R_star{"sqrt_R_star"}, delta0{"delta0"};
+  // A pointwise value that is not a polynomial in c, s: rd = √δ, the square root of the overlap
+  // of a law's LawSet::overlap, computed at each direction before the integrands.
+  GiNaC::realsymbol rd{"rd"}, ird{"ird"};  // ird = 1/rd
 
   std::array<GiNaC::ex, 6> q() const { return {e11, e12, e21, e22, k1, k2}; }
   std::vector<GiNaC::realsymbol> params() const {
-    return {R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c};
+    return {R, k_n, k_t, k_s, k_ns, mu, chi, f_initial, f_c, E_p, nu_p};
   }
 };
 

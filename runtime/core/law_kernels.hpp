@@ -19,6 +19,12 @@ using IntegrandFn = void (*)(const ContactParams&, const double* q, double c, do
 // The contact of one mode at angle θ: out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
 using ContactFn = void (*)(const ContactParams&, const double* q, double theta, double* out);
 
+// The quadrature path's kernel of one mode (a law without closed forms): acc[i] += Σ_k wt[k]
+// w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k), (cos θ_k, sin θ_k) = (cos_t[k], sin_t[k]);
+// dacc may be null (values only).
+using QuadratureFn = void (*)(const ContactParams&, const double* q, int n, const double* cos_t, const double* sin_t,
+                              const double* wt, double* acc, double* dacc);
+
 struct LawKernels {
   const char* name;
   const char* description;
@@ -27,6 +33,11 @@ struct LawKernels {
   IntegrandFn integrand[4];
   ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
+  // Non-null iff the region integrals have no closed form (then region, region_kappa0_chi0 are
+  // null and runtime/core/quadrature_path.hpp integrates with these).
+  QuadratureFn quadrature[4];
+  const char* path;  // "closed form" or "quadrature: <why>", as the generator decided
+  bool uses_quadrature() const { return quadrature[1] != nullptr; }
 };
 
 // The generated law set of that name; throws std::invalid_argument listing the known ones.

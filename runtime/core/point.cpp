@@ -6,6 +6,7 @@
 
 #include "runtime/core/compensated.hpp"
 #include "runtime/core/model_internals.hpp"
+#include "runtime/core/quadrature_path.hpp"
 #include "runtime/core/regions.hpp"
 #include "runtime/core/warm_roots.hpp"
 
@@ -79,7 +80,9 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
 
   // κ = 0 and χ = 0: the mode pattern repeats every π; integrate [0, π) and double with the
   // κ = 0 kernels (the paper's (3.20)–(3.21)). Otherwise the general kernels on [0, 2π).
-  const bool reduced = allow_reduced && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0;
+  // (A law on the quadrature path integrates the whole circle: it has no κ = 0 kernels.)
+  const bool quadrature = law_->uses_quadrature();
+  const bool reduced = allow_reduced && !quadrature && q[4] == 0.0 && q[5] == 0.0 && cp_.chi == 0.0;
   const double period = reduced ? pi : kTwoPi;
   // The cuts: the roots of h_c, h_+, h_-, warm from the workspace's certificates where they
   // hold, else cold (and anchored anew in the workspace).
@@ -105,7 +108,7 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   }
   // Near total loss of contact (every force small against its terms) the response is
   // recomputed in double-double below, from these cuts (find_regions sorts them in place).
-  const bool compensate = needs_compensation(B.poly(0), cp_) && g_compensation;
+  const bool compensate = !quadrature && needs_compensation(B.poly(0), cp_) && g_compensation;
   double cuts_in[kMaxCuts];
   if (compensate) std::copy(cuts, cuts + nc, cuts_in);
   RegionList regions;
@@ -135,7 +138,11 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   if (!from_signs) find_regions(B, period, cuts, nc, regions, &basis);
   double raw[6] = {0}, rawJ[36], leibniz[36];
   if (with_tangent) std::fill(leibniz, leibniz + 36, 0.0);
-  if (regions.n == 1) {
+  if (quadrature) {
+    // No closed forms: each region by the fixed rule of quadrature_path.hpp (region boundaries
+    // fixed; the Leibniz terms below as for any law).
+    quadrature_response(*law_, cp_, q, regions, g_quadrature_nodes, raw, with_tangent ? rawJ : nullptr);
+  } else if (regions.n == 1) {
     // One region covering the period (all contacts in one mode, the common case): its exact
     // basis and the mean kernel, which reads B[0] only (the region kernel for kernels given
     // explicitly). Written to raw, rawJ directly: no basis per mode to clear and sum.

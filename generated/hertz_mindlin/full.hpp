@@ -1,0 +1,852 @@
+// ------------------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.
+// Generator: gt_generator (generator/main.cpp), from the contact laws in generator/laws.cpp.
+// Regenerate: cmake --build --preset release --target regenerate
+// Law "hertz_mindlin": quadrature path (integrands contain delta^(3/2), delta^(1/2), so the region integrals have no closed form): pointwise integrands, their q-derivatives and the boundary functions.
+// Law: Hertz normal force, Mindlin tangential stiffness (secant), Coulomb friction (LAWS.md 2)
+// ------------------------------------------------------------------------------------
+#pragma once
+#include <cmath>
+
+#include "gt/contact_params.hpp"
+
+namespace gt::generated::hertz_mindlin::full {
+
+// Boundary functions h_f(θ) = h[5f] + h[5f+1] cos θ + h[5f+2] sin θ + h[5f+3] cos 2θ
+// + h[5f+4] sin 2θ for f = 0 (h_c), 1 (h_+), 2 (h_-); dh_dq[(5f+c)*6 + j] = ∂h[5f+c]/∂q_j.
+// dh_dq may be null: then only h is computed.
+inline void boundary_functions(const ContactParams& p, const double* q, double* h, double* dh_dq) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double mu = p.mu;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double G_star = p.E_p / (4.0 * (2.0 - p.nu_p) * (1.0 + p.nu_p));
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  // intermediate terms
+  const double t0 = R*e11;
+  const double t1 = (-6.0*G_star*R*e12);
+  const double t2 = 6.0*G_star*R*e21;
+  const double t3 = E_star*R*e11*mu;
+  const double t4 = E_star*R*e22*mu;
+  const double t5 = (R*R);
+  const double t6 = (-12.0*G_star*t5*k1);
+  const double t7 = (-12.0*G_star*t5*k2);
+  const double t8 = (-E_star*R*e22*mu);
+  const double t9 = 6.0*G_star*R*e12;
+  const double t10 = (-6.0*G_star*R*e11);
+  const double t11 = 6.0*G_star*R*e22;
+  const double t12 = (-E_star*R*e11*mu);
+  // outputs
+  h[0] = ((-delta0) + t0 + R*e22);
+  h[1] = 0.0;
+  h[2] = 0.0;
+  h[3] = ((-R*e22) + t0);
+  h[4] = (R*e12 + R*e21);
+  h[5] = ((-E_star*delta0*mu) + t1 + t2 + t3 + t4);
+  h[6] = t6;
+  h[7] = t7;
+  h[8] = (t8 + t9 + t2 + t3);
+  h[9] = (t10 + t11 + E_star*R*e12*mu + E_star*R*e21*mu);
+  h[10] = (t12 + t8 + t1 + t2 + E_star*delta0*mu);
+  h[11] = t6;
+  h[12] = t7;
+  h[13] = (t12 + t9 + t2 + t4);
+  h[14] = ((-E_star*R*e12*mu) - E_star*R*e21*mu + t10 + t11);
+  if (!dh_dq) return;  // values only
+  // intermediate terms (derivatives)
+  const double t13 = E_star*R*mu;
+  const double t14 = (-6.0*G_star*R);
+  const double t15 = 6.0*G_star*R;
+  const double t16 = (-12.0*G_star*t5);
+  const double t17 = (-E_star*R*mu);
+  // outputs (derivatives)
+  dh_dq[0] = R;
+  dh_dq[1] = 0.0;
+  dh_dq[2] = 0.0;
+  dh_dq[3] = R;
+  dh_dq[4] = 0.0;
+  dh_dq[5] = 0.0;
+  dh_dq[6] = 0.0;
+  dh_dq[7] = 0.0;
+  dh_dq[8] = 0.0;
+  dh_dq[9] = 0.0;
+  dh_dq[10] = 0.0;
+  dh_dq[11] = 0.0;
+  dh_dq[12] = 0.0;
+  dh_dq[13] = 0.0;
+  dh_dq[14] = 0.0;
+  dh_dq[15] = 0.0;
+  dh_dq[16] = 0.0;
+  dh_dq[17] = 0.0;
+  dh_dq[18] = R;
+  dh_dq[19] = 0.0;
+  dh_dq[20] = 0.0;
+  dh_dq[21] = (-R);
+  dh_dq[22] = 0.0;
+  dh_dq[23] = 0.0;
+  dh_dq[24] = 0.0;
+  dh_dq[25] = R;
+  dh_dq[26] = R;
+  dh_dq[27] = 0.0;
+  dh_dq[28] = 0.0;
+  dh_dq[29] = 0.0;
+  dh_dq[30] = t13;
+  dh_dq[31] = t14;
+  dh_dq[32] = t15;
+  dh_dq[33] = t13;
+  dh_dq[34] = 0.0;
+  dh_dq[35] = 0.0;
+  dh_dq[36] = 0.0;
+  dh_dq[37] = 0.0;
+  dh_dq[38] = 0.0;
+  dh_dq[39] = 0.0;
+  dh_dq[40] = t16;
+  dh_dq[41] = 0.0;
+  dh_dq[42] = 0.0;
+  dh_dq[43] = 0.0;
+  dh_dq[44] = 0.0;
+  dh_dq[45] = 0.0;
+  dh_dq[46] = 0.0;
+  dh_dq[47] = t16;
+  dh_dq[48] = t13;
+  dh_dq[49] = t15;
+  dh_dq[50] = t15;
+  dh_dq[51] = t17;
+  dh_dq[52] = 0.0;
+  dh_dq[53] = 0.0;
+  dh_dq[54] = t14;
+  dh_dq[55] = t13;
+  dh_dq[56] = t13;
+  dh_dq[57] = t15;
+  dh_dq[58] = 0.0;
+  dh_dq[59] = 0.0;
+  dh_dq[60] = t17;
+  dh_dq[61] = t14;
+  dh_dq[62] = t15;
+  dh_dq[63] = t17;
+  dh_dq[64] = 0.0;
+  dh_dq[65] = 0.0;
+  dh_dq[66] = 0.0;
+  dh_dq[67] = 0.0;
+  dh_dq[68] = 0.0;
+  dh_dq[69] = 0.0;
+  dh_dq[70] = t16;
+  dh_dq[71] = 0.0;
+  dh_dq[72] = 0.0;
+  dh_dq[73] = 0.0;
+  dh_dq[74] = 0.0;
+  dh_dq[75] = 0.0;
+  dh_dq[76] = 0.0;
+  dh_dq[77] = t16;
+  dh_dq[78] = t17;
+  dh_dq[79] = t15;
+  dh_dq[80] = t15;
+  dh_dq[81] = t13;
+  dh_dq[82] = 0.0;
+  dh_dq[83] = 0.0;
+  dh_dq[84] = t14;
+  dh_dq[85] = t17;
+  dh_dq[86] = t17;
+  dh_dq[87] = t15;
+  dh_dq[88] = 0.0;
+  dh_dq[89] = 0.0;
+}
+
+// Mode slide_plus: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_slide_plus(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  const double t3 = (rd*rd*rd);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (-(4.0/3.0)*E_star*t3*sqrt_R_star);
+  out[4] = (4.0/3.0)*E_star*t3*mu*sqrt_R_star;
+  out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+}
+
+// Mode slide_plus: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms).
+inline void integrand_slide_plus(const ContactParams& p, const double* q, double c, double s, double* w) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (rd*rd*rd);
+  // outputs
+  const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+  const double f_t = (4.0/3.0)*E_star*t0*mu*sqrt_R_star;
+  const double M = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t1 = (c*c);
+  const double t2 = (s*s);
+  const double t3 = (c*c*c);
+  const double t4 = (c*c*c*c);
+  const double t5 = (s*s*s);
+  const double t6 = (-t1*t2*chi*f_t);
+  const double t7 = (-t5*c*chi*f_n);
+  const double t8 = t3*chi*f_n*s;
+  const double t9 = (s*s*s*s);
+  const double t10 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t1*t2*chi*f_n) - t3*chi*f_t*s - c*f_t*s + t1*f_n + t4*chi*f_n + t5*c*chi*f_t);
+  w[1] = (t6 - t2*f_t + t7 + t8 + t9*chi*f_t + t10);
+  w[2] = (t6 + t7 + t1*f_t + t8 + t4*chi*f_t + t10);
+  w[3] = ((-t5*c*chi*f_t) - t9*chi*f_n + t1*t2*chi*f_n + t3*chi*f_t*s + t2*f_n + c*f_t*s);
+  w[4] = ((-M*t2*c*chi) - R*t3*f_t - R*(c*c*c*c*c)*chi*f_t - R*t2*c*f_t + M*t3*chi + M*c + R*t9*c*chi*f_t);
+  w[5] = ((-M*t5*chi) - R*t1*f_t*s - R*t4*chi*f_t*s - R*t5*f_t + M*t1*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
+}
+
+// Mode slide_plus: acc[i] += Σ_k wt[k] w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k) over the
+// n directions (c, s) = (cos_t[k], sin_t[k]) (the runtime's nodes and weights of a region in this
+// mode), w_i as integrand_slide_plus. dacc may be null: then only acc is computed.
+inline void quadrature_slide_plus(const ContactParams& p, const double* q, int n, const double* cos_t, const double* sin_t,
+                const double* wt, double* acc, double* dacc) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  double v[6];
+  if (!dacc) {
+    for (int k = 0; k < n; ++k) {
+      const double c = cos_t[k];
+      const double s = sin_t[k];
+      // outputs
+      const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+      const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+      // intermediate terms
+      const double t0 = (rd*rd*rd);
+      // outputs
+      const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+      const double f_t = (4.0/3.0)*E_star*t0*mu*sqrt_R_star;
+      const double M = 2.0*(c*k1 + k2*s)*R*k_s;
+      // (2.1)–(2.2)
+      // intermediate terms (derivatives)
+      const double t1 = (c*c);
+      const double t2 = (s*s);
+      const double t3 = ((-1.0) + ((-t1) + t2)*chi);
+      const double t4 = ((-f_t*s) + c*f_n);
+      const double t5 = (c*f_t + f_n*s);
+      // outputs (derivatives)
+      v[0] = (-t3*t4*c);
+      v[1] = (-t3*t4*s);
+      v[2] = (-t3*t5*c);
+      v[3] = (-t3*t5*s);
+      v[4] = (-t3*((-t5*R*t1) + t4*R*c*s + M*c));
+      v[5] = (-t3*((-t5*R*c*s) + t4*R*t2 + M*s));
+      for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    }
+    return;
+  }
+  double dv[36];
+  for (int k = 0; k < n; ++k) {
+    const double c = cos_t[k];
+    const double s = sin_t[k];
+    // outputs
+    const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+    const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+    const double ird = 1.0 / rd;
+    // intermediate terms
+    const double t0 = (rd*rd*rd);
+    const double t1 = (c*c);
+    const double t2 = (rd*rd);
+    const double t3 = 4.0*E_star*R*t2*c*ird*s*sqrt_R_star;
+    const double t4 = (s*s);
+    const double t5 = (-4.0*E_star*R*t2*c*ird*mu*s*sqrt_R_star);
+    // outputs
+    const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+    const double f_t = (4.0/3.0)*E_star*t0*mu*sqrt_R_star;
+    const double M = 2.0*(c*k1 + k2*s)*R*k_s;
+    const double df_n0 = 4.0*E_star*R*t1*t2*ird*sqrt_R_star;
+    const double df_n1 = t3;
+    const double df_n2 = t3;
+    const double df_n3 = 4.0*E_star*R*t2*t4*ird*sqrt_R_star;
+    const double df_n4 = 0.0;
+    const double df_n5 = 0.0;
+    const double df_t0 = (-4.0*E_star*R*t1*t2*ird*mu*sqrt_R_star);
+    const double df_t1 = t5;
+    const double df_t2 = t5;
+    const double df_t3 = (-4.0*E_star*R*t2*t4*ird*mu*sqrt_R_star);
+    const double df_t4 = 0.0;
+    const double df_t5 = 0.0;
+    const double dM0 = 0.0;
+    const double dM1 = 0.0;
+    const double dM2 = 0.0;
+    const double dM3 = 0.0;
+    const double dM4 = 2.0*R*c*k_s;
+    const double dM5 = 2.0*R*k_s*s;
+    // (2.1)–(2.2) and their q-derivatives
+    // intermediate terms (derivatives)
+    const double t6 = ((-1.0) + ((-t1) + t4)*chi);
+    const double t7 = ((-f_t*s) + c*f_n);
+    const double t8 = (c*f_t + f_n*s);
+    const double t9 = (-t6*c*df_n0*s);
+    const double t10 = (-t6*c*df_n1*s);
+    const double t11 = (-t6*c*df_n2*s);
+    const double t12 = (-t6*c*df_n3*s);
+    const double t13 = (-t6*c*df_n4*s);
+    const double t14 = (-t6*c*df_n5*s);
+    const double t15 = (R*(c*c*c) + R*t4*c);
+    const double t16 = (R*t1*s + R*(s*s*s));
+    // outputs (derivatives)
+    v[0] = (-t6*t7*c);
+    v[1] = (-t6*t7*s);
+    v[2] = (-t6*t8*c);
+    v[3] = (-t6*t8*s);
+    v[4] = (-t6*((-t8*R*t1) + t7*R*c*s + M*c));
+    v[5] = (-t6*((-t8*R*c*s) + t7*R*t4 + M*s));
+    dv[0] = ((-t6*t1*df_n0) + t6*c*df_t0*s);
+    dv[1] = ((-t6*t1*df_n1) + t6*c*df_t1*s);
+    dv[2] = ((-t6*t1*df_n2) + t6*c*df_t2*s);
+    dv[3] = ((-t6*t1*df_n3) + t6*c*df_t3*s);
+    dv[4] = ((-t6*t1*df_n4) + t6*c*df_t4*s);
+    dv[5] = ((-t6*t1*df_n5) + t6*c*df_t5*s);
+    dv[6] = (t9 + t6*t4*df_t0);
+    dv[7] = (t10 + t6*t4*df_t1);
+    dv[8] = (t11 + t6*t4*df_t2);
+    dv[9] = (t12 + t6*t4*df_t3);
+    dv[10] = (t13 + t6*t4*df_t4);
+    dv[11] = (t14 + t6*t4*df_t5);
+    dv[12] = ((-t6*t1*df_t0) + t9);
+    dv[13] = ((-t6*t1*df_t1) + t10);
+    dv[14] = ((-t6*t1*df_t2) + t11);
+    dv[15] = ((-t6*t1*df_t3) + t12);
+    dv[16] = ((-t6*t1*df_t4) + t13);
+    dv[17] = ((-t6*t1*df_t5) + t14);
+    dv[18] = ((-t6*t4*df_n0) - t6*c*df_t0*s);
+    dv[19] = ((-t6*t4*df_n1) - t6*c*df_t1*s);
+    dv[20] = ((-t6*t4*df_n2) - t6*c*df_t2*s);
+    dv[21] = ((-t6*t4*df_n3) - t6*c*df_t3*s);
+    dv[22] = ((-t6*t4*df_n4) - t6*c*df_t4*s);
+    dv[23] = ((-t6*t4*df_n5) - t6*c*df_t5*s);
+    dv[24] = ((-t6*c*dM0) + t6*t15*df_t0);
+    dv[25] = ((-t6*c*dM1) + t6*t15*df_t1);
+    dv[26] = ((-t6*c*dM2) + t6*t15*df_t2);
+    dv[27] = ((-t6*c*dM3) + t6*t15*df_t3);
+    dv[28] = ((-t6*c*dM4) + t6*t15*df_t4);
+    dv[29] = ((-t6*c*dM5) + t6*t15*df_t5);
+    dv[30] = ((-t6*dM0*s) + t6*t16*df_t0);
+    dv[31] = ((-t6*dM1*s) + t6*t16*df_t1);
+    dv[32] = ((-t6*dM2*s) + t6*t16*df_t2);
+    dv[33] = ((-t6*dM3*s) + t6*t16*df_t3);
+    dv[34] = ((-t6*dM4*s) + t6*t16*df_t4);
+    dv[35] = ((-t6*dM5*s) + t6*t16*df_t5);
+    for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
+  }
+}
+
+// Mode slide_minus: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_slide_minus(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  const double t3 = (rd*rd*rd);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (-(4.0/3.0)*E_star*t3*sqrt_R_star);
+  out[4] = (-(4.0/3.0)*E_star*t3*mu*sqrt_R_star);
+  out[5] = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+}
+
+// Mode slide_minus: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms).
+inline void integrand_slide_minus(const ContactParams& p, const double* q, double c, double s, double* w) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (rd*rd*rd);
+  // outputs
+  const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+  const double f_t = (-(4.0/3.0)*E_star*t0*mu*sqrt_R_star);
+  const double M = (2.0*R*c*k1*k_s + 2.0*R*k2*k_s*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t1 = (c*c);
+  const double t2 = (s*s);
+  const double t3 = (c*c*c);
+  const double t4 = (c*c*c*c);
+  const double t5 = (s*s*s);
+  const double t6 = (-t1*t2*chi*f_t);
+  const double t7 = (-t5*c*chi*f_n);
+  const double t8 = t3*chi*f_n*s;
+  const double t9 = (s*s*s*s);
+  const double t10 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t1*t2*chi*f_n) - t3*chi*f_t*s - c*f_t*s + t1*f_n + t4*chi*f_n + t5*c*chi*f_t);
+  w[1] = (t6 - t2*f_t + t7 + t8 + t9*chi*f_t + t10);
+  w[2] = (t6 + t7 + t1*f_t + t8 + t4*chi*f_t + t10);
+  w[3] = ((-t5*c*chi*f_t) - t9*chi*f_n + t1*t2*chi*f_n + t3*chi*f_t*s + t2*f_n + c*f_t*s);
+  w[4] = ((-M*t2*c*chi) - R*t3*f_t - R*(c*c*c*c*c)*chi*f_t - R*t2*c*f_t + M*t3*chi + M*c + R*t9*c*chi*f_t);
+  w[5] = ((-M*t5*chi) - R*t1*f_t*s - R*t4*chi*f_t*s - R*t5*f_t + M*t1*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
+}
+
+// Mode slide_minus: acc[i] += Σ_k wt[k] w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k) over the
+// n directions (c, s) = (cos_t[k], sin_t[k]) (the runtime's nodes and weights of a region in this
+// mode), w_i as integrand_slide_minus. dacc may be null: then only acc is computed.
+inline void quadrature_slide_minus(const ContactParams& p, const double* q, int n, const double* cos_t, const double* sin_t,
+                const double* wt, double* acc, double* dacc) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_s = p.k_s;
+  const double mu = p.mu;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  double v[6];
+  if (!dacc) {
+    for (int k = 0; k < n; ++k) {
+      const double c = cos_t[k];
+      const double s = sin_t[k];
+      // outputs
+      const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+      const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+      // intermediate terms
+      const double t0 = (rd*rd*rd);
+      // outputs
+      const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+      const double f_t = (-(4.0/3.0)*E_star*t0*mu*sqrt_R_star);
+      const double M = 2.0*(c*k1 + k2*s)*R*k_s;
+      // (2.1)–(2.2)
+      // intermediate terms (derivatives)
+      const double t1 = (c*c);
+      const double t2 = (s*s);
+      const double t3 = ((-1.0) + ((-t1) + t2)*chi);
+      const double t4 = ((-f_t*s) + c*f_n);
+      const double t5 = (c*f_t + f_n*s);
+      // outputs (derivatives)
+      v[0] = (-t3*t4*c);
+      v[1] = (-t3*t4*s);
+      v[2] = (-t3*t5*c);
+      v[3] = (-t3*t5*s);
+      v[4] = (-t3*((-t5*R*t1) + t4*R*c*s + M*c));
+      v[5] = (-t3*((-t5*R*c*s) + t4*R*t2 + M*s));
+      for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    }
+    return;
+  }
+  double dv[36];
+  for (int k = 0; k < n; ++k) {
+    const double c = cos_t[k];
+    const double s = sin_t[k];
+    // outputs
+    const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+    const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+    const double ird = 1.0 / rd;
+    // intermediate terms
+    const double t0 = (rd*rd*rd);
+    const double t1 = (c*c);
+    const double t2 = (rd*rd);
+    const double t3 = 4.0*E_star*R*t2*c*ird*s*sqrt_R_star;
+    const double t4 = (s*s);
+    const double t5 = 4.0*E_star*R*t2*c*ird*mu*s*sqrt_R_star;
+    // outputs
+    const double f_n = (-(4.0/3.0)*E_star*t0*sqrt_R_star);
+    const double f_t = (-(4.0/3.0)*E_star*t0*mu*sqrt_R_star);
+    const double M = 2.0*(c*k1 + k2*s)*R*k_s;
+    const double df_n0 = 4.0*E_star*R*t1*t2*ird*sqrt_R_star;
+    const double df_n1 = t3;
+    const double df_n2 = t3;
+    const double df_n3 = 4.0*E_star*R*t2*t4*ird*sqrt_R_star;
+    const double df_n4 = 0.0;
+    const double df_n5 = 0.0;
+    const double df_t0 = 4.0*E_star*R*t1*t2*ird*mu*sqrt_R_star;
+    const double df_t1 = t5;
+    const double df_t2 = t5;
+    const double df_t3 = 4.0*E_star*R*t2*t4*ird*mu*sqrt_R_star;
+    const double df_t4 = 0.0;
+    const double df_t5 = 0.0;
+    const double dM0 = 0.0;
+    const double dM1 = 0.0;
+    const double dM2 = 0.0;
+    const double dM3 = 0.0;
+    const double dM4 = 2.0*R*c*k_s;
+    const double dM5 = 2.0*R*k_s*s;
+    // (2.1)–(2.2) and their q-derivatives
+    // intermediate terms (derivatives)
+    const double t6 = ((-1.0) + ((-t1) + t4)*chi);
+    const double t7 = ((-f_t*s) + c*f_n);
+    const double t8 = (c*f_t + f_n*s);
+    const double t9 = (-t6*c*df_n0*s);
+    const double t10 = (-t6*c*df_n1*s);
+    const double t11 = (-t6*c*df_n2*s);
+    const double t12 = (-t6*c*df_n3*s);
+    const double t13 = (-t6*c*df_n4*s);
+    const double t14 = (-t6*c*df_n5*s);
+    const double t15 = (R*(c*c*c) + R*t4*c);
+    const double t16 = (R*t1*s + R*(s*s*s));
+    // outputs (derivatives)
+    v[0] = (-t6*t7*c);
+    v[1] = (-t6*t7*s);
+    v[2] = (-t6*t8*c);
+    v[3] = (-t6*t8*s);
+    v[4] = (-t6*((-t8*R*t1) + t7*R*c*s + M*c));
+    v[5] = (-t6*((-t8*R*c*s) + t7*R*t4 + M*s));
+    dv[0] = ((-t6*t1*df_n0) + t6*c*df_t0*s);
+    dv[1] = ((-t6*t1*df_n1) + t6*c*df_t1*s);
+    dv[2] = ((-t6*t1*df_n2) + t6*c*df_t2*s);
+    dv[3] = ((-t6*t1*df_n3) + t6*c*df_t3*s);
+    dv[4] = ((-t6*t1*df_n4) + t6*c*df_t4*s);
+    dv[5] = ((-t6*t1*df_n5) + t6*c*df_t5*s);
+    dv[6] = (t9 + t6*t4*df_t0);
+    dv[7] = (t10 + t6*t4*df_t1);
+    dv[8] = (t11 + t6*t4*df_t2);
+    dv[9] = (t12 + t6*t4*df_t3);
+    dv[10] = (t13 + t6*t4*df_t4);
+    dv[11] = (t14 + t6*t4*df_t5);
+    dv[12] = ((-t6*t1*df_t0) + t9);
+    dv[13] = ((-t6*t1*df_t1) + t10);
+    dv[14] = ((-t6*t1*df_t2) + t11);
+    dv[15] = ((-t6*t1*df_t3) + t12);
+    dv[16] = ((-t6*t1*df_t4) + t13);
+    dv[17] = ((-t6*t1*df_t5) + t14);
+    dv[18] = ((-t6*t4*df_n0) - t6*c*df_t0*s);
+    dv[19] = ((-t6*t4*df_n1) - t6*c*df_t1*s);
+    dv[20] = ((-t6*t4*df_n2) - t6*c*df_t2*s);
+    dv[21] = ((-t6*t4*df_n3) - t6*c*df_t3*s);
+    dv[22] = ((-t6*t4*df_n4) - t6*c*df_t4*s);
+    dv[23] = ((-t6*t4*df_n5) - t6*c*df_t5*s);
+    dv[24] = ((-t6*c*dM0) + t6*t15*df_t0);
+    dv[25] = ((-t6*c*dM1) + t6*t15*df_t1);
+    dv[26] = ((-t6*c*dM2) + t6*t15*df_t2);
+    dv[27] = ((-t6*c*dM3) + t6*t15*df_t3);
+    dv[28] = ((-t6*c*dM4) + t6*t15*df_t4);
+    dv[29] = ((-t6*c*dM5) + t6*t15*df_t5);
+    dv[30] = ((-t6*dM0*s) + t6*t16*df_t0);
+    dv[31] = ((-t6*dM1*s) + t6*t16*df_t1);
+    dv[32] = ((-t6*dM2*s) + t6*t16*df_t2);
+    dv[33] = ((-t6*dM3*s) + t6*t16*df_t3);
+    dv[34] = ((-t6*dM4*s) + t6*t16*df_t4);
+    dv[35] = ((-t6*dM5*s) + t6*t16*df_t5);
+    for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
+  }
+}
+
+// Mode stick: the contact at one direction, out = (Δu_n, Δu_t, Δω, f_n, f_t, M).
+inline void contact_stick(const ContactParams& p, const double* q, double theta, double* out) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_ns = p.k_ns;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double G_star = p.E_p / (4.0 * (2.0 - p.nu_p) * (1.0 + p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (c*c);
+  const double t1 = (s*s);
+  const double t2 = (R*R);
+  // outputs
+  out[0] = (2.0*R*t0*e11 + 2.0*R*t1*e22 + 2.0*R*c*e12*s + 2.0*R*c*e21*s);
+  out[1] = ((-2.0*R*t1*e12) - 2.0*R*c*e11*s - 2.0*t2*c*k1 - 2.0*t2*k2*s + 2.0*R*t0*e21 + 2.0*R*c*e22*s);
+  out[2] = (2.0*R*c*k1 + 2.0*R*k2*s);
+  out[3] = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
+  out[4] = ((-16.0*G_star*R*t1*e12*rd*sqrt_R_star) - 16.0*G_star*R*c*e11*rd*s*sqrt_R_star - 16.0*G_star*t2*c*k1*rd*sqrt_R_star - 16.0*G_star*t2*k2*rd*s*sqrt_R_star + 16.0*G_star*R*t0*e21*rd*sqrt_R_star + 16.0*G_star*R*c*e22*rd*s*sqrt_R_star);
+  out[5] = (2.0*R*c*k1*k_ns + 2.0*R*k2*k_ns*s);
+}
+
+// Mode stick: the integrand w_i at the direction (c, s) = (cos θ, sin θ), (2.1)–(2.2)
+// without the prefactor (Leibniz boundary terms).
+inline void integrand_stick(const ContactParams& p, const double* q, double c, double s, double* w) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_ns = p.k_ns;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double G_star = p.E_p / (4.0 * (2.0 - p.nu_p) * (1.0 + p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  // outputs
+  const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+  const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+  // intermediate terms
+  const double t0 = (s*s);
+  const double t1 = (R*R);
+  const double t2 = (c*c);
+  // outputs
+  const double f_n = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
+  const double f_t = ((-16.0*G_star*R*t0*e12*rd*sqrt_R_star) - 16.0*G_star*R*c*e11*rd*s*sqrt_R_star - 16.0*G_star*t1*c*k1*rd*sqrt_R_star - 16.0*G_star*t1*k2*rd*s*sqrt_R_star + 16.0*G_star*R*t2*e21*rd*sqrt_R_star + 16.0*G_star*R*c*e22*rd*s*sqrt_R_star);
+  const double M = (2.0*R*c*k1*k_ns + 2.0*R*k2*k_ns*s);
+  // (2.1)–(2.2) from the contact's f_n, f_t, M
+  // intermediate terms (derivatives)
+  const double t3 = (c*c*c);
+  const double t4 = (c*c*c*c);
+  const double t5 = (s*s*s);
+  const double t6 = (-t2*t0*chi*f_t);
+  const double t7 = (-t5*c*chi*f_n);
+  const double t8 = t3*chi*f_n*s;
+  const double t9 = (s*s*s*s);
+  const double t10 = c*f_n*s;
+  // outputs (derivatives)
+  w[0] = ((-t2*t0*chi*f_n) - t3*chi*f_t*s - c*f_t*s + t2*f_n + t4*chi*f_n + t5*c*chi*f_t);
+  w[1] = (t6 - t0*f_t + t7 + t8 + t9*chi*f_t + t10);
+  w[2] = (t6 + t7 + t2*f_t + t8 + t4*chi*f_t + t10);
+  w[3] = ((-t5*c*chi*f_t) - t9*chi*f_n + t2*t0*chi*f_n + t3*chi*f_t*s + t0*f_n + c*f_t*s);
+  w[4] = ((-M*t0*c*chi) - R*t3*f_t - R*(c*c*c*c*c)*chi*f_t - R*t0*c*f_t + M*t3*chi + M*c + R*t9*c*chi*f_t);
+  w[5] = ((-M*t5*chi) - R*t2*f_t*s - R*t4*chi*f_t*s - R*t5*f_t + M*t2*chi*s + M*s + R*(s*s*s*s*s)*chi*f_t);
+}
+
+// Mode stick: acc[i] += Σ_k wt[k] w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k) over the
+// n directions (c, s) = (cos_t[k], sin_t[k]) (the runtime's nodes and weights of a region in this
+// mode), w_i as integrand_stick. dacc may be null: then only acc is computed.
+inline void quadrature_stick(const ContactParams& p, const double* q, int n, const double* cos_t, const double* sin_t,
+                const double* wt, double* acc, double* dacc) {
+  // inputs
+  const double e11 = q[0];
+  const double e12 = q[1];
+  const double e21 = q[2];
+  const double e22 = q[3];
+  const double k1 = q[4];
+  const double k2 = q[5];
+  const double R = p.R;
+  const double k_ns = p.k_ns;
+  const double chi = p.chi;
+  const double E_star = p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p));
+  const double G_star = p.E_p / (4.0 * (2.0 - p.nu_p) * (1.0 + p.nu_p));
+  const double sqrt_R_star = std::sqrt(0.5 * p.R);
+  const double delta0 = std::cbrt(std::pow(std::abs(p.f_initial) / ((4.0 / 3.0) * (p.E_p / (2.0 * (1.0 - p.nu_p * p.nu_p))) * std::sqrt(0.5 * p.R)), 2.0));
+  double v[6];
+  if (!dacc) {
+    for (int k = 0; k < n; ++k) {
+      const double c = cos_t[k];
+      const double s = sin_t[k];
+      // outputs
+      const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+      const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+      // intermediate terms
+      const double t0 = (c*k1 + k2*s);
+      const double t1 = (s*s);
+      const double t2 = (c*c);
+      // outputs
+      const double f_n = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
+      const double f_t = 16.0*((-t0*R) - t1*e12 - c*e11*s + t2*e21 + c*e22*s)*G_star*R*rd*sqrt_R_star;
+      const double M = 2.0*t0*R*k_ns;
+      // (2.1)–(2.2)
+      // intermediate terms (derivatives)
+      const double t3 = ((-1.0) + ((-t2) + t1)*chi);
+      const double t4 = ((-f_t*s) + c*f_n);
+      const double t5 = (c*f_t + f_n*s);
+      // outputs (derivatives)
+      v[0] = (-t3*t4*c);
+      v[1] = (-t3*t4*s);
+      v[2] = (-t3*t5*c);
+      v[3] = (-t3*t5*s);
+      v[4] = (-t3*((-t5*R*t2) + t4*R*c*s + M*c));
+      v[5] = (-t3*((-t5*R*c*s) + t4*R*t1 + M*s));
+      for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    }
+    return;
+  }
+  double dv[36];
+  for (int k = 0; k < n; ++k) {
+    const double c = cos_t[k];
+    const double s = sin_t[k];
+    // outputs
+    const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
+    const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
+    const double ird = 1.0 / rd;
+    // intermediate terms
+    const double t0 = (c*k1 + k2*s);
+    const double t1 = (s*s);
+    const double t2 = (c*c);
+    const double t3 = ((-t0*R) - t1*e12 - c*e11*s + t2*e21 + c*e22*s);
+    const double t4 = (rd*rd);
+    const double t5 = 4.0*E_star*R*t4*c*ird*s*sqrt_R_star;
+    const double t6 = (R*R);
+    const double t7 = (-16.0*t3*G_star*t6*c*ird*s*sqrt_R_star);
+    // outputs
+    const double f_n = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
+    const double f_t = 16.0*t3*G_star*R*rd*sqrt_R_star;
+    const double M = 2.0*t0*R*k_ns;
+    const double df_n0 = 4.0*E_star*R*t2*t4*ird*sqrt_R_star;
+    const double df_n1 = t5;
+    const double df_n2 = t5;
+    const double df_n3 = 4.0*E_star*R*t4*t1*ird*sqrt_R_star;
+    const double df_n4 = 0.0;
+    const double df_n5 = 0.0;
+    const double df_t0 = ((-16.0*t3*G_star*t6*t2*ird*sqrt_R_star) - 16.0*G_star*R*c*rd*s*sqrt_R_star);
+    const double df_t1 = (t7 - 16.0*G_star*R*t1*rd*sqrt_R_star);
+    const double df_t2 = (t7 + 16.0*G_star*R*t2*rd*sqrt_R_star);
+    const double df_t3 = ((-16.0*t3*G_star*t6*t1*ird*sqrt_R_star) + 16.0*G_star*R*c*rd*s*sqrt_R_star);
+    const double df_t4 = (-16.0*G_star*t6*c*rd*sqrt_R_star);
+    const double df_t5 = (-16.0*G_star*t6*rd*s*sqrt_R_star);
+    const double dM0 = 0.0;
+    const double dM1 = 0.0;
+    const double dM2 = 0.0;
+    const double dM3 = 0.0;
+    const double dM4 = 2.0*R*c*k_ns;
+    const double dM5 = 2.0*R*k_ns*s;
+    // (2.1)–(2.2) and their q-derivatives
+    // intermediate terms (derivatives)
+    const double t8 = ((-1.0) + ((-t2) + t1)*chi);
+    const double t9 = ((-f_t*s) + c*f_n);
+    const double t10 = (c*f_t + f_n*s);
+    const double t11 = (-t8*c*df_n0*s);
+    const double t12 = (-t8*c*df_n1*s);
+    const double t13 = (-t8*c*df_n2*s);
+    const double t14 = (-t8*c*df_n3*s);
+    const double t15 = (-t8*c*df_n4*s);
+    const double t16 = (-t8*c*df_n5*s);
+    const double t17 = (R*(c*c*c) + R*t1*c);
+    const double t18 = (R*t2*s + R*(s*s*s));
+    // outputs (derivatives)
+    v[0] = (-t8*t9*c);
+    v[1] = (-t8*t9*s);
+    v[2] = (-t8*t10*c);
+    v[3] = (-t8*t10*s);
+    v[4] = (-t8*((-t10*R*t2) + t9*R*c*s + M*c));
+    v[5] = (-t8*((-t10*R*c*s) + t9*R*t1 + M*s));
+    dv[0] = ((-t8*t2*df_n0) + t8*c*df_t0*s);
+    dv[1] = ((-t8*t2*df_n1) + t8*c*df_t1*s);
+    dv[2] = ((-t8*t2*df_n2) + t8*c*df_t2*s);
+    dv[3] = ((-t8*t2*df_n3) + t8*c*df_t3*s);
+    dv[4] = ((-t8*t2*df_n4) + t8*c*df_t4*s);
+    dv[5] = ((-t8*t2*df_n5) + t8*c*df_t5*s);
+    dv[6] = (t11 + t8*t1*df_t0);
+    dv[7] = (t12 + t8*t1*df_t1);
+    dv[8] = (t13 + t8*t1*df_t2);
+    dv[9] = (t14 + t8*t1*df_t3);
+    dv[10] = (t15 + t8*t1*df_t4);
+    dv[11] = (t16 + t8*t1*df_t5);
+    dv[12] = ((-t8*t2*df_t0) + t11);
+    dv[13] = ((-t8*t2*df_t1) + t12);
+    dv[14] = ((-t8*t2*df_t2) + t13);
+    dv[15] = ((-t8*t2*df_t3) + t14);
+    dv[16] = ((-t8*t2*df_t4) + t15);
+    dv[17] = ((-t8*t2*df_t5) + t16);
+    dv[18] = ((-t8*t1*df_n0) - t8*c*df_t0*s);
+    dv[19] = ((-t8*t1*df_n1) - t8*c*df_t1*s);
+    dv[20] = ((-t8*t1*df_n2) - t8*c*df_t2*s);
+    dv[21] = ((-t8*t1*df_n3) - t8*c*df_t3*s);
+    dv[22] = ((-t8*t1*df_n4) - t8*c*df_t4*s);
+    dv[23] = ((-t8*t1*df_n5) - t8*c*df_t5*s);
+    dv[24] = ((-t8*c*dM0) + t8*t17*df_t0);
+    dv[25] = ((-t8*c*dM1) + t8*t17*df_t1);
+    dv[26] = ((-t8*c*dM2) + t8*t17*df_t2);
+    dv[27] = ((-t8*c*dM3) + t8*t17*df_t3);
+    dv[28] = ((-t8*c*dM4) + t8*t17*df_t4);
+    dv[29] = ((-t8*c*dM5) + t8*t17*df_t5);
+    dv[30] = ((-t8*dM0*s) + t8*t18*df_t0);
+    dv[31] = ((-t8*dM1*s) + t8*t18*df_t1);
+    dv[32] = ((-t8*dM2*s) + t8*t18*df_t2);
+    dv[33] = ((-t8*dM3*s) + t8*t18*df_t3);
+    dv[34] = ((-t8*dM4*s) + t8*t18*df_t4);
+    dv[35] = ((-t8*dM5*s) + t8*t18*df_t5);
+    for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
+    for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
+  }
+}
+
+}  // namespace gt::generated::hertz_mindlin::full

@@ -1,0 +1,32 @@
+// The quadrature path of a law without closed-form region integrals (hertz_mindlin, LAWS.md §2):
+// each region of the boundary functions' root finder integrated by a fixed rule, the generated
+// pointwise kernels (LawKernels::quadrature) evaluated at its nodes. Internal to runtime/core.
+//
+// The rule: θ = m − h cos(πt) (m, h the region's midpoint and half width, t in [0, 1]) and
+// n-point Gauss–Legendre in t. At a contact-loss end δ vanishes linearly in θ, so f_n ~ δ^(3/2)
+// and ∂f_t/∂q ~ δ^(−1/2) have branch points there; with θ − a ∝ t² the integrands times dθ/dt are
+// analytic in t (√(θ − a) ∝ sin(πt/2)), so Gauss–Legendre converges geometrically again. Regions
+// wider than kQuadraturePanel are split into equal panels, each mapped the same way. n: see
+// verification/PERFORMANCE.md ("Hertz–Mindlin: the quadrature rule").
+#pragma once
+#include "runtime/core/law_kernels.hpp"
+#include "runtime/core/regions.hpp"
+
+namespace gt::core {
+
+// Nodes per panel (Gauss–Legendre in t) and the widest panel [rad]: chosen from the measured
+// convergence table in PERFORMANCE.md.
+inline constexpr int kQuadratureNodes = 20;
+inline constexpr double kQuadraturePanel = std::numbers::pi / 2;
+inline constexpr int kMaxQuadratureNodes = 64;
+
+// The node count actually used (tests and the convergence study change it, this thread only).
+inline thread_local int g_quadrature_nodes = kQuadratureNodes;
+
+// raw[6] = Σ over the regions in contact of ∫ w dθ (without the prefactor P), and with rawJ,
+// rawJ[36] = ∫ ∂w/∂q dθ (the boundaries held fixed: the Leibniz terms are the caller's).
+// regions cover [0, 2π) (no reduced period). n is clamped to [1, kMaxQuadratureNodes].
+void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const RegionList& regions,
+                         int n, double* raw, double* rawJ) noexcept;
+
+}  // namespace gt::core
