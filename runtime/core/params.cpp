@@ -81,7 +81,7 @@ std::optional<FInitialSpec::Kind> FInitialSpec::reading(std::string_view text) {
 }
 
 ContactParams ModelParams::contact() const {
-  return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c};
+  return ContactParams{R, k_n, k_t, k_s, k_ns, mu, chi, f_initial_resolved(), f_c, E_p, nu_p};
 }
 
 const std::vector<ParamInfo>& param_info() {
@@ -107,6 +107,10 @@ const std::vector<ParamInfo>& param_info() {
        [](double v) { return v <= 0; }, [](const P& p) { return p.f_initial_resolved(); },
        [](P& p, double v) { p.f_initial = v; }},
       {"f_c", "the tensile strength of a contact [N]", ">= 0", [](double v) { return v >= 0; }, GT_PARAM_ACCESS(f_c)},
+      {"E_p", "the particle Young's modulus [Pa] (law hertz_mindlin)", "> 0", [](double v) { return v > 0; },
+       GT_PARAM_ACCESS(E_p)},
+      {"nu_p", "the particle Poisson's ratio (law hertz_mindlin)", "in [0, 0.5)", [](double v) { return v >= 0 && v < 0.5; },
+       GT_PARAM_ACCESS(nu_p)},
   };
 #undef GT_PARAM_ACCESS
   return t;
@@ -135,6 +139,10 @@ void ModelParams::validate() const {
                                  : p.what;
     out_of_range(p.name, v, "finite and " + p.range, what);
   }
+  // Hertz: the initial overlap δ₀ comes from |f_initial| (LAWS.md §2), so it must be compressive.
+  if (law == "hertz_mindlin" && !(f_initial_resolved() < 0))
+    out_of_range("f_initial", f_initial_resolved(), "< 0 under law hertz_mindlin (the initial overlap comes from it)",
+                 "the initial normal contact force [N]");
 }
 
 double ModelParams::get(const std::string& name) const {

@@ -15,6 +15,8 @@ struct ContactParams {
   double chi = 0.0;        // degree of initial contact anisotropy, 0 <= chi < 1
   double f_initial = 0.0;  // initial normal contact force [N] (compressive < 0), resolved
   double f_c = 0.0;        // tensile strength of a contact [N] (law "cohesive" only)
+  double E_p = 7e10;       // particle Young's modulus [Pa] (law "hertz_mindlin" only), > 0
+  double nu_p = 0.25;      // particle Poisson's ratio (law "hertz_mindlin" only), [0, 0.5)
 };
 
 }  // namespace gt

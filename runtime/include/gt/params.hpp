@@ -67,6 +67,8 @@ struct ModelParams {
   double chi = 0.0;
   std::optional<double> f_initial;  // unset: (3.2) as printed, −g k_n R / (2π)
   double f_c = 0.0;                 // law "cohesive" only: tensile strength of a contact
+  double E_p = 7e10;                // law "hertz_mindlin" only: particle Young's modulus [Pa]
+  double nu_p = 0.25;               // law "hertz_mindlin" only: particle Poisson's ratio
   std::string law = "paper";        // contact-law set, see generator/laws.cpp
   // Outside the range of (3.23): not a numeric parameter (not in param_info, names or
   // describe()); set from the analysis option void_ratio_limit, which outputs state.
