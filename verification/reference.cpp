@@ -825,16 +825,19 @@ constexpr double kTangentStep50 = 1e-18;
 
 // ------------------------------------------------------------------ public API
 std::array<double, 6> response(const Params& p, const std::array<double, 6>& q, Precision pr) {
+  if (p.law == Law::hertz_mindlin) return hertz::response(p, q, pr);
   const detail::Options o;
   if (pr == Precision::quad) return doubles_of(response_real<Quad>(p, to_real<Quad>(q), o));
   return doubles_of(response_real<Mp50>(p, to_real<Mp50>(q), o));
 }
 
 std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q) {
+  if (p.law == Law::hertz_mindlin) return hertz::tangent(p, q);
   return tangent_impl<Mp50>(p, q, kTangentStep50, detail::Options{});
 }
 
 std::vector<Region> regions(const Params& p, const std::array<double, 6>& q, Precision pr) {
+  if (p.law == Law::hertz_mindlin) return hertz::regions(p, q, pr);
   const detail::Options o;
   if (pr == Precision::quad) return regions_double<Quad>(p, q, o);
   return regions_double<Mp50>(p, q, o);

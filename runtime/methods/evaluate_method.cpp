@@ -16,9 +16,14 @@ ref::Params to_reference_params(const ModelParams& p) {
   r.f_initial = p.f_initial_resolved();
   r.f_c = p.f_c;
   r.nu0 = p.nu0;
+  r.E_p = p.E_p;
+  r.nu_p = p.nu_p;
   if (p.law == "paper") r.law = ref::Law::paper;
   else if (p.law == "cohesive") r.law = ref::Law::cohesive;
-  else throw std::invalid_argument("law = '" + p.law + "' has no multiprecision reference (known: paper, cohesive)");
+  else if (p.law == "hertz_mindlin") r.law = ref::Law::hertz_mindlin;
+  else
+    throw std::invalid_argument("law = '" + p.law +
+                                "' has no multiprecision reference (known: paper, cohesive, hertz_mindlin)");
   return r;
 }
 

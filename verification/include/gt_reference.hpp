@@ -21,6 +21,7 @@ namespace gt::ref {
 enum class Law {
   paper,     // (3.1)-(3.5): contact iff f_initial + k_n Δu_n < 0, Coulomb friction μ|f_n|
   cohesive,  // contact iff f_trial < f_c (tension up to f_c >= 0), friction μ(f_c − f_n)
+  hertz_mindlin,  // LAWS.md §2: Hertz f_n ∝ δ^(3/2), Mindlin k_t ∝ δ^(1/2) (reference_hertz.cpp)
 };
 
 // Parameters, already resolved (f_initial is a number). Defaults: the paper's Fig. 2 set,
@@ -36,6 +37,8 @@ struct Params {
   double f_initial = -0.05 * 4e7 * 0.005 / (2.0 * 3.14159265358979323846);  // [N]
   double f_c = 0.0;      // tensile strength of a contact [N], law cohesive only, >= 0
   double nu0 = 0.25;     // initial void ratio, ν = ν0 + (1+ν0)(ε11+ε22) (3.25)
+  double E_p = 7e10;     // particle Young's modulus [Pa], law hertz_mindlin only, > 0
+  double nu_p = 0.25;    // particle Poisson's ratio, law hertz_mindlin only, in [0, 0.5)
   Law law = Law::paper;
 };
 
@@ -66,6 +69,16 @@ std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<d
 // The contact-mode regions at state q, computed in the given precision.
 std::vector<Region> regions(const Params& p, const std::array<double, 6>& q,
                             Precision precision = Precision::quad);
+
+// Law hertz_mindlin's own implementation (verification/reference_hertz.cpp): pointwise law,
+// root finder by derivative recursion, tanh-sinh on each region split at the extrema of δ.
+// response(), tangent() and regions() above call these for p.law == Law::hertz_mindlin (k_n,
+// k_t unused).
+namespace hertz {
+std::array<double, 6> response(const Params& p, const std::array<double, 6>& q, Precision precision);
+std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q);
+std::vector<Region> regions(const Params& p, const std::array<double, 6>& q, Precision precision);
+}  // namespace hertz
 
 // Void ratio (3.25) and coordination number (3.23), in double, for convenience.
 double void_ratio(const Params& p, const std::array<double, 6>& q);
