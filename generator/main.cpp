@@ -444,7 +444,7 @@ Staged staged_body(Context& C, const LawSet& L, const std::vector<Output>& outs,
   bool inverse = false;  // 1/rd once, where used
   for (const Output& o : outs) inverse = inverse || o.rhs.has(C.S.ird);
   st.text = render(b1, indent) + indent + "const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)\n" +
-            (inverse ? indent + "const double ird = 1.0 / rd;\n" : "") + render(b2, indent);
+            (inverse ? indent + "const double ird = rd > 0.0 ? 1.0 / rd : 0.0;  // δ = 0 to rounding: its terms carry Δu_t → 0\n" : "") + render(b2, indent);
   st.ops = {b1.ops.add + b2.ops.add, b1.ops.mul + b2.ops.mul, b1.ops.div + b2.ops.div};
   return st;
 }

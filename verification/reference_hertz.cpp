@@ -105,6 +105,7 @@ struct Trig {
 template <class Real>
 struct Law {
   Real R, k_s, k_ns, mu, chi, E, G, sqrtRs, d0;
+  double f_initial;
   Real e11, e12, e21, e22, k1, k2;
   Real pi, two_pi, prefactor;
   Trig<Real> du_n, du_t;  // (3.14), (3.15) as harmonics
@@ -117,6 +118,7 @@ Law<Real> make_law(const Params& p, const std::array<Real, 6>& q) {
   using std::sqrt, std::cbrt, std::abs;
   Law<Real> L;
   L.R = p.R, L.k_s = p.k_s, L.k_ns = p.k_ns, L.mu = p.mu, L.chi = p.chi;
+  L.f_initial = p.f_initial;
   const Real Ep = p.E_p, nup = p.nu_p;
   L.E = Ep / (2 * (1 - nup * nup));
   L.G = Ep / (4 * (2 - nup) * (1 + nup));
@@ -323,7 +325,11 @@ void tanh_sinh(const Law<Real>& L, Mode mode, const Real& a, const Real& b, Real
     step /= 2;
     for (int k = 1; Real(k) * step <= u_max; k += 2) add(Real(k) * step), add(-Real(k) * step);
     bool done = level >= 3;  // (two levels may agree by accident on a coarse grid)
-    for (int i = 0; i < 6; ++i) done = done && abs(sum[i] * step - prev[i] * 2 * step) <= tolerance<Real>() * l1[i] * step;
+    // Relative to the L1 size, with a floor of tol·|f_initial|(1 + R)(b − a): a piece whose
+    // integrand is ~0 (a sliver next to a double root) then stops at rounding, not at level 12.
+    const Real floor = Real(std::abs(L.f_initial)) * (1 + L.R) * (b - a);
+    for (int i = 0; i < 6; ++i)
+      done = done && abs(sum[i] * step - prev[i] * 2 * step) <= tolerance<Real>() * (l1[i] * step + floor);
     prev = sum;
     converged = done;
   }
@@ -379,11 +385,12 @@ std::array<double, 6> response(const Params& p, const std::array<double, 6>& q, 
 // the response is good to ~1e-36 relative (tolerance<Mp50>), so the rounding part of the
 // difference is ~1e-36 |s| / 1e-18 ≤ 1e-18 |J| for |s|/|J| ≤ 1 (strains ≤ 1), and the truncation
 // part (h/δ)² ≤ 1e-24 for any strain scale δ ≥ 1e-6 over which s varies.
-std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q) {
+std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q, double step) {
+  if (!(step > 0)) throw std::invalid_argument("gt::ref (hertz_mindlin): tangent step must be > 0");
   const std::array<Mp50, 6> q0 = to_real<Mp50>(q);
   std::array<std::array<double, 6>, 6> J{};
   for (int j = 0; j < 6; ++j) {
-    const Mp50 h = j < 4 ? Mp50("1e-18") : Mp50("1e-18") / Mp50(p.R);
+    const Mp50 h = j < 4 ? Mp50(step) : Mp50(step) / Mp50(p.R);
     std::array<Mp50, 6> qp = q0, qm = q0;
     qp[j] += h;
     qm[j] -= h;

@@ -274,18 +274,18 @@ inline void quadrature_slide_plus(const ContactParams& p, const double* q, int n
       const double M = 2.0*(c*k1 + k2*s)*R*k_s;
       // (2.1)–(2.2)
       // intermediate terms (derivatives)
-      const double t1 = (c*c);
-      const double t2 = (s*s);
-      const double t3 = ((-1.0) + ((-t1) + t2)*chi);
+      const double t1 = (s*s);
+      const double t2 = (c*c);
+      const double t3 = (1.0 + ((-t1) + t2)*chi);
       const double t4 = ((-f_t*s) + c*f_n);
       const double t5 = (c*f_t + f_n*s);
       // outputs (derivatives)
-      v[0] = (-t3*t4*c);
-      v[1] = (-t3*t4*s);
-      v[2] = (-t3*t5*c);
-      v[3] = (-t3*t5*s);
-      v[4] = (-t3*((-t5*R*t1) + t4*R*c*s + M*c));
-      v[5] = (-t3*((-t5*R*c*s) + t4*R*t2 + M*s));
+      v[0] = t3*t4*c;
+      v[1] = t3*t4*s;
+      v[2] = t3*t5*c;
+      v[3] = t3*t5*s;
+      v[4] = t3*((-t5*R*t2) + t4*R*c*s + M*c);
+      v[5] = t3*((-t5*R*c*s) + t4*R*t1 + M*s);
       for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     }
     return;
@@ -297,7 +297,7 @@ inline void quadrature_slide_plus(const ContactParams& p, const double* q, int n
     // outputs
     const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
     const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
-    const double ird = 1.0 / rd;
+    const double ird = rd > 0.0 ? 1.0 / rd : 0.0;  // δ = 0 to rounding: its terms carry Δu_t → 0
     // intermediate terms
     const double t0 = (rd*rd*rd);
     const double t1 = (c*c);
@@ -329,60 +329,60 @@ inline void quadrature_slide_plus(const ContactParams& p, const double* q, int n
     const double dM5 = 2.0*R*k_s*s;
     // (2.1)–(2.2) and their q-derivatives
     // intermediate terms (derivatives)
-    const double t6 = ((-1.0) + ((-t1) + t4)*chi);
+    const double t6 = (1.0 + ((-t4) + t1)*chi);
     const double t7 = ((-f_t*s) + c*f_n);
     const double t8 = (c*f_t + f_n*s);
-    const double t9 = (-t6*c*df_n0*s);
-    const double t10 = (-t6*c*df_n1*s);
-    const double t11 = (-t6*c*df_n2*s);
-    const double t12 = (-t6*c*df_n3*s);
-    const double t13 = (-t6*c*df_n4*s);
-    const double t14 = (-t6*c*df_n5*s);
+    const double t9 = t6*c*df_n0*s;
+    const double t10 = t6*c*df_n1*s;
+    const double t11 = t6*c*df_n2*s;
+    const double t12 = t6*c*df_n3*s;
+    const double t13 = t6*c*df_n4*s;
+    const double t14 = t6*c*df_n5*s;
     const double t15 = (R*(c*c*c) + R*t4*c);
     const double t16 = (R*t1*s + R*(s*s*s));
     // outputs (derivatives)
-    v[0] = (-t6*t7*c);
-    v[1] = (-t6*t7*s);
-    v[2] = (-t6*t8*c);
-    v[3] = (-t6*t8*s);
-    v[4] = (-t6*((-t8*R*t1) + t7*R*c*s + M*c));
-    v[5] = (-t6*((-t8*R*c*s) + t7*R*t4 + M*s));
-    dv[0] = ((-t6*t1*df_n0) + t6*c*df_t0*s);
-    dv[1] = ((-t6*t1*df_n1) + t6*c*df_t1*s);
-    dv[2] = ((-t6*t1*df_n2) + t6*c*df_t2*s);
-    dv[3] = ((-t6*t1*df_n3) + t6*c*df_t3*s);
-    dv[4] = ((-t6*t1*df_n4) + t6*c*df_t4*s);
-    dv[5] = ((-t6*t1*df_n5) + t6*c*df_t5*s);
-    dv[6] = (t9 + t6*t4*df_t0);
-    dv[7] = (t10 + t6*t4*df_t1);
-    dv[8] = (t11 + t6*t4*df_t2);
-    dv[9] = (t12 + t6*t4*df_t3);
-    dv[10] = (t13 + t6*t4*df_t4);
-    dv[11] = (t14 + t6*t4*df_t5);
-    dv[12] = ((-t6*t1*df_t0) + t9);
-    dv[13] = ((-t6*t1*df_t1) + t10);
-    dv[14] = ((-t6*t1*df_t2) + t11);
-    dv[15] = ((-t6*t1*df_t3) + t12);
-    dv[16] = ((-t6*t1*df_t4) + t13);
-    dv[17] = ((-t6*t1*df_t5) + t14);
-    dv[18] = ((-t6*t4*df_n0) - t6*c*df_t0*s);
-    dv[19] = ((-t6*t4*df_n1) - t6*c*df_t1*s);
-    dv[20] = ((-t6*t4*df_n2) - t6*c*df_t2*s);
-    dv[21] = ((-t6*t4*df_n3) - t6*c*df_t3*s);
-    dv[22] = ((-t6*t4*df_n4) - t6*c*df_t4*s);
-    dv[23] = ((-t6*t4*df_n5) - t6*c*df_t5*s);
-    dv[24] = ((-t6*c*dM0) + t6*t15*df_t0);
-    dv[25] = ((-t6*c*dM1) + t6*t15*df_t1);
-    dv[26] = ((-t6*c*dM2) + t6*t15*df_t2);
-    dv[27] = ((-t6*c*dM3) + t6*t15*df_t3);
-    dv[28] = ((-t6*c*dM4) + t6*t15*df_t4);
-    dv[29] = ((-t6*c*dM5) + t6*t15*df_t5);
-    dv[30] = ((-t6*dM0*s) + t6*t16*df_t0);
-    dv[31] = ((-t6*dM1*s) + t6*t16*df_t1);
-    dv[32] = ((-t6*dM2*s) + t6*t16*df_t2);
-    dv[33] = ((-t6*dM3*s) + t6*t16*df_t3);
-    dv[34] = ((-t6*dM4*s) + t6*t16*df_t4);
-    dv[35] = ((-t6*dM5*s) + t6*t16*df_t5);
+    v[0] = t6*t7*c;
+    v[1] = t6*t7*s;
+    v[2] = t6*t8*c;
+    v[3] = t6*t8*s;
+    v[4] = t6*((-t8*R*t1) + t7*R*c*s + M*c);
+    v[5] = t6*((-t8*R*c*s) + t7*R*t4 + M*s);
+    dv[0] = ((-t6*c*df_t0*s) + t6*t1*df_n0);
+    dv[1] = ((-t6*c*df_t1*s) + t6*t1*df_n1);
+    dv[2] = ((-t6*c*df_t2*s) + t6*t1*df_n2);
+    dv[3] = ((-t6*c*df_t3*s) + t6*t1*df_n3);
+    dv[4] = ((-t6*c*df_t4*s) + t6*t1*df_n4);
+    dv[5] = ((-t6*c*df_t5*s) + t6*t1*df_n5);
+    dv[6] = ((-t6*t4*df_t0) + t9);
+    dv[7] = ((-t6*t4*df_t1) + t10);
+    dv[8] = ((-t6*t4*df_t2) + t11);
+    dv[9] = ((-t6*t4*df_t3) + t12);
+    dv[10] = ((-t6*t4*df_t4) + t13);
+    dv[11] = ((-t6*t4*df_t5) + t14);
+    dv[12] = (t6*t1*df_t0 + t9);
+    dv[13] = (t6*t1*df_t1 + t10);
+    dv[14] = (t6*t1*df_t2 + t11);
+    dv[15] = (t6*t1*df_t3 + t12);
+    dv[16] = (t6*t1*df_t4 + t13);
+    dv[17] = (t6*t1*df_t5 + t14);
+    dv[18] = (t6*t4*df_n0 + t6*c*df_t0*s);
+    dv[19] = (t6*t4*df_n1 + t6*c*df_t1*s);
+    dv[20] = (t6*t4*df_n2 + t6*c*df_t2*s);
+    dv[21] = (t6*t4*df_n3 + t6*c*df_t3*s);
+    dv[22] = (t6*t4*df_n4 + t6*c*df_t4*s);
+    dv[23] = (t6*t4*df_n5 + t6*c*df_t5*s);
+    dv[24] = ((-t6*t15*df_t0) + t6*c*dM0);
+    dv[25] = ((-t6*t15*df_t1) + t6*c*dM1);
+    dv[26] = ((-t6*t15*df_t2) + t6*c*dM2);
+    dv[27] = ((-t6*t15*df_t3) + t6*c*dM3);
+    dv[28] = ((-t6*t15*df_t4) + t6*c*dM4);
+    dv[29] = ((-t6*t15*df_t5) + t6*c*dM5);
+    dv[30] = ((-t6*t16*df_t0) + t6*dM0*s);
+    dv[31] = ((-t6*t16*df_t1) + t6*dM1*s);
+    dv[32] = ((-t6*t16*df_t2) + t6*dM2*s);
+    dv[33] = ((-t6*t16*df_t3) + t6*dM3*s);
+    dv[34] = ((-t6*t16*df_t4) + t6*dM4*s);
+    dv[35] = ((-t6*t16*df_t5) + t6*dM5*s);
     for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
   }
@@ -504,18 +504,18 @@ inline void quadrature_slide_minus(const ContactParams& p, const double* q, int 
       const double M = 2.0*(c*k1 + k2*s)*R*k_s;
       // (2.1)–(2.2)
       // intermediate terms (derivatives)
-      const double t1 = (c*c);
-      const double t2 = (s*s);
-      const double t3 = ((-1.0) + ((-t1) + t2)*chi);
+      const double t1 = (s*s);
+      const double t2 = (c*c);
+      const double t3 = (1.0 + ((-t1) + t2)*chi);
       const double t4 = ((-f_t*s) + c*f_n);
       const double t5 = (c*f_t + f_n*s);
       // outputs (derivatives)
-      v[0] = (-t3*t4*c);
-      v[1] = (-t3*t4*s);
-      v[2] = (-t3*t5*c);
-      v[3] = (-t3*t5*s);
-      v[4] = (-t3*((-t5*R*t1) + t4*R*c*s + M*c));
-      v[5] = (-t3*((-t5*R*c*s) + t4*R*t2 + M*s));
+      v[0] = t3*t4*c;
+      v[1] = t3*t4*s;
+      v[2] = t3*t5*c;
+      v[3] = t3*t5*s;
+      v[4] = t3*((-t5*R*t2) + t4*R*c*s + M*c);
+      v[5] = t3*((-t5*R*c*s) + t4*R*t1 + M*s);
       for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     }
     return;
@@ -527,7 +527,7 @@ inline void quadrature_slide_minus(const ContactParams& p, const double* q, int 
     // outputs
     const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
     const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
-    const double ird = 1.0 / rd;
+    const double ird = rd > 0.0 ? 1.0 / rd : 0.0;  // δ = 0 to rounding: its terms carry Δu_t → 0
     // intermediate terms
     const double t0 = (rd*rd*rd);
     const double t1 = (c*c);
@@ -559,60 +559,60 @@ inline void quadrature_slide_minus(const ContactParams& p, const double* q, int 
     const double dM5 = 2.0*R*k_s*s;
     // (2.1)–(2.2) and their q-derivatives
     // intermediate terms (derivatives)
-    const double t6 = ((-1.0) + ((-t1) + t4)*chi);
+    const double t6 = (1.0 + ((-t4) + t1)*chi);
     const double t7 = ((-f_t*s) + c*f_n);
     const double t8 = (c*f_t + f_n*s);
-    const double t9 = (-t6*c*df_n0*s);
-    const double t10 = (-t6*c*df_n1*s);
-    const double t11 = (-t6*c*df_n2*s);
-    const double t12 = (-t6*c*df_n3*s);
-    const double t13 = (-t6*c*df_n4*s);
-    const double t14 = (-t6*c*df_n5*s);
+    const double t9 = t6*c*df_n0*s;
+    const double t10 = t6*c*df_n1*s;
+    const double t11 = t6*c*df_n2*s;
+    const double t12 = t6*c*df_n3*s;
+    const double t13 = t6*c*df_n4*s;
+    const double t14 = t6*c*df_n5*s;
     const double t15 = (R*(c*c*c) + R*t4*c);
     const double t16 = (R*t1*s + R*(s*s*s));
     // outputs (derivatives)
-    v[0] = (-t6*t7*c);
-    v[1] = (-t6*t7*s);
-    v[2] = (-t6*t8*c);
-    v[3] = (-t6*t8*s);
-    v[4] = (-t6*((-t8*R*t1) + t7*R*c*s + M*c));
-    v[5] = (-t6*((-t8*R*c*s) + t7*R*t4 + M*s));
-    dv[0] = ((-t6*t1*df_n0) + t6*c*df_t0*s);
-    dv[1] = ((-t6*t1*df_n1) + t6*c*df_t1*s);
-    dv[2] = ((-t6*t1*df_n2) + t6*c*df_t2*s);
-    dv[3] = ((-t6*t1*df_n3) + t6*c*df_t3*s);
-    dv[4] = ((-t6*t1*df_n4) + t6*c*df_t4*s);
-    dv[5] = ((-t6*t1*df_n5) + t6*c*df_t5*s);
-    dv[6] = (t9 + t6*t4*df_t0);
-    dv[7] = (t10 + t6*t4*df_t1);
-    dv[8] = (t11 + t6*t4*df_t2);
-    dv[9] = (t12 + t6*t4*df_t3);
-    dv[10] = (t13 + t6*t4*df_t4);
-    dv[11] = (t14 + t6*t4*df_t5);
-    dv[12] = ((-t6*t1*df_t0) + t9);
-    dv[13] = ((-t6*t1*df_t1) + t10);
-    dv[14] = ((-t6*t1*df_t2) + t11);
-    dv[15] = ((-t6*t1*df_t3) + t12);
-    dv[16] = ((-t6*t1*df_t4) + t13);
-    dv[17] = ((-t6*t1*df_t5) + t14);
-    dv[18] = ((-t6*t4*df_n0) - t6*c*df_t0*s);
-    dv[19] = ((-t6*t4*df_n1) - t6*c*df_t1*s);
-    dv[20] = ((-t6*t4*df_n2) - t6*c*df_t2*s);
-    dv[21] = ((-t6*t4*df_n3) - t6*c*df_t3*s);
-    dv[22] = ((-t6*t4*df_n4) - t6*c*df_t4*s);
-    dv[23] = ((-t6*t4*df_n5) - t6*c*df_t5*s);
-    dv[24] = ((-t6*c*dM0) + t6*t15*df_t0);
-    dv[25] = ((-t6*c*dM1) + t6*t15*df_t1);
-    dv[26] = ((-t6*c*dM2) + t6*t15*df_t2);
-    dv[27] = ((-t6*c*dM3) + t6*t15*df_t3);
-    dv[28] = ((-t6*c*dM4) + t6*t15*df_t4);
-    dv[29] = ((-t6*c*dM5) + t6*t15*df_t5);
-    dv[30] = ((-t6*dM0*s) + t6*t16*df_t0);
-    dv[31] = ((-t6*dM1*s) + t6*t16*df_t1);
-    dv[32] = ((-t6*dM2*s) + t6*t16*df_t2);
-    dv[33] = ((-t6*dM3*s) + t6*t16*df_t3);
-    dv[34] = ((-t6*dM4*s) + t6*t16*df_t4);
-    dv[35] = ((-t6*dM5*s) + t6*t16*df_t5);
+    v[0] = t6*t7*c;
+    v[1] = t6*t7*s;
+    v[2] = t6*t8*c;
+    v[3] = t6*t8*s;
+    v[4] = t6*((-t8*R*t1) + t7*R*c*s + M*c);
+    v[5] = t6*((-t8*R*c*s) + t7*R*t4 + M*s);
+    dv[0] = ((-t6*c*df_t0*s) + t6*t1*df_n0);
+    dv[1] = ((-t6*c*df_t1*s) + t6*t1*df_n1);
+    dv[2] = ((-t6*c*df_t2*s) + t6*t1*df_n2);
+    dv[3] = ((-t6*c*df_t3*s) + t6*t1*df_n3);
+    dv[4] = ((-t6*c*df_t4*s) + t6*t1*df_n4);
+    dv[5] = ((-t6*c*df_t5*s) + t6*t1*df_n5);
+    dv[6] = ((-t6*t4*df_t0) + t9);
+    dv[7] = ((-t6*t4*df_t1) + t10);
+    dv[8] = ((-t6*t4*df_t2) + t11);
+    dv[9] = ((-t6*t4*df_t3) + t12);
+    dv[10] = ((-t6*t4*df_t4) + t13);
+    dv[11] = ((-t6*t4*df_t5) + t14);
+    dv[12] = (t6*t1*df_t0 + t9);
+    dv[13] = (t6*t1*df_t1 + t10);
+    dv[14] = (t6*t1*df_t2 + t11);
+    dv[15] = (t6*t1*df_t3 + t12);
+    dv[16] = (t6*t1*df_t4 + t13);
+    dv[17] = (t6*t1*df_t5 + t14);
+    dv[18] = (t6*t4*df_n0 + t6*c*df_t0*s);
+    dv[19] = (t6*t4*df_n1 + t6*c*df_t1*s);
+    dv[20] = (t6*t4*df_n2 + t6*c*df_t2*s);
+    dv[21] = (t6*t4*df_n3 + t6*c*df_t3*s);
+    dv[22] = (t6*t4*df_n4 + t6*c*df_t4*s);
+    dv[23] = (t6*t4*df_n5 + t6*c*df_t5*s);
+    dv[24] = ((-t6*t15*df_t0) + t6*c*dM0);
+    dv[25] = ((-t6*t15*df_t1) + t6*c*dM1);
+    dv[26] = ((-t6*t15*df_t2) + t6*c*dM2);
+    dv[27] = ((-t6*t15*df_t3) + t6*c*dM3);
+    dv[28] = ((-t6*t15*df_t4) + t6*c*dM4);
+    dv[29] = ((-t6*t15*df_t5) + t6*c*dM5);
+    dv[30] = ((-t6*t16*df_t0) + t6*dM0*s);
+    dv[31] = ((-t6*t16*df_t1) + t6*dM1*s);
+    dv[32] = ((-t6*t16*df_t2) + t6*dM2*s);
+    dv[33] = ((-t6*t16*df_t3) + t6*dM3*s);
+    dv[34] = ((-t6*t16*df_t4) + t6*dM4*s);
+    dv[35] = ((-t6*t16*df_t5) + t6*dM5*s);
     for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
   }
@@ -726,25 +726,25 @@ inline void quadrature_stick(const ContactParams& p, const double* q, int n, con
       const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
       const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
       // intermediate terms
-      const double t0 = (c*k1 + k2*s);
-      const double t1 = (s*s);
-      const double t2 = (c*c);
+      const double t0 = (c*c);
+      const double t1 = (c*k1 + k2*s);
+      const double t2 = (s*s);
       // outputs
       const double f_n = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
-      const double f_t = 16.0*((-t0*R) - t1*e12 - c*e11*s + t2*e21 + c*e22*s)*G_star*R*rd*sqrt_R_star;
-      const double M = 2.0*t0*R*k_ns;
+      const double f_t = (-16.0*((-t0*e21) - c*e22*s + t1*R + t2*e12 + c*e11*s)*G_star*R*rd*sqrt_R_star);
+      const double M = 2.0*t1*R*k_ns;
       // (2.1)–(2.2)
       // intermediate terms (derivatives)
-      const double t3 = ((-1.0) + ((-t2) + t1)*chi);
+      const double t3 = (1.0 + ((-t2) + t0)*chi);
       const double t4 = ((-f_t*s) + c*f_n);
       const double t5 = (c*f_t + f_n*s);
       // outputs (derivatives)
-      v[0] = (-t3*t4*c);
-      v[1] = (-t3*t4*s);
-      v[2] = (-t3*t5*c);
-      v[3] = (-t3*t5*s);
-      v[4] = (-t3*((-t5*R*t2) + t4*R*c*s + M*c));
-      v[5] = (-t3*((-t5*R*c*s) + t4*R*t1 + M*s));
+      v[0] = t3*t4*c;
+      v[1] = t3*t4*s;
+      v[2] = t3*t5*c;
+      v[3] = t3*t5*s;
+      v[4] = t3*((-t5*R*t0) + t4*R*c*s + M*c);
+      v[5] = t3*((-t5*R*c*s) + t4*R*t2 + M*s);
       for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     }
     return;
@@ -756,30 +756,30 @@ inline void quadrature_stick(const ContactParams& p, const double* q, int n, con
     // outputs
     const double delta = ((-2.0*R*(c*c)*e11) - 2.0*R*(s*s)*e22 - 2.0*R*c*e12*s - 2.0*R*c*e21*s + delta0);
     const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)
-    const double ird = 1.0 / rd;
+    const double ird = rd > 0.0 ? 1.0 / rd : 0.0;  // δ = 0 to rounding: its terms carry Δu_t → 0
     // intermediate terms
-    const double t0 = (c*k1 + k2*s);
-    const double t1 = (s*s);
-    const double t2 = (c*c);
-    const double t3 = ((-t0*R) - t1*e12 - c*e11*s + t2*e21 + c*e22*s);
+    const double t0 = (c*c);
+    const double t1 = (c*k1 + k2*s);
+    const double t2 = (s*s);
+    const double t3 = ((-t0*e21) - c*e22*s + t1*R + t2*e12 + c*e11*s);
     const double t4 = (rd*rd);
     const double t5 = 4.0*E_star*R*t4*c*ird*s*sqrt_R_star;
     const double t6 = (R*R);
-    const double t7 = (-16.0*t3*G_star*t6*c*ird*s*sqrt_R_star);
+    const double t7 = 16.0*t3*G_star*t6*c*ird*s*sqrt_R_star;
     // outputs
     const double f_n = (-(4.0/3.0)*E_star*(rd*rd*rd)*sqrt_R_star);
-    const double f_t = 16.0*t3*G_star*R*rd*sqrt_R_star;
-    const double M = 2.0*t0*R*k_ns;
-    const double df_n0 = 4.0*E_star*R*t2*t4*ird*sqrt_R_star;
+    const double f_t = (-16.0*t3*G_star*R*rd*sqrt_R_star);
+    const double M = 2.0*t1*R*k_ns;
+    const double df_n0 = 4.0*E_star*R*t0*t4*ird*sqrt_R_star;
     const double df_n1 = t5;
     const double df_n2 = t5;
-    const double df_n3 = 4.0*E_star*R*t4*t1*ird*sqrt_R_star;
+    const double df_n3 = 4.0*E_star*R*t4*t2*ird*sqrt_R_star;
     const double df_n4 = 0.0;
     const double df_n5 = 0.0;
-    const double df_t0 = ((-16.0*t3*G_star*t6*t2*ird*sqrt_R_star) - 16.0*G_star*R*c*rd*s*sqrt_R_star);
-    const double df_t1 = (t7 - 16.0*G_star*R*t1*rd*sqrt_R_star);
-    const double df_t2 = (t7 + 16.0*G_star*R*t2*rd*sqrt_R_star);
-    const double df_t3 = ((-16.0*t3*G_star*t6*t1*ird*sqrt_R_star) + 16.0*G_star*R*c*rd*s*sqrt_R_star);
+    const double df_t0 = ((-16.0*G_star*R*c*rd*s*sqrt_R_star) + 16.0*t3*G_star*t6*t0*ird*sqrt_R_star);
+    const double df_t1 = ((-16.0*G_star*R*t2*rd*sqrt_R_star) + t7);
+    const double df_t2 = (t7 + 16.0*G_star*R*t0*rd*sqrt_R_star);
+    const double df_t3 = (16.0*t3*G_star*t6*t2*ird*sqrt_R_star + 16.0*G_star*R*c*rd*s*sqrt_R_star);
     const double df_t4 = (-16.0*G_star*t6*c*rd*sqrt_R_star);
     const double df_t5 = (-16.0*G_star*t6*rd*s*sqrt_R_star);
     const double dM0 = 0.0;
@@ -790,60 +790,60 @@ inline void quadrature_stick(const ContactParams& p, const double* q, int n, con
     const double dM5 = 2.0*R*k_ns*s;
     // (2.1)–(2.2) and their q-derivatives
     // intermediate terms (derivatives)
-    const double t8 = ((-1.0) + ((-t2) + t1)*chi);
+    const double t8 = (1.0 + ((-t2) + t0)*chi);
     const double t9 = ((-f_t*s) + c*f_n);
     const double t10 = (c*f_t + f_n*s);
-    const double t11 = (-t8*c*df_n0*s);
-    const double t12 = (-t8*c*df_n1*s);
-    const double t13 = (-t8*c*df_n2*s);
-    const double t14 = (-t8*c*df_n3*s);
-    const double t15 = (-t8*c*df_n4*s);
-    const double t16 = (-t8*c*df_n5*s);
-    const double t17 = (R*(c*c*c) + R*t1*c);
-    const double t18 = (R*t2*s + R*(s*s*s));
+    const double t11 = t8*c*df_n0*s;
+    const double t12 = t8*c*df_n1*s;
+    const double t13 = t8*c*df_n2*s;
+    const double t14 = t8*c*df_n3*s;
+    const double t15 = t8*c*df_n4*s;
+    const double t16 = t8*c*df_n5*s;
+    const double t17 = (R*(c*c*c) + R*t2*c);
+    const double t18 = (R*t0*s + R*(s*s*s));
     // outputs (derivatives)
-    v[0] = (-t8*t9*c);
-    v[1] = (-t8*t9*s);
-    v[2] = (-t8*t10*c);
-    v[3] = (-t8*t10*s);
-    v[4] = (-t8*((-t10*R*t2) + t9*R*c*s + M*c));
-    v[5] = (-t8*((-t10*R*c*s) + t9*R*t1 + M*s));
-    dv[0] = ((-t8*t2*df_n0) + t8*c*df_t0*s);
-    dv[1] = ((-t8*t2*df_n1) + t8*c*df_t1*s);
-    dv[2] = ((-t8*t2*df_n2) + t8*c*df_t2*s);
-    dv[3] = ((-t8*t2*df_n3) + t8*c*df_t3*s);
-    dv[4] = ((-t8*t2*df_n4) + t8*c*df_t4*s);
-    dv[5] = ((-t8*t2*df_n5) + t8*c*df_t5*s);
-    dv[6] = (t11 + t8*t1*df_t0);
-    dv[7] = (t12 + t8*t1*df_t1);
-    dv[8] = (t13 + t8*t1*df_t2);
-    dv[9] = (t14 + t8*t1*df_t3);
-    dv[10] = (t15 + t8*t1*df_t4);
-    dv[11] = (t16 + t8*t1*df_t5);
-    dv[12] = ((-t8*t2*df_t0) + t11);
-    dv[13] = ((-t8*t2*df_t1) + t12);
-    dv[14] = ((-t8*t2*df_t2) + t13);
-    dv[15] = ((-t8*t2*df_t3) + t14);
-    dv[16] = ((-t8*t2*df_t4) + t15);
-    dv[17] = ((-t8*t2*df_t5) + t16);
-    dv[18] = ((-t8*t1*df_n0) - t8*c*df_t0*s);
-    dv[19] = ((-t8*t1*df_n1) - t8*c*df_t1*s);
-    dv[20] = ((-t8*t1*df_n2) - t8*c*df_t2*s);
-    dv[21] = ((-t8*t1*df_n3) - t8*c*df_t3*s);
-    dv[22] = ((-t8*t1*df_n4) - t8*c*df_t4*s);
-    dv[23] = ((-t8*t1*df_n5) - t8*c*df_t5*s);
-    dv[24] = ((-t8*c*dM0) + t8*t17*df_t0);
-    dv[25] = ((-t8*c*dM1) + t8*t17*df_t1);
-    dv[26] = ((-t8*c*dM2) + t8*t17*df_t2);
-    dv[27] = ((-t8*c*dM3) + t8*t17*df_t3);
-    dv[28] = ((-t8*c*dM4) + t8*t17*df_t4);
-    dv[29] = ((-t8*c*dM5) + t8*t17*df_t5);
-    dv[30] = ((-t8*dM0*s) + t8*t18*df_t0);
-    dv[31] = ((-t8*dM1*s) + t8*t18*df_t1);
-    dv[32] = ((-t8*dM2*s) + t8*t18*df_t2);
-    dv[33] = ((-t8*dM3*s) + t8*t18*df_t3);
-    dv[34] = ((-t8*dM4*s) + t8*t18*df_t4);
-    dv[35] = ((-t8*dM5*s) + t8*t18*df_t5);
+    v[0] = t8*t9*c;
+    v[1] = t8*t9*s;
+    v[2] = t8*t10*c;
+    v[3] = t8*t10*s;
+    v[4] = t8*((-t10*R*t0) + t9*R*c*s + M*c);
+    v[5] = t8*((-t10*R*c*s) + t9*R*t2 + M*s);
+    dv[0] = ((-t8*c*df_t0*s) + t8*t0*df_n0);
+    dv[1] = ((-t8*c*df_t1*s) + t8*t0*df_n1);
+    dv[2] = ((-t8*c*df_t2*s) + t8*t0*df_n2);
+    dv[3] = ((-t8*c*df_t3*s) + t8*t0*df_n3);
+    dv[4] = ((-t8*c*df_t4*s) + t8*t0*df_n4);
+    dv[5] = ((-t8*c*df_t5*s) + t8*t0*df_n5);
+    dv[6] = ((-t8*t2*df_t0) + t11);
+    dv[7] = ((-t8*t2*df_t1) + t12);
+    dv[8] = ((-t8*t2*df_t2) + t13);
+    dv[9] = ((-t8*t2*df_t3) + t14);
+    dv[10] = ((-t8*t2*df_t4) + t15);
+    dv[11] = ((-t8*t2*df_t5) + t16);
+    dv[12] = (t8*t0*df_t0 + t11);
+    dv[13] = (t8*t0*df_t1 + t12);
+    dv[14] = (t8*t0*df_t2 + t13);
+    dv[15] = (t8*t0*df_t3 + t14);
+    dv[16] = (t8*t0*df_t4 + t15);
+    dv[17] = (t8*t0*df_t5 + t16);
+    dv[18] = (t8*t2*df_n0 + t8*c*df_t0*s);
+    dv[19] = (t8*t2*df_n1 + t8*c*df_t1*s);
+    dv[20] = (t8*t2*df_n2 + t8*c*df_t2*s);
+    dv[21] = (t8*t2*df_n3 + t8*c*df_t3*s);
+    dv[22] = (t8*t2*df_n4 + t8*c*df_t4*s);
+    dv[23] = (t8*t2*df_n5 + t8*c*df_t5*s);
+    dv[24] = ((-t8*t17*df_t0) + t8*c*dM0);
+    dv[25] = ((-t8*t17*df_t1) + t8*c*dM1);
+    dv[26] = ((-t8*t17*df_t2) + t8*c*dM2);
+    dv[27] = ((-t8*t17*df_t3) + t8*c*dM3);
+    dv[28] = ((-t8*t17*df_t4) + t8*c*dM4);
+    dv[29] = ((-t8*t17*df_t5) + t8*c*dM5);
+    dv[30] = ((-t8*t18*df_t0) + t8*dM0*s);
+    dv[31] = ((-t8*t18*df_t1) + t8*dM1*s);
+    dv[32] = ((-t8*t18*df_t2) + t8*dM2*s);
+    dv[33] = ((-t8*t18*df_t3) + t8*dM3*s);
+    dv[34] = ((-t8*t18*df_t4) + t8*dM4*s);
+    dv[35] = ((-t8*t18*df_t5) + t8*dM5*s);
     for (int i = 0; i < 6; ++i) acc[i] += wt[k] * v[i];
     for (int i = 0; i < 36; ++i) dacc[i] += wt[k] * dv[i];
   }

@@ -141,7 +141,7 @@ Status ModelInternals::evaluate(const Model& m, const double* q, double* s, doub
   if (quadrature) {
     // No closed forms: each region by the fixed rule of quadrature_path.hpp (region boundaries
     // fixed; the Leibniz terms below as for any law).
-    quadrature_response(*law_, cp_, q, regions, g_quadrature_nodes, raw, with_tangent ? rawJ : nullptr);
+    quadrature_response(*law_, cp_, q, B.poly(0), regions, g_quadrature_nodes, raw, with_tangent ? rawJ : nullptr);
   } else if (regions.n == 1) {
     // One region covering the period (all contacts in one mode, the common case): its exact
     // basis and the mean kernel, which reads B[0] only (the region kernel for kernels given

@@ -14,7 +14,8 @@ namespace {
 // guesses; symmetric pairs are made exactly symmetric.
 struct MappedRule {
   int n = 0;
-  std::array<double, kMaxQuadratureNodes> x{}, w{};
+  std::array<double, kMaxQuadratureNodes> x{}, w{};    // the cos-mapped rule
+  std::array<double, kMaxQuadratureNodes> gx{}, gw{};  // plain Gauss–Legendre on [−1, 1]
 };
 
 MappedRule make_rule(int n) {
@@ -43,6 +44,8 @@ MappedRule make_rule(int n) {
       const int k = zz > 0 ? n - 1 - i : i;
       r.x[k] = static_cast<double>(-std::cos(pi * t));
       r.w[k] = static_cast<double>(pi * std::sin(pi * t) * wgl);
+      r.gx[k] = static_cast<double>(zz);
+      r.gw[k] = static_cast<double>(2 * wgl);
     }
   }
   return r;
@@ -57,35 +60,192 @@ const MappedRule& rule(int n) {
   return table[n];
 }
 
+// One region piece [from, to] of one mode, in panels <= kQuadraturePanel. An end where contact
+// is lost (δ → 0 linearly: √δ branches there) is mapped quadratically, θ − a ∝ t²: both ends by
+// θ = m − h cos(πt), one end by θ = a + L t² (or b − L t²), t in [0, 1]; other ends (slip
+// boundaries, panel cuts: the integrand is analytic across them) by plain Gauss–Legendre.
+void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
+            bool loss_from, bool loss_to, const MappedRule& R, double* raw, double* rawJ) {
+  const int n = R.n;
+  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  const double width = to - from;
+  const int np = std::max(1, static_cast<int>(std::ceil(width / g_quadrature_panel)));
+  const double h = 0.5 * width / np;
+  for (int p = 0; p < np; ++p) {
+    const bool la = loss_from && p == 0, lb = loss_to && p == np - 1;
+    const double m = from + (2 * p + 1) * h;
+    if (la != lb) {  // one contact-loss end: θ = end ∓ 2h t², t = (1 + z)/2
+      const double end = la ? m - h : m + h, dir = la ? 1.0 : -1.0;
+      for (int k = 0; k < n; ++k) {
+        const double t = 0.5 * (1 + R.gx[k]);
+        const double theta = end + dir * 2 * h * t * t;
+        ct[k] = std::cos(theta), st[k] = std::sin(theta);
+        wt[k] = 0.5 * R.gw[k] * 4 * h * t;
+      }
+      law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
+      continue;
+    }
+    const double sm = std::sin(m), cm = std::cos(m);
+    const auto& x = la ? R.x : R.gx;  // cos-mapped (both ends) or plain (neither)
+    const auto& w = la ? R.w : R.gw;
+    // Pairs x, −x share sin(h x), cos(h x): cos(m ± h x) = cm c ∓ sm s, sin(m ± h x) = sm c ± cm s.
+    for (int k = 0; k < (n + 1) / 2; ++k) {
+      const int kk = n - 1 - k;
+      const double a = h * x[kk];  // x[kk] >= 0
+      const double sa = std::sin(a), ca = std::cos(a);
+      ct[kk] = cm * ca - sm * sa, st[kk] = sm * ca + cm * sa;
+      ct[k] = cm * ca + sm * sa, st[k] = sm * ca - cm * sa;
+    }
+    for (int k = 0; k < n; ++k) wt[k] = h * w[k];
+    law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
+  }
+}
+
+// [from, to] near a near-zero minimum m of δ (δ ≈ ε + α(θ − m)², branch points of √δ at
+// m ± iσ, σ = √(ε/α); m inside, at an end or just outside): θ = m + σ sinh u, Gauss–Legendre in
+// u over [asinh((from − m)/σ), asinh((to − m)/σ)]. Then δ ≈ ε cosh² u: √δ is analytic in a strip
+// of half-width ~π/2 in u where it was nearly singular in θ. The u-interval grows as log(1/σ),
+// so the nodes do: n + kSinhNodesPerUnit per unit of u.
+void sinh_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
+                double m, double sigma, int n, double* raw, double* rawJ) {
+  const double u0 = std::asinh((from - m) / sigma), u1 = std::asinh((to - m) / sigma);
+  const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
+  const MappedRule& R = rule(ns);
+  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  const double hu = 0.5 * (u1 - u0);
+  for (int k = 0; k < ns; ++k) {
+    const double u = u0 + hu * (1 + R.gx[k]);
+    const double theta = m + sigma * std::sinh(u);
+    ct[k] = std::cos(theta), st[k] = std::sin(theta);
+    wt[k] = hu * R.gw[k] * sigma * std::cosh(u);
+  }
+  law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+}
+
+// [from, to] beside a narrow gap of contact loss: δ ≈ −ε' + α(θ − m)² (ε' > 0) vanishes at m ± s,
+// s = √(ε'/α), and the piece starts at one of them: θ = m ± s cosh u makes δ ≈ ε' sinh² u, so
+// both roots' branch points are resolved (the square map takes care of the near one only).
+void cosh_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
+                double m, double s, int n, double* raw, double* rawJ) {
+  const double dir = from + to > 2 * m ? 1.0 : -1.0;
+  const double ua = std::acosh(std::max(1.0, dir * (from - m) / s)), ub = std::acosh(std::max(1.0, dir * (to - m) / s));
+  const double u0 = std::min(ua, ub), u1 = std::max(ua, ub);
+  const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
+  const MappedRule& R = rule(ns);
+  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  const double hu = 0.5 * (u1 - u0);
+  for (int k = 0; k < ns; ++k) {
+    const double u = u0 + hu * (1 + R.gx[k]);
+    const double theta = m + dir * s * std::cosh(u);
+    ct[k] = std::cos(theta), st[k] = std::sin(theta);
+    wt[k] = hu * R.gw[k] * s * std::sinh(u);
+  }
+  law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+}
+
+// What is at the end of a piece: nothing special, a contact-loss root, a near-zero minimum of δ
+// close to it (at the end or just beyond: its branch points nearly touch the piece), or a
+// contact-loss root of a narrow gap (the gap's other root nearly touches the piece).
+struct End {
+  enum Kind { plain, loss, minimum, gap } kind = plain;
+  double m = 0, sigma = 0;  // gap: its centre and half width
+};
+
+void piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double x, double y, const End& a,
+           const End& b, const MappedRule& R, double* raw, double* rawJ) {
+  const bool sa = a.kind == End::minimum || a.kind == End::gap, sb = b.kind == End::minimum || b.kind == End::gap;
+  if (!sa && !sb) {
+    panels(law, cp, q, mode, x, y, a.kind == End::loss, b.kind == End::loss, R, raw, rawJ);
+    return;
+  }
+  if (sa != sb && (sa ? b : a).kind == End::plain) {
+    const End& e = sa ? a : b;
+    if (e.kind == End::minimum) sinh_piece(law, cp, q, mode, x, y, e.m, e.sigma, R.n, raw, rawJ);
+    else cosh_piece(law, cp, q, mode, x, y, e.m, e.sigma, R.n, raw, rawJ);
+    return;
+  }
+  // A minimum at one end and a contact-loss end or another minimum at the other: each half its map.
+  const double mid = 0.5 * (x + y);
+  piece(law, cp, q, mode, x, mid, a, End{}, R, raw, rawJ);
+  piece(law, cp, q, mode, mid, y, End{}, b, R, raw, rawJ);
+}
+
+TrigPoly2 derivative(const TrigPoly2& c) { return {0.0, c[2], -c[1], 2 * c[4], -2 * c[3]}; }
+
 }  // namespace
 
-void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const RegionList& regions,
-                         int n, double* raw, double* rawJ) noexcept {
+void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const TrigPoly2& hc,
+                         const RegionList& regions, int n, double* raw, double* rawJ) noexcept {
   n = std::clamp(n, 1, kMaxQuadratureNodes);  // (noexcept callers: no throw)
   const MappedRule& R = rule(n);
   std::fill(raw, raw + 6, 0.0);
   if (rawJ) std::fill(rawJ, rawJ + 36, 0.0);
-  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  // Minima of δ = −h_c (maxima of h_c) that come near zero: near tangencies of h_c.
+  const TrigPoly2 d1 = derivative(hc), d2 = derivative(d1);
+  const double scale = std::abs(hc[0]) + std::abs(hc[1]) + std::abs(hc[2]) + std::abs(hc[3]) + std::abs(hc[4]);
+  double crit[kMaxTrigRoots];
+  int n_min = 0, n_gap = 0;
+  double minima[4], sigma[4], gaps[4], half[4];
+  for (int k = 0, nc = trig_roots(d1, crit); k < nc && n_min < 4 && n_gap < 4; ++k) {
+    const double eps = -trig_eval(hc, crit[k]), alpha = -0.5 * trig_eval(d2, crit[k]);
+    if (-eps > kResolvable * scale && -eps < kNearTangency * scale && alpha > 0) {  // a narrow gap
+      gaps[n_gap] = crit[k];
+      half[n_gap++] = std::sqrt(-eps / alpha);
+    }
+    // Above the rounding of δ = δ₀ − Δu_n (else the cusp is narrower than rounding resolves,
+    // and its contribution, ~ε/√α, is below it too).
+    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0) {
+      minima[n_min] = crit[k];
+      sigma[n_min++] = std::sqrt(eps / alpha);
+    }
+  }
   for (int i = 0; i < regions.n; ++i) {
     const Region& g = regions.r[i];
     if (g.mode == Mode::none) continue;
-    const double width = g.to - g.from;
-    const int panels = std::max(1, static_cast<int>(std::ceil(width / kQuadraturePanel)));
-    const double h = 0.5 * width / panels;
-    for (int p = 0; p < panels; ++p) {
-      const double m = g.from + (2 * p + 1) * h;
-      const double sm = std::sin(m), cm = std::cos(m);
-      // Pairs x, −x share sin(h x), cos(h x): cos(m ± h x) = cm c ∓ sm s, sin(m ± h x) = sm c ± cm s.
-      for (int k = 0; k < (n + 1) / 2; ++k) {
-        const int kk = n - 1 - k;
-        const double a = h * R.x[kk];  // x[kk] >= 0
-        const double sa = std::sin(a), ca = std::cos(a);
-        ct[kk] = cm * ca - sm * sa, st[kk] = sm * ca + cm * sa;
-        ct[k] = cm * ca + sm * sa, st[k] = sm * ca - cm * sa;
-      }
-      for (int k = 0; k < n; ++k) wt[k] = h * R.w[k];
-      law.quadrature[static_cast<int>(g.mode)](cp, q, n, ct, st, wt, raw, rawJ);
+    const bool whole = regions.n == 1;
+    // A region covering the circle: its ends are arbitrary, put them halfway between minima.
+    double from = g.from, to = g.to;
+    if (whole && n_min > 0) {
+      double next = minima[0] + kTwoPi;
+      for (int k = 1; k < n_min; ++k) next = std::min(next, minima[k] > minima[0] ? minima[k] : minima[k] + kTwoPi);
+      from = 0.5 * (minima[0] + next), to = from + kTwoPi;
     }
+    // Cuts: the region's ends and the minima inside (θ and θ ± 2π: the region may wrap past 2π).
+    struct Cut {
+      double x;
+      End end;
+    };
+    Cut cuts[2 + 12];
+    int nc = 0;
+    auto end_at = [&](double x, bool loss) {
+      if (loss) {
+        // A root of a gap narrow against this region (within 1e-6 of s of m ± s, to rounding).
+        for (int k = 0; k < n_gap; ++k)
+          for (const double m : {gaps[k] - kTwoPi, gaps[k], gaps[k] + kTwoPi})
+            if (std::abs(std::abs(x - m) - half[k]) < 1e-6 * half[k] + 1e-15 && 2 * half[k] < kNearEnd * (to - from))
+              return End{End::gap, m, half[k]};
+        return End{End::loss};
+      }
+      if (whole) return End{};
+      // The nearest minimum outside the region whose branch points are close to this end,
+      // against the region's width.
+      End e{};
+      for (int k = 0; k < n_min; ++k)
+        for (const double m : {minima[k] - kTwoPi, minima[k], minima[k] + kTwoPi})
+          if ((m <= from || m >= to) && std::hypot(m - x, sigma[k]) < kNearEnd * (to - from) &&
+              (e.kind != End::minimum || std::abs(m - x) < std::abs(e.m - x)))
+            e = {End::minimum, m, sigma[k]};
+      return e;
+    };
+    const bool loss_from = regions.n > 1 && regions.r[(i + regions.n - 1) % regions.n].mode == Mode::none;
+    const bool loss_to = regions.n > 1 && regions.r[(i + 1) % regions.n].mode == Mode::none;
+    cuts[nc++] = {from, end_at(from, loss_from)};
+    for (int k = 0; k < n_min; ++k)
+      for (const double m : {minima[k] - kTwoPi, minima[k], minima[k] + kTwoPi})
+        if (m > from && m < to) cuts[nc++] = {m, End{End::minimum, m, sigma[k]}};
+    cuts[nc++] = {to, end_at(to, loss_to)};
+    small_sort(cuts, nc, [](const Cut& a, const Cut& b) { return a.x < b.x; });
+    for (int k = 0; k + 1 < nc; ++k) piece(law, cp, q, g.mode, cuts[k].x, cuts[k + 1].x, cuts[k].end, cuts[k + 1].end, R, raw, rawJ);
   }
 }
 

@@ -17,16 +17,29 @@ namespace gt::core {
 // Nodes per panel (Gauss–Legendre in t) and the widest panel [rad]: chosen from the measured
 // convergence table in PERFORMANCE.md.
 inline constexpr int kQuadratureNodes = 20;
-inline constexpr double kQuadraturePanel = std::numbers::pi / 2;
+inline constexpr double kQuadraturePanel = 2 * std::numbers::pi / 3;
 inline constexpr int kMaxQuadratureNodes = 64;
 
-// The node count actually used (tests and the convergence study change it, this thread only).
+// The node count and panel width actually used (the convergence study changes them, this thread only).
 inline thread_local int g_quadrature_nodes = kQuadratureNodes;
+inline thread_local double g_quadrature_panel = kQuadraturePanel;
+
+// A minimum of δ inside a region closer to zero than kNearTangency of h_c's size (Σ|harmonics|)
+// is a near tangency: √δ has branch points at a complex distance ~√(δ_min/α) from the real axis,
+// which the panels from that point resolve by θ = m ± σ sinh u (quadrature_path.cpp), with
+// n + kSinhNodesPerUnit · asinh(L/σ) nodes.
+inline constexpr double kNearTangency = 0.25;
+inline constexpr double kResolvable = 1e-12;
+inline constexpr double kSinhNodesPerUnit = 4.0;
+// A near-zero minimum of δ outside a region counts at its end when its branch points, at
+// distance hypot(m − end, σ), are closer than kNearEnd of the region's width.
+inline constexpr double kNearEnd = 0.25;
 
 // raw[6] = Σ over the regions in contact of ∫ w dθ (without the prefactor P), and with rawJ,
 // rawJ[36] = ∫ ∂w/∂q dθ (the boundaries held fixed: the Leibniz terms are the caller's).
-// regions cover [0, 2π) (no reduced period). n is clamped to [1, kMaxQuadratureNodes].
-void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const RegionList& regions,
-                         int n, double* raw, double* rawJ) noexcept;
+// regions cover [0, 2π) (no reduced period); hc: h_c = −δ as harmonics. n is clamped to
+// [1, kMaxQuadratureNodes].
+void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const TrigPoly2& hc,
+                         const RegionList& regions, int n, double* raw, double* rawJ) noexcept;
 
 }  // namespace gt::core

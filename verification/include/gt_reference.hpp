@@ -76,7 +76,9 @@ std::vector<Region> regions(const Params& p, const std::array<double, 6>& q,
 // k_t unused).
 namespace hertz {
 std::array<double, 6> response(const Params& p, const std::array<double, 6>& q, Precision precision);
-std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q);
+// step: strains (curvatures step/R); at an exact tangency s gains ~h^(3/2) on one side, so the
+// error is ~√h there: a smaller step (1e-30) for such states.
+std::array<std::array<double, 6>, 6> tangent(const Params& p, const std::array<double, 6>& q, double step = 1e-18);
 std::vector<Region> regions(const Params& p, const std::array<double, 6>& q, Precision precision);
 }  // namespace hertz
 
