@@ -449,6 +449,34 @@ Staged staged_body(Context& C, const LawSet& L, const std::vector<Output>& outs,
   return st;
 }
 
+// The same with any number of stages after δ, rd, each its own body (temporaries ta*, tb*, ...),
+// so that every stage may use the symbols the earlier ones define. Each stage's expressions
+// must be expanded (no products of sums: their GiNaC form varies from run to run).
+Staged staged_body(Context& C, const LawSet& L, const std::vector<std::vector<Output>>& stages, const std::string& indent) {
+  std::vector<Body> bodies{make_body({{"const double delta", expand(L.overlap)}}, C.inputs, 0, "", "double", "r")};
+  for (size_t k = 0; k < stages.size(); ++k)
+    bodies.push_back(make_body(stages[k], C.inputs, 0, "", "double", std::string("t") + char('a' + k)));
+  Staged st;
+  for (const auto& [symbol, line] : C.inputs)
+    for (const Body& b : bodies)
+      if (std::find(b.inputs.begin(), b.inputs.end(), line) != b.inputs.end()) {
+        st.inputs.push_back(line);
+        break;
+      }
+  bool inverse = false;  // 1/rd once, where used
+  for (const auto& stage : stages)
+    for (const Output& o : stage) inverse = inverse || o.rhs.has(C.S.ird);
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    bodies[k].inputs.clear();
+    st.text += render(bodies[k], indent);
+    st.ops = {st.ops.add + bodies[k].ops.add, st.ops.mul + bodies[k].ops.mul, st.ops.div + bodies[k].ops.div};
+    if (k == 0)
+      st.text += indent + "const double rd = std::sqrt(std::fmax(delta, 0.0));  // √δ (δ > 0 in contact)\n" +
+                 (inverse ? indent + "const double ird = rd > 0.0 ? 1.0 / rd : 0.0;  // δ = 0 to rounding: its terms carry Δu_t → 0\n" : "");
+  }
+  return st;
+}
+
 std::string staged_function(Context& C, const std::string& doc, const std::string& signature, const std::string& name,
                             const std::vector<std::string>& prologue, const Staged& st, const std::string& body) {
   char line[200];
@@ -506,35 +534,41 @@ std::string quadrature_law_file(Context& C, const LawSet& L) {
     // The quadrature kernel: weighted sums of w and ∂w/∂q over the nodes. w depends on q only
     // through f_n, f_t, M, so ∂w_i/∂q_j = Σ_X ∂w_i/∂X · dX/dq_j, X = f_n, f_t, M, with the total
     // dX/dq_j = ∂X/∂q_j + ∂X/∂rd · ∂rd/∂q_j and ∂rd/∂q_j = ∂δ/∂q_j / (2 rd).
-    // Not expanded: products of the factors (stiffness × relative motion) cost fewer operations.
-    const std::vector<Output> forces = {{"const double f_n", r.f_n}, {"const double f_t", r.f_t}, {"const double M", r.M}};
-    std::vector<Output> derivs = forces;
-    const ex X[3] = {r.f_n, r.f_t, r.M};
+    // Three stages: f_n, f_t, M (and their total q-derivatives); then f_1 = f_n c − f_t s,
+    // f_2 = f_n s + f_t c, g = M − R f_t (so that (2.2) is (M − R f_t) n_a, MODEL.md §6) and the
+    // fabric Φ; then w = (f_1 n, f_2 n, g n) Φ and ∂w/∂q from the same products.
+    const Symbols& Sy = C.S;
+    const realsymbol F1("F1"), F2("F2"), Gs("g"), PHI("phi");
+    const ex X[3] = {expand(r.f_n), expand(r.f_t), expand(r.M)};
+    const std::vector<Output> forces = {{"const double f_n", X[0]}, {"const double f_t", X[1]}, {"const double M", X[2]}};
+    const std::vector<Output> mixed = {{"const double F1", expand(fn * Sy.c - ft * Sy.s)},
+                                       {"const double F2", expand(fn * Sy.s + ft * Sy.c)},
+                                       {"const double g", expand(mc - Sy.R * ft)},
+                                       {"const double phi", expand(fabric_shape(Sy))}};
+    const ex Fs[3] = {F1, F2, Gs};
+    std::vector<Output> vals_out;
+    for (int i = 0; i < 6; ++i) vals_out.push_back({"v[" + std::to_string(i) + "]", Fs[i / 2] * (i % 2 ? Sy.s : Sy.c) * PHI});
+    std::vector<Output> d_forces = forces, d_mixed = mixed, d_out = vals_out;
     const char* xname[3] = {"df_n", "df_t", "dM"};
-    std::vector<realsymbol> dX;
-    for (int x = 0; x < 3; ++x)
-      for (int j = 0; j < 6; ++j) {
-        const symbol& qj = ex_to<symbol>(q[j]);
-        const ex d = X[x].diff(qj) + X[x].diff(S.rd) * L.overlap.diff(qj) * S.ird / 2;
-        const std::string nm = std::string(xname[x]) + std::to_string(j);
-        dX.emplace_back(nm);
-        derivs.push_back({"const double " + nm, d});
+    const char* fname[3] = {"dF1_", "dF2_", "dg"};
+    for (int j = 0; j < 6; ++j) {
+      const symbol& qj = ex_to<symbol>(q[j]);
+      ex d[3];
+      for (int x = 0; x < 3; ++x) {
+        d[x] = realsymbol(std::string(xname[x]) + std::to_string(j));
+        d_forces.push_back({"const double " + std::string(xname[x]) + std::to_string(j),
+                            expand(X[x].diff(qj) + X[x].diff(Sy.rd) * L.overlap.diff(qj) * Sy.ird / 2)});
       }
-    const size_t n_stage = derivs.size();
-    std::vector<Output> vd;
-    for (int i = 0; i < 6; ++i) vd.push_back({"v[" + std::to_string(i) + "]", wf[i]});
+      const ex dF[3] = {expand(d[0] * Sy.c - d[1] * Sy.s), expand(d[0] * Sy.s + d[1] * Sy.c), expand(d[2] - Sy.R * d[1])};
+      for (int x = 0; x < 3; ++x) d_mixed.push_back({"const double " + std::string(fname[x]) + std::to_string(j), dF[x]});
+    }
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
-        ex d = 0;
-        const ex sym[3] = {fn, ft, mc};
-        for (int x = 0; x < 3; ++x) d += wf[i].diff(ex_to<symbol>(sym[x])) * dX[6 * x + j];
-        vd.push_back({"dv[" + std::to_string(6 * i + j) + "]", d});
+        const realsymbol dFi(std::string(fname[i / 2]) + std::to_string(j));
+        d_out.push_back({"dv[" + std::to_string(6 * i + j) + "]", dFi * (i % 2 ? Sy.s : Sy.c) * PHI});
       }
-    std::vector<Output> vals = forces;
-    for (int i = 0; i < 6; ++i) vals.push_back({"v[" + std::to_string(i) + "]", wf[i]});
-    derivs.insert(derivs.end(), vd.begin(), vd.end());
-    const Staged sv = staged_body(C, L, vals, n_first, "// (2.1)–(2.2)", "      ");
-    const Staged sd = staged_body(C, L, derivs, n_stage, "// (2.1)–(2.2) and their q-derivatives", "    ");
+    const Staged sv = staged_body(C, L, std::vector<std::vector<Output>>{forces, mixed, vals_out}, "      ");
+    const Staged sd = staged_body(C, L, std::vector<std::vector<Output>>{d_forces, d_mixed, d_out}, "    ");
     Staged st = sd;  // inputs: those of the tangent variant include the values'
     for (const auto& l : sv.inputs)
       if (std::find(st.inputs.begin(), st.inputs.end(), l) == st.inputs.end()) st.inputs.push_back(l);
