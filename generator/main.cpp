@@ -540,14 +540,19 @@ std::string quadrature_law_file(Context& C, const LawSet& L) {
     const Symbols& Sy = C.S;
     const realsymbol F1("F1"), F2("F2"), Gs("g"), PHI("phi");
     const ex X[3] = {expand(r.f_n), expand(r.f_t), expand(r.M)};
-    const std::vector<Output> forces = {{"const double f_n", X[0]}, {"const double f_t", X[1]}, {"const double M", X[2]}};
+    const realsymbol CPHI("cphi"), SPHI("sphi");  // n_a Φ
+    const std::vector<Output> forces = {{"const double f_n", X[0]},
+                                        {"const double f_t", X[1]},
+                                        {"const double M", X[2]},
+                                        {"const double phi", expand(fabric_shape(Sy))}};
     const std::vector<Output> mixed = {{"const double F1", expand(fn * Sy.c - ft * Sy.s)},
                                        {"const double F2", expand(fn * Sy.s + ft * Sy.c)},
                                        {"const double g", expand(mc - Sy.R * ft)},
-                                       {"const double phi", expand(fabric_shape(Sy))}};
+                                       {"const double cphi", Sy.c * PHI},
+                                       {"const double sphi", Sy.s * PHI}};
     const ex Fs[3] = {F1, F2, Gs};
     std::vector<Output> vals_out;
-    for (int i = 0; i < 6; ++i) vals_out.push_back({"v[" + std::to_string(i) + "]", Fs[i / 2] * (i % 2 ? Sy.s : Sy.c) * PHI});
+    for (int i = 0; i < 6; ++i) vals_out.push_back({"v[" + std::to_string(i) + "]", Fs[i / 2] * (i % 2 ? SPHI : CPHI)});
     std::vector<Output> d_forces = forces, d_mixed = mixed, d_out = vals_out;
     const char* xname[3] = {"df_n", "df_t", "dM"};
     const char* fname[3] = {"dF1_", "dF2_", "dg"};
@@ -565,7 +570,7 @@ std::string quadrature_law_file(Context& C, const LawSet& L) {
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
         const realsymbol dFi(std::string(fname[i / 2]) + std::to_string(j));
-        d_out.push_back({"dv[" + std::to_string(6 * i + j) + "]", dFi * (i % 2 ? Sy.s : Sy.c) * PHI});
+        d_out.push_back({"dv[" + std::to_string(6 * i + j) + "]", dFi * (i % 2 ? SPHI : CPHI)});
       }
     const Staged sv = staged_body(C, L, std::vector<std::vector<Output>>{forces, mixed, vals_out}, "      ");
     const Staged sd = staged_body(C, L, std::vector<std::vector<Output>>{d_forces, d_mixed, d_out}, "    ");
