@@ -4,12 +4,15 @@
 // is also evaluated without the compensated path near total loss of contact
 // (runtime/core/compensated.hpp), against the same reference: the double path's distribution
 // side by side (its worst states printed as "double path", not counted as failures).
-//   gt_verify_sweep [N] [seed] [threads]
+//   gt_verify_sweep [--law NAME] [N] [seed] [threads]
+// --law: every state under that law (the draws' other parameters kept; f_c only for cohesive),
+// e.g. hertz_mindlin (its referee: verification/reference_hertz.cpp); default: the draws' mix.
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -18,11 +21,26 @@
 #include "tests/support/sampling.hpp"
 
 int main(int argc, char** argv) {
+  std::string law;
+  if (argc > 2 && std::string(argv[1]) == "--law") {
+    law = argv[2];
+    argv += 2;
+    argc -= 2;
+  }
+  // The state of index i (as drawn, then under --law's law).
+  auto sample = [&law](std::mt19937_64& rng, long i) {
+    auto s = gt::test::draw(rng, static_cast<int>(i % 6000));
+    if (!law.empty()) {
+      s.p.law = law;
+      if (law != "cohesive") s.p.f_c = 0.0;
+    }
+    return s;
+  };
   const long n = argc > 1 ? std::atol(argv[1]) : 1000000;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atol(argv[2])) : 2026;
   const unsigned threads = argc > 3 ? static_cast<unsigned>(std::atol(argv[3])) : std::max(1u, std::thread::hardware_concurrency());
   if (n <= 0 || threads == 0) {
-    std::fprintf(stderr, "usage: gt_verify_sweep [N > 0] [seed] [threads > 0]\n");
+    std::fprintf(stderr, "usage: gt_verify_sweep [--law NAME] [N > 0] [seed] [threads > 0]\n");
     return 2;
   }
   std::vector<double> es(n), em(n), es_double(n), em_double(n);
@@ -31,7 +49,7 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(seed + 7919u * t);
     for (long i; (i = next.fetch_add(1)) < n;) {
       rng.seed(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<unsigned long long>(i + 1)));
-      const auto s = gt::test::draw(rng, static_cast<int>(i % 6000));
+      const auto s = sample(rng, i);
       const gt::Model model(s.p);
       const auto ref = gt::ref::response(gt::test::to_ref(s.p), s.q);
       const auto e = gt::test::response_error(model.evaluate(s.q, false).s, ref, s.p.R);
@@ -61,7 +79,7 @@ int main(int argc, char** argv) {
     const long i = std::max_element(v.begin(), v.end()) - v.begin();
     std::mt19937_64 rng;
     rng.seed(seed ^ (0x9e3779b97f4a7c15ULL * static_cast<unsigned long long>(i + 1)));
-    const auto s = gt::test::draw(rng, static_cast<int>(i % 6000));
+    const auto s = sample(rng, i);
     std::printf("worst %s: state %ld (%s, law %s, mu %.3g, chi %.3g) q = %.6g %.6g %.6g %.6g %.6g %.6g: %.3g\n", what, i,
                 s.kind, s.p.law.c_str(), s.p.mu, s.p.chi, s.q[0], s.q[1], s.q[2], s.q[3], s.q[4], s.q[5], v[i]);
   };
