@@ -18,6 +18,8 @@
 #include "runtime/analysis/biaxial.hpp"
 #include "runtime/cli/layer_cmd.hpp"
 #include "runtime/cli/run.hpp"
+#include "runtime/cli/summary_json.hpp"
+#include "runtime/core/law_kernels.hpp"
 #include "runtime/core/text.hpp"
 #include "runtime/methods/evaluate_method.hpp"
 #include "gt/model.hpp"
@@ -74,7 +76,7 @@ Json params_json(const gt::ModelParams& p) {
     if (!is_text) std::from_chars(v.data(), v.data() + v.size(), x);
     o.add(k, is_text ? Json::str(v) : Json::num(x));
   }
-  return o;
+  return gt::add_law_json(o, p);
 }
 
 // One state from a --batch line: six numbers separated by blanks and/or commas.
@@ -272,7 +274,11 @@ int main(int argc, char** argv) {
         Json j = Json::obj();
         j.add("method", Json::str(spec.name()));
         add_result(j, r, with_tangent);
-        if (with_tangent) j.add("tangent_source", Json::str(spec.tangent_source()));
+        // A law without closed forms: the default method is the generated quadrature path.
+        const bool quadrature = spec.method == gt::Method::closed_form && gt::find_law(p.law).uses_quadrature();
+        if (with_tangent)
+          j.add("tangent_source", Json::str(quadrature ? "generated quadrature path (pointwise q-derivatives) with Leibniz terms"
+                                                       : spec.tangent_source()));
         if (spec.method != gt::Method::fixed) {  // the regions the method integrates over
           Json regions = Json::arr();
           for (const auto& rg : model.regions(q))

@@ -1,4 +1,5 @@
 #include "runtime/cli/summary_json.hpp"
+#include "runtime/core/law_kernels.hpp"
 #include "runtime/scene/schema.hpp"
 
 #include <charconv>
@@ -17,7 +18,16 @@ Json params_json(const ModelParams& p, const Scene& sc) {
     j.add(k, number ? Json::num(x) : Json::str(v));  // law, f_initial_source and any other text
   }
   j.add("f_initial_spec", Json::str(sc.f_initial.text()));
-  return j;
+  return add_law_json(j, p);
+}
+
+Json& add_law_json(Json& j, const ModelParams& p) {
+  // How the generator integrates this law (closed form or quadrature, and why), and the listed
+  // parameters its kernels ignore (k_n, k_t under hertz_mindlin, LAWS.md §2).
+  j.add("law_path", Json::str(find_law(p.law).path));
+  Json unused = Json::arr();
+  for (const auto& name : unused_parameters(p.law)) unused.push(Json::str(name));
+  return j.add("unused_by_law", unused);
 }
 
 Json options_json(const Scene& sc) {

@@ -13,6 +13,9 @@ namespace gt {
 // Every parameter (ModelParams::describe: numbers as numbers, law and f_initial_source as text)
 // and the scene's f_initial spec.
 Json params_json(const ModelParams& p, const Scene& sc);
+// Adds "law_path" (the generator's path for p.law) and "unused_by_law" (the parameters listed
+// that its kernels do not read) to j.
+Json& add_law_json(Json& j, const ModelParams& p);
 // The [analysis] options and the iteration limits.
 Json options_json(const Scene& sc);
 // <f_n>, the contact fraction, the fraction of directions in each mode, and the CSV file (if any).

@@ -143,17 +143,40 @@ void cosh_piece(const LawKernels& law, const ContactParams& cp, const double* q,
   law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
 }
 
+// [from, to] near a contact-loss root r outside it (a narrow region between): √δ ~ √(θ − r)
+// branches at distance D = min |end − r|; θ = r ± D cosh² u makes √(θ − r) = √D cosh u analytic.
+void root_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
+                double r, int n, double* raw, double* rawJ) {
+  const double dir = from + to > 2 * r ? 1.0 : -1.0;
+  const double D = std::min(std::abs(from - r), std::abs(to - r));
+  const double ua = std::acosh(std::sqrt(std::max(1.0, std::abs(from - r) / D)));
+  const double ub = std::acosh(std::sqrt(std::max(1.0, std::abs(to - r) / D)));
+  const double u0 = std::min(ua, ub), u1 = std::max(ua, ub);
+  const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
+  const MappedRule& R = rule(ns);
+  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  const double hu = 0.5 * (u1 - u0);
+  for (int k = 0; k < ns; ++k) {
+    const double u = u0 + hu * (1 + R.gx[k]);
+    const double c = std::cosh(u);
+    const double theta = r + dir * D * c * c;
+    ct[k] = std::cos(theta), st[k] = std::sin(theta);
+    wt[k] = hu * R.gw[k] * 2 * D * c * std::sinh(u);
+  }
+  law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+}
+
 // What is at the end of a piece: nothing special, a contact-loss root, a near-zero minimum of δ
 // close to it (at the end or just beyond: its branch points nearly touch the piece), or a
 // contact-loss root of a narrow gap (the gap's other root nearly touches the piece).
 struct End {
-  enum Kind { plain, loss, minimum, gap } kind = plain;
-  double m = 0, sigma = 0;  // gap: its centre and half width
+  enum Kind { plain, loss, minimum, gap, root } kind = plain;
+  double m = 0, sigma = 0;  // gap: its centre and half width; root: the root
 };
 
 void piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double x, double y, const End& a,
            const End& b, const MappedRule& R, double* raw, double* rawJ) {
-  const bool sa = a.kind == End::minimum || a.kind == End::gap, sb = b.kind == End::minimum || b.kind == End::gap;
+  const bool sa = a.kind >= End::minimum, sb = b.kind >= End::minimum;
   if (!sa && !sb) {
     panels(law, cp, q, mode, x, y, a.kind == End::loss, b.kind == End::loss, R, raw, rawJ);
     return;
@@ -161,7 +184,8 @@ void piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode
   if (sa != sb && (sa ? b : a).kind == End::plain) {
     const End& e = sa ? a : b;
     if (e.kind == End::minimum) sinh_piece(law, cp, q, mode, x, y, e.m, e.sigma, R.n, raw, rawJ);
-    else cosh_piece(law, cp, q, mode, x, y, e.m, e.sigma, R.n, raw, rawJ);
+    else if (e.kind == End::gap) cosh_piece(law, cp, q, mode, x, y, e.m, e.sigma, R.n, raw, rawJ);
+    else root_piece(law, cp, q, mode, x, y, e.m, R.n, raw, rawJ);
     return;
   }
   // A minimum at one end and a contact-loss end or another minimum at the other: each half its map.
@@ -194,11 +218,16 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
     }
     // Above the rounding of δ = δ₀ − Δu_n (else the cusp is narrower than rounding resolves,
     // and its contribution, ~ε/√α, is below it too).
-    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0) {
+    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0 && eps < kSigmaMax * kSigmaMax * alpha) {
       minima[n_min] = crit[k];
       sigma[n_min++] = std::sqrt(eps / alpha);
     }
   }
+  // The contact-loss roots: the ends of the regions out of contact.
+  double roots[2 * kMaxCuts];
+  int n_roots = 0;
+  for (int i = 0; i < regions.n && regions.n > 1; ++i)
+    if (regions.r[i].mode == Mode::none) roots[n_roots++] = regions.r[i].from, roots[n_roots++] = regions.r[i].to;
   for (int i = 0; i < regions.n; ++i) {
     const Region& g = regions.r[i];
     if (g.mode == Mode::none) continue;
@@ -228,8 +257,12 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
       }
       if (whole) return End{};
       // The nearest minimum outside the region whose branch points are close to this end,
-      // against the region's width.
+      // against the region's width; else the nearest contact-loss root beyond a neighbour.
       End e{};
+      double best = kNearEnd * (to - from);
+      for (int k = 0; k < n_roots; ++k)
+        for (const double r : {roots[k] - kTwoPi, roots[k], roots[k] + kTwoPi})
+          if ((r < from || r > to) && std::abs(r - x) < best) e = {End::root, r, 0.0}, best = std::abs(r - x);
       for (int k = 0; k < n_min; ++k)
         for (const double m : {minima[k] - kTwoPi, minima[k], minima[k] + kTwoPi})
           if ((m <= from || m >= to) && std::hypot(m - x, sigma[k]) < kNearEnd * (to - from) &&

@@ -17,7 +17,7 @@ namespace gt::core {
 // Nodes per panel (Gauss–Legendre in t) and the widest panel [rad]: chosen from the measured
 // convergence table in PERFORMANCE.md.
 inline constexpr int kQuadratureNodes = 20;
-inline constexpr double kQuadraturePanel = 2 * std::numbers::pi / 3;
+inline constexpr double kQuadraturePanel = std::numbers::pi / 2;
 inline constexpr int kMaxQuadratureNodes = 64;
 
 // The node count and panel width actually used (the convergence study changes them, this thread only).
@@ -28,9 +28,12 @@ inline thread_local double g_quadrature_panel = kQuadraturePanel;
 // is a near tangency: √δ has branch points at a complex distance ~√(δ_min/α) from the real axis,
 // which the panels from that point resolve by θ = m ± σ sinh u (quadrature_path.cpp), with
 // n + kSinhNodesPerUnit · asinh(L/σ) nodes.
-inline constexpr double kNearTangency = 0.25;
+inline constexpr double kNearTangency = 1.0;
 inline constexpr double kResolvable = 1e-12;
 inline constexpr double kSinhNodesPerUnit = 4.0;
+// ... and only when its branch points are within kSigmaMax rad of the real axis (farther, the
+// panels' Gauss–Legendre converges as fast without the map).
+inline constexpr double kSigmaMax = 0.3;
 // A near-zero minimum of δ outside a region counts at its end when its branch points, at
 // distance hypot(m − end, σ), are closer than kNearEnd of the region's width.
 inline constexpr double kNearEnd = 0.25;
