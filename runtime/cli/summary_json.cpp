@@ -27,7 +27,7 @@ Json& add_law_json(Json& j, const ModelParams& p) {
   j.add("law_path", Json::str(find_law(p.law).path));
   Json unused = Json::arr();
   for (const auto& name : unused_parameters(p.law)) unused.push(Json::str(name));
-  return j.add("unused_by_law", unused);
+  return j.add("unused_parameters", unused);
 }
 
 Json options_json(const Scene& sc) {

@@ -13,7 +13,7 @@ namespace gt {
 // Every parameter (ModelParams::describe: numbers as numbers, law and f_initial_source as text)
 // and the scene's f_initial spec.
 Json params_json(const ModelParams& p, const Scene& sc);
-// Adds "law_path" (the generator's path for p.law) and "unused_by_law" (the parameters listed
+// Adds "law_path" (the generator's path for p.law) and "unused_parameters" (the parameters listed
 // that its kernels do not read) to j.
 Json& add_law_json(Json& j, const ModelParams& p);
 // The [analysis] options and the iteration limits.
