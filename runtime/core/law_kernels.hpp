@@ -25,7 +25,9 @@ using ContactFn = void (*)(const ContactParams&, const double* q, double theta, 
 using QuadratureFn = void (*)(const ContactParams&, const double* q, int n, const double* cos_t, const double* sin_t,
                               const double* wt, double* acc, double* dacc);
 
-struct LawKernels {
+// One generated law set. The installed headers name it only as the opaque LawHandle
+// (gt/types.hpp); the runtime calls it LawKernels.
+struct LawHandle {
   const char* name;
   const char* description;
   BoundaryFn boundary;
@@ -39,6 +41,7 @@ struct LawKernels {
   const char* path;  // "closed form" or "quadrature: <why>", as the generator decided
   bool uses_quadrature() const { return quadrature[1] != nullptr; }
 };
+using LawKernels = LawHandle;
 
 // The generated law set of that name; throws std::invalid_argument listing the known ones.
 const LawKernels& find_law(const std::string& name);
