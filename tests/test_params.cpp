@@ -198,10 +198,10 @@ TEST_CASE("the laws of LAWS.md: the range before the law, f_initial < 0 under he
   h.set("g", "0");  // f_initial of (3.2) from g = 0 is 0 (or -0): refused the same way
   h.f_initial.reset();
   CHECK_THAT(validate_error(h), Catch::StartsWith("parameter f_initial = "));
-  // A law whose kernels are not generated (yet) is an unknown law; rolling_limit is generated.
+  // A law whose kernels are not generated is an unknown law; the four shipped ones are.
   gt::ModelParams r;
-  r.law = "hertz_mindlin";
-  CHECK_THROWS_WITH(gt::Model(r), "parameter law = 'hertz_mindlin' is unknown (known: paper, cohesive, rolling_limit)");
+  r.law = "coulomb";
+  CHECK_THROWS_WITH(gt::Model(r), "parameter law = 'coulomb' is unknown (known: paper, cohesive, rolling_limit, hertz_mindlin)");
   r.law = "rolling_limit";
   CHECK_NOTHROW(gt::Model(r));
 }

@@ -34,6 +34,11 @@ struct RollingKernels {
   void (*kappa0_stick)(const ContactParams&, double* F);
 };
 inline constexpr int kMaxRollingFunctions = 4;
+// The quadrature path's kernel of one mode (a law without closed forms): acc[i] += Σ_k wt[k]
+// w_i(θ_k) and dacc[6i+j] += Σ_k wt[k] ∂w_i/∂q_j(θ_k), (cos θ_k, sin θ_k) = (cos_t[k], sin_t[k]);
+// dacc may be null (values only).
+using QuadratureFn = void (*)(const ContactParams&, const double* q, int n, const double* cos_t, const double* sin_t,
+                              const double* wt, double* acc, double* dacc);
 
 // One generated law set. The installed headers name it only as the opaque LawHandle
 // (gt/types.hpp); the runtime calls it LawKernels.
@@ -46,6 +51,11 @@ struct LawHandle {
   ContactFn contact[4];
   RegionFn region_kappa0_chi0[4];  // κ = 0, χ = 0 variant over half the circle
   const RollingKernels* rolling;   // null: one yield condition
+  // Non-null iff the region integrals have no closed form (then region, region_kappa0_chi0 are
+  // null and runtime/core/quadrature_path.hpp integrates with these).
+  QuadratureFn quadrature[4];
+  const char* path;  // "closed form" or "quadrature: <why>", as the generator decided
+  bool uses_quadrature() const { return quadrature[1] != nullptr; }
 };
 using LawKernels = LawHandle;
 

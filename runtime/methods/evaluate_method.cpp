@@ -17,12 +17,15 @@ ref::Params to_reference_params(const ModelParams& p) {
   r.f_c = p.f_c;
   r.eta_r = p.eta_r;
   r.nu0 = p.nu0;
+  r.E_p = p.E_p;
+  r.nu_p = p.nu_p;
   if (p.law == "paper") r.law = ref::Law::paper;
   else if (p.law == "cohesive") r.law = ref::Law::cohesive;
   else if (p.law == "rolling_limit") r.law = ref::Law::rolling_limit;
+  else if (p.law == "hertz_mindlin") r.law = ref::Law::hertz_mindlin;
   else
     throw std::invalid_argument("law = '" + p.law +
-                                "' has no multiprecision reference (known: paper, cohesive, rolling_limit)");
+                                "' has no multiprecision reference (known: paper, cohesive, rolling_limit, hertz_mindlin)");
   return r;
 }
 
