@@ -46,7 +46,8 @@ inline constexpr CompensatedKernels kCompensatedKernels[] = {
      &rolling_limit::full::compensated_rolling_boundary_functions<::gt::dd::DD>,
      {{nullptr, &rolling_limit::full::compensated_region_slide_plus_roll_plus<::gt::dd::DD>, &rolling_limit::full::compensated_region_slide_minus_roll_plus<::gt::dd::DD>, &rolling_limit::full::compensated_region_stick_roll_plus<::gt::dd::DD>},
       {nullptr, &rolling_limit::full::compensated_region_slide_plus_roll_minus<::gt::dd::DD>, &rolling_limit::full::compensated_region_slide_minus_roll_minus<::gt::dd::DD>, &rolling_limit::full::compensated_region_stick_roll_minus<::gt::dd::DD>}}},
-    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // hertz_mindlin: quadrature
+    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr},
+     nullptr, {{nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}}},  // hertz_mindlin: quadrature
 };
 static_assert(std::size(kCompensatedKernels) == std::size(kLaws));
 

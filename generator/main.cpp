@@ -753,8 +753,9 @@ std::string compensated_file(const Context& C, const std::vector<LawSet>& laws) 
   for (const auto& L : laws) {
     const std::string f = L.name + "::full::", r = L.name + "::kappa0_chi0::";
     if (!has_closed_form(L, C.S)) {
-      o << "    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}},  // " << L.name
-        << ": quadrature\n";
+      o << "    {nullptr, {nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr},\n"
+           "     nullptr, {{nullptr, nullptr, nullptr, nullptr}, {nullptr, nullptr, nullptr, nullptr}}},  // "
+        << L.name << ": quadrature\n";
       continue;
     }
     o << "    {&" << f << "compensated_boundary_functions" << T << ",\n";
