@@ -210,7 +210,7 @@ TEST_CASE("bad input, eval: every parameter at each bound and beyond", "[bad_inp
   check_eval("--set g=1e300 --set k_n=1e10",
              "parameter f_initial = -inf is out of range: the initial normal contact force -g k_n R/(2 pi) of "
              "(3.2) [N] must be finite and <= 0");
-  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive, rolling_limit)");
+  check_eval("--set law=foo", "parameter law = 'foo' is unknown (known: paper, cohesive, rolling_limit, hertz_mindlin)");
   // LAWS.md: a parameter of another law, refused by name, its range first; hertz_mindlin's
   // f_initial < 0 (the f_initial check precedes the Model's unknown-law check)
   check_eval("--set eta_r=0.2", "parameter eta_r = 0.2 is not used by law paper: it is a parameter of law rolling_limit");
@@ -315,7 +315,7 @@ TEST_CASE("bad input, scene: every [model] parameter at each bound and beyond", 
   run.check({"f_initial reading", t3, l3,
              "[model] f_initial = \"twice\" is out of range: allowed \"printed\", \"g_kn_R\" or a number <= 0"});
   const auto [t4, l4] = edit("law", "law = \"magic\"");
-  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive, rolling_limit)"});
+  run.check({"law", t4, l4, "parameter law = 'magic' is unknown (known: paper, cohesive, rolling_limit, hertz_mindlin)"});
   // a parameter of another law (LAWS.md), at its line
   const auto [t5, l5] = edit_model("eta_r", "eta_r = 0.2");
   run.check({"eta_r under paper", t5, l5,
