@@ -27,18 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double tangent_rel(const gt::Tangent& got, const std::array<std::array<double, 6>, 6>& ref, double R) {
-  gt::Tangent r{};
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) r[i][j] = ref[i][j];
-  const double c = gt::block_scale(r, R);
-  double worst = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      worst = std::max(worst, std::abs(got[i][j] - ref[i][j]) / (c * (i >= 4 ? R : 1.0) * (j >= 4 ? R : 1.0)));
-  return worst;
-}
-
 int convergence(double panel) {
   gt::core::g_quadrature_panel = panel;
   std::printf("# widest panel %.4f rad\n", panel);
@@ -59,7 +47,7 @@ int convergence(double panel) {
       gt::core::g_quadrature_nodes = nodes[k];
       const auto ev = model.evaluate(c.q);
       const auto e = gt::test::response_error(ev.s, ref, c.p.R);
-      const double es = std::max(e.sigma_rel, e.mu_rel), ej = tangent_rel(ev.J, refJ, c.p.R);
+      const double es = std::max(e.sigma_rel, e.mu_rel), ej = gt::test::tangent_rel(ev.J, refJ, c.p.R);
       worst_s[k] = std::max(worst_s[k], es);
       worst_J[k] = std::max(worst_J[k], ej);
       char b[32];
@@ -116,7 +104,7 @@ int speed(int n, int reps, bool only_path) {
       const auto res = eval(i, tangent);
       const auto e = gt::test::response_error(res.s, ref[i], S[i].p.R);
       es = std::max(es, e.sigma_rel), em = std::max(em, e.mu_rel);
-      if (tangent && i < nj) ej = std::max(ej, tangent_rel(res.J, refJ[i], S[i].p.R));
+      if (tangent && i < nj) ej = std::max(ej, gt::test::tangent_rel(res.J, refJ[i], S[i].p.R));
     }
     std::sort(t.begin(), t.end());
     if (tangent) std::printf("%-34s %-6s %12.3f %12.2e %12.2e %12.2e\n", label.c_str(), "s + J", t[t.size() / 2], es, em, ej);

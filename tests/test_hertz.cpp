@@ -10,24 +10,6 @@
 #include "support/compare.hpp"
 #include "support/hertz_cases.hpp"
 
-namespace {
-
-// max_ij |ΔJ_ij| / (c R^[i≥4] R^[j≥4]), c = block_scale of the reference: the measure of the
-// kernels issue (J to 1e-10 of the block scale).
-double tangent_rel(const gt::Tangent& got, const std::array<std::array<double, 6>, 6>& ref, double R) {
-  gt::Tangent r{};
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) r[i][j] = ref[i][j];
-  const double c = gt::block_scale(r, R);
-  double worst = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      worst = std::max(worst, std::abs(got[i][j] - ref[i][j]) / (c * (i >= 4 ? R : 1.0) * (j >= 4 ? R : 1.0)));
-  return worst;
-}
-
-}  // namespace
-
 TEST_CASE("hertz_mindlin: the generator chose the quadrature path and says why", "[hertz]") {
   const gt::LawKernels& law = gt::find_law("hertz_mindlin");
   CHECK(law.uses_quadrature());
@@ -43,7 +25,7 @@ TEST_CASE("hertz_mindlin: s and J agree with the 50-digit referee on the hard ca
     const auto rp = gt::test::to_ref(c.p);
     const auto ref = gt::ref::response(rp, c.q, gt::ref::Precision::digits50);
     const auto e = gt::test::response_error(ev.s, ref, c.p.R);
-    const double ej = tangent_rel(ev.J, gt::ref::tangent(rp, c.q), c.p.R);
+    const double ej = gt::test::tangent_rel(ev.J, gt::ref::tangent(rp, c.q), c.p.R);
     INFO(c.name << ": sigma " << e.sigma_rel << " mu " << e.mu_rel << " J " << ej);
     // LAWS.md §3 / the issue: σ, μ to 1e-13 of their scale, J to 1e-10 of the block scale
     // (J_tol: the exact double root, see hertz_cases.hpp).

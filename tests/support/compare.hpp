@@ -59,6 +59,20 @@ inline double tangent_error(const Tangent& got, const std::array<std::array<doub
   return worst;
 }
 
+// max_ij |ΔJ_ij| / (c R^[i≥4] R^[j≥4]), c = block_scale of the reference: the measure of the
+// kernels issue (J to 1e-10 of the block scale).
+inline double tangent_rel(const Tangent& got, const std::array<std::array<double, 6>, 6>& ref, double R) {
+  Tangent r{};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) r[i][j] = ref[i][j];
+  const double c = block_scale(r, R);
+  double worst = 0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      worst = std::max(worst, std::abs(got[i][j] - ref[i][j]) / (c * (i >= 4 ? R : 1.0) * (j >= 4 ? R : 1.0)));
+  return worst;
+}
+
 // Prints max and 99th percentile, in units of double's ε = 2^-52 of the scale.
 inline void print_distribution(const std::string& what, std::vector<double> rel) {
   if (rel.empty()) return;
