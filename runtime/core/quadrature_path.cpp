@@ -101,25 +101,38 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
   }
 }
 
-// [from, to] near a near-zero minimum m of δ (δ ≈ ε + α(θ − m)², branch points of √δ at
-// m ± iσ, σ = √(ε/α); m inside, at an end or just outside): θ = m + σ sinh u, Gauss–Legendre in
-// u over [asinh((from − m)/σ), asinh((to − m)/σ)]. Then δ ≈ ε cosh² u: √δ is analytic in a strip
-// of half-width ~π/2 in u where it was nearly singular in θ. The u-interval grows as log(1/σ),
-// so the nodes do: n + kSinhNodesPerUnit per unit of u.
-void sinh_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
-                double m, double sigma, int n, double* raw, double* rawJ) {
-  const double u0 = std::asinh((from - m) / sigma), u1 = std::asinh((to - m) / sigma);
+// Gauss–Legendre in u over [u0, u1], n + kSinhNodesPerUnit nodes per unit of u (the u-interval
+// grows as the log of how close the branch point is), for a map θ(u): map(u, hw, θ, w) sets θ and
+// the weight w = hw dθ/du (hw: the Gauss weight times the half-width). The common part of the
+// three maps below.
+template <class Map>
+void u_mapped_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double u0, double u1,
+                    int n, Map map, double* raw, double* rawJ) {
   const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
   const MappedRule& R = rule(ns);
   double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
   const double hu = 0.5 * (u1 - u0);
   for (int k = 0; k < ns; ++k) {
-    const double u = u0 + hu * (1 + R.gx[k]);
-    const double theta = m + sigma * std::sinh(u);
+    double theta;
+    map(u0 + hu * (1 + R.gx[k]), hu * R.gw[k], theta, wt[k]);
     ct[k] = std::cos(theta), st[k] = std::sin(theta);
-    wt[k] = hu * R.gw[k] * sigma * std::cosh(u);
   }
   law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+}
+
+// [from, to] near a near-zero minimum m of δ (δ ≈ ε + α(θ − m)², branch points of √δ at
+// m ± iσ, σ = √(ε/α); m inside, at an end or just outside): θ = m + σ sinh u, Gauss–Legendre in
+// u over [asinh((from − m)/σ), asinh((to − m)/σ)]. Then δ ≈ ε cosh² u: √δ is analytic in a strip
+// of half-width ~π/2 in u where it was nearly singular in θ.
+void sinh_piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode mode, double from, double to,
+                double m, double sigma, int n, double* raw, double* rawJ) {
+  u_mapped_piece(
+      law, cp, q, mode, std::asinh((from - m) / sigma), std::asinh((to - m) / sigma), n,
+      [&](double u, double hw, double& theta, double& w) {
+        theta = m + sigma * std::sinh(u);
+        w = hw * sigma * std::cosh(u);
+      },
+      raw, rawJ);
 }
 
 // [from, to] beside a narrow gap of contact loss: δ ≈ −ε' + α(θ − m)² (ε' > 0) vanishes at m ± s,
@@ -129,18 +142,13 @@ void cosh_piece(const LawKernels& law, const ContactParams& cp, const double* q,
                 double m, double s, int n, double* raw, double* rawJ) {
   const double dir = from + to > 2 * m ? 1.0 : -1.0;
   const double ua = std::acosh(std::max(1.0, dir * (from - m) / s)), ub = std::acosh(std::max(1.0, dir * (to - m) / s));
-  const double u0 = std::min(ua, ub), u1 = std::max(ua, ub);
-  const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
-  const MappedRule& R = rule(ns);
-  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
-  const double hu = 0.5 * (u1 - u0);
-  for (int k = 0; k < ns; ++k) {
-    const double u = u0 + hu * (1 + R.gx[k]);
-    const double theta = m + dir * s * std::cosh(u);
-    ct[k] = std::cos(theta), st[k] = std::sin(theta);
-    wt[k] = hu * R.gw[k] * s * std::sinh(u);
-  }
-  law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+  u_mapped_piece(
+      law, cp, q, mode, std::min(ua, ub), std::max(ua, ub), n,
+      [&](double u, double hw, double& theta, double& w) {
+        theta = m + dir * s * std::cosh(u);
+        w = hw * s * std::sinh(u);
+      },
+      raw, rawJ);
 }
 
 // [from, to] near a contact-loss root r outside it (a narrow region between): √δ ~ √(θ − r)
@@ -151,19 +159,14 @@ void root_piece(const LawKernels& law, const ContactParams& cp, const double* q,
   const double D = std::min(std::abs(from - r), std::abs(to - r));
   const double ua = std::acosh(std::sqrt(std::max(1.0, std::abs(from - r) / D)));
   const double ub = std::acosh(std::sqrt(std::max(1.0, std::abs(to - r) / D)));
-  const double u0 = std::min(ua, ub), u1 = std::max(ua, ub);
-  const int ns = std::clamp(n + static_cast<int>(std::ceil(kSinhNodesPerUnit * (u1 - u0))), 1, kMaxQuadratureNodes);
-  const MappedRule& R = rule(ns);
-  double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
-  const double hu = 0.5 * (u1 - u0);
-  for (int k = 0; k < ns; ++k) {
-    const double u = u0 + hu * (1 + R.gx[k]);
-    const double c = std::cosh(u);
-    const double theta = r + dir * D * c * c;
-    ct[k] = std::cos(theta), st[k] = std::sin(theta);
-    wt[k] = hu * R.gw[k] * 2 * D * c * std::sinh(u);
-  }
-  law.quadrature[static_cast<int>(mode)](cp, q, ns, ct, st, wt, raw, rawJ);
+  u_mapped_piece(
+      law, cp, q, mode, std::min(ua, ub), std::max(ua, ub), n,
+      [&](double u, double hw, double& theta, double& w) {
+        const double c = std::cosh(u);
+        theta = r + dir * D * c * c;
+        w = hw * 2 * D * c * std::sinh(u);
+      },
+      raw, rawJ);
 }
 
 // What is at the end of a piece: nothing special, a contact-loss root, a near-zero minimum of δ
