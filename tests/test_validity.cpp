@@ -126,6 +126,25 @@ TEST_CASE("validity: the closed-form overlap is the largest over the directions 
   CHECK(std::abs(-c.f_n / (p.k_n * p.R) - v.overlap_over_R) <= 64 * kEps);
 }
 
+TEST_CASE("validity: under hertz_mindlin the overlap is the Hertz one, from the law's own f_n", "[validity]") {
+  gt::ModelParams p;
+  p.law = "hertz_mindlin";
+  p.f_initial = -200.0;
+  const gt::Model model(p);
+  const gt::State q{0.0004, 0.0002, -0.0001, -0.0009, 0, 0};
+  const gt::Validity v = gt::validity_at(model, q);
+  // LAWS.md §2: f_n = −(4/3) E* √R* δ^(3/2), so the overlap the law used is (−f_n / ((4/3) E* √R*))^(2/3)
+  const double E_star = p.E_p / (2 * (1 - p.nu_p * p.nu_p));
+  const gt::Contact c = model.contact(q, v.overlap_theta);
+  REQUIRE(c.mode != gt::Mode::none);
+  const double delta = std::pow(-c.f_n / (4.0 / 3.0 * E_star * std::sqrt(0.5 * p.R)), 2.0 / 3.0);
+  // pow(·, 2/3) and the law's δ^(3/2) each round to a few ulp; δ = δ₀ − Δu_n is not small here
+  // (about 1.5 δ₀), so no cancellation: 1e-13 relative is a wide margin over rounding.
+  CHECK(std::abs(delta / p.R - v.overlap_over_R) <= 1e-13 * v.overlap_over_R);
+  // and it is not the linear law's −f_n/(k_n R), which k_n (unused by this law) would give
+  CHECK(std::abs(-c.f_n / (p.k_n * p.R) - v.overlap_over_R) > 1e-3 * v.overlap_over_R);
+}
+
 TEST_CASE("validity: contact and sliding fractions are the fabric-weighted ones of the sampled polar data",
           "[validity]") {
   gt::ModelParams p;

@@ -72,7 +72,7 @@ const std::vector<Field<A>>& analysis_fields() {
                       fixed("in (0, 10000]"), [](const A&, double v) { return v > 0 && v <= 10000; }),
       // 2: an overlap of 2R puts two centres together, beyond any reading of the contact law.
       number_field<A>("overlap_warning", &A::overlap_warning,
-                      "warn when the largest contact overlap -f_n/k_n passes this, in R (0 = off; the run completes)",
+                      "warn when the largest contact overlap (-f_n/k_n under the linear laws) passes this, in R (0 = off; the run completes)",
                       fixed("in [0, 2]"), [](const A&, double v) { return v >= 0 && v <= 2; }),
   };
   return t;

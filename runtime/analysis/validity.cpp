@@ -11,14 +11,28 @@ namespace gt {
 
 using std::numbers::pi;
 
+namespace {
+
+// The overlap at q = 0, in R. The linear normal law (3.1) of "paper", "cohesive" and
+// "rolling_limit": f_n = f_initial + k_n Δu_n, so δ₀ = −f_initial/k_n. "hertz_mindlin" (LAWS.md
+// §2): δ₀ = (|f_initial| / ((4/3) E* √R*))^(2/3), E* = E_p / (2(1 − ν_p²)), R* = R/2.
+double initial_overlap_over_R(const ModelParams& p) {
+  const double f0 = p.f_initial_resolved();
+  if (p.law != "hertz_mindlin") return -f0 / (p.k_n * p.R);
+  const double E_star = p.E_p / (2 * (1 - p.nu_p * p.nu_p));
+  return std::pow(std::abs(f0) / (4.0 / 3.0 * E_star * std::sqrt(0.5 * p.R)), 2.0 / 3.0) / p.R;
+}
+
+}  // namespace
+
 Overlap largest_overlap(const ModelParams& p, const State& q) {
   const double A = 0.5 * (q[0] + q[3]), B = 0.5 * (q[0] - q[3]), C = 0.5 * (q[1] + q[2]);
   const double rho = std::hypot(B, C);
-  // (3.1): f_n = f_initial + k_n Δu_n, so the overlap −f_n/k_n = −f_initial/k_n − Δu_n; (3.14)
-  // Δu_n = 2R ε_ab n_a n_b is smallest where cos 2θ = −B/ρ, sin 2θ = −C/ρ.
+  // The overlap δ₀ − Δu_n under every law; (3.14) Δu_n = 2R ε_ab n_a n_b is smallest where
+  // cos 2θ = −B/ρ, sin 2θ = −C/ρ.
   double th = rho > 0 ? 0.5 * std::atan2(-C, -B) : 0.0;
   if (th < 0) th += pi;
-  return {-p.f_initial_resolved() / (p.k_n * p.R) - 2.0 * (A - rho), th};
+  return {initial_overlap_over_R(p) - 2.0 * (A - rho), th};
 }
 
 void include_overlap(Validity& v, const ModelParams& p, const State& q) {

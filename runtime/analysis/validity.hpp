@@ -12,8 +12,9 @@
 namespace gt {
 
 struct Validity {  // NaN: not computed
-  // max over θ of the overlap δ(θ) = −f_initial/k_n − Δu_n(θ) (3.1), (3.14), in R: −f_n/(k_n R)
-  // wherever the direction is in contact under the linear laws ("paper", "cohesive"). Closed
+  // max over θ of the overlap δ(θ) = δ₀ − Δu_n(θ) (3.14), in R, with δ₀ = −f_initial/k_n under
+  // the linear normal law (3.1) ("paper", "cohesive", "rolling_limit": δ = −f_n/k_n in contact)
+  // and LAWS.md §2's initial Hertz overlap under "hertz_mindlin". Closed
   // form: with ε_ab n_a n_b = A + B cos 2θ + C sin 2θ (A = (ε11+ε22)/2, B = (ε11−ε22)/2,
   // C = (ε12+ε21)/2), min_θ Δu_n = 2R (A − √(B² + C²)).
   double overlap_over_R = NAN;

@@ -139,7 +139,7 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
     v.push_back(integer_field<O>("picture_count", &O::picture_count, "field pictures at this many steps over the run", 1, 20));
     // 2: an overlap of 2R puts two centres together (as [analysis] overlap_warning of `shearband run`).
     v.push_back(in_range<O>("overlap_warning", &O::overlap_warning,
-                            "warn when the largest contact overlap -f_n/k_n of a cell passes this, in R (0 = off; the run completes)",
+                            "warn when the largest contact overlap (-f_n/k_n under the linear laws) of a cell passes this, in R (0 = off; the run completes)",
                             0, 2));
     return v;
   }();
