@@ -304,6 +304,30 @@ def measure_band(x, y, value, area):
     return b
 
 
+SYNTHETIC = {"W": 20, "inclinations": (55, 60, 65, 70, 75), "thicknesses": (1.0, 1.5, 2.0, 2.5, 3.0, 4.0),
+             "offsets": (0.0, 0.13, 0.29)}
+
+
+def synthetic_resolution(inclinations=None):
+    """The measure on top-hat bands of known thickness t and inclination θ (excess 1 in the cells
+    whose centre is within t/2 of the line through the centre shifted by an offset, 0 elsewhere) on
+    the W = 20 mesh at h: the range of (measured − true) thickness and inclination."""
+    W, h = SYNTHETIC["W"], H_ELEMENT
+    c = (np.arange(int(round(W / h))) + 0.5) * h
+    X, Y = np.meshgrid(c, (np.arange(int(round(2 * W / h))) + 0.5) * h)
+    x, y = X.ravel(), Y.ravel()
+    dt, di = [], []
+    for th in inclinations or SYNTHETIC["inclinations"]:
+        nx, ny = -np.sin(np.radians(th)), np.cos(np.radians(th))
+        for t in SYNTHETIC["thicknesses"]:
+            for off in SYNTHETIC["offsets"]:
+                v = 1.0 + (np.abs((x - W / 2) * nx + (y - W) * ny - off) <= t / 2)
+                b = measure_band(x, y, v, h * h)
+                dt.append(b["thickness"] - t)
+                di.append(b["inclination_folded_deg"] - th)
+    return min(dt), max(dt), min(di), max(di), len(dt), sum(abs(d) > 1.0 for d in dt)
+
+
 def grid_of(x, y, value):
     """A cell field on the uniform mesh as an array [row = x2, column = x1] (the centres are
     printed decimals, so the indices are rounded, not matched)."""
@@ -368,9 +392,12 @@ def analyse():
         last = max(fields)
         f = fields[last]
         e = {"cfg": c, "run": True, "summary": s, "record": rec, "last_step": last, "fields": f}
-        if band.get("formed") and band["step"] in fields:
-            fb = fields[band["step"]]
-            e["port_increment"] = measure_band(fb["x"], fb["y"], fb["dgamma"], c["h"] ** 2)
+        # the program's measure of each step's increment is its row of load_displacement.csv
+        # (summary.json's band holds the last step's measure beside the formation step's number)
+        rows = {int(r["step"]): r for r in read_csv(os.path.join(RECORDS, c["name"], "load_displacement.csv"), numbers=True)}
+        e["formation"] = rows.get(band["step"]) if band.get("formed") else None
+        e["port_vs_program"] = [(measure_band(fs["x"], fs["y"], fs["dgamma"], c["h"] ** 2), rows[st])
+                                for st, fs in fields.items() if st > 0]
         e["acc"] = measure_band(f["x"], f["y"], f["gamma"], c["h"] ** 2)
         e["wave"] = wavelength(f["x"], f["y"], f["gamma"], 2.0 * c["W"])
         out.append(e)
@@ -395,14 +422,14 @@ def main_table(entries):
         label = "%s, %s" % (c["platens"], {"weak": "weak zone at the left side", "centre": "interior seed (centre)",
                                            "random": "random ν₀ field, seed %s" % c["seed"]}[c["imperfection"]])
         s, b, a, w = e["summary"], e["summary"]["band"], e["acc"], e["wave"]
-        formed = b.get("formed")
+        formed, r = b.get("formed"), e["formation"] or {}
         lines.append("| %s | %d | %d / %d | %s | %s | %s | %s / %s | %s / %s | %s / %s | %s (%d) | %d, %s | %.0f s, %s–%s |" % (
             label, c["W"], s["mesh"]["cells"], s["mesh"]["unknowns"],
             b["step"] if formed else "none", fmt(b.get("strain") if formed else None, "%.4f"),
             fmt(b.get("gamma") if formed else None, "%.3f"),
-            fmt(b.get("inclination_folded_deg") if formed else None, "%.1f°"), fmt(a["inclination_folded_deg"], "%.1f°"),
-            fmt(b.get("thickness_diameters") if formed else None, "%g"), fmt(a["thickness"], "%g"),
-            fmt(b.get("localisation") if formed else None, "%.2f"), fmt(a["localisation"], "%.2f"),
+            fmt(folded(r["band_inclination_deg"]) if formed else None, "%.1f°"), fmt(a["inclination_folded_deg"], "%.1f°"),
+            fmt(r.get("band_thickness_diameters"), "%g"), fmt(a["thickness"], "%g"),
+            fmt(r.get("localisation"), "%.2f"), fmt(a["localisation"], "%.2f"),
             fmt(w["lambda"], "%.3g"), w["k"],
             e["last_step"], s["status"].split(":")[0], e["record"]["wall_s"],
             load_words(e["record"]["uptime_before"]), load_words(e["record"]["uptime_after"])))
@@ -438,21 +465,26 @@ def verdicts(entries):
     return lines
 
 
+def folded(deg):
+    return min(deg, 180.0 - deg)
+
+
 def port_check(entries):
-    """How often the numpy port returns the program's own measure of the step increment."""
-    n = same = 0
+    """How often the numpy port returns the program's own measure of a step's increment (its row of
+    load_displacement.csv), over the stored steps of every run."""
+    n = same = mirror = 0
     worst_inc = worst_th = 0.0
     for e in entries:
-        p = e.get("port_increment")
-        if not p or not p["found"]:
-            continue
-        b = e["summary"]["band"]
-        n += 1
-        di = abs(p["inclination_folded_deg"] - b["inclination_folded_deg"])
-        dt = abs(p["thickness"] - b["thickness_diameters"])
-        worst_inc, worst_th = max(worst_inc, di), max(worst_th, dt)
-        same += di < 0.05 and dt < 1e-9
-    return n, same, worst_inc, worst_th
+        for p, row in e.get("port_vs_program", []):
+            if not p["found"] or not np.isfinite(row["band_inclination_deg"]):
+                continue
+            n += 1
+            di = abs(p["inclination_folded_deg"] - folded(row["band_inclination_deg"]))
+            dt = abs(p["thickness"] - row["band_thickness_diameters"])
+            worst_inc, worst_th = max(worst_inc, di), max(worst_th, dt)
+            same += di < 1e-6 and dt < 1e-9
+            mirror += abs(p["inclination_deg"] - row["band_inclination_deg"]) > 1e-6
+    return n, same, mirror, worst_inc, worst_th
 
 
 def postpeak_lines(entries):
@@ -520,7 +552,9 @@ def pictures(entries, write):
 
 
 def section(entries, write_pictures):
-    n, same, wi, wt = port_check(entries)
+    n, same, mirror, wi, wt = port_check(entries)
+    syn = synthetic_resolution()
+    syn45 = synthetic_resolution((45, 50))
     not_run = [e["cfg"]["name"] for e in entries if not e["run"]]
     L = ["## Band or specimen mode: the width study", "",
          "Generated by `scripts/fe_width_study.sh` (verification/reports/fe_width_study.py) from the run records in "
@@ -534,11 +568,21 @@ def section(entries, write_pictures):
          "random: `imperfection = \"random\"` with seeds 1–3. The run stops 2 steps after the band forms "
          "(`stop_after_band`) or where a step fails after 3 halvings." % H_ELEMENT, "",
          "Two measures of one algorithm (runtime/fe/band_measure.cpp): the program's, on the step increment at "
-         "the formation step (summary.json `band`), and the same algorithm ported to numpy (fe_width_study.py "
-         "`measure_band`) on the accumulated shear strain γ at the last step. The port applied to the increment "
-         "returns the program's inclination and thickness on %d of the %d runs with a band (largest differences "
-         "%.2f° and %g diameters; the fields are stored to 7 digits and the port sums cumulatively, so exact ties "
-         "may break differently)." % (same, n, wi, wt), "", RULE, "",
+         "the formation step (that step's row of load_displacement.csv), and the same algorithm ported to numpy (fe_width_study.py "
+         "`measure_band`) on the accumulated shear strain γ at the last step. The port applied to the stored "
+         "increments (the formation step and the last step of each run) returns the program's folded inclination "
+         "to 1e-6° and its thickness exactly on %d of %d (largest differences %.2g° and %g diameters); on %d of "
+         "them it takes the mirror branch of the chevron (θ against 180° − θ: the two branches score alike to the "
+         "7 digits the fields are stored with)." % (same, n, wi, wt, mirror), "",
+         "The measure's resolution, measured: on %d top-hat bands of known thickness (%s diameters) and inclination "
+         "(%s°, each at 3 offsets of the line) on the W = %d mesh at h = %g, the port returns the thickness "
+         "%+.2f to %+.2f diameters and the inclination %+.1f° to %+.1f° from the true ones. At 45° and 50° "
+         "%d of the %d same cases are off by more than a diameter in thickness (the profile's bin on the line "
+         "itself can be empty between the cell rows; its half-peak is then 0 and the width the whole profile; "
+         "runtime/fe/band_measure.cpp has the same step)." % (
+             syn[4], ", ".join("%g" % t for t in SYNTHETIC["thicknesses"]),
+             ", ".join("%g" % t for t in SYNTHETIC["inclinations"]), SYNTHETIC["W"], H_ELEMENT,
+             syn[0], syn[1], syn[2], syn[3], syn45[5], syn45[4]), "", RULE, "",
          "λ: the dominant wavelength of γ at the last step along the specimen axis X2 (the power spectra of the "
          "columns of γ minus their mean, averaged over the columns; λ = H/k at the largest power, k ≥ 1, so λ is "
          "resolved only to H/(k ± 1)).", ""]
@@ -574,13 +618,19 @@ def cmd_report(args):
         k = md.index("## Not done")
         new = md[:k] + block + "\n" + md[k:]
     if args.check:
+        n, same, _, wi, wt = port_check(entries)
+        if same != n:   # the port is the measure the section applies to γ: it must be the program's
+            print("%s: the numpy band measure differs from the program's on %d of %d stored increments "
+                  "(folded inclination up to %g°, thickness up to %g diameters)" % (PROG, n - same, n, wi, wt))
+            sys.exit(1)
         if new != md:
             import difflib
             sys.stdout.writelines(difflib.unified_diff(md.splitlines(True), new.splitlines(True), "FE.md", "regenerated"))
             print("%s: verification/FE.md's section differs from the records' (rerun scripts/fe_width_study.sh "
                   "--report-only)" % PROG)
             sys.exit(1)
-        print("%s: FE.md's section equals the records' (%d runs)" % (PROG, sum(e["run"] for e in entries)))
+        print("%s: FE.md's section equals the records' (%d runs); the port equals the program's measure on "
+              "all %d stored increments" % (PROG, sum(e["run"] for e in entries), n))
         return
     with open(FE_MD, "w") as f:
         f.write(new)
