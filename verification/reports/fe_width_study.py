@@ -586,6 +586,10 @@ def section(entries, write_pictures):
          "λ: the dominant wavelength of γ at the last step along the specimen axis X2 (the power spectra of the "
          "columns of γ minus their mean, averaged over the columns; λ = H/k at the largest power, k ≥ 1, so λ is "
          "resolved only to H/(k ± 1)).", ""]
+    L += ["For reference (this document's first sections): the 1D analysis of the same state with `spin = "
+          "\"none\"` has its onset at γ = 0.1207 and 63.61° (its thickness π/β → ∞ there); the default scene "
+          "(W = 10) formed its band at mean γ 0.206–0.214 (h = 2 to 0.25), at 61.5–63.6° folded and 2.0–2.25 "
+          "diameters (h ≤ 1; the increment's measure).", ""]
     L += main_table(entries) + [""]
     L += ["Per configuration, against W (γ at the last step):", ""] + verdicts(entries) + [""]
     L += pictures(entries, write_pictures) + [""]
@@ -603,7 +607,8 @@ def wrap(p):
     if p.startswith(("|", "!", "#", "<")) or len(p) <= 100:
         return p
     import textwrap
-    return textwrap.fill(p, 100, break_long_words=False, break_on_hyphens=False)
+    glued = p.replace(" = ", "\0=\0")   # no line break inside "h = 0.5"
+    return textwrap.fill(glued, 100, break_long_words=False, break_on_hyphens=False).replace("\0", " ")
 
 
 def cmd_report(args):
