@@ -641,6 +641,16 @@ def cmd_report(args):
         f.write(new)
 
 
+def ranks_arg(text):
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if not 1 <= n <= 64:
+        raise argparse.ArgumentTypeError("%r: an integer in [1, 64]" % text)
+    return n
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
@@ -648,7 +658,7 @@ def main(argv=None):
     r = sub.add_parser("run", help="run the configurations not yet recorded, in priority order")
     r.add_argument("--work", default=os.path.join(ROOT, "out", "fe_width"), help="run directories (default out/fe_width)")
     r.add_argument("--stop-at", help="HH:MM UTC: start no run after it")
-    r.add_argument("--ranks", type=int, default=1, choices=range(1, 65), metavar="N", help="MPI ranks, 1 to 64 (default 1)")
+    r.add_argument("--ranks", type=ranks_arg, default=1, metavar="N", help="MPI ranks, 1 to 64 (default 1)")
     r.add_argument("--only", help="comma-separated configuration names")
     r.add_argument("--list", action="store_true", help="list the configurations and whether each is recorded")
     p = sub.add_parser("report", help="regenerate the FE.md section and pictures from the committed records")
