@@ -354,6 +354,21 @@ def wavelength(x, y, value, H):
     return {"k": k, "lambda": H / k, "lambda_lo": H / (k + 1), "lambda_hi": H / (k - 1) if k > 1 else float("inf")}
 
 
+def wavelength_normal(x, y, value, inclination_deg, h):
+    """The dominant wavelength of the field across the band: the mean of the field in bins of h/2
+    along the band's normal n = (−sin θ, cos θ) over the whole specimen, minus its mean, its power
+    spectrum over the profile's span L; λ = L/k at the largest power (k ≥ 1)."""
+    th = np.radians(inclination_deg)
+    d = -np.sin(th) * x + np.cos(th) * y
+    k = np.floor((d - d.min()) / (0.5 * h)).astype(int)
+    prof = np.bincount(k, weights=value) / np.maximum(np.bincount(k), 1)
+    prof = prof[np.bincount(k) > 0]
+    span = len(prof) * 0.5 * h
+    power = np.abs(np.fft.rfft(prof - prof.mean())) ** 2
+    kk = int(np.argmax(power[1:])) + 1
+    return {"k": kk, "lambda": span / kk, "span": span}
+
+
 def load_record(name):
     d = os.path.join(RECORDS, name)
     s = json.load(open(os.path.join(d, "summary.json")))
@@ -400,6 +415,8 @@ def analyse():
                                 for st, fs in fields.items() if st > 0]
         e["acc"] = measure_band(f["x"], f["y"], f["gamma"], c["h"] ** 2)
         e["wave"] = wavelength(f["x"], f["y"], f["gamma"], 2.0 * c["W"])
+        if e["acc"]["found"]:
+            e["wave_n"] = wavelength_normal(f["x"], f["y"], f["gamma"], e["acc"]["inclination_deg"], c["h"])
         out.append(e)
     return out
 
@@ -412,9 +429,10 @@ def load_words(u):
 def main_table(entries):
     lines = ["| configuration | W [diam.] | cells / unknowns | band step | Δ/H at formation | mean γ at formation "
              "| inclination (folded): increment at formation / γ at the last step | thickness [diam.] (±h/2 = ±%g): "
-             "increment / γ | localisation: increment / γ | λ of γ along X2 [diam.] (k) | last step, status "
+             "increment / γ | localisation: increment / γ | λ of γ along X2 [diam.] (k) | λ of γ along the band normal "
+             "[diam.] (k) | last step, status "
              "| wall, 1-min load before–after |" % (H_ELEMENT / 2),
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for e in entries:
         c = e["cfg"]
         if c["post_peak"] or not e["run"]:
@@ -423,14 +441,15 @@ def main_table(entries):
                                            "random": "random ν₀ field, seed %s" % c["seed"]}[c["imperfection"]])
         s, b, a, w = e["summary"], e["summary"]["band"], e["acc"], e["wave"]
         formed, r = b.get("formed"), e["formation"] or {}
-        lines.append("| %s | %d | %d / %d | %s | %s | %s | %s / %s | %s / %s | %s / %s | %s (%d) | %d, %s | %.0f s, %s–%s |" % (
+        wn = e.get("wave_n", {"lambda": float("nan"), "k": 0})
+        lines.append("| %s | %d | %d / %d | %s | %s | %s | %s / %s | %s / %s | %s / %s | %s (%d) | %s (%d) | %d, %s | %.0f s, %s–%s |" % (
             label, c["W"], s["mesh"]["cells"], s["mesh"]["unknowns"],
             b["step"] if formed else "none", fmt(b.get("strain") if formed else None, "%.4f"),
             fmt(b.get("gamma") if formed else None, "%.3f"),
             fmt(folded(r["band_inclination_deg"]) if formed else None, "%.1f°"), fmt(a["inclination_folded_deg"], "%.1f°"),
             fmt(r.get("band_thickness_diameters"), "%g"), fmt(a["thickness"], "%g"),
             fmt(r.get("localisation"), "%.2f"), fmt(a["localisation"], "%.2f"),
-            fmt(w["lambda"], "%.3g"), w["k"],
+            fmt(w["lambda"], "%.3g"), w["k"], fmt(wn["lambda"], "%.3g"), wn["k"],
             e["last_step"], s["status"].split(":")[0], e["record"]["wall_s"],
             load_words(e["record"]["uptime_before"]), load_words(e["record"]["uptime_after"])))
     return lines
@@ -444,8 +463,9 @@ def verdicts(entries):
             continue
         key = (c["platens"], c["imperfection"] if c["imperfection"] != "random" else "random%s" % c["seed"])
         fam.setdefault(key, []).append(e)
-    lines = ["| configuration | widths run | thickness of γ [diam.] | inclination of γ (folded) | verdict | λ/W of γ along X2 |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| configuration | widths run | thickness of γ [diam.] | thickness / W | inclination of γ (folded) | verdict "
+             "| λ/W of γ: along X2, along the band normal |",
+             "|---|---|---|---|---|---|---|"]
     for key, es in fam.items():
         Ws = [e["cfg"]["W"] for e in es]
         th = [e["acc"]["thickness"] for e in es]
@@ -457,11 +477,14 @@ def verdicts(entries):
         elif max(th) - min(th) <= H_ELEMENT + 1e-12 and max(inc) - min(inc) <= 10.0:
             v = "**a band**: thickness %g–%g, inclination %.1f–%.1f°" % (min(th), max(th), min(inc), max(inc))
         else:
-            v = "**specimen mode**"
-        lines.append("| %s, %s | %s | %s | %s | %s | %s |" % (
+            p = np.log(th[-1] / th[0]) / np.log(Ws[-1] / Ws[0])
+            v = "**specimen mode** (thickness ∝ W^%.2f from W = %d to %d)" % (p, Ws[0], Ws[-1])
+        lines.append("| %s, %s | %s | %s | %s | %s | %s | %s |" % (
             key[0], key[1], ", ".join(map(str, Ws)), " / ".join(fmt(t, "%g") for t in th),
-            " / ".join(fmt(i, "%.1f°") for i in inc), v,
-            " / ".join("%.2f" % (e["wave"]["lambda"] / e["cfg"]["W"]) for e in es)))
+            " / ".join(fmt(t / W, "%.3f") for t, W in zip(th, Ws)), " / ".join(fmt(i, "%.1f°") for i in inc), v,
+            " / ".join("%.2f, %s" % (e["wave"]["lambda"] / e["cfg"]["W"],
+                                     fmt(e.get("wave_n", {}).get("lambda", float("nan")) / e["cfg"]["W"], "%.2f"))
+                       for e in es)))
     return lines
 
 
@@ -585,7 +608,8 @@ def section(entries, write_pictures):
              syn[0], syn[1], syn[2], syn[3], syn45[5], syn45[4]), "", RULE, "",
          "λ: the dominant wavelength of γ at the last step along the specimen axis X2 (the power spectra of the "
          "columns of γ minus their mean, averaged over the columns; λ = H/k at the largest power, k ≥ 1, so λ is "
-         "resolved only to H/(k ± 1)).", ""]
+         "resolved only to H/(k ± 1)); and the same of the profile of γ across the measured band (the mean of γ "
+         "in bins of h/2 along the band's normal over the whole specimen, λ = L/k over the profile's span L).", ""]
     L += ["For reference (this document's first sections): the 1D analysis of the same state with `spin = "
           "\"none\"` has its onset at γ = 0.1207 and 63.61° (its thickness π/β → ∞ there); the default scene "
           "(W = 10) formed its band at mean γ 0.206–0.214 (h = 2 to 0.25), at 61.5–63.6° folded and 2.0–2.25 "
