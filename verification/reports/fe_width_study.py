@@ -463,9 +463,10 @@ def verdicts(entries):
             continue
         key = (c["platens"], c["imperfection"] if c["imperfection"] != "random" else "random%s" % c["seed"])
         fam.setdefault(key, []).append(e)
-    lines = ["| configuration | widths run | thickness of γ [diam.] | thickness / W | inclination of γ (folded) | verdict "
+    lines = ["| configuration | widths run | mean γ at formation (analysis onset 0.1207) | thickness of γ [diam.] "
+             "| thickness / W | inclination of γ (folded; analysis 63.61°) | verdict "
              "| λ/W of γ: along X2, along the band normal |",
-             "|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|"]
     for key, es in fam.items():
         Ws = [e["cfg"]["W"] for e in es]
         th = [e["acc"]["thickness"] for e in es]
@@ -479,8 +480,11 @@ def verdicts(entries):
         else:
             p = np.log(th[-1] / th[0]) / np.log(Ws[-1] / Ws[0])
             v = "**specimen mode** (thickness ∝ W^%.2f from W = %d to %d)" % (p, Ws[0], Ws[-1])
-        lines.append("| %s, %s | %s | %s | %s | %s | %s | %s |" % (
-            key[0], key[1], ", ".join(map(str, Ws)), " / ".join(fmt(t, "%g") for t in th),
+        lines.append("| %s, %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            key[0], key[1], ", ".join(map(str, Ws)),
+            " / ".join(fmt(e["summary"]["band"]["gamma"] if e["summary"]["band"].get("formed") else None, "%.3f")
+                       for e in es),
+            " / ".join(fmt(t, "%g") for t in th),
             " / ".join(fmt(t / W, "%.3f") for t, W in zip(th, Ws)), " / ".join(fmt(i, "%.1f°") for i in inc), v,
             " / ".join("%.2f, %s" % (e["wave"]["lambda"] / e["cfg"]["W"],
                                      fmt(e.get("wave_n", {}).get("lambda", float("nan")) / e["cfg"]["W"], "%.2f"))
@@ -533,7 +537,9 @@ def postpeak_lines(entries):
     return lines
 
 
-FAMILIES = (("smooth", "weak"), ("smooth", "centre"), ("rough", "weak"), ("rough", "centre"))
+FAMILIES = (("smooth", "weak"), ("smooth", "centre"), ("rough", "weak"), ("rough", "centre"), ("smooth", "random"),
+            ("rough", "random"))
+WHERE = {"weak": "weak zone at the left side", "centre": "interior seed at the centre", "random": "random ν₀ field"}
 
 
 def pictures(entries, write):
@@ -543,7 +549,7 @@ def pictures(entries, write):
     by = {}
     for e in entries:
         c = e["cfg"]
-        if e["run"] and not c["post_peak"] and c["imperfection"] != "random":
+        if e["run"] and not c["post_peak"]:
             by.setdefault((c["platens"], c["imperfection"]), []).append(e)
     if write:
         plt = common.pyplot()
@@ -551,25 +557,25 @@ def pictures(entries, write):
         es = by.get(key)
         if not es:
             continue
+        es = sorted(es, key=lambda e: (e["cfg"]["W"], e["cfg"]["seed"] or 0))
         name = "width_%s_%s.png" % key
         md.append("![accumulated shear strain at the last step, %s platens, %s, W = %s](fe/%s)" % (
-            key[0], "weak zone at the left side" if key[1] == "weak" else "interior seed",
-            ", ".join(str(e["cfg"]["W"]) for e in es), name))
+            key[0], WHERE[key[1]], ", ".join(str(e["cfg"]["W"]) for e in es), name))
         if not write:
             continue
         fig, axes = plt.subplots(1, len(es), figsize=(2.4 * len(es) + 1.4, 4.6), constrained_layout=True, squeeze=False)
         for ax, e in zip(axes[0], es):
-            f, W = e["fields"], e["cfg"]["W"]
+            f, W, c = e["fields"], e["cfg"]["W"], e["cfg"]
             im = ax.imshow(grid_of(f["x"], f["y"], f["gamma"]), origin="lower", extent=(0, W, 0, 2 * W), cmap="viridis", interpolation="nearest")
             a = e["acc"]
-            ax.set_title("W = %d, step %d\n%s" % (W, e["last_step"], "%.1f°, %g diam." % (
-                a["inclination_folded_deg"], a["thickness"]) if a["found"] else "no band"), fontsize=8)
+            band = "%.1f°, %g diam." % (a["inclination_folded_deg"], a["thickness"]) if a["found"] else "no band"
+            seed = ", seed %d" % c["seed"] if c["seed"] else ""
+            ax.set_title("W = %d%s, step %d\n%s" % (W, seed, e["last_step"], band), fontsize=8)
             ax.set_xlabel("x1 [diameters]", fontsize=8)
             ax.tick_params(labelsize=7)
             fig.colorbar(im, ax=ax, shrink=0.6).ax.tick_params(labelsize=7)
         axes[0][0].set_ylabel("x2 [diameters]", fontsize=8)
-        fig.suptitle("γ, %s platens,\n%s" % (
-            key[0], "weak zone at the left side" if key[1] == "weak" else "seed at the centre"), fontsize=8)
+        fig.suptitle("γ, %s platens,\n%s" % (key[0], WHERE[key[1]]), fontsize=8)
         common.save(fig, os.path.join(FIG, name), 72)
     return md
 
