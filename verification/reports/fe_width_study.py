@@ -455,7 +455,8 @@ def main_table(entries):
     return lines
 
 
-def verdicts(entries):
+def families(entries):
+    """The recorded width runs by (platens, imperfection; a random field's seed apart), widths ascending."""
     fam = {}
     for e in entries:
         c = e["cfg"]
@@ -463,6 +464,35 @@ def verdicts(entries):
             continue
         key = (c["platens"], c["imperfection"] if c["imperfection"] != "random" else "random%s" % c["seed"])
         fam.setdefault(key, []).append(e)
+    return {k: sorted(v, key=lambda e: e["cfg"]["W"]) for k, v in fam.items()}
+
+
+def reading(entries):
+    """What the verdict table shows, as sentences whose every claim is computed here."""
+    fam = {k: v for k, v in families(entries).items() if len(v) >= 2}
+    if not fam:
+        return []
+    g = {k: [e["summary"]["band"]["gamma"] for e in v] for k, v in fam.items() if all(e["summary"]["band"].get("formed") for e in v)}
+    earlier = [k for k, v in g.items() if all(b < a for a, b in zip(v, v[1:]))]
+    widest = {k: (fam[k][-1]["cfg"]["W"], v[-1]) for k, v in g.items()}
+    inc = {k: [e["acc"]["inclination_folded_deg"] for e in v] for k, v in fam.items()}
+    th = {k: [e["acc"]["thickness"] for e in v] for k, v in fam.items()}
+    grows = [k for k, v in th.items() if all(b >= a for a, b in zip(v, v[1:])) and v[-1] > v[0]]
+    name = lambda k: "%s/%s" % k  # noqa: E731
+    out = ["Reading of the table (each statement computed from the records):", ""]
+    out.append("- Formation moves earlier with W in %d of the %d configurations run at two widths or more (%s): "
+               "the mean γ at formation of the widest run is %s, against the analysis onset 0.1207." % (
+                   len(earlier), len(g), ", ".join(name(k) for k in earlier) or "none",
+                   "; ".join("%.3f (%s, W = %d)" % (w[1], name(k), w[0]) for k, w in widest.items())))
+    out.append("- The thickness of γ grows with W (never falls, and is larger at the widest) in %d of %d (%s); the "
+               "folded inclination of γ spans %s over W." % (
+                   len(grows), len(th), ", ".join(name(k) for k in grows) or "none",
+                   "; ".join("%.1f° (%s)" % (max(v) - min(v), name(k)) for k, v in inc.items())))
+    return out + [""]
+
+
+def verdicts(entries):
+    fam = families(entries)
     lines = ["| configuration | widths run | mean γ at formation (analysis onset 0.1207) | thickness of γ [diam.] "
              "| thickness / W | inclination of γ (folded; analysis 63.61°) | verdict "
              "| λ/W of γ: along X2, along the band normal |",
@@ -621,7 +651,7 @@ def section(entries, write_pictures):
           "(W = 10) formed its band at mean γ 0.206–0.214 (h = 2 to 0.25), at 61.5–63.6° folded and 2.0–2.25 "
           "diameters (h ≤ 1; the increment's measure).", ""]
     L += main_table(entries) + [""]
-    L += ["Per configuration, against W (γ at the last step):", ""] + verdicts(entries) + [""]
+    L += ["Per configuration, against W (γ at the last step):", ""] + verdicts(entries) + [""] + reading(entries)
     L += pictures(entries, write_pictures) + [""]
     L += ["### The drop past the peak at h ≤ 0.5 (item 3)", "",
           "The default scene (W = 10, H = 20, weak zone at the left side) with `control = \"auto\"`, "
@@ -638,7 +668,9 @@ def wrap(p):
         return p
     import textwrap
     glued = p.replace(" = ", "\0=\0")   # no line break inside "h = 0.5"
-    return textwrap.fill(glued, 100, break_long_words=False, break_on_hyphens=False).replace("\0", " ")
+    indent = "  " if p.startswith("- ") else ""
+    return textwrap.fill(glued, 100, subsequent_indent=indent, break_long_words=False,
+                         break_on_hyphens=False).replace("\0", " ")
 
 
 def cmd_report(args):
