@@ -409,7 +409,8 @@ def analyse():
         e = {"cfg": c, "run": True, "summary": s, "record": rec, "last_step": last, "fields": f}
         # the program's measure of each step's increment is its row of load_displacement.csv
         # (summary.json's band holds the last step's measure beside the formation step's number)
-        rows = {int(r["step"]): r for r in read_csv(os.path.join(RECORDS, c["name"], "load_displacement.csv"), numbers=True)}
+        curve = read_csv(os.path.join(RECORDS, c["name"], "load_displacement.csv"), numbers=True)
+        rows = {int(r["step"]): r for r in curve}
         e["formation"] = rows.get(band["step"]) if band.get("formed") else None
         e["port_vs_program"] = [(measure_band(fs["x"], fs["y"], fs["dgamma"], c["h"] ** 2), rows[st])
                                 for st, fs in fields.items() if st > 0]
@@ -472,7 +473,8 @@ def reading(entries):
     fam = {k: v for k, v in families(entries).items() if len(v) >= 2}
     if not fam:
         return []
-    g = {k: [e["summary"]["band"]["gamma"] for e in v] for k, v in fam.items() if all(e["summary"]["band"].get("formed") for e in v)}
+    g = {k: [e["summary"]["band"]["gamma"] for e in v] for k, v in fam.items()
+         if all(e["summary"]["band"].get("formed") for e in v)}
     earlier = [k for k, v in g.items() if all(b < a for a, b in zip(v, v[1:]))]
     widest = {k: (fam[k][-1]["cfg"]["W"], v[-1]) for k, v in g.items()}
     inc = {k: [e["acc"]["inclination_folded_deg"] for e in v] for k, v in fam.items()}
@@ -596,7 +598,8 @@ def pictures(entries, write):
         fig, axes = plt.subplots(1, len(es), figsize=(2.4 * len(es) + 1.4, 4.6), constrained_layout=True, squeeze=False)
         for ax, e in zip(axes[0], es):
             f, W, c = e["fields"], e["cfg"]["W"], e["cfg"]
-            im = ax.imshow(grid_of(f["x"], f["y"], f["gamma"]), origin="lower", extent=(0, W, 0, 2 * W), cmap="viridis", interpolation="nearest")
+            im = ax.imshow(grid_of(f["x"], f["y"], f["gamma"]), origin="lower", extent=(0, W, 0, 2 * W),
+                           cmap="viridis", interpolation="nearest")
             a = e["acc"]
             band = "%.1f°, %g diam." % (a["inclination_folded_deg"], a["thickness"]) if a["found"] else "no band"
             seed = ", seed %d" % c["seed"] if c["seed"] else ""
@@ -692,7 +695,8 @@ def cmd_report(args):
             sys.exit(1)
         if new != md:
             import difflib
-            sys.stdout.writelines(difflib.unified_diff(md.splitlines(True), new.splitlines(True), "FE.md", "regenerated"))
+            diff = difflib.unified_diff(md.splitlines(True), new.splitlines(True), "FE.md", "regenerated")
+            sys.stdout.writelines(diff)
             print("%s: verification/FE.md's section differs from the records' (rerun scripts/fe_width_study.sh "
                   "--report-only)" % PROG)
             sys.exit(1)
