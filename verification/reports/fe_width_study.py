@@ -546,26 +546,50 @@ def port_check(entries):
     return n, same, mirror, worst_inc, worst_th
 
 
+# runtime/include/gt/types.hpp Status (the C ABI's numbers)
+MATERIAL_STATUS = {1: "non_finite_input", 2: "void_ratio_out_of_range", 3: "response_overflow", 4: "iteration_limit"}
+
+
+def stop_reason(summary, scene_path):
+    """The status's head and, for a material failure, the model's status by name at the point in
+    diameters (the program prints metres)."""
+    head = summary["status"].split(":")[0]
+    m = re.search(r"material status (\d+) at \(([-+\d.e]+), ([-+\d.e]+)\)", summary["status"])
+    if not m:
+        return head
+    import tomllib
+    D = 2.0 * tomllib.load(open(scene_path, "rb"))["model"]["R"]
+    return "%s: %s at (%.2f, %.2f) diameters" % (head, MATERIAL_STATUS.get(int(m.group(1)), "status " + m.group(1)),
+                                                  float(m.group(2)) / D, float(m.group(3)) / D)
+
+
 def postpeak_lines(entries):
-    lines = ["| h [diam.] | cells / unknowns | peak force [kN] at Δ/H | switch to arc length (step) | last point: Δ/H, force [kN] "
-             "| drop below the peak | steps (arc) | status | wall, load before–after |",
-             "|---|---|---|---|---|---|---|---|---|",
-             "| 1 | 200 / 2583 | 183.89 at 0.13172 | 33 | 0.11580, 149.91 | 18.5 % | 62 (30) | (the arc-length table above) | 44.5 s, 2 ranks |"]
+    lines = ["| h [diam.] | cells / unknowns | peak force [kN] at Δ/H | switch to arc length (step) "
+             "| last point: Δ/H, force [kN] | drop below the peak | least ν_max − ν over the cells at the last point "
+             "| steps (arc) | Newton its (cuts) | status | wall, load before–after |",
+             "|---|---|---|---|---|---|---|---|---|---|---|",
+             "| 1 | 200 / 2583 | 183.89 at 0.13172 | 33 | 0.11580, 149.91 | 18.5 % | — (a Gauss point past ν_max, "
+             "finding 8) | 62 (30) | 533 (26) | arc_length_cut_limit: void_ratio_out_of_range at (2.89, 0.11) "
+             "diameters (finding 8) | 44.5 s, 2 ranks |"]
     for e in entries:
         c = e["cfg"]
         if not c["post_peak"]:
             continue
         if not e["run"]:
-            lines.append("| %g | not run | | | | | | | |" % c["h"])
+            lines.append("| %g | not run | | | | | | | | | |" % c["h"])
             continue
         s, ctl = e["summary"], e["summary"]["control"]
+        last = read_csv(os.path.join(RECORDS, c["name"], "load_displacement.csv"), numbers=True)[-1]
         drop = 1.0 - ctl["last_force_N"] / ctl["force_peak_N"]
-        lines.append("| %g | %d / %d | %.2f at %.5f | %s | %.5f, %.2f | **%.1f %%** | %d (%d) | %s | %.0f s, 1 rank, %s–%s |" % (
-            c["h"], s["mesh"]["cells"], s["mesh"]["unknowns"], ctl["force_peak_N"] / 1e3, ctl["strain_at_peak"],
-            ctl["first_arc_length_step"] if ctl["first_arc_length_step"] >= 0 else "never",
-            ctl["last_strain"], ctl["last_force_N"] / 1e3, 100 * drop, s["steps"], ctl["arc_length_steps"],
-            s["status"].split(":")[0], e["record"]["wall_s"], load_words(e["record"]["uptime_before"]),
-            load_words(e["record"]["uptime_after"])))
+        lines.append("| %g | %d / %d | %.2f at %.5f | %s | %.5f, %.2f | **%.1f %%** | %.4f | %d (%d) | %d (%d) | %s "
+                     "| %.0f s, 1 rank, %s–%s |" % (
+                         c["h"], s["mesh"]["cells"], s["mesh"]["unknowns"], ctl["force_peak_N"] / 1e3,
+                         ctl["strain_at_peak"],
+                         ctl["first_arc_length_step"] if ctl["first_arc_length_step"] >= 0 else "never",
+                         ctl["last_strain"], ctl["last_force_N"] / 1e3, 100 * drop, last["nu_to_max"], s["steps"],
+                         ctl["arc_length_steps"], s["newton"]["iterations"], s["newton"]["cuts"],
+                         stop_reason(s, os.path.join(RECORDS, c["name"], "scene.toml")), e["record"]["wall_s"],
+                         load_words(e["record"]["uptime_before"]), load_words(e["record"]["uptime_after"])))
     return lines
 
 
@@ -659,7 +683,10 @@ def section(entries, write_pictures):
     L += ["### The drop past the peak at h ≤ 0.5 (item 3)", "",
           "The default scene (W = 10, H = 20, weak zone at the left side) with `control = \"auto\"`, "
           "`void_ratio_limit = \"extrapolate\"`, `stop_after_band = false`, to the end of the arc-length branch; "
-          "the h = 1 row is the arc-length section's (2 ranks).", ""] + postpeak_lines(entries) + [""]
+          "the h = 1 row is the arc-length section's (2 ranks). The drop is the platen force's at the last converged "
+          "point against the peak; a run that stops with `arc_length_cut_limit` ended where three halvings of "
+          "the arc length did not converge (its status names the cause), which is where the branch was left, "
+          "not necessarily its end.", ""] + postpeak_lines(entries) + [""]
     L += ["Not run (the study's budget: runs were started until 13:50 UTC on 2026-12-22): %s." % (
         ", ".join("`%s`" % n for n in not_run) if not_run else "none"), ""]
     return "\n".join(wrap(p) for p in L)
