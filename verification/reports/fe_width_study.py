@@ -457,15 +457,37 @@ def main_table(entries):
 
 
 def families(entries):
-    """The recorded width runs by (platens, imperfection; a random field's seed apart), widths ascending."""
+    """The recorded width runs by (platens, imperfection), as [(W, [runs at W])] with W ascending
+    (the random field's seeds are realisations of one configuration: together at each W)."""
     fam = {}
     for e in entries:
         c = e["cfg"]
         if c["post_peak"] or not e["run"]:
             continue
-        key = (c["platens"], c["imperfection"] if c["imperfection"] != "random" else "random%s" % c["seed"])
-        fam.setdefault(key, []).append(e)
-    return {k: sorted(v, key=lambda e: e["cfg"]["W"]) for k, v in fam.items()}
+        fam.setdefault((c["platens"], c["imperfection"]), {}).setdefault(c["W"], []).append(e)
+    return {k: sorted(v.items()) for k, v in fam.items()}
+
+
+def per_width(groups, value):
+    """value(run) of every run, per width: [[v, ...] per W] (None where not defined)."""
+    return [[value(e) for e in es] for _, es in groups]
+
+
+def formation_gamma(e):
+    return e["summary"]["band"]["gamma"] if e["summary"]["band"].get("formed") else None
+
+
+def mean_of(vs):
+    vs = [v for v in vs if v is not None and np.isfinite(v)]
+    return float(np.mean(vs)) if vs else None
+
+
+def joined(per_w, f):
+    return " / ".join(", ".join(fmt(v, f) for v in vs) for vs in per_w)
+
+
+def name_of(k):
+    return "%s/%s" % k
 
 
 def reading(entries):
@@ -473,23 +495,23 @@ def reading(entries):
     fam = {k: v for k, v in families(entries).items() if len(v) >= 2}
     if not fam:
         return []
-    g = {k: [e["summary"]["band"]["gamma"] for e in v] for k, v in fam.items()
-         if all(e["summary"]["band"].get("formed") for e in v)}
+    g = {k: [mean_of(vs) for vs in per_width(v, formation_gamma)] for k, v in fam.items()}
+    g = {k: v for k, v in g.items() if None not in v}
     earlier = [k for k, v in g.items() if all(b < a for a, b in zip(v, v[1:]))]
-    widest = {k: (fam[k][-1]["cfg"]["W"], v[-1]) for k, v in g.items()}
-    inc = {k: [e["acc"]["inclination_folded_deg"] for e in v] for k, v in fam.items()}
-    th = {k: [e["acc"]["thickness"] for e in v] for k, v in fam.items()}
+    widest = {k: (fam[k][-1][0], v[-1]) for k, v in g.items()}
+    th = {k: [mean_of(vs) for vs in per_width(v, lambda e: e["acc"]["thickness"])] for k, v in fam.items()}
     grows = [k for k, v in th.items() if all(b >= a for a, b in zip(v, v[1:])) and v[-1] > v[0]]
-    name = lambda k: "%s/%s" % k  # noqa: E731
-    out = ["Reading of the table (each statement computed from the records):", ""]
+    inc = {k: sum(per_width(v, lambda e: e["acc"]["inclination_folded_deg"]), []) for k, v in fam.items()}
+    out = ["Reading of the table (each statement computed from the records; a random field's value at a W is "
+           "the mean over its seeds):", ""]
     out.append("- Formation moves earlier with W in %d of the %d configurations run at two widths or more (%s): "
-               "the mean γ at formation of the widest run is %s, against the analysis onset 0.1207." % (
-                   len(earlier), len(g), ", ".join(name(k) for k in earlier) or "none",
-                   "; ".join("%.3f (%s, W = %d)" % (w[1], name(k), w[0]) for k, w in widest.items())))
+               "the mean γ at formation at the widest is %s, against the analysis onset 0.1207." % (
+                   len(earlier), len(g), ", ".join(name_of(k) for k in earlier) or "none",
+                   "; ".join("%.3f (%s, W = %d)" % (w[1], name_of(k), w[0]) for k, w in widest.items())))
     out.append("- The thickness of γ grows with W (never falls, and is larger at the widest) in %d of %d (%s); the "
                "folded inclination of γ spans %s over W." % (
-                   len(grows), len(th), ", ".join(name(k) for k in grows) or "none",
-                   "; ".join("%.1f° (%s)" % (max(v) - min(v), name(k)) for k, v in inc.items())))
+                   len(grows), len(th), ", ".join(name_of(k) for k in grows) or "none",
+                   "; ".join("%.1f° (%s)" % (max(v) - min(v), name_of(k)) for k, v in inc.items())))
     return out + [""]
 
 
@@ -499,28 +521,31 @@ def verdicts(entries):
              "| thickness / W | inclination of γ (folded; analysis 63.61°) | verdict "
              "| λ/W of γ: along X2, along the band normal |",
              "|---|---|---|---|---|---|---|---|"]
-    for key, es in fam.items():
-        Ws = [e["cfg"]["W"] for e in es]
-        th = [e["acc"]["thickness"] for e in es]
-        inc = [e["acc"]["inclination_folded_deg"] for e in es]
-        if len(es) < 2:
+    for key, groups in fam.items():
+        Ws = [W for W, _ in groups]
+        th = per_width(groups, lambda e: e["acc"]["thickness"])
+        inc = per_width(groups, lambda e: e["acc"]["inclination_folded_deg"])
+        flat_th, flat_inc = sum(th, []), sum(inc, [])
+        if len(groups) < 2:
             v = "undecided (one width)"
-        elif not all(np.isfinite(th + inc)):
+        elif not all(np.isfinite(flat_th + flat_inc)):
             v = "no band measured at some width"
-        elif max(th) - min(th) <= H_ELEMENT + 1e-12 and max(inc) - min(inc) <= 10.0:
-            v = "**a band**: thickness %g–%g, inclination %.1f–%.1f°" % (min(th), max(th), min(inc), max(inc))
+        elif max(flat_th) - min(flat_th) <= H_ELEMENT + 1e-12 and max(flat_inc) - min(flat_inc) <= 10.0:
+            v = "**a band**: thickness %g–%g, inclination %.1f–%.1f°" % (
+                min(flat_th), max(flat_th), min(flat_inc), max(flat_inc))
         else:
-            p = np.log(th[-1] / th[0]) / np.log(Ws[-1] / Ws[0])
-            v = "**specimen mode** (thickness ∝ W^%.2f from W = %d to %d)" % (p, Ws[0], Ws[-1])
+            t0, t1 = mean_of(th[0]), mean_of(th[-1])
+            v = "**specimen mode** (thickness ∝ W^%.2f from W = %d to %d)" % (
+                np.log(t1 / t0) / np.log(Ws[-1] / Ws[0]), Ws[0], Ws[-1])
         lines.append("| %s, %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            key[0], key[1], ", ".join(map(str, Ws)),
-            " / ".join(fmt(e["summary"]["band"]["gamma"] if e["summary"]["band"].get("formed") else None, "%.3f")
-                       for e in es),
-            " / ".join(fmt(t, "%g") for t in th),
-            " / ".join(fmt(t / W, "%.3f") for t, W in zip(th, Ws)), " / ".join(fmt(i, "%.1f°") for i in inc), v,
-            " / ".join("%.2f, %s" % (e["wave"]["lambda"] / e["cfg"]["W"],
-                                     fmt(e.get("wave_n", {}).get("lambda", float("nan")) / e["cfg"]["W"], "%.2f"))
-                       for e in es)))
+            key[0], {"weak": "weak zone at the left side", "centre": "interior seed",
+                     "random": "random ν₀ field (seeds 1–3 at each W)"}[key[1]],
+            ", ".join(map(str, Ws)), joined(per_width(groups, formation_gamma), "%.3f"), joined(th, "%g"),
+            joined(per_width(groups, lambda e: e["acc"]["thickness"] / e["cfg"]["W"]), "%.3f"),
+            joined(inc, "%.1f°"), v,
+            joined(per_width(groups, lambda e: e["wave"]["lambda"] / e["cfg"]["W"]), "%.2f") + "; " +
+            joined(per_width(groups, lambda e: e.get("wave_n", {}).get("lambda", float("nan")) / e["cfg"]["W"]),
+                   "%.2f")))
     return lines
 
 
