@@ -579,13 +579,40 @@ def stop_reason(summary, scene_path):
     """The status's head and, for a material failure, the model's status by name at the point in
     diameters (the program prints metres)."""
     head = summary["status"].split(":")[0]
-    m = re.search(r"material status (\d+) at \(([-+\d.e]+), ([-+\d.e]+)\)", summary["status"])
-    if not m:
+    p = end_point(summary, scene_path)
+    if not p:
         return head
+    code = int(re.search(r"material status (\d+)", summary["status"]).group(1))
+    return "%s: %s at (%.2f, %.2f) diameters" % (head, MATERIAL_STATUS.get(code, "status %d" % code), p[0], p[1])
+
+
+def end_point(summary, scene_path):
+    """(x, y) in diameters of the material failure that ended a run, or None."""
+    m = re.search(r"material status \d+ at \(([-+\d.e]+), ([-+\d.e]+)\)", summary["status"])
+    if not m:
+        return None
     import tomllib
     D = 2.0 * tomllib.load(open(scene_path, "rb"))["model"]["R"]
-    return "%s: %s at (%.2f, %.2f) diameters" % (head, MATERIAL_STATUS.get(int(m.group(1)), "status " + m.group(1)),
-                                                  float(m.group(2)) / D, float(m.group(3)) / D)
+    return float(m.group(1)) / D, float(m.group(2)) / D
+
+
+def postpeak_reading(entries):
+    """Where the post-peak runs ended, against h (the h = 1 point: finding 8)."""
+    pts = [(1.0, (2.89, 0.11))]
+    for e in entries:
+        if e["cfg"]["post_peak"] and e["run"]:
+            p = end_point(e["summary"], os.path.join(RECORDS, e["cfg"]["name"], "scene.toml"))
+            if p:
+                pts.append((e["cfg"]["h"], p))
+    if len(pts) < 2:
+        return []
+    return ["Where each run ended: at a Gauss point of the bottom cell row, x = %s diameters, y = %s diameters, "
+            "for h = %s, i.e. y/h = %s (h = 1: finding 8's two decimals; the 3-point Gauss rule's first point is "
+            "at (1 − √0.6)/2 = 0.113 of a cell). Each run ends where a point of the Gauss row nearest to the "
+            "bottom platen dilates past the loose limit; that row is 0.113 h from the platen, so where the branch "
+            "is left, and the drop reached there, move with h: the drop is not mesh-converged." % (
+                " / ".join("%.2f" % p[0] for _, p in pts), " / ".join("%.2f" % p[1] for _, p in pts),
+                " / ".join("%g" % h for h, _ in pts), " / ".join("%.3f" % (p[1] / h) for h, p in pts)), ""]
 
 
 def postpeak_lines(entries):
@@ -711,7 +738,7 @@ def section(entries, write_pictures):
           "the h = 1 row is the arc-length section's (2 ranks). The drop is the platen force's at the last converged "
           "point against the peak; a run that stops with `arc_length_cut_limit` ended where three halvings of "
           "the arc length did not converge (its status names the cause), which is where the branch was left, "
-          "not necessarily its end.", ""] + postpeak_lines(entries) + [""]
+          "not necessarily its end.", ""] + postpeak_lines(entries) + [""] + postpeak_reading(entries)
     L += ["Not run (the study's budget: runs were started until 13:50 UTC on 2026-12-22): %s." % (
         ", ".join("`%s`" % n for n in not_run) if not_run else "none"), ""]
     return "\n".join(wrap(p) for p in L)
