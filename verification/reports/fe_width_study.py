@@ -490,8 +490,9 @@ def name_of(k):
     return "%s/%s" % k
 
 
-def reading(entries):
-    """What the verdict table shows, as sentences whose every claim is computed here."""
+def reading(entries, syn):
+    """What the verdict table shows, as sentences whose every claim is computed here (syn: the
+    synthetic resolution, whose thickness spread is the alternative threshold)."""
     fam = {k: v for k, v in families(entries).items() if len(v) >= 2}
     if not fam:
         return []
@@ -512,7 +513,30 @@ def reading(entries):
                "folded inclination of γ spans %s over W." % (
                    len(grows), len(th), ", ".join(name_of(k) for k in grows) or "none",
                    "; ".join("%.1f° (%s)" % (max(v) - min(v), name_of(k)) for k, v in inc.items())))
+    rule = {k: is_band(v, H_ELEMENT) for k, v in fam.items()}
+    spread = syn[1] - syn[0]
+    alt = {k: is_band(v, spread) for k, v in fam.items()}
+    changed = [k for k in fam if alt[k] != rule[k]]
+    out.append("- By the rule: %d of %d configurations form a band (%s), %d are in specimen mode. With the "
+               "measured spread of the thickness measure on the synthetic bands (%.2f diameters, from %+.2f to "
+               "%+.2f) as the tolerance instead of h, %s." % (
+                   sum(v is True for v in rule.values()), len(rule),
+                   ", ".join(name_of(k) for k, v in rule.items() if v) or "none",
+                   sum(v is False for v in rule.values()), spread, syn[0], syn[1],
+                   "the verdicts are the same" if not changed else
+                   "the verdict changes for %s: these are not decided by this study beyond the rule as stated"
+                   % ", ".join(name_of(k) for k in changed)))
     return out + [""]
+
+
+def is_band(groups, thickness_spread):
+    """The rule: every run's thickness and folded inclination of γ within thickness_spread and 10°
+    of each other over at least two widths; None when undecided."""
+    th = sum(per_width(groups, lambda e: e["acc"]["thickness"]), [])
+    inc = sum(per_width(groups, lambda e: e["acc"]["inclination_folded_deg"]), [])
+    if len(groups) < 2 or not all(np.isfinite(th + inc)):
+        return None
+    return max(th) - min(th) <= thickness_spread + 1e-12 and max(inc) - min(inc) <= 10.0
 
 
 def verdicts(entries):
@@ -526,11 +550,12 @@ def verdicts(entries):
         th = per_width(groups, lambda e: e["acc"]["thickness"])
         inc = per_width(groups, lambda e: e["acc"]["inclination_folded_deg"])
         flat_th, flat_inc = sum(th, []), sum(inc, [])
+        band = is_band(groups, H_ELEMENT)
         if len(groups) < 2:
             v = "undecided (one width)"
-        elif not all(np.isfinite(flat_th + flat_inc)):
+        elif band is None:
             v = "no band measured at some width"
-        elif max(flat_th) - min(flat_th) <= H_ELEMENT + 1e-12 and max(flat_inc) - min(flat_inc) <= 10.0:
+        elif band:
             v = "**a band**: thickness %g–%g, inclination %.1f–%.1f°" % (
                 min(flat_th), max(flat_th), min(flat_inc), max(flat_inc))
         else:
@@ -730,7 +755,7 @@ def section(entries, write_pictures):
           "(W = 10) formed its band at mean γ 0.206–0.214 (h = 2 to 0.25), at 61.5–63.6° folded and 2.0–2.25 "
           "diameters (h ≤ 1; the increment's measure).", ""]
     L += main_table(entries) + [""]
-    L += ["Per configuration, against W (γ at the last step):", ""] + verdicts(entries) + [""] + reading(entries)
+    L += ["Per configuration, against W (γ at the last step):", ""] + verdicts(entries) + [""] + reading(entries, syn)
     L += pictures(entries, write_pictures) + [""]
     L += ["### The drop past the peak at h ≤ 0.5 (item 3)", "",
           "The default scene (W = 10, H = 20, weak zone at the left side) with `control = \"auto\"`, "
