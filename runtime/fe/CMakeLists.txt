@@ -84,4 +84,5 @@ if(GT_BUILD_TESTS)
   gt_fe_test(fe_gamg "[gamg]" 2)
   gt_fe_test(fe_interrupt "[interrupt]" 1)  # starts shearband-fe on 2 ranks itself
   gt_fe_test(fe_restart "[restart]" 1)      # starts shearband-fe on 2 and on 1 rank itself
+  gt_fe_test(fe_eigen "[eigen]" 1)
 endif()

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -40,9 +41,8 @@ double shear(const std::array<double, 6>& a, const std::array<double, 6>& b) {
   return std::sqrt(d * d + s * s);
 }
 
-// Gathers every rank's cells on every rank (x, y, 6 q, 6 s, ω, ν, material: pack_cells).
-std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
-  const std::vector<double> flat = pack_cells(mine);
+// Every rank's doubles on every rank, in rank order.
+std::vector<double> gather_doubles(const std::vector<double>& flat, MPI_Comm comm) {
   int n = static_cast<int>(flat.size()), size = 1;
   MPI_Comm_size(comm, &size);
   std::vector<int> counts(static_cast<size_t>(size)), displs(static_cast<size_t>(size));
@@ -51,7 +51,13 @@ std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
   for (int r = 0; r < size; ++r) displs[static_cast<size_t>(r)] = total, total += counts[static_cast<size_t>(r)];
   std::vector<double> all(static_cast<size_t>(total));
   MPI_Allgatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
-  std::vector<CellData> out = unpack_cells(all.data(), static_cast<size_t>(total / kCellDoubles));
+  return all;
+}
+
+// Gathers every rank's cells on every rank (x, y, 6 q, 6 s, ω, ν, material: pack_cells).
+std::vector<CellData> gather(const std::vector<CellData>& mine, MPI_Comm comm) {
+  const std::vector<double> all = gather_doubles(pack_cells(mine), comm);
+  std::vector<CellData> out = unpack_cells(all.data(), all.size() / kCellDoubles);
   // A rank-independent order (row by row), so that outputs compare across rank counts.
   std::sort(out.begin(), out.end(), [](const CellData& a, const CellData& b) {
     return a.y != b.y ? a.y < b.y : a.x < b.x;
@@ -76,6 +82,41 @@ std::string fields_csv(const std::vector<CellData>& now, const std::vector<CellD
   return o.str();
 }
 
+// Every rank's mode cells (CosseratFE::mode_cells) on every rank, row by row.
+std::vector<ModeCell> gather_modes(const std::vector<ModeCell>& mine, MPI_Comm comm) {
+  constexpr size_t k = 11;
+  std::vector<double> flat;
+  for (const ModeCell& c : mine) {
+    flat.insert(flat.end(), {c.x, c.y, c.u1, c.u2, c.omega});
+    flat.insert(flat.end(), c.q.begin(), c.q.end());
+  }
+  const std::vector<double> all = gather_doubles(flat, comm);
+  std::vector<ModeCell> out(all.size() / k);
+  for (size_t i = 0; i < out.size(); ++i) {
+    const double* c = &all[k * i];
+    out[i] = {c[0], c[1], c[2], c[3], c[4], {c[5], c[6], c[7], c[8], c[9], c[10]}};
+  }
+  std::sort(out.begin(), out.end(), [](const ModeCell& a, const ModeCell& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  return out;
+}
+
+double mode_shear(const ModeCell& c) { return shear(c.q, std::array<double, 6>{}); }
+
+// eigenmode.csv: the mode at every cell centre; u in diameters and κ per diameter, as the mode is
+// scaled (max over the dofs of |u|/D and |ω| = 1).
+std::string eigenmode_csv(const std::vector<ModeCell>& cells, double D) {
+  std::ostringstream o;
+  o << "x_diameters,y_diameters,u1_diameters,u2_diameters,omega,gamma,eps11,eps12,eps21,eps22,kappa1_per_diameter,"
+       "kappa2_per_diameter\n";
+  for (const ModeCell& c : cells) {
+    o << num(c.x / D) << "," << num(c.y / D) << "," << num(c.u1 / D) << "," << num(c.u2 / D) << "," << num(c.omega) << ","
+      << num(mode_shear(c));
+    for (int a = 0; a < 4; ++a) o << "," << num(c.q[static_cast<size_t>(a)]);
+    o << "," << num(c.q[4] * D) << "," << num(c.q[5] * D) << "\n";
+  }
+  return o.str();
+}
+
 // The measures of a step from its cell fields: the mean shear strain, the largest rotation and
 // the band in the shear-strain increment since `prev` (h: the cell size in diameters).
 void measure_step(StepRecord& r, const std::vector<CellData>& now, const std::vector<CellData>& prev, double D, double h) {
@@ -93,7 +134,8 @@ void measure_step(StepRecord& r, const std::vector<CellData>& now, const std::ve
 
 // The materials of a specimen (the base ν₀ and the imperfection's raised values, one material per
 // distinct ν₀), the cell → material map and the note that says which.
-void add_imperfection(const FeScene& sc, BiaxialSpecimen& out, std::function<int(double, double)>& material_of) {
+void add_imperfection(const FeScene& sc, BiaxialSpecimen& out, std::function<int(double, double)>& material_of,
+                      const std::vector<ModeCell>& mode) {
   const SpecimenSpec& sp = sc.specimen;
   const LoadingSpec& ld = sc.loading;
   const ModelParams& p0 = sc.base.model;
@@ -131,6 +173,29 @@ void add_imperfection(const FeScene& sc, BiaxialSpecimen& out, std::function<int
     };
     notes.push_back("imperfection: random nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
                     " per cell, k uniform in [0, levels], seed " + std::to_string(sp.seed));
+  } else if (sp.imperfection == "eigenmode") {
+    // ν₀ raised ∝ the mode's shear strain: an imperfection of the same kind (and amplitude key)
+    // as the weak zone and the random field, the geometry unchanged; |γ_mode| does not depend on
+    // the mode's sign.
+    if (mode.empty()) throw std::logic_error("imperfection = \"eigenmode\" without a mode");
+    for (int k = 1; k <= sp.random_levels; ++k) add_material(sp.weak_dnu0 * k / sp.random_levels);
+    const int nx = std::max(1, static_cast<int>(std::lround(sp.W / sp.h)));
+    const int ny = std::max(1, static_cast<int>(std::lround(sp.H / sp.h)));
+    const double hx = Wm / nx, hy = Hm / ny;
+    double top = 0;
+    for (const ModeCell& c : mode) top = std::max(top, mode_shear(c));
+    if (!(top > 0)) throw std::runtime_error("imperfection = \"eigenmode\": the mode has no shear strain");
+    auto field = std::make_shared<std::vector<int>>(static_cast<size_t>(nx * ny), 0);
+    for (const ModeCell& c : mode) {
+      const int i = std::clamp(static_cast<int>(c.x / hx), 0, nx - 1), j = std::clamp(static_cast<int>(c.y / hy), 0, ny - 1);
+      (*field)[static_cast<size_t>(j * nx + i)] = static_cast<int>(std::lround(sp.random_levels * mode_shear(c) / top));
+    }
+    material_of = [=](double x, double y) {
+      const int i = std::clamp(static_cast<int>(x / hx), 0, nx - 1), j = std::clamp(static_cast<int>(y / hy), 0, ny - 1);
+      return (*field)[static_cast<size_t>(j * nx + i)];
+    };
+    notes.push_back("imperfection: eigenmode, nu0 + weak_dnu0 k/" + std::to_string(sp.random_levels) +
+                    " per cell, k = round(levels gamma_mode / max gamma_mode), the mode of the first pass (below)");
   } else {
     notes.push_back("imperfection: none (the specimen stays homogeneous)");
   }
@@ -203,11 +268,11 @@ void add_choice_notes(const FeScene& sc, BiaxialSpecimen& out) {
 
 }  // namespace
 
-BiaxialSpecimen biaxial_specimen(const FeScene& sc) {
+BiaxialSpecimen biaxial_specimen(const FeScene& sc, const std::vector<ModeCell>& mode) {
   BiaxialSpecimen out;
   out.D = 2.0 * sc.base.model.R;
   std::function<int(double, double)> material_of;
-  add_imperfection(sc, out, material_of);
+  add_imperfection(sc, out, material_of, mode);
   // σ⁰: the model's stress at q = 0 (isotropic; FE.md §2).
   const double q[6] = {0, 0, 0, 0, 0, 0};
   double s[6];
@@ -228,8 +293,9 @@ namespace {
 class BiaxialTest {
  public:
   using OnStep = std::function<void(const StepRecord&, const CosseratFE&)>;
+  // mode: the eigenmode imperfection's (biaxial_specimen); stop_at_crossing: the first pass of it.
   BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step,
-              const CheckpointPlan& plan);
+              const CheckpointPlan& plan, const std::vector<ModeCell>& mode = {}, bool stop_at_crossing = false);
   BiaxialRun run();
 
  private:
@@ -245,6 +311,8 @@ class BiaxialTest {
   void write_load_curve();
   void restore(const RunCheckpoint& c);
   void save_checkpoint();
+  void eigen_step(int step, double strain, double gamma);
+  void write_eigenmode(int step);
 
   const Clock::time_point t_start_ = Clock::now();
   const FeScene& sc_;
@@ -255,6 +323,7 @@ class BiaxialTest {
   const bool progress_, root_, write_;
   const OnStep& on_step_;
   const CheckpointPlan plan_;
+  const bool stop_at_crossing_;
   const BiaxialSpecimen spec_;  // before fe_: the problem refers to its materials
   std::unique_ptr<CosseratFE> fe_;
   double t_before_ = 0;  // a restarted run: the wall time before its checkpoint
@@ -263,12 +332,15 @@ class BiaxialTest {
   std::ostringstream curve_;
   ValidityExtremes validity_;
   std::vector<CellData> prev_, before_;  // the cells at the last two converged steps
+  std::ostringstream eigen_csv_;          // eigenvalues.csv ([output] eigenvalues > 0)
+  double eigen_prev_re_ = 0, eigen_prev_strain_ = 0, eigen_prev_gamma_ = 0;  // the last step's lowest real part
 };
 
 BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress, const OnStep& on_step,
-                         const CheckpointPlan& plan)
+                         const CheckpointPlan& plan, const std::vector<ModeCell>& mode, bool stop_at_crossing)
     : sc_(sc), sp_(sc.specimen), ld_(sc.loading), out_dir_(out_dir), comm_(comm), progress_(progress),
-      root_(rank_of(comm) == 0), write_(!out_dir.empty()), on_step_(on_step), plan_(plan), spec_(biaxial_specimen(sc)),
+      root_(rank_of(comm) == 0), write_(!out_dir.empty()), on_step_(on_step), plan_(plan),
+      stop_at_crossing_(stop_at_crossing), spec_(biaxial_specimen(sc, mode)),
       fe_(plan.restart ? std::make_unique<CosseratFE>(spec_.problem, comm, (plan.restart->dir / "mesh").string(),
                                                       plan.restart->fe)
                        : std::make_unique<CosseratFE>(spec_.problem, comm)),
@@ -287,6 +359,10 @@ BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm
             "localisation,band_inclination_deg,band_thickness_diameters,control,arc_length,overlap_over_R,"
             "coordination_number,contact_fraction,sliding_fraction,nu_to_min,nu_to_max\n";
   if (plan.restart) {
+    // The eigenvalues' crossing is found between consecutive steps, which a checkpoint does not keep.
+    if (sc.output.eigenvalues > 0)
+      throw std::invalid_argument("[output] eigenvalues = " + std::to_string(sc.output.eigenvalues) +
+                                  " cannot continue a run from a checkpoint (--restart): allowed 0 there");
     restore(*plan.restart);
     return;
   }
@@ -294,6 +370,54 @@ BiaxialTest::BiaxialTest(const FeScene& sc, const std::string& out_dir, MPI_Comm
   before_ = prev_;
   write_fields(0, prev_, prev_);
   path_.ds = ld_.strain_step;
+  if (sc.output.eigenvalues > 0) {
+    run_.eigen.count = sc.output.eigenvalues;
+    const double q[6] = {0, 0, 0, 0, 0, 0};
+    double s[6], J[36];
+    if (spec_.materials[0]->evaluate(q, s, J, nullptr) != Status::ok || !(J[0] > 0))
+      throw std::runtime_error("the model's tangent at q = 0 is not positive: no scale for the eigenvalues");
+    run_.eigen.modulus = J[0];
+    eigen_csv_ << "step,strain,gamma_mean,index,re,im,relative_error\n";
+    eigen_step(0, 0.0, 0.0);
+  }
+}
+
+// The eigenvalues of the tangent at this converged step (FE.md §5): their rows, the lowest real
+// part, the crossing (the first step where it is negative after a positive one) and its mode.
+void BiaxialTest::eigen_step(int step, double strain, double gamma) {
+  EigenSummary& e = run_.eigen;
+  const TangentEigen te = fe_->tangent_eigenvalues(e.count);
+  if (!te.message.empty()) {
+    ++e.failures;
+    if (root_ && progress_) std::cerr << "  step " << step << ": eigenvalues: " << te.message << "\n";
+  }
+  double low = std::numeric_limits<double>::quiet_NaN();
+  for (size_t i = 0; i < te.values.size(); ++i) {
+    const std::complex<double> v = te.values[i] / e.modulus;
+    if (!(v.real() >= low)) low = v.real();  // NaN at first
+    eigen_csv_ << step << "," << num(strain) << "," << num(gamma) << "," << i << "," << num(v.real()) << ","
+               << num(v.imag()) << "," << num(te.errors[i]) << "\n";
+  }
+  if (step == 0) e.first_re = low;
+  e.last_re = low;
+  if (!e.crossed && step > 0 && eigen_prev_re_ > 0 && low < 0) {
+    e.crossed = true;
+    e.step = step;
+    const double t = eigen_prev_re_ / (eigen_prev_re_ - low);
+    e.strain = eigen_prev_strain_ + t * (strain - eigen_prev_strain_);
+    e.gamma = eigen_prev_gamma_ + t * (gamma - eigen_prev_gamma_);
+    write_eigenmode(step);
+  }
+  eigen_prev_re_ = low, eigen_prev_strain_ = strain, eigen_prev_gamma_ = gamma;
+  if (root_ && progress_ && std::isfinite(low))
+    std::fprintf(stderr, "  step %d: lowest Re(lambda)/E = %.6g%s\n", step, low, e.step == step ? " (crossed zero)" : "");
+}
+
+void BiaxialTest::write_eigenmode(int step) {
+  run_.mode = gather_modes(fe_->mode_cells(), comm_);
+  run_.eigen.mode_step = step;
+  if (!write_) return;
+  if (root_) write_file_atomic(std::filesystem::path(out_dir_) / "eigenmode.csv", eigenmode_csv(run_.mode, run_.D));
 }
 
 // A restarted run: the path, the run so far (its load curve's rows written again from the step
@@ -348,6 +472,10 @@ void BiaxialTest::save_checkpoint() {
 BiaxialRun BiaxialTest::run() {
   run_.status = "strain_max";
   while ((path_.arc || path_.strain < ld_.strain_max * (1 - 1e-12)) && load_step()) {
+    if (stop_at_crossing_ && run_.eigen.crossed) {
+      run_.status = "eigen_crossing";
+      break;
+    }
   }
   // A run stopped by the step cuts: the last converged state's fields too (prev and before hold it).
   if (!run_.steps.empty() && (run_.field_steps.empty() || run_.field_steps.back() != path_.step))
@@ -356,7 +484,12 @@ BiaxialRun BiaxialTest::run() {
   run_.t_total = since(t_start_) + t_before_;
   run_.validity = validity_;
   if (root_ && validity_.warned()) std::cerr << "shearband-fe: warning: " << overlap_warning_text(validity_, "") << "\n";
+  if (run_.eigen.count > 0 && !run_.eigen.crossed && !run_.steps.empty()) write_eigenmode(path_.step);
   if (write_ && root_) write_load_curve();
+  if (write_ && run_.eigen.count > 0) {
+    if (root_) write_file_atomic(std::filesystem::path(out_dir_) / "eigenvalues.csv", eigen_csv_.str());
+    run_.files.insert(run_.files.end(), {"eigenvalues.csv", "eigenmode.csv"});
+  }
   return run_;
 }
 
@@ -377,6 +510,7 @@ bool BiaxialTest::load_step() {
   ++p.step;
   std::vector<CellData> now;
   StepRecord r = record_step(rep, now);
+  if (run_.eigen.count > 0) eigen_step(p.step, r.strain, r.gamma_mean);
   r.seconds = since(t0);
   if (!run_.band_formed && r.increment.localisation >= kBandLocalisation) {
     run_.band_formed = true;
@@ -575,6 +709,19 @@ std::string fe_summary_json(const BiaxialRun& run, const FeScene& sc, const Json
     << ", \"force_peak_N\": " << num(run.force_peak) << ", \"strain_at_peak\": " << num(run.strain_at_peak)
     << ", \"last_force_N\": " << num(run.steps.empty() ? 0.0 : run.steps.back().force)
     << ", \"last_strain\": " << num(run.steps.empty() ? 0.0 : run.steps.back().strain) << "},\n";
+  if (run.eigen.count > 0) {
+    const EigenSummary& e = run.eigen;
+    j << "  \"eigenvalues\": {\"count\": " << e.count << ", \"modulus_N_per_m\": " << num(e.modulus)
+      << ", \"lowest_re_start\": " << num(e.first_re) << ", \"lowest_re_last\": " << num(e.last_re) << ", \"crossing\": ";
+    if (e.crossed)
+      j << "{\"step\": " << e.step << ", \"strain\": " << num(e.strain) << ", \"gamma\": " << num(e.gamma) << "}";
+    else
+      j << "\"none\"";
+    j << ", \"mode_step\": " << e.mode_step << ", \"failures\": " << e.failures
+      << ", \"problem\": \"K x = lambda M x on the free dofs, K the tangent, M the lumped L2 metric of (u/D, omega); "
+         "lambda / modulus (dsigma11/deps11 at q = 0); SLEPc Krylov-Schur, shift-and-invert at 0 on MUMPS; crossing: the "
+         "lowest real part's first sign change, interpolated linearly in strain and mean gamma\"},\n";
+  }
   j << "  \"validity\": " << validity_json(run.validity).compact() << ",\n";
   j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total
     << ", \"cuts\": " << run.cuts_total << ", \"linear_iterations\": " << run.linear_total << "},\n";
@@ -598,7 +745,22 @@ std::string fe_summary_json(const BiaxialRun& run, const FeScene& sc, const Json
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,
                        const std::function<void(const StepRecord&, const CosseratFE&)>& on_step,
                        const CheckpointPlan& plan) {
-  return BiaxialTest(sc, out_dir, comm, progress, on_step, plan).run();
+  if (sc.specimen.imperfection != "eigenmode") return BiaxialTest(sc, out_dir, comm, progress, on_step, plan).run();
+  FeScene first = sc;
+  first.specimen.imperfection = "none";
+  first.output.eigenvalues = std::max(1, sc.output.eigenvalues);
+  first.loading.stop_after_band = false;
+  if (rank_of(comm) == 0 && progress) std::cerr << "shearband-fe: eigenmode imperfection: the first pass, no imperfection\n";
+  const BiaxialRun pass = BiaxialTest(first, "", comm, progress, {}, {}, {}, true).run();
+  if (pass.mode.empty()) throw std::runtime_error("imperfection = \"eigenmode\": the first pass found no mode (" + pass.status + ")");
+  BiaxialRun run = BiaxialTest(sc, out_dir, comm, progress, on_step, plan, pass.mode).run();
+  const EigenSummary& e = pass.eigen;
+  run.notes.push_back("eigenmode of the first pass (imperfection none, " + std::to_string(first.output.eigenvalues) +
+                      " eigenvalues): " +
+                      (e.crossed ? "the crossing at step " + std::to_string(e.step) + " (strain " + num(e.strain) +
+                                       ", mean gamma " + num(e.gamma) + ")"
+                                 : "no crossing, the last step " + std::to_string(e.mode_step) + " (" + pass.status + ")"));
+  return run;
 }
 
 }  // namespace gt::fe

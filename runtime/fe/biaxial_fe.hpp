@@ -35,8 +35,24 @@ struct StepRecord {
   Validity validity;       // the worst over the cells' mean states (runtime/analysis/validity.hpp)
 };
 
+// [output] eigenvalues = N (FE.md §5): the lowest real part of the N eigenvalues nearest 0 of
+// K x = λ M x (CosseratFE::tangent_eigenvalues), divided by the model's dσ11/dε11 at q = 0, and
+// where it first crosses zero (linear interpolation between the two steps, in Δ/H and mean γ).
+struct EigenSummary {
+  int count = 0;             // N (0: off)
+  double modulus = 0;        // dσ11/dε11 at q = 0 [N/m], the divisor
+  double first_re = 0, last_re = 0;  // the lowest real part at the start and at the last step
+  bool crossed = false;
+  int step = -1;             // the first step whose lowest real part is negative
+  double strain = 0, gamma = 0;  // the crossing, interpolated
+  int mode_step = -1;        // the step of eigenmode.csv (the crossing's, else the last)
+  int failures = 0;          // steps where SLEPc did not converge all N (or failed)
+};
+
 struct BiaxialRun {
   std::vector<StepRecord> steps;
+  EigenSummary eigen;
+  std::vector<ModeCell> mode;  // eigenmode.csv's cells (every rank), at eigen.mode_step
   // "strain_max" | "band_formed" (stopped after it) | "step_cut_limit: ..." (Δ control) |
   // "arc_length_cut_limit: ..." | "arc_step_limit" | "arc_length_unloaded" (the path came back to Δ ≤ 0)
   std::string status;
@@ -87,7 +103,8 @@ struct BiaxialSpecimen {
   double sigma0 = 0, D = 0;
   std::vector<std::string> notes;
 };
-BiaxialSpecimen biaxial_specimen(const FeScene& sc);
+// imperfection = "eigenmode" needs the mode of the first pass (BiaxialRun::mode, same mesh).
+BiaxialSpecimen biaxial_specimen(const FeScene& sc, const std::vector<ModeCell>& mode = {});
 
 struct RunCheckpoint;  // checkpoint.hpp
 // Checkpoints and restart of run_biaxial (checkpoint.hpp).
@@ -96,7 +113,8 @@ struct CheckpointPlan {
   const RunCheckpoint* restart = nullptr;  // continue from this checkpoint (read_checkpoint of out_dir)
 };
 
-// Runs the scene: into out_dir (empty: no files) fields_<step>.csv, solution_<step>.pvtu/.vtu and
+// Runs the scene (imperfection = "eigenmode": first a pass without imperfection and without
+// files to the eigenvalue crossing, whose mode sets the imperfection): into out_dir (empty: no files) fields_<step>.csv, solution_<step>.pvtu/.vtu and
 // load_displacement.csv, not summary.json (fe_summary_json). on_step (optional) sees every
 // converged step (after a restart: the steps after the checkpoint).
 BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm comm, bool progress,

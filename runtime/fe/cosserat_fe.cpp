@@ -30,6 +30,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <petscksp.h>
+#include <slepceps.h>
 
 #include "runtime/fe/gamg_solver.hpp"
 #include "runtime/fe/mumps_solver.hpp"
@@ -122,6 +123,11 @@ struct CosseratFE::Impl {
   MumpsSolver mumps;          // one symbolic factorisation per run
   GamgSolver gamg;            // [loading] solver = "gamg"
   std::array<PETScWrappers::MPI::Vector, 3> rigid_modes;  // its near-null space
+  // The eigen-analysis (tangent_eigenvalues, set up at its first use): pm = P M^½ (0 on the
+  // constrained dofs), pminv = P M^-½, wvec the weights w_c; mode the last mode found.
+  bool metric_ready = false, have_mode = false;
+  PETScWrappers::MPI::Vector pm, pminv, wvec, mode;  // owned
+  PETScWrappers::MPI::Vector mode_ghost;              // relevant
   QGauss<2> quad;
   QGauss<1> face_quad;
 
@@ -475,6 +481,161 @@ struct CosseratFE::Impl {
     return false;
   }
 
+
+  // pm, pminv and wvec of the eigen-analysis: M_ii = w_c² ∫ N_i dA (lumped: every FE_Q
+  // Lagrange basis function has a positive integral on squares, so M > 0).
+  void setup_metric() {
+    if (metric_ready) return;
+    PETScWrappers::MPI::Vector mass(owned, comm);
+    for (auto* v : {&pm, &pminv, &wvec, &mode}) v->reinit(owned, comm);
+    mode_ghost.reinit(owned, relevant, comm);
+    FEValues<2> fv(mapping, fe, quad, update_values | update_JxW_values);
+    const unsigned n = fe.n_dofs_per_cell();
+    Vector<double> mc(n);
+    std::vector<types::global_dof_index> ids(n);
+    for (const auto& cell : dof.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      fv.reinit(cell);
+      cell->get_dof_indices(ids);
+      mc = 0;
+      for (unsigned i = 0; i < n; ++i) {
+        const unsigned c = fe.system_to_component_index(i).first;
+        for (unsigned k = 0; k < quad.size(); ++k) mc(i) += fv.shape_value_component(i, k, c) * fv.JxW(k);
+        mc(i) *= p.arc_weight[c] * p.arc_weight[c];
+      }
+      mass.add(ids, mc);
+    }
+    mass.compress(VectorOperation::add);
+    for_owned_dofs([&](types::global_dof_index i, unsigned comp) {
+      const double m = mass(i);
+      if (!(m > 0)) throw std::logic_error("CosseratFE: a lumped metric entry is not positive");
+      const bool free = !constraints.is_constrained(i);
+      pm(i) = free ? std::sqrt(m) : 0.0;
+      pminv(i) = free ? 1.0 / std::sqrt(m) : 0.0;
+      wvec(i) = p.arc_weight[comp];
+    });
+    for (auto* v : {&pm, &pminv, &wvec}) v->compress(VectorOperation::insert);
+    metric_ready = true;
+  }
+
+  // K assembled at the current u, the warm starts as before (the load path does not depend on
+  // whether the eigen-analysis runs).
+  Status assemble_here(std::string& message) {
+    const std::vector<Workspace> ws_saved = ws;
+    u_ghost = u;
+    double tm = 0;
+    const Status st = assemble(true, tm, message);
+    ws = ws_saved;
+    return st;
+  }
+
+  // The shell operator y = P M^½ K⁻¹ M^½ P x on the last MUMPS factorisation.
+  struct Shell {
+    Impl* m;
+    Vec t1, t2;
+    std::string what;
+  };
+  static PetscErrorCode shell_mult(Mat A, Vec x, Vec y) {
+    Shell* s = nullptr;
+    PetscErrorCode e = MatShellGetContext(A, &s);
+    if (!e) e = VecPointwiseMult(s->t1, x, s->m->pm);
+    if (!e) e = s->m->mumps.solve(s->t1, s->t2, s->what);
+    if (!e) e = VecPointwiseMult(y, s->t2, s->m->pm);
+    return e;
+  }
+
+  TangentEigen tangent_eigenvalues(int n, double tol) {
+    TangentEigen out;
+    if (n < 1) throw std::invalid_argument("CosseratFE::tangent_eigenvalues: n = " + std::to_string(n) + ", must be >= 1");
+    setup_metric();
+    std::string msg;
+    if (assemble_here(msg) != Status::ok) {
+      out.message = "the tangent could not be assembled: " + msg;
+      return out;
+    }
+    if (mumps.factor(K.petsc_matrix(), comm) != 0) {
+      out.message = "MUMPS factorisation of the tangent failed";
+      return out;
+    }
+    const Vec& ref = pm;
+    PetscInt local = 0, global = 0;
+    Shell sh{this, nullptr, nullptr, {}};
+    Mat A = nullptr;
+    EPS eps = nullptr;
+    Vec xr = nullptr, xi = nullptr;
+    PetscErrorCode e = VecGetLocalSize(ref, &local);
+    if (!e) e = VecGetSize(ref, &global);
+    if (!e) e = VecDuplicate(ref, &sh.t1);
+    if (!e) e = VecDuplicate(ref, &sh.t2);
+    if (!e) e = VecDuplicate(ref, &xr);
+    if (!e) e = VecDuplicate(ref, &xi);
+    if (!e) e = MatCreateShell(comm, local, local, global, global, &sh, &A);
+    if (!e) e = MatShellSetOperation(A, MATOP_MULT, reinterpret_cast<void (*)(void)>(&Impl::shell_mult));
+    if (!e) e = EPSCreate(comm, &eps);
+    if (!e) e = EPSSetOperators(eps, A, nullptr);
+    if (!e) e = EPSSetProblemType(eps, EPS_NHEP);
+    if (!e) e = EPSSetType(eps, EPSKRYLOVSCHUR);
+    // The largest θ of the inverted operator are the λ = 1/θ nearest 0.
+    if (!e) e = EPSSetWhichEigenpairs(eps, EPS_LARGEST_MAGNITUDE);
+    if (!e) e = EPSSetDimensions(eps, n, std::max(2 * n + 10, 24), PETSC_DEFAULT);
+    if (!e) e = EPSSetTolerances(eps, tol, 1000);
+    // The start vector lies in the free dofs (pm: nonzero on every one, the same on any rank count).
+    Vec v0 = pm;
+    if (!e) e = EPSSetInitialSpace(eps, 1, &v0);
+    if (!e) e = EPSSolve(eps);
+    PetscInt nconv = 0, its = 0;
+    if (!e) e = EPSGetConverged(eps, &nconv);
+    if (!e) e = EPSGetIterationNumber(eps, &its);
+    struct Pair {
+      std::complex<double> lambda;
+      double error;
+      PetscInt index;
+    };
+    std::vector<Pair> pairs;
+    for (PetscInt i = 0; !e && i < nconv; ++i) {
+      PetscScalar kr = 0, ki = 0;
+      PetscReal err = 0;
+      e = EPSGetEigenvalue(eps, i, &kr, &ki);
+      if (!e) e = EPSComputeError(eps, i, EPS_ERROR_RELATIVE, &err);
+      const std::complex<double> theta(kr, ki);
+      if (!e && std::abs(theta) > 0) pairs.push_back({1.0 / theta, err, i});
+    }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return std::abs(a.lambda) < std::abs(b.lambda); });
+    if (static_cast<int>(pairs.size()) > n) pairs.resize(static_cast<size_t>(n));
+    // The mode of the smallest real part: x = M^-½ y (its real part), scaled to max w_c |x_i| = 1.
+    if (!e && !pairs.empty()) {
+      const Pair& low = *std::min_element(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+        return a.lambda.real() < b.lambda.real();
+      });
+      PetscScalar kr = 0, ki = 0;
+      e = EPSGetEigenpair(eps, low.index, &kr, &ki, xr, xi);
+      if (!e) e = VecPointwiseMult(mode, xr, pminv);
+      if (!e) e = VecPointwiseMult(sh.t1, mode, wvec);
+      PetscReal hi = 0, lo = 0;
+      if (!e) e = VecMax(sh.t1, nullptr, &hi);
+      if (!e) e = VecMin(sh.t1, nullptr, &lo);
+      const double scale = -lo > hi ? 1.0 / lo : 1.0 / hi;
+      if (!e && std::isfinite(scale)) e = VecScale(mode, scale);
+      if (!e) {
+        mode_ghost = mode;
+        have_mode = true;
+      }
+    }
+    if (e) out.message = "SLEPc/PETSc error " + std::to_string(static_cast<int>(e)) + (sh.what.empty() ? "" : " (" + sh.what + ")");
+    else if (static_cast<int>(pairs.size()) < n)
+      out.message = "Krylov-Schur converged " + std::to_string(pairs.size()) + " of " + std::to_string(n) + " eigenvalues";
+    for (const Pair& pr : pairs) {
+      out.values.push_back(pr.lambda);
+      out.errors.push_back(pr.error);
+    }
+    out.iterations = static_cast<int>(its);
+    if (eps) EPSDestroy(&eps);
+    if (A) MatDestroy(&A);
+    for (Vec* v : {&sh.t1, &sh.t2, &xr, &xi})
+      if (*v) VecDestroy(v);
+    return out;
+  }
+
   NewtonReport solve(double lambda) {
     NewtonReport rep;
     PETScWrappers::MPI::Vector u_saved(u);
@@ -657,6 +818,56 @@ CosseratFE::SavedState CosseratFE::save(const std::string& mesh_file) const {
 CosseratFE::~CosseratFE() = default;
 
 NewtonReport CosseratFE::solve(double lambda) { return impl_->solve(lambda); }
+TangentEigen CosseratFE::tangent_eigenvalues(int n, double tol) { return impl_->tangent_eigenvalues(n, tol); }
+
+std::vector<ModeCell> CosseratFE::mode_cells() const {
+  const Impl& m = *impl_;
+  std::vector<ModeCell> out;
+  if (!m.have_mode) return out;
+  const QMidpoint<2> centre;
+  FEValues<2> fv(m.mapping, m.fe, centre, update_values | update_gradients | update_quadrature_points);
+  const unsigned n = m.fe.n_dofs_per_cell();
+  std::vector<types::global_dof_index> ids(n);
+  std::vector<double> B(6);
+  for (const auto& cell : m.dof.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    fv.reinit(cell);
+    cell->get_dof_indices(ids);
+    ModeCell c{};
+    c.x = fv.quadrature_point(0)[0];
+    c.y = fv.quadrature_point(0)[1];
+    double v[3] = {0, 0, 0};
+    for (unsigned i = 0; i < n; ++i) {
+      const double xi = m.mode_ghost(ids[i]);
+      const unsigned comp = m.fe.system_to_component_index(i).first;
+      v[comp] += fv.shape_value_component(i, 0, comp) * xi;
+      Impl::fill_B(fv, m.fe, i, 0, B.data());
+      for (int a = 0; a < 6; ++a) c.q[static_cast<size_t>(a)] += B[static_cast<size_t>(a)] * xi;
+    }
+    c.u1 = v[0], c.u2 = v[1], c.omega = v[2];
+    out.push_back(c);
+  }
+  return out;
+}
+
+void CosseratFE::dense_tangent(std::vector<double>& Kd, std::vector<double>& Md, std::vector<bool>& free) {
+  Impl& m = *impl_;
+  if (Utilities::MPI::n_mpi_processes(m.comm) != 1) throw std::logic_error("CosseratFE::dense_tangent: one rank only");
+  m.setup_metric();
+  std::string msg;
+  if (m.assemble_here(msg) != Status::ok) throw std::runtime_error("CosseratFE::dense_tangent: " + msg);
+  const unsigned long n = m.dof.n_dofs();
+  Kd.assign(n * n, 0.0);
+  Md.assign(n, 0.0);
+  free.assign(n, false);
+  for (unsigned long i = 0; i < n; ++i) {
+    for (auto it = m.K.begin(i); it != m.K.end(i); ++it) Kd[i * n + it->column()] = it->value();
+    free[i] = !m.constraints.is_constrained(i);
+    const double s = m.pm(i);
+    Md[i] = s * s;  // 0 on the constrained dofs
+  }
+}
+
 NewtonReport CosseratFE::solve_arc_length(double length) { return impl_->solve_arc_length(length); }
 double CosseratFE::last_increment_norm() const { return impl_->last_increment_norm(); }
 double CosseratFE::lambda() const { return impl_->lam; }

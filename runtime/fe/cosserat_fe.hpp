@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <string>
@@ -100,6 +101,25 @@ struct CellData {
   int material;
 };
 
+// The eigenvalues of the tangent nearest 0 (CosseratFE::tangent_eigenvalues): K x = λ M x on the
+// free dofs, K the exact (non-symmetric) tangent at the current state, M the lumped L2 metric of
+// the weighted field (M_ii = w_c² ∫ N_i dA, w = Problem::arc_weight: (u/D, ω) in the biaxial
+// test, so M is an area in D² and λ has the units of K).
+struct TangentEigen {
+  std::vector<std::complex<double>> values;  // nearest 0 first (|λ| ascending)
+  std::vector<double> errors;                // SLEPc's relative residual of each pair (of the inverted operator)
+  int iterations = 0;                        // Krylov–Schur restarts
+  std::string message;                       // non-empty: it failed (what)
+};
+
+// The mode at cell centres (tangent_eigenvalues' mode of smallest real part, real part): the
+// weighted field scaled to max_i w_c |x_i| = 1, the largest entry positive.
+struct ModeCell {
+  double x, y;                  // centre [m]
+  double u1, u2, omega;         // the mode there
+  std::array<double, 6> q;      // its strains (ε11, ε12, ε21, ε22, κ1, κ2)
+};
+
 class CosseratFE {
  public:
   CosseratFE(Problem p, MPI_Comm comm);
@@ -135,6 +155,20 @@ class CosseratFE {
   NewtonReport solve_arc_length(double length);
   // The weighted norm of the last converged increment (0 before the first).
   double last_increment_norm() const;
+
+  // The n eigenvalues of smallest magnitude of K x = λ M x (TangentEigen) at the current solution:
+  // K assembled there (the warm starts restored after), MUMPS-factorised (a numeric
+  // refactorisation after the first), SLEPc Krylov–Schur on the inverted operator
+  // M^½ P K⁻¹ P M^½ (shift-and-invert at σ = 0 by hand), P the projection onto the free dofs:
+  // the constrained rows of K (a diagonal entry put there by deal.II) lie in its null space and
+  // give no eigenvalue. Collective. tol: SLEPc's relative tolerance.
+  TangentEigen tangent_eigenvalues(int n, double tol = 1e-10);
+  // The mode of the last tangent_eigenvalues (its eigenvalue of smallest real part) at the
+  // locally owned cells' centres; empty before.
+  std::vector<ModeCell> mode_cells() const;
+  // The assembled tangent and metric as dense arrays on one rank (n_dofs² row-major, n_dofs), with
+  // free[i] false on constrained dofs: the dense reference of the eigenvalue test (small meshes).
+  void dense_tangent(std::vector<double>& K, std::vector<double>& M, std::vector<bool>& free);
 
   unsigned long n_dofs() const;
   unsigned long n_cells() const;  // global

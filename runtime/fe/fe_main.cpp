@@ -48,7 +48,7 @@ namespace fs = std::filesystem;
 // describe other data if this run stops early (as `shearband run` removes its summary first).
 std::vector<std::string> earlier_outputs(const fs::path& dir) {
   static const std::regex mine(
-      R"((summary\.json|load_displacement\.(csv|png)|fields_\d{4}\.(csv|png)|solution_\d{4}(\.\d+\.vtu|\.pvtu)))");
+      R"((summary\.json|load_displacement\.(csv|png)|eigenvalues\.(csv|png)|eigenmode\.(csv|png)|fields_\d{4}\.(csv|png)|solution_\d{4}(\.\d+\.vtu|\.pvtu)))");
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return out;

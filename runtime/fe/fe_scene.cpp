@@ -74,9 +74,12 @@ const std::vector<Field<SpecimenSpec>>& specimen_fields() {
                                  {"smooth", "rough"}));
     v.push_back(choice_string<S>("imperfection", &S::imperfection,
                                  "weak_zone: nu0 + weak_dnu0 in the cells within weak_radius of (weak_x, weak_y); random: a "
-                                 "seeded field nu0 + weak_dnu0 k/random_levels; none: homogeneous",
-                                 {"weak_zone", "random", "none"}));
-    v.push_back(in_range<S>("weak_dnu0", &S::weak_dnu0, "void-ratio increase of the imperfection", 0.0, 0.2));
+                                 "seeded field nu0 + weak_dnu0 k/random_levels; none: homogeneous; eigenmode: a first pass "
+                                 "without imperfection to the step where the tangent's lowest eigenvalue crosses 0 (the "
+                                 "last step if it does not), then nu0 + weak_dnu0 k/random_levels with k = round(levels "
+                                 "gamma_mode/max gamma_mode) per cell, gamma_mode the mode's shear strain",
+                                 {"weak_zone", "random", "none", "eigenmode"}));
+    v.push_back(in_range<S>("weak_dnu0", &S::weak_dnu0, "void-ratio increase of the imperfection (random, eigenmode: the largest)", 0.0, 0.2));
     auto wx = number_field<S>("weak_x", &S::weak_x, "weak zone centre [diameters from the left side]",
                               [](const S& s) { return "[0, W] = [0, " + format_double(s.W) + "]"; },
                               [](const S& s, double x) { return x >= 0 && x <= s.W; }, "W");
@@ -87,7 +90,7 @@ const std::vector<Field<SpecimenSpec>>& specimen_fields() {
     v.push_back(wy);
     v.push_back(positive<S>("weak_radius", &S::weak_radius, "weak zone radius [diameters]", 1e4));
     v.push_back(integer_field<S>("seed", &S::seed, "seed of the random imperfection", 0, 2147483647));
-    v.push_back(integer_field<S>("random_levels", &S::random_levels, "levels of the random imperfection (materials)", 1, 64));
+    v.push_back(integer_field<S>("random_levels", &S::random_levels, "levels of the random and eigenmode imperfections (materials)", 1, 64));
     return v;
   }();
   return t;
@@ -141,6 +144,12 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
     v.push_back(in_range<O>("overlap_warning", &O::overlap_warning,
                             "warn when the largest contact overlap (-f_n/k_n under the linear laws) of a cell passes this, in R (0 = off; the run completes)",
                             0, 2));
+    v.push_back(integer_field<O>("eigenvalues", &O::eigenvalues,
+                                 "the N eigenvalues nearest 0 of the tangent K x = lambda M x (free dofs, M the lumped L2 "
+                                 "metric of (u/D, omega)) at the start and every converged step, divided by the model's "
+                                 "dsigma11/deps11 at q = 0: eigenvalues.csv, eigenmode.csv (the mode of the smallest real "
+                                 "part at the first step where it is negative), summary.json eigenvalues (0 = off)",
+                                 0, 50));
     return v;
   }();
   return t;

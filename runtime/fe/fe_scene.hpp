@@ -19,13 +19,13 @@ struct SpecimenSpec {
   double h = 1.0;              // element size [diameters]: nx = round(W/h), ny = round(H/h)
   int u_degree = 2, omega_degree = 2;
   std::string platens = "smooth";        // "smooth" (m = 0, u1 free) | "rough" (ω = 0 on the platens)
-  std::string imperfection = "weak_zone";  // "weak_zone" | "random" | "none"
+  std::string imperfection = "weak_zone";  // "weak_zone" | "random" | "none" | "eigenmode"
   double weak_dnu0 = 0.02;     // ν₀ raised by this in the weak zone (or the random field's amplitude)
   double weak_x = 0.0;         // weak zone centre [diameters from the left side]
   double weak_y = 10.0;        // [diameters from the bottom]
   double weak_radius = 1.5;    // cells whose centre is within this [diameters]
   int seed = 1;                // the random field's seed
-  int random_levels = 8;       // the random field: ν₀ + dnu0·k/levels, k uniform in [0, levels]
+  int random_levels = 8;       // the random field: ν₀ + dnu0·k/levels, k uniform in [0, levels] (eigenmode: k ∝ γ_mode)
 };
 
 struct LoadingSpec {
@@ -56,6 +56,9 @@ struct FeOutputSpec {
   int vtu_every = 10;          // a VTU every this many steps (and the last); 0: the last only
   int picture_count = 3;       // field pictures at this many steps spread over the run (≥ 1)
   double overlap_warning = 0.1;  // warn past this largest contact overlap, in R (0: off); as [analysis] of `run`
+  // The eigenvalues of the tangent nearest 0 at every converged step (and at the start):
+  // eigenvalues.csv, eigenmode.csv and summary.json "eigenvalues" (FE.md §5). 0: off.
+  int eigenvalues = 0;
 };
 
 struct FeScene {

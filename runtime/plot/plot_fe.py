@@ -7,6 +7,9 @@ load_displacement.png  the mean platen stress -sigma22 against the nominal axial
                        (the band's formation step marked), from load_displacement.csv
 fields_<step>.png      per chosen step: the shear-strain increment of that step, the accumulated
                        shear strain gamma and the micro-rotation omega per cell, from fields_<step>.csv
+eigenvalues.png        with [output] eigenvalues > 0: the real parts of the tangent's eigenvalues
+                       nearest 0 against the mean shear strain (the zero crossing marked)
+eigenmode.png          the mode of eigenmode.csv: u (arrows) over its shear strain, and omega
 PICTURE_COUNT (default 3) of the written field steps are drawn, spread over the run, always the
 last and the band's formation step (summary.json band.step) when there is one.
 
@@ -98,6 +101,58 @@ def field_picture(out, step, title):
     save(fig, out, "fields_%04d.png" % step)
 
 
+def eigen_pictures(out, summary):
+    e = summary.get("eigenvalues")
+    d = read_csv(os.path.join(out, "eigenvalues.csv")) if e else {}
+    if not d:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
+    for k in sorted(set(d["index"])):
+        pts = [(g, r) for g, r, i in zip(d["gamma_mean"], d["re"], d["index"]) if i == k]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], ".-", ms=3, lw=0.8, label="%d" % k if k < 4 else None)
+    ax.axhline(0, color="k", lw=0.6)
+    cross = e.get("crossing")
+    if isinstance(cross, dict):
+        ax.axvline(cross["gamma"], color="r", ls="--", label="Re crosses 0: mean gamma %.4f" % cross["gamma"])
+    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_xlabel("mean shear strain gamma = e11 - e22")
+    ax.set_ylabel("Re lambda / (dsigma11/de11 at q = 0)")
+    ax.set_title("tangent eigenvalues nearest 0 (K x = lambda M x)")
+    ax.legend(fontsize=7, title="index (|lambda| order)", title_fontsize=7)
+    save(fig, out, "eigenvalues.png")
+    m = read_csv(os.path.join(out, "eigenmode.csv"))
+    if not m:
+        return
+    xs, ys = sorted(set(m["x_diameters"])), sorted(set(m["y_diameters"]))
+    ix = {x: i for i, x in enumerate(xs)}
+    iy = {y: j for j, y in enumerate(ys)}
+
+    def grid(key):
+        g = [[float("nan")] * len(xs) for _ in ys]
+        for x, y, v in zip(m["x_diameters"], m["y_diameters"], m[key]):
+            g[iy[y]][ix[x]] = v
+        return g
+
+    h = xs[1] - xs[0] if len(xs) > 1 else 1.0
+    ext = [xs[0] - h / 2, xs[-1] + h / 2, ys[0] - h / 2, ys[-1] + h / 2]
+    fig, axes = plt.subplots(1, 2, figsize=(8, 6), constrained_layout=True)
+    im = axes[0].imshow(grid("gamma"), origin="lower", extent=ext, cmap="magma", aspect="equal")
+    fig.colorbar(im, ax=axes[0], shrink=0.8)
+    every = max(1, len(xs) // 10)
+    q = [(x, y, u, v) for x, y, u, v in zip(m["x_diameters"], m["y_diameters"], m["u1_diameters"], m["u2_diameters"])
+         if ix[x] % every == 0 and iy[y] % every == 0]
+    axes[0].quiver([a[0] for a in q], [a[1] for a in q], [a[2] for a in q], [a[3] for a in q], color="c")
+    axes[0].set_title("mode: shear strain, u (arrows)", fontsize=9)
+    im = axes[1].imshow(grid("omega"), origin="lower", extent=ext, cmap="RdBu_r", aspect="equal")
+    fig.colorbar(im, ax=axes[1], shrink=0.8)
+    axes[1].set_title("mode: omega", fontsize=9)
+    for ax in axes:
+        ax.set_xlabel("x [diameters]")
+        ax.set_ylabel("y [diameters]")
+    fig.suptitle("eigenmode of the smallest real part, step %d" % e.get("mode_step", -1))
+    save(fig, out, "eigenmode.png")
+
+
 def main():
     global plt
     if len(sys.argv) < 2 or (len(sys.argv) > 2 and not sys.argv[2].isdigit()):
@@ -139,6 +194,7 @@ def main():
     ax.set_ylabel("mean platen stress -sigma22 [N/m]")
     ax.set_title("load-displacement (%d cells, %d ranks)" % (summary["mesh"]["cells"], summary["mesh"]["ranks"]))
     save(fig, out, "load_displacement.png")
+    eigen_pictures(out, summary)
     steps = [s for s in summary.get("field_steps", []) if s > 0]
     if steps:
         chosen = {steps[-1]}
