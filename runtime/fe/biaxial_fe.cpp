@@ -392,9 +392,12 @@ void BiaxialTest::eigen_step(int step, double strain, double gamma) {
     if (root_ && progress_) std::cerr << "  step " << step << ": eigenvalues: " << te.message << "\n";
   }
   double low = std::numeric_limits<double>::quiet_NaN();
+  bool real_negative = false;
   for (size_t i = 0; i < te.values.size(); ++i) {
     const std::complex<double> v = te.values[i] / e.modulus;
     if (!(v.real() >= low)) low = v.real();  // NaN at first
+    // real: SLEPc returns a real eigenvalue with imaginary part exactly 0 (real arithmetic)
+    if (v.imag() == 0.0 && v.real() < 0) real_negative = true;
     eigen_csv_ << step << "," << num(strain) << "," << num(gamma) << "," << i << "," << num(v.real()) << ","
                << num(v.imag()) << "," << num(te.errors[i]) << "\n";
   }
@@ -407,6 +410,11 @@ void BiaxialTest::eigen_step(int step, double strain, double gamma) {
     e.strain = eigen_prev_strain_ + t * (strain - eigen_prev_strain_);
     e.gamma = eigen_prev_gamma_ + t * (gamma - eigen_prev_gamma_);
     write_eigenmode(step);
+  }
+  if (e.real_step < 0 && step > 0 && real_negative) {
+    e.real_step = step;
+    e.real_strain_before = eigen_prev_strain_, e.real_strain = strain;
+    e.real_gamma_before = eigen_prev_gamma_, e.real_gamma = gamma;
   }
   eigen_prev_re_ = low, eigen_prev_strain_ = strain, eigen_prev_gamma_ = gamma;
   if (root_ && progress_ && std::isfinite(low))
@@ -717,10 +725,17 @@ std::string fe_summary_json(const BiaxialRun& run, const FeScene& sc, const Json
       j << "{\"step\": " << e.step << ", \"strain\": " << num(e.strain) << ", \"gamma\": " << num(e.gamma) << "}";
     else
       j << "\"none\"";
+    j << ", \"real_crossing\": ";
+    if (e.real_step >= 0)
+      j << "{\"step\": " << e.real_step << ", \"strain\": [" << num(e.real_strain_before) << ", " << num(e.real_strain)
+        << "], \"gamma\": [" << num(e.real_gamma_before) << ", " << num(e.real_gamma) << "]}";
+    else
+      j << "\"none\"";
     j << ", \"mode_step\": " << e.mode_step << ", \"failures\": " << e.failures
       << ", \"problem\": \"K x = lambda M x on the free dofs, K the tangent, M the lumped L2 metric of (u/D, omega); "
          "lambda / modulus (dsigma11/deps11 at q = 0); SLEPc Krylov-Schur, shift-and-invert at 0 on MUMPS; crossing: the "
-         "lowest real part's first sign change, interpolated linearly in strain and mean gamma\"},\n";
+         "lowest real part's first sign change, interpolated linearly in strain and mean gamma; real_crossing: the first "
+         "step with a negative real eigenvalue (det K < 0 when one crossed), between the steps' strain and gamma\"},\n";
   }
   j << "  \"validity\": " << validity_json(run.validity).compact() << ",\n";
   j << "  \"steps\": " << run.steps.size() << ",\n  \"newton\": {\"iterations\": " << run.newton_total

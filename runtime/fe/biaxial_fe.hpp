@@ -45,6 +45,11 @@ struct EigenSummary {
   bool crossed = false;
   int step = -1;             // the first step whose lowest real part is negative
   double strain = 0, gamma = 0;  // the crossing, interpolated
+  // The first step with a negative real eigenvalue (det K changes sign there when one real
+  // eigenvalue crossed; a complex pair with Re < 0 leaves det K > 0): bracketed, not interpolated,
+  // since the eigenvalue that crosses may have been one of a complex pair at the step before.
+  int real_step = -1;
+  double real_strain_before = 0, real_strain = 0, real_gamma_before = 0, real_gamma = 0;
   int mode_step = -1;        // the step of eigenmode.csv (the crossing's, else the last)
   int failures = 0;          // steps where SLEPc did not converge all N (or failed)
 };

@@ -107,18 +107,26 @@ def eigen_pictures(out, summary):
     if not d:
         return
     fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
-    for k in sorted(set(d["index"])):
-        pts = [(g, r) for g, r, i in zip(d["gamma_mean"], d["re"], d["index"]) if i == k]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], ".-", ms=3, lw=0.8, label="%d" % k if k < 4 else None)
+    real = [(g, r) for g, r, i in zip(d["gamma_mean"], d["re"], d["im"]) if i == 0]
+    cplx = [(g, r) for g, r, i in zip(d["gamma_mean"], d["re"], d["im"]) if i != 0]
+    ax.plot([p[0] for p in real], [p[1] for p in real], "o", ms=3, color="C0", label="real")
+    ax.plot([p[0] for p in cplx], [p[1] for p in cplx], "o", ms=4, mfc="none", color="C1", label="complex pair (Re)")
+    lowest = {}
+    for g, r in zip(d["gamma_mean"], d["re"]):
+        lowest[g] = min(r, lowest.get(g, r))
+    ax.plot(sorted(lowest), [lowest[g] for g in sorted(lowest)], "-", color="0.5", lw=0.8, label="lowest real part")
     ax.axhline(0, color="k", lw=0.6)
     cross = e.get("crossing")
     if isinstance(cross, dict):
-        ax.axvline(cross["gamma"], color="r", ls="--", label="Re crosses 0: mean gamma %.4f" % cross["gamma"])
+        ax.axvline(cross["gamma"], color="r", ls="--", label="lowest Re crosses 0: mean gamma %.4f" % cross["gamma"])
+    rc = e.get("real_crossing")
+    if isinstance(rc, dict):
+        ax.axvspan(rc["gamma"][0], rc["gamma"][1], color="r", alpha=0.15, label="a real one < 0 (step %d)" % rc["step"])
     ax.set_yscale("symlog", linthresh=1e-4)
     ax.set_xlabel("mean shear strain gamma = e11 - e22")
     ax.set_ylabel("Re lambda / (dsigma11/de11 at q = 0)")
     ax.set_title("tangent eigenvalues nearest 0 (K x = lambda M x)")
-    ax.legend(fontsize=7, title="index (|lambda| order)", title_fontsize=7)
+    ax.legend(fontsize=7)
     save(fig, out, "eigenvalues.png")
     m = read_csv(os.path.join(out, "eigenmode.csv"))
     if not m:
