@@ -131,6 +131,9 @@ def eigen_pictures(out, summary):
     m = read_csv(os.path.join(out, "eigenmode.csv"))
     if not m:
         return
+    # The centres come from the mapping (rounding differs between cells): grid them to 1e-6 diameters.
+    m["x_diameters"] = [round(x, 6) for x in m["x_diameters"]]
+    m["y_diameters"] = [round(y, 6) for y in m["y_diameters"]]
     xs, ys = sorted(set(m["x_diameters"])), sorted(set(m["y_diameters"]))
     ix = {x: i for i, x in enumerate(xs)}
     iy = {y: j for j, y in enumerate(ys)}
