@@ -763,7 +763,7 @@ BiaxialRun run_biaxial(const FeScene& sc, const std::string& out_dir, MPI_Comm c
   if (sc.specimen.imperfection != "eigenmode") return BiaxialTest(sc, out_dir, comm, progress, on_step, plan).run();
   FeScene first = sc;
   first.specimen.imperfection = "none";
-  first.output.eigenvalues = std::max(1, sc.output.eigenvalues);
+  first.output.eigenvalues = std::max(6, sc.output.eigenvalues);  // as the runs of verification/FE.md
   first.loading.stop_after_band = false;
   if (rank_of(comm) == 0 && progress) std::cerr << "shearband-fe: eigenmode imperfection: the first pass, no imperfection\n";
   const BiaxialRun pass = BiaxialTest(first, "", comm, progress, {}, {}, {}, true).run();

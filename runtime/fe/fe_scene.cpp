@@ -75,7 +75,7 @@ const std::vector<Field<SpecimenSpec>>& specimen_fields() {
     v.push_back(choice_string<S>("imperfection", &S::imperfection,
                                  "weak_zone: nu0 + weak_dnu0 in the cells within weak_radius of (weak_x, weak_y); random: a "
                                  "seeded field nu0 + weak_dnu0 k/random_levels; none: homogeneous; eigenmode: a first pass "
-                                 "without imperfection to the step where the tangent's lowest eigenvalue crosses 0 (the "
+                                 "without imperfection (max(6, eigenvalues) eigenvalues) to the step where the lowest real part of the tangent's eigenvalues first is negative (the "
                                  "last step if it does not), then nu0 + weak_dnu0 k/random_levels with k = round(levels "
                                  "gamma_mode/max gamma_mode) per cell, gamma_mode the mode's shear strain",
                                  {"weak_zone", "random", "none", "eigenmode"}));
