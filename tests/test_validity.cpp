@@ -232,6 +232,48 @@ TEST_CASE("validity: shearband run writes the columns and the extremes, and warn
   }
 }
 
+TEST_CASE("validity: the overlap warning names the law's own overlap", "[validity]") {
+  gt::ModelParams linear, hertz;
+  hertz.law = "hertz_mindlin";
+  const gt::State q{0.002, 0.0005, 0.0, -0.004, 0, 0};
+  for (const gt::ModelParams* p : {&linear, &hertz}) {
+    INFO("law " << p->law);
+    gt::ValidityExtremes e(0.001);
+    e.add(gt::Validity{}, 0.0);  // not computed: no measure of its own
+    e.add(gt::validity_at(gt::Model(*p), q), 0.1);
+    const std::string text = gt::overlap_warning_text(e, "");
+    REQUIRE(e.warned());
+    if (p == &hertz) {
+      CHECK(e.overlap_measure == gt::OverlapMeasure::hertz);
+      CHECK_THAT(text, Catch::Contains("overlap delta0 - du_n (Hertz, LAWS.md 2) is") &&
+                           Catch::Contains("the Hertz contact law"));
+      CHECK_THAT(text, !Catch::Contains("f_n/k_n") && !Catch::Contains("linear"));
+    } else {  // the text of issue 21, unchanged
+      CHECK(e.overlap_measure == gt::OverlapMeasure::linear);
+      CHECK_THAT(text, Catch::StartsWith("the largest contact overlap -f_n/k_n is ") &&
+                           Catch::EndsWith(": the linear contact law and the affine kinematics assume small overlaps"));
+    }
+  }
+}
+
+TEST_CASE("validity: a hertz_mindlin run warns with the Hertz overlap", "[validity][run][cli][hertz]") {
+  TempDir d("validity_hertz_run");
+  gt::Scene s = gt::test::tiny_scene("tiny_hertz");
+  s.model.law = "hertz_mindlin";
+  s.analysis.overlap_warning = 0.1;
+  const fs::path scene = gt::test::write_scene(d.path, s);
+  const fs::path out = d.path / "out";
+  const Run r = shearband("run " + scene.string() + " --out " + out.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string sum = slurp(out / "summary.json");
+  REQUIRE(json_number(sum, "max_overlap_over_R") > 0.1);  // the band's overlaps pass 0.1 R, as the paper's do
+  CHECK(count_lines_with(r.err, "past overlap_warning") == 1);
+  CHECK(count_lines_with(r.err, "the largest contact overlap delta0 - du_n (Hertz, LAWS.md 2) is") == 1);
+  CHECK(count_lines_with(r.err, "-f_n/k_n") == 0);
+  CHECK(count_lines_with(sum, "delta0 - du_n (Hertz, LAWS.md 2)") == 1);  // summary.json's warnings too
+}
+
 TEST_CASE("validity: shearband layer writes the worst over the layer per step and warns past the threshold",
           "[validity][layer][cli]") {
   TempDir d("validity_layer");

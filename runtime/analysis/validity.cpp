@@ -25,6 +25,10 @@ double initial_overlap_over_R(const ModelParams& p) {
 
 }  // namespace
 
+OverlapMeasure overlap_measure(const ModelParams& p) {
+  return p.law == "hertz_mindlin" ? OverlapMeasure::hertz : OverlapMeasure::linear;
+}
+
 Overlap largest_overlap(const ModelParams& p, const State& q) {
   const double A = 0.5 * (q[0] + q[3]), B = 0.5 * (q[0] - q[3]), C = 0.5 * (q[1] + q[2]);
   const double rho = std::hypot(B, C);
@@ -40,6 +44,7 @@ void include_overlap(Validity& v, const ModelParams& p, const State& q) {
   if (o.over_R > v.overlap_over_R) {
     v.overlap_over_R = o.over_R;
     v.overlap_theta = o.theta;
+    v.overlap_measure = overlap_measure(p);
   }
 }
 
@@ -48,6 +53,7 @@ Validity validity_at(const ModelParams& p, const State& q, const std::vector<Reg
   const Overlap o = largest_overlap(p, q);
   v.overlap_over_R = o.over_R;
   v.overlap_theta = o.theta;
+  v.overlap_measure = overlap_measure(p);
   v.nu = nu;
   v.coordination_number = coordination_number(nu, p.void_ratio_limit);
   v.nu_to_min = nu - nu_min();
@@ -75,6 +81,7 @@ Validity worst(const Validity& a, const Validity& b) {
   if (b.overlap_over_R > a.overlap_over_R) {
     w.overlap_over_R = b.overlap_over_R;
     w.overlap_theta = b.overlap_theta;
+    w.overlap_measure = b.overlap_measure;
   }
   w.coordination_number = std::min(a.coordination_number, b.coordination_number);
   w.contact_fraction = std::min(a.contact_fraction, b.contact_fraction);
@@ -89,13 +96,15 @@ ValidityExtremes::ValidityExtremes(double overlap_threshold) : threshold(overlap
 
 void ValidityExtremes::add(const Validity& v, double gamma) {
   ++samples;
-  auto more = [&](double x, double& best, double& at) {
-    if (!std::isnan(x) && (std::isnan(best) || x > best)) best = x, at = gamma;
+  auto more = [&](double x, double& best, double& at) {  // true: x is the new extreme
+    if (std::isnan(x) || !(std::isnan(best) || x > best)) return false;
+    best = x, at = gamma;
+    return true;
   };
   auto less = [&](double x, double& best, double& at) {
     if (!std::isnan(x) && (std::isnan(best) || x < best)) best = x, at = gamma;
   };
-  more(v.overlap_over_R, max_overlap_over_R, gamma_at_max_overlap);
+  if (more(v.overlap_over_R, max_overlap_over_R, gamma_at_max_overlap)) overlap_measure = v.overlap_measure;
   less(v.contact_fraction, min_contact_fraction, gamma_at_min_contact_fraction);
   more(v.sliding_fraction, max_sliding_fraction, gamma_at_max_sliding_fraction);
   less(v.coordination_number, min_coordination_number, gamma_at_min_coordination_number);
@@ -119,11 +128,15 @@ ValidityExtremes run_validity(const ModelParams& p, const std::vector<PathState>
 
 std::string overlap_warning_text(const ValidityExtremes& e, const std::string& what) {
   if (!e.warned()) return "";
-  char b[256];
+  // The linear laws' text is the one of issue 21 (byte for byte); Hertz theory is also a
+  // small-overlap one (δ ≪ R*), so the meaning is the same with the law's own overlap.
+  const bool hertz = e.overlap_measure == OverlapMeasure::hertz;
+  char b[320];
   std::snprintf(b, sizeof b,
-                "the largest contact overlap -f_n/k_n is %.3g R (at gamma = %.4g), past overlap_warning = %g R "
-                "from gamma = %.4g: the linear contact law and the affine kinematics assume small overlaps",
-                e.max_overlap_over_R, e.gamma_at_max_overlap, e.threshold, e.first_gamma_over_threshold);
+                "the largest contact overlap %s is %.3g R (at gamma = %.4g), past overlap_warning = %g R "
+                "from gamma = %.4g: the %s contact law and the affine kinematics assume small overlaps",
+                hertz ? "delta0 - du_n (Hertz, LAWS.md 2)" : "-f_n/k_n", e.max_overlap_over_R,
+                e.gamma_at_max_overlap, e.threshold, e.first_gamma_over_threshold, hertz ? "Hertz" : "linear");
   return what + b;
 }
 

@@ -11,6 +11,11 @@
 
 namespace gt {
 
+// What Validity::overlap_over_R measures (the law's own overlap): −f_n/k_n under the linear normal
+// law (3.1), the Hertz overlap δ₀ − Δu_n of LAWS.md §2 under "hertz_mindlin". The warning names it.
+enum class OverlapMeasure { linear, hertz };
+OverlapMeasure overlap_measure(const ModelParams& p);
+
 struct Validity {  // NaN: not computed
   // max over θ of the overlap δ(θ) = δ₀ − Δu_n(θ) (3.14), in R, with δ₀ = −f_initial/k_n under
   // the linear normal law (3.1) ("paper", "cohesive", "rolling_limit": δ = −f_n/k_n in contact)
@@ -24,6 +29,7 @@ struct Validity {  // NaN: not computed
   double sliding_fraction = NAN;    // Φ-weighted fraction of the contacts that slide (slide+, slide−)
   double nu = NAN;                  // void ratio (3.25); worst(): the smaller
   double nu_to_min = NAN, nu_to_max = NAN;  // ν − ν_min and ν_max − ν, ν_min = nu_min() (N = 6), ν_max = nu_max() (N = 0)
+  OverlapMeasure overlap_measure = OverlapMeasure::linear;  // of overlap_over_R
 };
 
 // The overlap of Validity::overlap_over_R at state q, and its direction θ in [0, π).
@@ -58,6 +64,7 @@ struct ValidityExtremes {
   double min_nu_to_min = NAN, gamma_at_min_nu_to_min = NAN;
   double min_nu_to_max = NAN, gamma_at_min_nu_to_max = NAN;
   double first_gamma_over_threshold = NAN;
+  OverlapMeasure overlap_measure = OverlapMeasure::linear;  // of the sample with the largest overlap
   explicit ValidityExtremes(double overlap_threshold = 0);
   void add(const Validity& v, double gamma);
   bool warned() const;  // the overlap passed the threshold (threshold > 0)
@@ -70,8 +77,9 @@ struct BandStep;
 ValidityExtremes run_validity(const ModelParams& p, const std::vector<PathState>& path,
                               const std::vector<BandStep>& steps, double overlap_threshold);
 
-// The warning line's text (without "shearband: warning: "): the largest overlap, its γ, the first
-// γ past the threshold and what it means; "" when the overlap did not pass it.
+// The warning line's text (without "shearband: warning: "): the largest overlap (named by its
+// law's measure), its γ, the first γ past the threshold and what it means; "" when the overlap
+// did not pass it.
 std::string overlap_warning_text(const ValidityExtremes& e, const std::string& what);
 
 }  // namespace gt

@@ -86,11 +86,11 @@ def set_key(text, table, key, value):
     return "\n".join(lines)
 
 
-def reading_scenes(outdir, name, overrides):
+def reading_scenes(outdir, name, overrides, scenes=SCENES):
     d = os.path.join(outdir, name, "scenes")
     os.makedirs(d, exist_ok=True)
     paths = []
-    for s in SCENES:
+    for s in scenes:
         with open(os.path.join(ROOT, "scenes", s + ".toml")) as f:
             text = f.read()
         for (table, key), value in sorted(overrides.items()):
@@ -102,11 +102,11 @@ def reading_scenes(outdir, name, overrides):
     return paths
 
 
-def run_all(outdir, binary, readings):
+def run_all(outdir, binary, readings, scenes=SCENES):
     """Runs every (reading, scene) in parallel; returns {name: {scene: exit status}}, seconds."""
     jobs = []
     for name, _, _, overrides in readings:
-        for scene, path in reading_scenes(outdir, name, overrides):
+        for scene, path in reading_scenes(outdir, name, overrides, scenes):
             jobs.append((name, scene, path))
     status = {name: {} for name, _, _, _ in readings}
     secs = {name: 0.0 for name, _, _, _ in readings}

@@ -52,6 +52,24 @@ def onset_cell(ctx, scene):
     return "; ".join(parts) or "—"
 
 
+def claim_cell(c):
+    """A verdict-matrix cell: the claim's verdict and its key number (or the sub-criteria that hold)."""
+    if c is None:
+        return "—"
+    held = sum(1 for _, v in c.checks if v is True)
+    num = c.short or ("%d/%d sub-criteria" % (held, len(c.checks)) if c.checks else "")
+    return "**%s** %s" % (c.verdict, num) if num else "**%s**" % c.verdict
+
+
+def verdict_counts(cl):
+    """'agree / partly / disagree' counts of one set of claims {key: Claim}."""
+    counts = {}
+    for k in KEYS:
+        v = cl[k].verdict if k in cl else "not evaluated"
+        counts[v] = counts.get(v, 0) + 1
+    return "%d / %d / %d" % (counts.get("agree", 0), counts.get("partly", 0), counts.get("disagree", 0))
+
+
 def readings_section(rdir, report, results=None, doc=None):
     """'## Readings': every reading of readings.json judged by evaluate_claims, the same criteria
     as the sections above, and a paragraph computed from that table."""
@@ -93,24 +111,13 @@ def readings_section(rdir, report, results=None, doc=None):
         out.append("Kept by the rule: none (no single reading improves a verdict), so no combination is run.")
     out.append("")
 
-    def cell(c):
-        if c is None:
-            return "—"
-        held = sum(1 for _, v in c.checks if v is True)
-        num = c.short or ("%d/%d sub-criteria" % (held, len(c.checks)) if c.checks else "")
-        return "**%s** %s" % (c.verdict, num) if num else "**%s**" % c.verdict
-
     rows = []
     for r, cl in results:
-        counts = {}
-        for k in keys:
-            v = cl[k].verdict if k in cl else "not evaluated"
-            counts[v] = counts.get(v, 0) + 1
         failed = [sc for sc, rc in sorted(r.get("exit_status", {}).items()) if rc != 0]
         label = "`%s`" % r["name"] + (" (exit ≠ 0: %s)" % ", ".join(failed) if failed else "")
         rows.append([label, ", ".join("%s = %s" % kv for kv in r.get("overrides", {}).items()) or "(none)",
-                     "%d / %d / %d" % (counts.get("agree", 0), counts.get("partly", 0), counts.get("disagree", 0))]
-                    + [cell(cl.get(k)) for k in keys])
+                     verdict_counts(cl)]
+                    + [claim_cell(cl.get(k)) for k in keys])
     out.append(table(["reading", "keys set", "agree / partly / disagree"] + [CLAIM_SHORT[k] for k in keys], rows))
     out.append("")
 

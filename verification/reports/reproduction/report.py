@@ -1,6 +1,7 @@
 """Compare the outputs of scripts/reproduce.sh with what the paper reports (MODEL.md section 8).
 
-Usage: /usr/bin/python3 -m verification.reports.reproduction OUTDIR [REPORT] [--readings RDIR]
+Usage: /usr/bin/python3 -m verification.reports.reproduction OUTDIR [REPORT] [--readings RDIR] [--laws LDIR]
+       /usr/bin/python3 -m verification.reports.reproduction --laws-only LDIR [REPORT]
 (from the repository root)
 
 OUTDIR holds one `shearband run` output directory per figure scene (OUTDIR/fig2 ... OUTDIR/fig9,
@@ -15,6 +16,9 @@ verdicts is typed by hand: change the outputs and the verdicts follow.
 
 With --readings RDIR (the output of verification/reports/readings.py) the report ends with "## Readings": the same
 claims judged under every reading, one row per reading, and a paragraph computed from that table.
+With --laws LDIR (the output of verification/reports/laws.py) the report ends with "## Other contact
+laws" (laws_section.py), between its markers; without it, that section is kept as REPORT has it.
+--laws-only LDIR rewrites that section alone in an existing REPORT (the rest byte for byte).
 
 Exit status: 0 report written; 2 bad usage or the report cannot be written.
 """
@@ -30,6 +34,7 @@ from verification.reports.reproduction.observations import observations
 from verification.reports.reproduction.outputs import Ctx
 from verification.reports.reproduction.figures import DEST, draw, figure_files
 from verification.reports.reproduction.readings_section import best_reading, judged_readings, readings_section
+from verification.reports.reproduction.laws_section import committed_section, laws_section, not_run, replace_section
 
 
 def overlap_line(scene):
@@ -48,16 +53,26 @@ def overlap_line(scene):
             "kinematics assume it small): " + ("; ".join(parts) if parts else "no run") + ".")
 
 
+def option(argv, name):
+    """(value of `name VALUE` or None, argv without them); value False when VALUE is missing."""
+    if name not in argv:
+        return None, argv
+    i = argv.index(name)
+    if i + 1 >= len(argv):
+        return False, argv
+    return argv[i + 1], argv[:i] + argv[i + 2:]
+
+
 def main(argv):
-    rdir = None
-    if "--readings" in argv:  # --readings RDIR: the matrix of verification/reports/readings.py
-        i = argv.index("--readings")
-        if i + 1 >= len(argv):
+    only, argv = option(argv, "--laws-only")  # LDIR: only the laws section of REPORT rewritten
+    if only is not None:
+        if only is False or len(argv) > 2:
             sys.stderr.write(__doc__)
             return 2
-        rdir = argv[i + 1]
-        argv = argv[:i] + argv[i + 2:]
-    if len(argv) not in (2, 3):
+        return laws_only(only, argv[1] if len(argv) == 2 else os.path.join(ROOT, "verification", "REPRODUCTION.md"))
+    rdir, argv = option(argv, "--readings")  # the matrix of verification/reports/readings.py
+    ldir, argv = option(argv, "--laws")      # the runs of verification/reports/laws.py
+    if rdir is False or ldir is False or len(argv) not in (2, 3):
         sys.stderr.write(__doc__)
         return 2
     outdir = argv[1]
@@ -109,7 +124,19 @@ def main(argv):
     else:
         lines += ["## Readings", "", "Not run: `scripts/reproduce.sh --readings` runs the matrix of readings "
                   "(verification/reports/readings.py) and adds it here.", ""]
+    if ldir is not None:
+        lines += laws_section(ldir, report)
+    else:  # the section as the report has it (it is made only by --laws)
+        lines += committed_section(report) or not_run()
     text = "\n".join(lines).rstrip() + "\n"
+    if not write_report(report, text):
+        return 2
+    print("reproduction_report: wrote %s (%s)" % (report, ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
+    return 0
+
+
+def write_report(report, text):
+    """Write text to report through a temporary file renamed over it; False (and a message) on error."""
     d = os.path.dirname(os.path.abspath(report))
     try:
         os.makedirs(d, exist_ok=True)
@@ -124,6 +151,16 @@ def main(argv):
                 os.remove(tmp)
     except OSError as e:
         sys.stderr.write("reproduction_report: cannot write %s: %s\n" % (report, e))
+        return False
+    return True
+
+
+def laws_only(ldir, report):
+    """--laws-only: only the laws section of an existing report rewritten, the rest left byte for byte."""
+    if not os.path.isfile(report):
+        sys.stderr.write("reproduction_report: --laws-only needs an existing report, %s is not one\n" % report)
         return 2
-    print("reproduction_report: wrote %s (%s)" % (report, ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
+    if not write_report(report, replace_section(report, laws_section(ldir, report))):
+        return 2
+    print("reproduction_report: wrote the section 'Other contact laws' of %s" % report)
     return 0
