@@ -40,8 +40,10 @@ endif()
 
 # NO_EXTRAS: no LTO (GCC's LTO link warns falsely in libstdc++ and compiles serially), the
 # hidden visibility that pybind11 needs is set below.
-pybind11_add_module(gt_python MODULE NO_EXTRAS gtshearband.cpp)
-target_link_libraries(gt_python PRIVATE gt_internal)  # gt/ and runtime/core/text.hpp
+# validity.cpp compiled into the module (gt_analysis is not position-independent): it needs only
+# gt_core and inline code of the analysis headers (Eigen among them).
+pybind11_add_module(gt_python MODULE NO_EXTRAS gtshearband.cpp ${CMAKE_SOURCE_DIR}/runtime/analysis/validity.cpp)
+target_link_libraries(gt_python PRIVATE gt_internal Eigen3::Eigen)  # gt/, runtime/core/text.hpp, validity
 target_compile_definitions(gt_python PRIVATE GT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gt_python PROPERTIES
   OUTPUT_NAME gtshearband

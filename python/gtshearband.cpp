@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "gt/model.hpp"
+#include "runtime/analysis/validity.hpp"
 #include "runtime/core/text.hpp"
 
 namespace py = pybind11;
@@ -123,6 +125,40 @@ py::list regions(const gt::Model& m, const InArray& q) {
   return out;
 }
 
+// The validity measure of runtime/analysis/validity.hpp (summary.json's max_overlap_over_R) at
+// q (6,) or every row of q (n, 6): (overlap in R, its direction θ in [0, π)).
+py::object largest_overlap(const gt::Model& m, const InArray& q) {
+  const py::ssize_t n = points_of(q);
+  auto at = [&](py::ssize_t i) {
+    gt::State x;
+    std::copy(q.data() + 6 * i, q.data() + 6 * i + 6, x.begin());
+    return gt::largest_overlap(m.params(), x);
+  };
+  if (n < 0) {
+    const gt::Overlap o = at(0);
+    return py::make_tuple(o.over_R, o.theta);
+  }
+  py::array_t<double> over(n), theta(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const gt::Overlap o = at(i);
+    over.mutable_data()[i] = o.over_R;
+    theta.mutable_data()[i] = o.theta;
+  }
+  return py::make_tuple(over, theta);
+}
+
+// shearband's warning line for a run's largest overlap (the law's own measure named), from the
+// numbers of summary.json's "validity"; "" when the overlap did not pass the threshold.
+std::string overlap_warning_text(const gt::Model& m, double max_overlap, double gamma_at_max, double threshold,
+                                 double first_gamma_over) {
+  gt::ValidityExtremes e(threshold);
+  e.max_overlap_over_R = max_overlap;
+  e.gamma_at_max_overlap = gamma_at_max;
+  e.first_gamma_over_threshold = threshold > 0 ? first_gamma_over : NAN;
+  e.overlap_measure = gt::overlap_measure(m.params());
+  return gt::overlap_warning_text(e, "");
+}
+
 py::dict params_dict(const gt::ModelParams& p) {
   py::dict d;
   for (const gt::ParamInfo& i : gt::param_info())  // as describe() lists them: the law's own
@@ -180,6 +216,21 @@ PYBIND11_MODULE(gtshearband, mod) {
            "with angles in rad covering [0, 2 pi) and mode 'none', 'slide+', 'slide-' or 'stick';\n"
            "for a law with a rolling limit (rolling_limit) (from, to, mode, roll), roll 'roll_stick',\n"
            "'roll_plus' or 'roll_minus'.")
+      .def("largest_overlap", &largest_overlap, py::arg("q"),
+           "largest_overlap(q) -> (overlap_over_R, theta)\n\n"
+           "The project's validity measure (shearband's summary.json validity max_overlap_over_R,\n"
+           "the CSV column overlap_over_R): the largest contact overlap over the directions at\n"
+           "state q, in R, and a direction theta (rad, in [0, pi)) where it occurs. The law's own\n"
+           "overlap: -f_n/(k_n R) under the linear normal law (3.1) (paper, cohesive,\n"
+           "rolling_limit), the Hertz delta0 - du_n of LAWS.md 2 under hertz_mindlin; a closed\n"
+           "form, nothing evaluated. q of shape (6,) gives two floats, (n, 6) two arrays (n,).")
+      .def("overlap_warning_text", &overlap_warning_text, py::arg("max_overlap_over_R"),
+           py::arg("gamma_at_max_overlap"), py::arg("overlap_warning"), py::arg("first_gamma_over_overlap_warning"),
+           "overlap_warning_text(max_overlap_over_R, gamma_at_max_overlap, overlap_warning,\n"
+           "first_gamma_over_overlap_warning) -> str\n\n"
+           "shearband's warning (without 'shearband: warning: ') for a run whose largest overlap\n"
+           "passed overlap_warning (the keys of summary.json's validity), naming this law's\n"
+           "overlap; '' when overlap_warning is 0 (off) or first_gamma_over_overlap_warning is NaN.")
       .def_property_readonly(
           "params", [](const gt::Model& m) { return params_dict(m.params()); },
           "The parameters the law lists as a dict (f_initial as resolved, law as str).")

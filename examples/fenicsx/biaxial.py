@@ -93,14 +93,6 @@ def arguments(argv):
     return p.parse_args(argv)
 
 
-def largest_overlap_over_R(q, params):
-    """The largest contact overlap -f_n/(k_n R) over the cells' mean states q (rows eps11, eps12,
-    eps21, eps22, ...), as shearband-fe's validity diagnostic: (3.1) f_n = f_initial + k_n du_n and
-    (3.14) du_n = 2R eps_ab n_a n_b, smallest at 2R (A - sqrt(B^2 + C^2))."""
-    a, b, c = 0.5 * (q[:, 0] + q[:, 3]), 0.5 * (q[:, 0] - q[:, 3]), 0.5 * (q[:, 1] + q[:, 2])
-    return float(np.max(-params["f_initial"] / (params["k_n"] * params["R"]) - 2.0 * (a - np.hypot(b, c))))
-
-
 def write_atomic(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -254,8 +246,8 @@ def main(argv=None):
     band = {"formed": False, "step": -1, "strain": 0.0, "gamma": 0.0}
     status, newton_total, cuts_total = "strain_max", 0, 0
     peak = (0.0, 0.0)
-    # The largest overlap over the cells' mean states along the run (shearband-fe's summary "validity").
-    base_params = base.params
+    # The largest overlap over the cells' mean states along the run (shearband-fe's summary "validity"):
+    # the module's largest_overlap, the law's own overlap (nu0, raised in the weak zone, does not enter).
     validity = {"max_overlap_over_R": None, "gamma_at_max_overlap": None,
                 "overlap_warning": outp["overlap_warning"], "first_gamma_over_overlap_warning": None}
     while strain < ld["strain_max"] * (1 - 1e-12):
@@ -282,7 +274,7 @@ def main(argv=None):
         median = np.partition(dg, dg.size // 2)[dg.size // 2]  # shearband-fe's median (upper for even n)
         loc = float(dg.max() / median) if median > 0 else 0.0
         gamma_mean = float(np.mean(now[:, 2] - now[:, 5]))
-        overlap = largest_overlap_over_R(now[:, 2:8], base_params)
+        overlap = float(np.max(base.largest_overlap(now[:, 2:8])[0]))
         if validity["max_overlap_over_R"] is None or overlap > validity["max_overlap_over_R"]:
             validity.update(max_overlap_over_R=overlap, gamma_at_max_overlap=gamma_mean)
         if outp["overlap_warning"] > 0 and overlap > outp["overlap_warning"] \
@@ -346,10 +338,9 @@ def main(argv=None):
         write_atomic(os.path.join(out, "summary.json"), json.dumps(summary, indent=2) + "\n")
         v = validity
         if v["first_gamma_over_overlap_warning"] is not None:
-            print(f"biaxial.py: warning: the largest contact overlap -f_n/k_n is {v['max_overlap_over_R']:.3g} R (at gamma = "
-                  f"{v['gamma_at_max_overlap']:.4g}), past overlap_warning = {v['overlap_warning']:g} R from gamma = "
-                  f"{v['first_gamma_over_overlap_warning']:.4g}: the linear contact law and the affine kinematics assume "
-                  "small overlaps", file=sys.stderr)
+            print("biaxial.py: warning: " + base.overlap_warning_text(
+                v["max_overlap_over_R"], v["gamma_at_max_overlap"], v["overlap_warning"],
+                v["first_gamma_over_overlap_warning"]), file=sys.stderr)
         if not args.quiet:
             print(f"biaxial.py: {status}; band {'formed at step %d' % band['step'] if band['formed'] else 'not formed'}; "
                   f"{newton_total} Newton iterations, {t_total:.1f} s; outputs in {out}", file=sys.stderr)

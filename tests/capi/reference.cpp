@@ -2,8 +2,10 @@
 // through extern "C" functions (the test itself is C). Parameters come in as (name, text) pairs
 // and go through gt::ModelParams::set and gt::Model as the CLI's --set does.
 #include <exception>
+#include <random>
 #include <string>
 
+#include "../support/sampling.hpp"
 #include "gt/model.hpp"
 
 namespace {
@@ -70,6 +72,15 @@ int ref_regions(const char* const* names, const char* const* values, int n, cons
 
 double ref_param(const char* const* names, const char* const* values, int n, const char* name) {
   return make(names, values, n).params().get(name);
+}
+
+// k states of tests/support/sampling.hpp's families (draw with law `law`, seed `seed`) into q[6 k].
+void ref_law_states(const char* law, unsigned seed, int k, double* q) {
+  std::mt19937_64 rng(seed);
+  for (int i = 0; i < k; ++i) {
+    const gt::State x = gt::test::draw(rng, i, law).q;
+    for (int j = 0; j < 6; ++j) q[6 * i + j] = x[j];
+  }
 }
 
 const char* ref_status_message(int s) { return gt::status_message(static_cast<gt::Status>(s)); }

@@ -17,6 +17,7 @@ int ref_evaluate(const char* const* names, const char* const* values, int n, con
 int ref_regions(const char* const* names, const char* const* values, int n, const double* q, double* from, double* to,
                 int* mode, int* count, int* count_evaluate);
 double ref_param(const char* const* names, const char* const* values, int n, const char* name);
+void ref_law_states(const char* law, unsigned seed, int k, double* q);
 const char* ref_status_message(int s);
 const char* ref_status_name(int s);
 
@@ -197,6 +198,56 @@ static void test_workspace(void) {
   gt_workspace_destroy(NULL);
   gt_workspace_reset(NULL);
   gt_model_destroy(m);
+}
+
+/* Under every law of LAWS.md: the batch, cold and warm, equals single calls bit for bit for any
+   thread count, and the single calls equal the C++ API's (states of tests/support/sampling.hpp). */
+static void test_law_batches(void) {
+  enum { n = 300 }; /* above 4 x 64: the batch runs chunks on other threads */
+  static double q[n * 6], q2[n * 6], s[n * 6], J[n * 36], s1[n * 6], J1[n * 36], s1w[n * 6], J1w[n * 36];
+  static double s_ref[n * 6], J_ref[n * 36];
+  static int st[n], st1[n];
+  const char* laws[2][2] = {{"rolling_limit", "0.1"}, {"hertz_mindlin", "7e10"}};
+  for (int l = 0; l < 2; ++l) {
+    const char* names[] = {"law", l == 0 ? "eta_r" : "E_p"};
+    gt_model* m = gt_model_create_text(names, laws[l], 2, NULL, 0);
+    CHECK(m != NULL);
+    if (!m) continue;
+    ref_law_states(laws[l][0], 2206u + (unsigned)l, n, q);
+    for (int i = 0; i < 6 * n; ++i) q2[i] = q[i] * (1 + 1e-4); /* the next load step */
+    gt_workspace* ws1 = gt_workspace_create(n);
+    int ok = 0;
+    for (int i = 0; i < n; ++i) {
+      st1[i] = gt_model_evaluate_ws(m, ws1, (size_t)i, q + 6 * i, s1 + 6 * i, J1 + 36 * i);
+      ok += st1[i] == GT_STATUS_OK;
+      (void)gt_model_evaluate_ws(m, ws1, (size_t)i, q2 + 6 * i, s1w + 6 * i, J1w + 36 * i);
+    }
+    CHECK(ok > 3 * n / 4);
+    /* the C++ API's single cold calls (ref_evaluate without workspace, one state at a time) */
+    for (int i = 0; i < n; ++i) {
+      if (st1[i] != GT_STATUS_OK) continue;
+      CHECK(ref_evaluate(names, laws[l], 2, q + 6 * i, 1, s_ref + 6 * i, J_ref + 36 * i, 0) == 0);
+      CHECK(same(s1 + 6 * i, s_ref + 6 * i, 6) && same(J1 + 36 * i, J_ref + 36 * i, 36));
+    }
+    for (int threads = 0; threads <= 2; ++threads) {
+      (void)gt_model_evaluate_batch(m, n, q, s, J, st, threads);
+      for (int i = 0; i < n; ++i) {
+        CHECK(st[i] == st1[i]);
+        if (st1[i] == GT_STATUS_OK) CHECK(same(s + 6 * i, s1 + 6 * i, 6) && same(J + 36 * i, J1 + 36 * i, 36));
+      }
+      gt_workspace* ws = gt_workspace_create(n);
+      (void)gt_model_evaluate_batch_ws(m, ws, n, q, s, J, st, threads);
+      for (int i = 0; i < n; ++i)
+        if (st1[i] == GT_STATUS_OK) CHECK(same(s + 6 * i, s1 + 6 * i, 6) && same(J + 36 * i, J1 + 36 * i, 36));
+      (void)gt_model_evaluate_batch_ws(m, ws, n, q2, s, J, st, threads); /* warm from the first step */
+      for (int i = 0; i < n; ++i)
+        if (st1[i] == GT_STATUS_OK && st[i] == GT_STATUS_OK)
+          CHECK(same(s + 6 * i, s1w + 6 * i, 6) && same(J + 36 * i, J1w + 36 * i, 36));
+      gt_workspace_destroy(ws);
+    }
+    gt_workspace_destroy(ws1);
+    gt_model_destroy(m);
+  }
 }
 
 static void test_regions(void) {
@@ -388,6 +439,7 @@ int main(void) {
   test_text_parameters();
   test_batch();
   test_workspace();
+  test_law_batches();
   test_regions();
   test_errors();
   test_status();

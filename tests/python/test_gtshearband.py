@@ -61,7 +61,8 @@ class CApi:
 
 
 @pytest.mark.parametrize("params", [{}, {"mu": 0.4, "chi": 0.2},
-                                    {"law": "cohesive", "f_c": 5.0, "f_initial": "g_kn_R"}])
+                                    {"law": "cohesive", "f_c": 5.0, "f_initial": "g_kn_R"},
+                                    {"law": "rolling_limit", "eta_r": 0.05}, {"law": "hertz_mindlin", "E_p": 7e10}])
 def test_values_equal_the_cpp_batch(params):
     q = np.vstack([Q, random_states(50)])
     s_ref, J_ref, st_ref = CApi(**params).batch(q)
@@ -73,6 +74,13 @@ def test_values_equal_the_cpp_batch(params):
     for i in range(len(Q)):  # one state: the same numbers as its row of the batch
         s1, J1 = m.evaluate(q[i])
         assert np.array_equal(s1, s_ref[i]) and np.array_equal(J1, J_ref[i])
+    if params.get("law") in ("rolling_limit", "hertz_mindlin"):  # issue 22: batch under every law
+        many = np.vstack([q] * 6)  # 318 states: chunks of 64 on the pool's threads
+        s2, J2 = m.evaluate(many, threads=2)
+        assert np.array_equal(s2, np.vstack([s_ref] * 6)) and np.array_equal(J2, np.vstack([J_ref] * 6))
+        for i in range(0, len(q), 5):  # every fifth state alone: the bits of its batch row
+            s1, J1 = m.evaluate(q[i])
+            assert np.array_equal(s1, s_ref[i]) and np.array_equal(J1, J_ref[i])
 
 
 def test_shapes_and_return_forms():
@@ -295,5 +303,81 @@ def test_regions_rolling_limit():
 
 
 def test_docstrings():
-    for f in (gtshearband.Model, gtshearband.Model.evaluate, gtshearband.Model.regions, gtshearband.status_message):
+    for f in (gtshearband.Model, gtshearband.Model.evaluate, gtshearband.Model.regions, gtshearband.status_message,
+              gtshearband.Model.largest_overlap, gtshearband.Model.overlap_warning_text):
         assert f.__doc__ and len(f.__doc__) > 40
+
+
+# A small run of the shearband program (the tiny scene of tests/support/files.hpp), for the
+# validity measure as the C++ side computes it.
+TINY = """[model]
+law = "{law}"
+[analysis]
+scan_from_deg = 50.0
+scan_to_deg = 70.0
+scan_step_deg = 10.0
+path_dgamma = 2.0e-3
+onset_tol = 1.0e-6
+inclination_tol_deg = 0.1
+band_dgamma = 0.02
+band_gamma_stop = 0.3
+profile_points = 21
+overlap_warning = 0.1
+polar = false
+[output]
+plots = false
+"""
+
+
+def read_rows(path):
+    import csv
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.mark.parametrize("law", ["paper", "hertz_mindlin"])
+def test_largest_overlap_is_the_cpp_validity_measure(law, tmp_path):
+    scene = tmp_path / "tiny.toml"
+    scene.write_text(TINY.format(law=law))
+    out = tmp_path / "out"
+    run = subprocess.run([os.environ["GT_SHEARBAND_EXE"], "run", str(scene), "--out", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    m = gtshearband.Model(law=law)
+    # The homogeneous path: each row's overlap_over_R (the CSV prints every digit) at its state.
+    path = read_rows(out / "homogeneous_path.csv")
+    q = np.array([[float(r["e11"]), 0, 0, float(r["e22"]), 0, 0] for r in path])
+    over, theta = m.largest_overlap(q)
+    assert over.shape == theta.shape == (len(path),) and len(path) > 10
+    assert np.array_equal(over, [float(r["overlap_over_R"]) for r in path])
+    assert ((theta >= 0) & (theta < np.pi)).all()
+    # The band's last step: the largest over the final profile's states (sheared, e12 != e21).
+    profile = read_rows(out / "profile.csv")
+    qp = np.array([[float(r[k]) for k in ("e11", "e12", "e21", "e22", "k1", "k2")] for r in profile])
+    assert np.abs(qp[:, 1] - qp[:, 2]).max() > 0
+    band = read_rows(out / "band_evolution.csv")
+    assert m.largest_overlap(qp)[0].max() == float(band[-1]["overlap_over_R"])
+    one, th = m.largest_overlap(qp[0])  # a single state: two floats
+    assert isinstance(one, float) and one == m.largest_overlap(qp)[0][0] and isinstance(th, float)
+    # At q = 0: the linear law's -f_initial/(k_n R) = g/(2 pi) (k_n, R, g at their defaults and
+    # f_initial as printed); the Hertz overlap is another number (LAWS.md 2's delta0, not k_n's).
+    o0, _ = m.largest_overlap(np.zeros(6))
+    if law == "paper":
+        assert o0 == pytest.approx(0.05 / (2 * np.pi), rel=1e-15)  # rounding of f_initial/(k_n R)
+    else:
+        assert abs(o0 - 0.05 / (2 * np.pi)) > 1e-3 * o0
+    # The warning the run printed is the module's text for the summary's numbers.
+    import json
+    v = json.loads((out / "summary.json").read_text())["validity"]
+    text = m.overlap_warning_text(v["max_overlap_over_R"], v["gamma_at_max_overlap"], v["overlap_warning"],
+                                  v["first_gamma_over_overlap_warning"])
+    assert text and "shearband: warning: " + text + "\n" in run.stderr
+    assert ("delta0 - du_n (Hertz" in text) == (law == "hertz_mindlin")
+    assert m.overlap_warning_text(v["max_overlap_over_R"], v["gamma_at_max_overlap"], 0.0, 0.1) == ""
+
+
+def test_largest_overlap_shapes():
+    with pytest.raises(ValueError, match=r"q must have shape \(6,\) or \(n, 6\)"):
+        gtshearband.Model().largest_overlap(np.zeros(5))
+    over, theta = gtshearband.Model().largest_overlap(np.zeros((0, 6)))
+    assert over.shape == theta.shape == (0,)

@@ -1,0 +1,186 @@
+// Warm start and batch under the laws of LAWS.md (issue 22 item 2: "warm start, batch ... work
+// with any law"): rolling_limit and hertz_mindlin on states of tests/support/sampling.hpp, with
+// the criteria of test_material.cpp's paper-law tests.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "gt/model.hpp"
+#include "runtime/core/model_internals.hpp"
+#include "tests/support/sampling.hpp"
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+struct Point {
+  gt::Status st = gt::Status::ok;
+  double s[6] = {}, J[36] = {};
+  std::vector<gt::Region> regions;
+  gt::PointInfo info;
+};
+
+Point point(const gt::Model& m, const gt::State& q, gt::Workspace* ws = nullptr) {
+  Point p;
+  gt::Region buf[64];
+  gt::RegionBuffer rb{buf, 64, 0};
+  p.st = m.evaluate_point(q.data(), p.s, p.J, &rb, &p.info, ws);
+  if (p.st == gt::Status::ok) p.regions.assign(buf, buf + rb.count);
+  return p;
+}
+
+bool same_bits(const double* a, const double* b, int n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+// A loading path of one material point: 40 steps from 0.8 q to q (small increments, so that
+// the workspace's certificates hold on most steps).
+std::vector<gt::State> path_to(const gt::State& q) {
+  std::vector<gt::State> v;
+  for (int k = 0; k <= 40; ++k) {
+    gt::State x;
+    for (int i = 0; i < 6; ++i) x[i] = q[i] * (0.8 + 0.2 * k / 40.0);
+    v.push_back(x);
+  }
+  return v;
+}
+
+struct Stats {
+  int states = 0, warm = 0;
+  double s_ulps = 0, J_ulps = 0;
+};
+
+// Warm (one workspace along seq) against cold, with test_material.cpp's warm_against_cold
+// tolerances: regions equal (modes, rolling modes) with boundaries within 128 eps rad (both
+// sides roots of the same h polished in double, trig_roots.hpp); s within the Leibniz term of
+// the boundaries' measured shift, Σ_b |w_L − w_R|(θ_b) |Δθ_b|, plus 64 eps of the scale (the
+// kernels' rounding for inputs an ulp apart, below the 170 eps documented against the
+// reference in PERFORMANCE.md); J within 64 eps of its block scale, widened by s's factor.
+void warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, Stats& st) {
+  gt::Workspace ws{};
+  const double R = m.params().R;
+  for (const gt::State& q : seq) {
+    const Point w = point(m, q, &ws), c = point(m, q);
+    REQUIRE(w.st == c.st);
+    if (c.st != gt::Status::ok) continue;
+    ++st.states;
+    st.warm += w.info.warm;
+    INFO("law " << m.params().law << " state " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4]
+                << " " << q[5]);
+    REQUIRE(w.regions.size() == c.regions.size());
+    const gt::Pointwise pw = gt::ModelInternals::pointwise(m, q);
+    double jump[6] = {0};
+    const size_t nr = c.regions.size();
+    for (size_t k = 0; k < nr; ++k) {
+      CHECK(w.regions[k].mode == c.regions[k].mode);
+      CHECK(w.regions[k].roll == c.regions[k].roll);
+      CHECK(std::abs(w.regions[k].from - c.regions[k].from) <= 128 * kEps);
+      CHECK(std::abs(w.regions[k].to - c.regions[k].to) <= 128 * kEps);
+      if (nr > 1) {  // the boundary at the end of region k
+        const double d = std::abs(w.regions[k].to - c.regions[k].to);
+        const gt::Region& next = c.regions[(k + 1) % nr];
+        double wl[6], wr[6];
+        pw.integrand(c.regions[k].to, c.regions[k].mode, wl, c.regions[k].roll);
+        pw.integrand(c.regions[k].to, next.mode, wr, next.roll);
+        for (int i = 0; i < 6; ++i) jump[i] += std::abs(wl[i] - wr[i]) * d * (1 + 1e-6);
+      }
+    }
+    double smax = 0, mmax = 0, widen = 1;
+    for (int i = 0; i < 4; ++i) smax = std::max(smax, std::abs(c.s[i]));
+    for (int i = 4; i < 6; ++i) mmax = std::max(mmax, std::abs(c.s[i]));
+    for (int i = 0; i < 6; ++i) {
+      const double scale = i < 4 ? smax : mmax + R * smax;
+      const double tol = jump[i] + 64 * kEps * scale;
+      CHECK(std::abs(w.s[i] - c.s[i]) <= tol);
+      if (scale > 0) {
+        st.s_ulps = std::max(st.s_ulps, std::abs(w.s[i] - c.s[i]) / (kEps * scale));
+        widen = std::max(widen, tol / (64 * kEps * scale));
+      }
+    }
+    gt::Tangent J;
+    for (int i = 0; i < 36; ++i) J[i / 6][i % 6] = c.J[i];
+    const double C = gt::block_scale(J, R);
+    for (int i = 0; i < 36; ++i) {
+      const double scale = C * (i / 6 >= 4 ? R : 1.0) * (i % 6 >= 4 ? R : 1.0);
+      CHECK(std::abs(w.J[i] - c.J[i]) <= 64 * kEps * scale * widen);
+      if (scale > 0) st.J_ulps = std::max(st.J_ulps, std::abs(w.J[i] - c.J[i]) / (kEps * scale));
+    }
+  }
+}
+
+constexpr const char* kLaws[] = {"rolling_limit", "hertz_mindlin"};
+
+}  // namespace
+
+TEST_CASE("every law: the warm start agrees with the cold evaluation along paths to sampled states",
+          "[material][warm][rolling][hertz]") {
+  for (const char* law : kLaws) {
+    std::mt19937_64 rng(2204);
+    Stats st;
+    for (int n = 0; n < 36; ++n) {  // six of each of the six families
+      const gt::test::Sample smp = gt::test::draw(rng, n, law);
+      const gt::Model m(smp.p);
+      warm_against_cold(m, path_to(smp.q), st);
+    }
+    INFO("law " << law);
+    REQUIRE(st.states > 36 * 20);  // most states lie in (3.23)'s range
+    // The certificate must hold on most steps (else the warm start would not be exercised).
+    CHECK(st.warm > st.states / 2);
+    WARN(law << ": warm " << st.warm << "/" << st.states << ", largest warm-cold differences s " << st.s_ulps
+              << " eps, J " << st.J_ulps << " eps of the scale");
+  }
+}
+
+TEST_CASE("every law: evaluate_batch equals single calls bit for bit, any thread count, cold and warm",
+          "[material][batch][rolling][hertz]") {
+  for (const char* law : kLaws) {
+    INFO("law " << law);
+    std::mt19937_64 rng(2205);
+    const gt::test::Sample first = gt::test::draw(rng, 5, law);  // k_s != k_ns, fabric: the general kernels
+    const gt::Model m(first.p);
+    // n above 4 × 64 (a thread per 64 points at most): several chunks run on other threads.
+    constexpr int n = 300;
+    std::vector<double> q(6 * n), q2(6 * n), s1(6 * n), J1(36 * n), s1w(6 * n), J1w(36 * n);
+    std::vector<gt::Status> st1(n);
+    for (int i = 0; i < n; ++i) {
+      const gt::State x = gt::test::draw(rng, i, law).q;
+      std::copy(x.begin(), x.end(), q.begin() + 6 * i);
+      for (int k = 0; k < 6; ++k) q2[6 * i + k] = x[k] * (1 + 1e-4);  // the next load step
+    }
+    // the single calls: cold, then a second step warm from a workspace per point
+    std::vector<gt::Workspace> ws1(n);
+    int ok = 0;
+    for (int i = 0; i < n; ++i) {
+      st1[i] = m.evaluate_point(&q[6 * i], &s1[6 * i], &J1[36 * i], nullptr, nullptr, &ws1[i]);
+      ok += st1[i] == gt::Status::ok;
+      m.evaluate_point(&q2[6 * i], &s1w[6 * i], &J1w[36 * i], nullptr, nullptr, &ws1[i]);
+    }
+    REQUIRE(ok > n * 3 / 4);
+    for (int threads : {1, 2, 0}) {
+      INFO("threads " << threads);
+      std::vector<gt::Workspace> ws(n);
+      std::vector<double> s(6 * n), J(36 * n);
+      std::vector<gt::Status> st(n);
+      gt::Batch b;
+      b.n = n, b.q = q.data(), b.s = s.data(), b.J = J.data(), b.status = st.data(), b.ws = ws.data();
+      b.threads = threads;
+      m.evaluate_batch(b);
+      for (int i = 0; i < n; ++i) {
+        CHECK(st[i] == st1[i]);
+        if (st1[i] != gt::Status::ok) continue;
+        CHECK(same_bits(&s[6 * i], &s1[6 * i], 6));
+        CHECK(same_bits(&J[36 * i], &J1[36 * i], 36));
+      }
+      b.q = q2.data();  // the second step, warm from the batch's workspaces
+      m.evaluate_batch(b);
+      for (int i = 0; i < n; ++i) {
+        if (st1[i] != gt::Status::ok || st[i] != gt::Status::ok) continue;
+        CHECK(same_bits(&s[6 * i], &s1w[6 * i], 6));
+        CHECK(same_bits(&J[36 * i], &J1w[36 * i], 36));
+      }
+    }
+  }
+}
