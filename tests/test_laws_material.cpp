@@ -6,17 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <random>
 #include <vector>
 
 #include "gt/model.hpp"
-#include "runtime/core/model_internals.hpp"
 #include "tests/support/sampling.hpp"
+#include "tests/support/warm_compare.hpp"
 
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 struct Point {
   gt::Status st = gt::Status::ok;
@@ -53,15 +50,11 @@ struct Stats {
   double s_ulps = 0, J_ulps = 0;
 };
 
-// Warm (one workspace along seq) against cold, with test_material.cpp's warm_against_cold
-// tolerances: regions equal (modes, rolling modes) with boundaries within 128 eps rad (both
-// sides roots of the same h polished in double, trig_roots.hpp); s within the Leibniz term of
-// the boundaries' measured shift, Σ_b |w_L − w_R|(θ_b) |Δθ_b|, plus 64 eps of the scale (the
-// kernels' rounding for inputs an ulp apart, below the 170 eps documented against the
-// reference in PERFORMANCE.md); J within 64 eps of its block scale, widened by s's factor.
+// Warm (one workspace along seq) against cold, by tests/support/warm_compare.hpp: the criteria
+// of test_material.cpp's paper-law tests (regions, s within the Leibniz term of the boundaries'
+// shift plus 64 eps of the scale, J within 64 eps of its block scale widened as s's bound).
 void warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, Stats& st) {
   gt::Workspace ws{};
-  const double R = m.params().R;
   for (const gt::State& q : seq) {
     const Point w = point(m, q, &ws), c = point(m, q);
     REQUIRE(w.st == c.st);
@@ -70,44 +63,9 @@ void warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, St
     st.warm += w.info.warm;
     INFO("law " << m.params().law << " state " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4]
                 << " " << q[5]);
-    REQUIRE(w.regions.size() == c.regions.size());
-    const gt::Pointwise pw = gt::ModelInternals::pointwise(m, q);
-    double jump[6] = {0};
-    const size_t nr = c.regions.size();
-    for (size_t k = 0; k < nr; ++k) {
-      CHECK(w.regions[k].mode == c.regions[k].mode);
-      CHECK(w.regions[k].roll == c.regions[k].roll);
-      CHECK(std::abs(w.regions[k].from - c.regions[k].from) <= 128 * kEps);
-      CHECK(std::abs(w.regions[k].to - c.regions[k].to) <= 128 * kEps);
-      if (nr > 1) {  // the boundary at the end of region k
-        const double d = std::abs(w.regions[k].to - c.regions[k].to);
-        const gt::Region& next = c.regions[(k + 1) % nr];
-        double wl[6], wr[6];
-        pw.integrand(c.regions[k].to, c.regions[k].mode, wl, c.regions[k].roll);
-        pw.integrand(c.regions[k].to, next.mode, wr, next.roll);
-        for (int i = 0; i < 6; ++i) jump[i] += std::abs(wl[i] - wr[i]) * d * (1 + 1e-6);
-      }
-    }
-    double smax = 0, mmax = 0, widen = 1;
-    for (int i = 0; i < 4; ++i) smax = std::max(smax, std::abs(c.s[i]));
-    for (int i = 4; i < 6; ++i) mmax = std::max(mmax, std::abs(c.s[i]));
-    for (int i = 0; i < 6; ++i) {
-      const double scale = i < 4 ? smax : mmax + R * smax;
-      const double tol = jump[i] + 64 * kEps * scale;
-      CHECK(std::abs(w.s[i] - c.s[i]) <= tol);
-      if (scale > 0) {
-        st.s_ulps = std::max(st.s_ulps, std::abs(w.s[i] - c.s[i]) / (kEps * scale));
-        widen = std::max(widen, tol / (64 * kEps * scale));
-      }
-    }
-    gt::Tangent J;
-    for (int i = 0; i < 36; ++i) J[i / 6][i % 6] = c.J[i];
-    const double C = gt::block_scale(J, R);
-    for (int i = 0; i < 36; ++i) {
-      const double scale = C * (i / 6 >= 4 ? R : 1.0) * (i % 6 >= 4 ? R : 1.0);
-      CHECK(std::abs(w.J[i] - c.J[i]) <= 64 * kEps * scale * widen);
-      if (scale > 0) st.J_ulps = std::max(st.J_ulps, std::abs(w.J[i] - c.J[i]) / (kEps * scale));
-    }
+    const gt::test::WarmColdDiff d = gt::test::check_warm_against_cold(m, q, w.s, w.J, w.regions, c.s, c.J, c.regions);
+    st.s_ulps = std::max(st.s_ulps, d.s_ulps);
+    st.J_ulps = std::max(st.J_ulps, d.J_ulps);
   }
 }
 

@@ -20,6 +20,7 @@
 #include "runtime/core/regions.hpp"
 #include "runtime/core/trig_roots.hpp"
 #include "tests/support/sampling.hpp"
+#include "tests/support/warm_compare.hpp"
 
 namespace {
 
@@ -79,19 +80,9 @@ std::array<int, 3> root_counts(const gt::Model& m, const gt::State& q, bool redu
   return n;
 }
 
-// Every state of seq evaluated warm (one workspace along seq) and cold; they must agree:
-//  - the same regions (count and modes), boundaries within 128 eps rad: each side is a root of
-//    the same h polished in double, accurate to ~4 eps Σ|c| / |h'| (trig_roots.hpp), and the
-//    warm path certifies only roots with |h'| >= Σ|c|/16;
-//  - s: both sides' boundaries are correct to rounding but need not be the same double. A
-//    boundary moved by δ moves s by (w_L − w_R)(θ_b) δ (Leibniz): Σ_b |w_L − w_R|_i |Δθ_b| (the
-//    integrands from ModelInternals::pointwise, Δθ_b measured); and the closed-form kernels round
-//    differently for inputs an ulp apart, their own rounding error reaching 3.8e-14 ≈ 170 eps
-//    of the scale (verification/PERFORMANCE.md, σ max against the 113-bit reference): 64 eps of
-//    the scale (max |σ|; max |μ| + R max |σ| for μ) on top, below that documented level.
-//    (The brief's target is 4 ulp; the test WARNs the largest difference met.)
-//  - J: 64 eps of its block scale, widened by the factor of s's bound over its 64 eps (the
-//    boundary terms of J scale with the same jumps).
+// Every state of seq evaluated warm (one workspace along seq) and cold; they must agree as
+// tests/support/warm_compare.hpp says (regions, s with its Leibniz bound, J), and a root born or
+// lost must have been searched cold.
 WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& seq, bool tangent,
                             bool strict = false) {
   WarmStats st;
@@ -100,7 +91,6 @@ WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& se
   size_t prev_regions = 0;
   std::array<int, 3> prev_counts{};
   bool prev_reduced = false, first = true;
-  const double R = m.params().R;
   for (const auto& q : seq) {
     const Point w = point(m, q, tangent, &ws), c = point(m, q, tangent);
     REQUIRE(w.st == c.st);
@@ -111,45 +101,12 @@ WarmStats warm_against_cold(const gt::Model& m, const std::vector<gt::State>& se
     ++st.states;
     st.warm += w.info.warm;
     INFO("state " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " " << q[5]);
-    REQUIRE(w.regions.size() == c.regions.size());
-    const gt::Pointwise pw = gt::ModelInternals::pointwise(m, q);
-    double jump_bound[6] = {0};
+    const gt::test::WarmColdDiff d = gt::test::check_warm_against_cold(
+        m, q, w.s, tangent ? w.J : nullptr, w.regions, c.s, tangent ? c.J : nullptr, c.regions);
+    st.s_ulps = std::max(st.s_ulps, d.s_ulps);
+    st.J_ulps = std::max(st.J_ulps, d.J_ulps);
+    st.theta = std::max(st.theta, d.theta);
     const size_t nr = c.regions.size();
-    for (size_t k = 0; k < nr; ++k) {
-      CHECK(w.regions[k].mode == c.regions[k].mode);
-      CHECK(std::abs(w.regions[k].from - c.regions[k].from) <= 128 * kEps);
-      CHECK(std::abs(w.regions[k].to - c.regions[k].to) <= 128 * kEps);
-      const double d = std::abs(w.regions[k].to - c.regions[k].to);
-      st.theta = std::max({st.theta, std::abs(w.regions[k].from - c.regions[k].from), d});
-      if (nr > 1) {  // the boundary at the end of region k
-        double wl[6], wr[6];
-        pw.integrand(c.regions[k].to, c.regions[k].mode, wl);
-        pw.integrand(c.regions[k].to, c.regions[(k + 1) % nr].mode, wr);
-        for (int i = 0; i < 6; ++i) jump_bound[i] += std::abs(wl[i] - wr[i]) * d * (1 + 1e-6);
-      }
-    }
-    double smax = 0, mmax = 0, widen = 1;
-    for (int i = 0; i < 4; ++i) smax = std::max(smax, std::abs(c.s[i]));
-    for (int i = 4; i < 6; ++i) mmax = std::max(mmax, std::abs(c.s[i]));
-    for (int i = 0; i < 6; ++i) {
-      const double scale = i < 4 ? smax : mmax + R * smax;
-      const double tol = jump_bound[i] + 64 * kEps * scale;
-      CHECK(std::abs(w.s[i] - c.s[i]) <= tol);
-      if (scale > 0) {
-        st.s_ulps = std::max(st.s_ulps, std::abs(w.s[i] - c.s[i]) / (kEps * scale));
-        widen = std::max(widen, tol / (64 * kEps * scale));
-      }
-    }
-    if (tangent) {
-      gt::Tangent J;
-      for (int i = 0; i < 36; ++i) J[i / 6][i % 6] = c.J[i];
-      const double C = gt::block_scale(J, R);
-      for (int i = 0; i < 36; ++i) {
-        const double scale = C * (i / 6 >= 4 ? R : 1.0) * (i % 6 >= 4 ? R : 1.0);
-        CHECK(std::abs(w.J[i] - c.J[i]) <= 64 * kEps * scale * widen);
-        if (scale > 0) st.J_ulps = std::max(st.J_ulps, std::abs(w.J[i] - c.J[i]) / (kEps * scale));
-      }
-    }
     const auto counts = root_counts(m, q, c.info.reduced_kernel);
     bool born_or_lost = false, degree1_change = false;
     for (int f = 0; f < 3 && !first; ++f) {

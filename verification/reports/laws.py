@@ -30,7 +30,7 @@ import time
 import tomllib
 
 from verification.reports.common import ROOT
-from verification.reports.readings import JOBS, run_all
+from verification.reports.readings import JOBS, outdir_and_binary, run_all
 from verification.reports.reproduction.outputs import SCENES
 
 LAW_SCENES = ["default"] + SCENES
@@ -72,15 +72,10 @@ def variants(E_p_kn):
 
 
 def main(argv):
-    if len(argv) not in (2, 3):
-        sys.stderr.write(__doc__)
-        return 2
-    outdir = os.path.abspath(argv[1])
-    binary = os.path.abspath(argv[2] if len(argv) == 3 else os.path.join(ROOT, "build", "release", "shearband"))
-    if not os.access(binary, os.X_OK):
-        sys.stderr.write("laws: the binary %s is not built (cmake --build --preset release)\n" % binary)
-        return 1
-    os.makedirs(outdir, exist_ok=True)
+    args = outdir_and_binary(argv, "laws", __doc__)
+    if isinstance(args, int):
+        return args
+    outdir, binary = args
     kn = hertz_kn_E_p()
     vs = variants(kn["E_p"])
     t0 = time.monotonic()

@@ -184,16 +184,26 @@ def combinations(outdir, singles):
     return [(k[1], k[4]) for k in kept], combos
 
 
-def main(argv):
+def outdir_and_binary(argv, prog, usage):
+    """(OUTDIR, SHEARBAND) of a runner's `OUTDIR [SHEARBAND]`, absolute, OUTDIR created; or the
+    exit status after the message: 2 bad usage, 1 the binary is not built."""
     if len(argv) not in (2, 3):
-        sys.stderr.write(__doc__)
+        sys.stderr.write(usage)
         return 2
     outdir = os.path.abspath(argv[1])
     binary = os.path.abspath(argv[2] if len(argv) == 3 else os.path.join(ROOT, "build", "release", "shearband"))
     if not os.access(binary, os.X_OK):
-        sys.stderr.write("readings: the binary %s is not built (cmake --build --preset release)\n" % binary)
+        sys.stderr.write("%s: the binary %s is not built (cmake --build --preset release)\n" % (prog, binary))
         return 1
     os.makedirs(outdir, exist_ok=True)
+    return outdir, binary
+
+
+def main(argv):
+    args = outdir_and_binary(argv, "readings", __doc__)
+    if isinstance(args, int):
+        return args
+    outdir, binary = args
     t0 = time.monotonic()
     sys.stderr.write("readings: %d single readings x %d scenes, %d at a time\n" % (len(SINGLE), len(SCENES), JOBS))
     status, secs = run_all(outdir, binary, SINGLE)
