@@ -30,9 +30,8 @@
 # Environment: SHEARBAND (the binary, default build/release/shearband), GT_REPORT_PYTHON (the
 # interpreter of the report package verification/reports, default /usr/bin/python3; standard
 # library only). The package runs from the repository root (this script changes there).
-# Exit status: 0 all scenes ran and the report was written; 1 missing binary or interpreter (or
-# --laws-only with another flag);
-# 3 some scene failed (the report is still written and says which).
+# Exit status: 0 all scenes ran and the report was written; 1 missing binary or interpreter, or
+# --laws-only with another flag; 3 some scene failed (the report is still written and says which).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -183,16 +183,23 @@ def laws_section(ldir, report):
 
 
 def _ratio_range(ldir):
-    ratios = []
+    """k(δ₀)/k_n from the parameters the hertz_mindlin_kn runs recorded (summary.json): the default
+    scene's (1 up to rounding when E_p reached the run as derived), and the range over all runs."""
+    ratios, default = [], None
     for s in ["default"] + SCENES:
         for r in Scene(os.path.join(ldir, "hertz_mindlin_kn"), s).runs():
             p = r.get("parameters") or {}
             if all(k in p for k in ("E_p", "nu_p", "f_initial", "R", "k_n")):
                 ratios.append(hertz_stiffness_ratio(p))
+                default = ratios[-1] if s == "default" else default
     if not ratios:
         return "no hertz_mindlin_kn run recorded its parameters"
-    return "k(δ₀)/k_n from %s to %s over the %d runs of `hertz_mindlin_kn`" % (fmt(min(ratios), 3), fmt(max(ratios), 3),
-                                                                              len(ratios))
+    text = "k(δ₀)/k_n from %s to %s over the %d runs of `hertz_mindlin_kn`" % (
+        fmt(min(ratios), 3), fmt(max(ratios), 3), len(ratios))
+    if default is None:
+        return text
+    return "from the parameters the runs recorded: k(δ₀)/k_n = 1 %s %.1e in the default scene, %s" % (
+        "−" if default < 1 else "+", abs(default - 1), text)
 
 
 def _draw_and_link(out, runs, report):
