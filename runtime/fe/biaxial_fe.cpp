@@ -304,7 +304,10 @@ void BiaxialTest::restore(const RunCheckpoint& c) {
   run_.ranks = here.ranks, run_.D = here.D, run_.sigma0 = here.sigma0, run_.notes = here.notes;
   run_.dofs = here.dofs, run_.cells = here.cells, run_.t_setup = here.t_setup;
   t_before_ = c.run.t_total;
-  for (const StepRecord& r : run_.steps) {
+  // The checkpoint stores the numbers; what they measure follows from the scene's law.
+  const OverlapMeasure measure = overlap_measure(sc_.base.model);
+  for (StepRecord& r : run_.steps) {
+    r.validity.overlap_measure = measure;
     validity_.add(r.validity, r.gamma_mean);
     append_curve_row(r);
   }
