@@ -70,10 +70,12 @@ def read_csv(path):
     return {k: [number(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
-def field_picture(out, step, title):
-    d = read_csv(os.path.join(out, "fields_%04d.csv" % step))
-    if not d:
-        return None
+def cell_grid(d):
+    """The cell columns of d (x_diameters, y_diameters) on their grid: grid(key) as rows of y, and
+    the image extent. The centres are rounded to 1e-6 diameters first (eigenmode.csv's come from
+    the mapping, whose rounding differs between cells)."""
+    d["x_diameters"] = [round(x, 6) for x in d["x_diameters"]]
+    d["y_diameters"] = [round(y, 6) for y in d["y_diameters"]]
     xs, ys = sorted(set(d["x_diameters"])), sorted(set(d["y_diameters"]))
     ix = {x: i for i, x in enumerate(xs)}
     iy = {y: j for j, y in enumerate(ys)}
@@ -85,7 +87,14 @@ def field_picture(out, step, title):
         return g
 
     h = xs[1] - xs[0] if len(xs) > 1 else 1.0
-    ext = [xs[0] - h / 2, xs[-1] + h / 2, ys[0] - h / 2, ys[-1] + h / 2]
+    return grid, [xs[0] - h / 2, xs[-1] + h / 2, ys[0] - h / 2, ys[-1] + h / 2]
+
+
+def field_picture(out, step, title):
+    d = read_csv(os.path.join(out, "fields_%04d.csv" % step))
+    if not d:
+        return None
+    grid, ext = cell_grid(d)
     fig, axes = plt.subplots(1, 3, figsize=(12, 6), constrained_layout=True)
     for ax, key, label, cmap in (
         (axes[0], "dgamma", "shear-strain increment of the step", "magma"),
@@ -131,21 +140,10 @@ def eigen_pictures(out, summary):
     m = read_csv(os.path.join(out, "eigenmode.csv"))
     if not m:
         return
-    # The centres come from the mapping (rounding differs between cells): grid them to 1e-6 diameters.
-    m["x_diameters"] = [round(x, 6) for x in m["x_diameters"]]
-    m["y_diameters"] = [round(y, 6) for y in m["y_diameters"]]
+    grid, ext = cell_grid(m)
     xs, ys = sorted(set(m["x_diameters"])), sorted(set(m["y_diameters"]))
     ix = {x: i for i, x in enumerate(xs)}
     iy = {y: j for j, y in enumerate(ys)}
-
-    def grid(key):
-        g = [[float("nan")] * len(xs) for _ in ys]
-        for x, y, v in zip(m["x_diameters"], m["y_diameters"], m[key]):
-            g[iy[y]][ix[x]] = v
-        return g
-
-    h = xs[1] - xs[0] if len(xs) > 1 else 1.0
-    ext = [xs[0] - h / 2, xs[-1] + h / 2, ys[0] - h / 2, ys[-1] + h / 2]
     fig, axes = plt.subplots(1, 2, figsize=(8, 6), constrained_layout=True)
     im = axes[0].imshow(grid("gamma"), origin="lower", extent=ext, cmap="magma", aspect="equal")
     fig.colorbar(im, ax=axes[0], shrink=0.8)

@@ -58,6 +58,12 @@ TEST_CASE("FE scene errors name the key, the value and the range", "[cli]") {
     CHECK(m.find("bad.toml, line 2") != std::string::npos);
   }
   CHECK(message("[output]\noverlap_warning = 0.0\n") == "accepted");
+  // [output] eigenvalues: [0, 50] (0 = off); [specimen] imperfection = "eigenmode" accepted
+  CHECK(message("[output]\neigenvalues = 50\n") == "accepted");
+  const std::string eig = message("[output]\neigenvalues = 51\n");
+  CHECK(eig.find("eigenvalues = 51") != std::string::npos);
+  CHECK(eig.find("[0, 50]") != std::string::npos);
+  CHECK(message("[specimen]\nimperfection = \"eigenmode\"\n") == "accepted");
   CHECK(message("[output]\noverlap_warning = 2.0\n") == "accepted");
 }
 

@@ -163,20 +163,3 @@ TEST_CASE("FE eigenmode imperfection raises nu0 as the mode's shear strain", "[e
   CHECK(spec.materials[4]->model().params().nu0 == Approx(sc.base.model.nu0 + sc.specimen.weak_dnu0).epsilon(1e-15));
   CHECK_THROWS_AS(biaxial_specimen(sc), std::logic_error);  // no mode: refused
 }
-
-TEST_CASE("FE eigenvalues key: range and refusal", "[eigen]") {
-  auto message = [](const std::string& text) {
-    try {
-      (void)parse_fe_scene(text, "bad.toml");
-    } catch (const gt::SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
-  CHECK(message("[output]\neigenvalues = 50\n") == "accepted");
-  const std::string m = message("[output]\neigenvalues = 51\n");
-  CHECK(m.find("eigenvalues") != std::string::npos);
-  CHECK(m.find("51") != std::string::npos);
-  CHECK(m.find("[0, 50]") != std::string::npos);
-  CHECK(message("[specimen]\nimperfection = \"eigenmode\"\n") == "accepted");
-}
