@@ -2,7 +2,7 @@
 # The runs of verification/FE.md "Loss of stability of the discrete problem": the default FE scene
 # with [output] eigenvalues = 6 and the changes of each run, one rank each, into
 # OUT (default out/eigen). Usage: verification/fe/eigen_runs.sh [OUT] [RUN...]
-# (RUN: none_h1 weak_h1 none_h05 weak_h05 none_W10H40_h1 none_W20H40_h1 none_h2 none_W20H40_h2 none_W40H80_h2
+# (RUN: none_h1 weak_h1 none_h05 weak_h05 none_W10H40_h1 none_W20H40_h1 none_h2 none_W20H40_h2 none_W40H80_h2 none_W80H160_h2
 #  eigenmode_h1 none_h1_fine weak_h1_arc; default all). The analysis onset of the same reading:
 #  sed -e 's/^nu0 = 0.25 .*/nu0 = 0.4/' -e 's/^spin = "continuum".*/spin = "none"/' scenes/default.toml > an.toml
 #  build/release/shearband run an.toml --out OUT/analysis --no-plots   (summary.json "onset")
@@ -23,12 +23,13 @@ declare -A changes=(
   [none_W40H80_h2]='imperfection="none" strain_max=0.15 W=40.0 H=80.0 weak_y=40.0 h=2.0 vtu_every=0'
   [none_W20H40_h2]='imperfection="none" strain_max=0.2 W=20.0 H=40.0 weak_y=20.0 h=2.0'
   [none_h2]='imperfection="none" strain_max=0.2 h=2.0'
+  [none_W80H160_h2]='imperfection="none" strain_max=0.11 W=80.0 H=160.0 weak_y=80.0 h=2.0 vtu_every=0'
   [eigenmode_h1]='imperfection="eigenmode"'
   [none_h1_fine]='imperfection="none" strain_max=0.16 strain_step=0.001'
   [weak_h1_arc]='control="auto" stop_after_band=false void_ratio_limit="extrapolate" arc_steps_max=40'
 )
 runs=("$@")
-[ ${#runs[@]} -eq 0 ] && runs=(none_h1 weak_h1 none_h05 weak_h05 none_W10H40_h1 none_W20H40_h1 none_h2 none_W20H40_h2 none_W40H80_h2 eigenmode_h1 none_h1_fine weak_h1_arc)
+[ ${#runs[@]} -eq 0 ] && runs=(none_h1 weak_h1 none_h05 weak_h05 none_W10H40_h1 none_W20H40_h1 none_h2 none_W20H40_h2 none_W40H80_h2 none_W80H160_h2 eigenmode_h1 none_h1_fine weak_h1_arc)
 for n in "${runs[@]}"; do
   [ -n "${changes[$n]+x}" ] || { echo "eigen_runs.sh: unknown run '$n' (allowed: ${!changes[*]})" >&2; exit 2; }
   scene="$out/$n.toml"
