@@ -170,6 +170,15 @@ int main(int argc, char** argv) {
   gt::fe::FeScene sc;
   std::optional<gt::fe::RunCheckpoint> checkpoint;
   if (!resolve_scene(scene_path, restart, out, root, sc, checkpoint)) return 2;
+  // The eigenvalues' crossing is found between consecutive steps, which a checkpoint does not keep
+  // (a restart's scene is the checkpoint's, so refusing the checkpoints refuses the restart too).
+  if (sc.output.eigenvalues > 0 && checkpoint_every > 0) {
+    if (root)
+      std::cerr << "shearband-fe: [output] eigenvalues = " << sc.output.eigenvalues << " with --checkpoint-every "
+                << checkpoint_every << ": allowed together only with --checkpoint-every 0 (a restart would lose the "
+                << "eigenvalues of the steps before it)\n";
+    return 2;
+  }
   const bool want_plots = sc.output.plots && !no_plots;
   if (no_plots) sc.output.plots = false;
   const fs::path path = checkpoint ? fs::path(restart) : out.empty() ? fs::path("out") / sc.output.name : fs::path(out);

@@ -146,7 +146,8 @@ const std::vector<Field<FeOutputSpec>>& fe_output_fields() {
                             0, 2));
     v.push_back(integer_field<O>("eigenvalues", &O::eigenvalues,
                                  "the N eigenvalues nearest 0 of the tangent K x = lambda M x (free dofs, M the lumped L2 "
-                                 "metric of (u/D, omega)) at the start and every converged step, divided by the model's "
+                                 "metric of (u/D, omega); SLEPc on a MUMPS factorisation whatever [loading] solver) at the start and "
+                                 "every converged step, divided by the model's "
                                  "dsigma11/deps11 at q = 0: eigenvalues.csv, eigenmode.csv (the mode of the smallest real "
                                  "part at the first step where it is negative), summary.json eigenvalues (0 = off)",
                                  0, 50));

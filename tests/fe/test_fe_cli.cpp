@@ -102,5 +102,22 @@ TEST_CASE("shearband-fe --help, --print-default, bad input and scene.toml", "[cl
   CHECK(std::filesystem::exists(dir / "tiny" / "summary.json"));
   CHECK(std::filesystem::exists(dir / "tiny" / "load_displacement.csv"));
   CHECK(std::filesystem::exists(dir / "tiny" / "solution_0002.pvtu"));
+  CHECK(!std::filesystem::exists(dir / "tiny" / "eigenvalues.csv"));  // off by default
+  {
+    std::ofstream f(dir / "eigen.toml");
+    f << read_text(dir / "tiny.toml") << "eigenvalues = 2\n";
+  }
+  const std::string eigen_scene = "\"" + (dir / "eigen.toml").string() + "\"";
+  const Ran eig = run_command(exe + " " + eigen_scene + " --out \"" + (dir / "eigen").string() + "\"", dir / "eigen.log");
+  INFO(eig.out);
+  CHECK(eig.code == 0);
+  CHECK(read_text(dir / "eigen" / "eigenvalues.csv").rfind("step,strain,gamma_mean,index,re,im,relative_error\n", 0) == 0);
+  CHECK(std::filesystem::exists(dir / "eigen" / "eigenmode.csv"));
+  CHECK(read_text(dir / "eigen" / "summary.json").find("\"crossing\": \"none\"") != std::string::npos);  // stable this early
+  const Ran eig_ck = run_command(exe + " " + eigen_scene + " --checkpoint-every 1 --out \"" + (dir / "eigen_ck").string() + "\"",
+                                 dir / "eigen_ck.log");
+  CHECK(eig_ck.code == 2);
+  CHECK(eig_ck.out.find("eigenvalues = 2 with --checkpoint-every 1") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir / "eigen_ck"));
   std::filesystem::remove_all(dir);
 }
