@@ -19,9 +19,12 @@
 #   4. with --laws, first runs /usr/bin/python3 -m verification.reports.laws OUTDIR/laws: scenes/default.toml
 #      and the figure scenes as shipped under every contact law of LAWS.md (paper; rolling_limit
 #      eta_r = 0.05, 0.1, 0.3; hertz_mindlin with the E_p that gives k_n at the initial overlap, and
-#      glass) into OUTDIR/laws/<variant>/<scene> (no plots, 2 runs at a time), and the report's
-#      generated "## Other contact laws" section is written from those runs (with the figure
-#      verification/reproduction/laws_band.png). Without --laws the report keeps that section as
+#      glass) into OUTDIR/laws/<variant>/<scene> (no plots, 2 runs at a time), and the layer
+#      scenes/layer.toml in its continuum, cosserat and none readings under each law into
+#      OUTDIR/laws/<variant>/layer_<reading> (with the rolling-limit fractions of its last profile,
+#      from `shearband eval`), and the report's generated "## Other contact laws" section is written
+#      from those runs (with the figures verification/reproduction/laws_band.png and
+#      laws_layer.png). Without --laws the report keeps that section as
 #      the committed REPRODUCTION.md has it. --laws-only runs step 4 alone and rewrites only that
 #      section of verification/REPRODUCTION.md (the rest, its run times included, byte for byte).
 #

@@ -102,8 +102,9 @@ def reading_scenes(outdir, name, overrides, scenes=SCENES):
     return paths
 
 
-def run_all(outdir, binary, readings, scenes=SCENES):
-    """Runs every (reading, scene) in parallel; returns {name: {scene: exit status}}, seconds."""
+def run_all(outdir, binary, readings, scenes=SCENES, command="run"):
+    """Runs every (reading, scene) in parallel with `binary COMMAND` ("run", or "layer" for a layer
+    scene); returns {name: {scene: exit status}}, seconds."""
     jobs = []
     for name, _, _, overrides in readings:
         for scene, path in reading_scenes(outdir, name, overrides, scenes):
@@ -116,7 +117,7 @@ def run_all(outdir, binary, readings, scenes=SCENES):
         out = os.path.join(outdir, name, scene)
         t = time.monotonic()
         with open(os.path.join(outdir, name, scene + ".log"), "w") as log:
-            rc = subprocess.call([binary, "run", path, "--out", out, "--no-plots"], stdout=log, stderr=log)
+            rc = subprocess.call([binary, command, path, "--out", out, "--no-plots"], stdout=log, stderr=log)
         return name, scene, rc, time.monotonic() - t
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=JOBS) as ex:
