@@ -157,7 +157,6 @@ def layer_rolling(binary, d):
                           {"error": "shearband eval failed (exit %d): %s" % (e.returncode, (e.stderr or "").strip())})
     y = [fnum(r["y_diameters"]) for r in rows]
     w = fnum(summ["band"]["thickness_diameters_final"]["half_peak"])
-
     R = float(summ["parameters"]["R"])
 
     def nearest(y0):
@@ -182,18 +181,20 @@ def write_json(path, doc):
 
 
 def run_layers(outdir, binary, vs):
-    """Every variant's layer runs; {variant: {reading: exit status}}, wall seconds."""
+    """Every variant's layer runs, then the rolling fractions of the rolling_limit ones;
+    {variant: {reading: exit status}}, wall seconds of the runs, wall seconds of the fractions."""
     t0 = time.monotonic()
     status, _ = run_all(outdir, binary, layer_jobs(vs), ["layer"], command="layer")
     out = {n: {} for n, _, _, _ in vs}
     for name, st in status.items():
         v, r = name.split("/layer_")
         out[v][r] = st["layer"]
+    t1 = time.monotonic()
     for n, f, _, _ in vs:
         if f == "rolling_limit":
             for r, _, _ in LAYER_READINGS:
                 layer_rolling(binary, layer_dir(outdir, n, r))
-    return out, time.monotonic() - t0
+    return out, t1 - t0, time.monotonic() - t1
 
 
 def main(argv):
@@ -212,7 +213,7 @@ def main(argv):
         secs.update(t)
         sys.stderr.write("laws: %s in %.1f s (run seconds summed)\n" % (v[0], secs[v[0]]))
     sys.stderr.write("laws: the layer, %d variants x %d readings\n" % (len(vs), len(LAYER_READINGS)))
-    layer_status, layer_s = run_layers(outdir, binary, vs)
+    layer_status, layer_s, rolling_s = run_layers(outdir, binary, vs)
     total = time.monotonic() - t0
     doc = {
         "hertz_kn": kn,
@@ -223,7 +224,7 @@ def main(argv):
         "layer": {"scene": "scenes/layer.toml", "readings": [{"name": r, "label": l,
                                                                 "overrides": {"[%s] %s" % tk: val for tk, val in ov.items()}}
                                                                for r, l, ov in LAYER_READINGS],
-                  "exit_status": layer_status, "seconds": round(layer_s, 2)},
+                  "exit_status": layer_status, "seconds": round(layer_s, 2), "rolling_seconds": round(rolling_s, 2)},
         "total_seconds": round(total, 2),
         "jobs": JOBS,
     }

@@ -393,10 +393,16 @@ def _layer_block(doc, lruns, report):
     if not lruns:
         return ["The layer (`shearband layer`) was not run by this runner.", ""]
     lay = doc["layer"]
+    ref = next((r for r in lruns.values() if r.summary is not None), None)
+    lo = (ref.summary.get("layer_options") or {}) if ref else {}
+    setup = ("the default model at ν₀ = %s, H = %s diameters, P2 elements of h = %s d in the band zone, "
+             "%s ends, the centre γ stepped to %s with T_y held" % (
+                 fmt(ref.get("parameters", "nu0")), fmt(fnum(lo.get("H_diameters"))), fmt(fnum(lo.get("h_diameters"))),
+                 lo.get("omega_bc"), fmt(fnum(lo.get("gamma_stop"))))) if ref else "no run wrote its summary"
     out = ["The nonlinear layer (LAYER.md; `shearband layer`, the only place where the moment balance is solved "
-           "across the band): scenes/layer.toml (the default model at ν₀ = 0.25, H = 20 diameters, P2 elements of "
-           "h = 0.1 d in the band zone, rough ends, the centre γ stepped to 0.4 with T_y held) under every variant, "
-           "in the readings %s; %s s wall clock for the %d runs, 2 at a time (shared machine). Thickness: **half-peak** "
+           "across the band): scenes/layer.toml (%s) under every variant, "
+           "in the readings %s; %s s wall clock for the %d runs, 2 at a time, and %s s for the rolling-limit "
+           "fractions (shared machine). Thickness: **half-peak** "
            "the width where the step's shear increment is at least half its peak, **ω** the width where ω is at least "
            "10 %% of its peak (verification/LAYER.md), both at the last step; **§5** the SHEARBAND.md §5 procedure the "
            "layer run computes at the same θ_B and γ (`compare_band_m0`). Residual: the layer's moment rows at the "
@@ -406,19 +412,30 @@ def _layer_block(doc, lruns, report):
            "last profile's quadrature points under the run's recorded parameters (the layer writes the state ε, κ "
            "at every quadrature point but not its contact modes), at the centre, at the band edges (the quadrature "
            "point nearest y = ± half the half-peak width; the larger of the two) and the largest over the layer "
-           "(with its y)%s. Largest overlap: summary.json `validity`, the worst over the quadrature points and steps."
-           % ("; ".join("`%s` (%s)" % (r["name"], r["label"]) for r in lay["readings"]), fmt(fnum(lay.get("seconds")), 3),
-              len(lruns), _contact_check(lruns)), ""]
+           "(with its y)%s. Largest overlap: summary.json `validity`, the worst over the quadrature points and steps.%s"
+           % (setup, "; ".join("`%s` (%s)" % (r["name"], r["label"]) for r in lay["readings"]), fmt(fnum(lay.get("seconds")), 3),
+              len(lruns), fmt(fnum(lay.get("rolling_seconds")), 3), _contact_check(lruns), _layer_kn(lruns)), ""]
     failed = ["`%s` %s (exit %d%s)" % (n, rd, rc, ": " + (lruns[(n, rd)].summary or {}).get("message", "")
                                        if lruns.get((n, rd)) and lruns[(n, rd)].summary else "")
               for n, st in lay["exit_status"].items() for rd, rc in st.items() if rc]
-    out += ["Layer runs that stopped before γ = 0.4 or failed: %s." % ("; ".join(failed) if failed else "none"), ""]
+    out += ["Layer runs that stopped before γ = %s or failed: %s." % (fmt(fnum(lo.get("gamma_stop"))),
+                                                                      "; ".join(failed) if failed else "none"), ""]
     out += [layer_table(doc, lruns), ""]
     draw_layer(lruns, _readings(doc), LAYER_FIGURE)
     rel = os.path.relpath(LAYER_FIGURE, os.path.dirname(os.path.abspath(report))).replace(os.sep, "/")
     out += ["![the layer's band thickness (half-peak and ω widths, diameters) against the centre γ under each law, "
             "per reading](%s)" % rel, ""]
     return out
+
+
+def _layer_kn(lruns):
+    """k(δ₀)/k_n of hertz_mindlin_kn's layer runs, from the parameters they recorded."""
+    p = [r.summary["parameters"] for (n, _), r in lruns.items() if n == "hertz_mindlin_kn" and r.summary is not None]
+    if not p:
+        return ""
+    k = [hertz_stiffness_ratio(x) for x in p]
+    return " `hertz_mindlin_kn` in the layer: k(δ₀)/k_n = 1 %s %.1e from the parameters its runs recorded." % (
+        "−" if max(k, key=lambda x: abs(x - 1)) < 1 else "+", max(abs(x - 1) for x in k))
 
 
 def _contact_check(lruns):
