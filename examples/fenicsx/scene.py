@@ -2,8 +2,9 @@
 
 Every key of shearband-fe's scene is known here with its default and range (runtime/fe/fe_scene.cpp);
 an unknown key, a wrong type or a value out of range is refused with the key, the value and the
-range, and so is a value the example does not implement (the arc-length controls, GMRES + AMG, the
-random imperfection, a void-ratio limit other than "stop": gtshearband.Model has no such option).
+range, and so is a value the example does not implement (the arc-length controls, GMRES + AMG or
+GAMG, the random and eigenmode imperfections, a void-ratio limit other than "stop", the tangent's
+eigenvalues: gtshearband.Model or this host has no such option).
 [model] goes to gtshearband.Model(**model), which checks it with the CLI's messages.
 """
 import math
@@ -38,6 +39,15 @@ def _choice(*allowed, supported=None):
     return str, check
 
 
+def _off_only(lo, hi):
+    """An integer key of shearband-fe whose feature this example does not have: only 0 (off) runs."""
+    def check(v, _t):
+        if lo <= v <= hi and v != 0:
+            raise SceneError(f"= {v} is not supported by this example (supported: 0; shearband-fe runs it)")
+        return lo <= v <= hi, f"[{lo}, {hi}]"
+    return int, check
+
+
 def _boolean():
     return bool, lambda v, _t: (True, "true or false")
 
@@ -52,7 +62,7 @@ SPECIMEN = [
     ("u_degree", 2, _integer(1, 4)),
     ("omega_degree", 2, _integer(1, 4)),
     ("platens", "smooth", _choice("smooth", "rough")),
-    ("imperfection", "weak_zone", _choice("weak_zone", "random", "none", supported=("weak_zone", "none"))),
+    ("imperfection", "weak_zone", _choice("weak_zone", "random", "none", "eigenmode", supported=("weak_zone", "none"))),
     ("weak_dnu0", 0.02, _number(0.0, 0.2)),
     ("weak_x", 0.0, (float, lambda v, t: (0 <= v <= t["W"], f"[0, W] = [0, {t['W']:g}]"))),
     ("weak_y", 10.0, (float, lambda v, t: (0 <= v <= t["H"], f"[0, H] = [0, {t['H']:g}]"))),
@@ -66,7 +76,7 @@ LOADING = [
                                                  f"(0, strain_max] = (0, {t['strain_max']:g}]"))),
     ("max_cuts", 3, _integer(0, 30)),
     ("lateral", "initial", _choice("initial")),
-    ("solver", "mumps", _choice("mumps", "gmres_amg", supported=("mumps",))),
+    ("solver", "mumps", _choice("mumps", "gmres_amg", "gamg", supported=("mumps",))),
     ("newton_rtol", 1e-10, _number(1e-15, 1e-3)),
     ("newton_max", 25, _integer(1, 200)),
     ("stop_after_band", True, _boolean()),
@@ -83,6 +93,7 @@ OUTPUT = [
     ("picture_count", 3, _integer(1, 20)),
     # as shearband-fe: 2 R puts two centres together
     ("overlap_warning", 0.1, _number(0.0, 2.0)),
+    ("eigenvalues", 0, _off_only(0, 50)),  # shearband-fe's eigen-analysis of the tangent
 ]
 TABLES = {"specimen": SPECIMEN, "loading": LOADING, "output": OUTPUT}
 
