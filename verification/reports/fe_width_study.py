@@ -159,7 +159,9 @@ def run_one(cfg, work, ranks):
         wall = time.monotonic() - t0
         record = {"name": cfg["name"], "started": started, "wall_s": round(wall, 1), "uptime_before": before,
                   "uptime_after": uptime(), "ranks": ranks, "exit_status": rc,
-                  "command": "mpirun -np %d shearband-fe scene.toml --out out -q" % ranks, "keys": cfg["keys"]}
+                  "command": "mpirun -np %d shearband-fe scene.toml --out out -q" % ranks, "keys": cfg["keys"],
+                  "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                                           text=True).stdout.strip()}
         with open(record_path, "w") as f:
             json.dump(record, f, indent=1)
         print("%s: exit %d after %.1f s" % (cfg["name"], rc, wall), flush=True)
@@ -725,11 +727,14 @@ def section(entries, write_pictures):
          "last step's cell fields); do not edit, rerun `scripts/fe_width_study.sh --report-only`. Issue 23 items 1 "
          "and 3.", "",
          "Every run is scenes/fe_default.toml (ν₀ = 0.4, the weak zone ν₀ + 0.02 within 1.5 diameters) with "
-         "h = %g diameter, H = 2W, plots off, on 1 MPI rank, one run after the other on the shared 2-core machine "
+         "h = %g diameter, H = 2W, plots off, on 1 MPI rank (shearband-fe built at %s), one run after the other on "
+         "the shared 2-core machine "
          "(wall times are of a loaded machine; the 1-minute load average before and after each is in the table). "
          "Weak zone at the left side: (0, H/2) as in the default scene; interior seed: the same zone at (W/2, H/2); "
          "random: `imperfection = \"random\"` with seeds 1–3. The run stops 2 steps after the band forms "
-         "(`stop_after_band`) or where a step fails after 3 halvings." % H_ELEMENT, "",
+         "(`stop_after_band`) or where a step fails after 3 halvings. The eigenvalues of the tangent against W "
+         "are the section \"Loss of stability of the discrete problem\"." % (H_ELEMENT, ", ".join(commits(entries))),
+         "",
          "Two measures of one algorithm (runtime/fe/band_measure.cpp): the program's, on the step increment at "
          "the formation step (that step's row of load_displacement.csv), and the same algorithm ported to numpy (fe_width_study.py "
          "`measure_band`) on the accumulated shear strain γ at the last step. The port applied to the stored "
@@ -778,6 +783,15 @@ def wrap(p):
     indent = "  " if p.startswith("- ") else ""
     return textwrap.fill(glued, 100, subsequent_indent=indent, break_long_words=False,
                          break_on_hyphens=False).replace("\0", " ")
+
+
+# The records of 2026-12-22 predate record.json's "commit": their shearband-fe was built from main
+# at dbbe221 (the worktree's C++ was main's throughout).
+FIRST_COMMIT = "dbbe221"
+
+
+def commits(entries):
+    return sorted({e["record"].get("commit", FIRST_COMMIT) for e in entries if e["run"]})
 
 
 def cmd_report(args):
