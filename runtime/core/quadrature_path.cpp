@@ -199,6 +199,14 @@ void piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode
 
 TrigPoly2 derivative(const TrigPoly2& c) { return {0.0, c[2], -c[1], 2 * c[4], -2 * c[3]}; }
 
+// The largest σ (distance of a branch point from the real axis) at which n-point Gauss–Legendre
+// on a panel of half width h misses kPlainTolerance: ρ^(−2n) = tol, ρ = y + √(1 + y²) with
+// y = σ/h, so y = (ρ² − 1)/(2ρ) (quadrature_path.hpp).
+double sinh_sigma_max(int n, double h) {
+  const double rho = std::pow(kPlainTolerance, -0.5 / n);
+  return h * (rho * rho - 1) / (2 * rho);
+}
+
 }  // namespace
 
 void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const TrigPoly2& hc,
@@ -212,6 +220,7 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
   const double scale = std::abs(hc[0]) + std::abs(hc[1]) + std::abs(hc[2]) + std::abs(hc[3]) + std::abs(hc[4]);
   double crit[kMaxTrigRoots];
   int n_min = 0, n_gap = 0;
+  const double sigma_max = sinh_sigma_max(n, 0.5 * g_quadrature_panel);
   double minima[4], sigma[4], gaps[4], half[4];
   for (int k = 0, nc = trig_roots(d1, crit); k < nc && n_min < 4 && n_gap < 4; ++k) {
     const double eps = -trig_eval(hc, crit[k]), alpha = -0.5 * trig_eval(d2, crit[k]);
@@ -221,7 +230,7 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
     }
     // Above the rounding of δ = δ₀ − Δu_n (else the cusp is narrower than rounding resolves,
     // and its contribution, ~ε/√α, is below it too).
-    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0 && eps < kSigmaMax * kSigmaMax * alpha) {
+    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0 && eps < sigma_max * sigma_max * alpha) {
       minima[n_min] = crit[k];
       sigma[n_min++] = std::sqrt(eps / alpha);
     }

@@ -31,9 +31,13 @@ inline thread_local double g_quadrature_panel = kQuadraturePanel;
 inline constexpr double kNearTangency = 1.0;
 inline constexpr double kResolvable = 1e-12;
 inline constexpr double kSinhNodesPerUnit = 4.0;
-// ... and only when its branch points are within kSigmaMax rad of the real axis (farther, the
-// panels' Gauss–Legendre converges as fast without the map).
-inline constexpr double kSigmaMax = 0.3;
+// ... and only when n-point Gauss–Legendre on the widest panel (half width h) would not already
+// resolve them: its error bound for a singularity at distance σ from the real axis is ~ρ^(−2n),
+// ρ = σ/h + √(1 + σ²/h²) (the Bernstein ellipse through it, worst with the singularity over the
+// panel's middle), so the map is used while ρ^(−2n) > kPlainTolerance, i.e. σ below
+// sinh_sigma_max(n, h). (A fixed 0.3 rad let states with σ = 0.30 … 0.41 through at 20 nodes,
+// errors up to 6.3e-13: the sweep of 2026-12-22.)
+inline constexpr double kPlainTolerance = 0x1p-52;
 // A near-zero minimum of δ outside a region counts at its end when its branch points, at
 // distance hypot(m − end, σ), are closer than kNearEnd of the region's width.
 inline constexpr double kNearEnd = 0.25;

@@ -74,6 +74,21 @@ inline std::vector<HertzCase> hertz_cases() {
     ModelParams pc = p;
     pc.chi = 0.9;
     add("chi = 0.9 with shear and contact loss", {0.9 * d, 0.6 * d, 0.1 * d, -0.2 * d, 0.1 * d / p.R, 0}, pc);
+    // Contact everywhere, δ's complex zeros a moderate distance s from the real axis (the sweep's
+    // failures of 2026-12-22 had s = 0.30 … 0.41 rad and a sliding region across a minimum of δ).
+    // With ε22 = 0 and ε12 = −ε21 = −w: δ = δ₀ − Rε11(1 + cos 2θ), zero at cos 2θ = δ₀/(Rε11) − 1
+    // = cosh 2s, so ε11 = 2d/(1 + cosh 2s); Δu_t = 2Rw (uniform), so h_+ = 12G*Rw − μE*δ ≥ 0 where
+    // δ ≤ 12G*Rw/(μE*): w = μE*δ_min/(6G*R) slides where δ < 2δ_min, δ_min = δ₀ − 2Rε11, around
+    // the minima θ = 0, π. The curvature (a first harmonic in Δu_t) lengthens one sliding region,
+    // so a minimum sits inside a wide panel: at s = 0.35 the rule before the fix gave 7.9e-13.
+    for (const double s : {0.35, 0.4, 0.6}) {
+      const double e11 = 2 * d / (1 + std::cosh(2 * s)), w = p.mu * E * (hertz_delta0(p) - 2 * p.R * e11) / (6 * G * p.R);
+      const std::string at = " (zeros of delta " + std::to_string(s).substr(0, 4) + " rad off the axis)";
+      add("contact everywhere, sliding across the minima" + at, {e11, -w, w, 0, 0, 0}, p);
+      ModelParams pr = pk;
+      pr.chi = 0.2;
+      add("contact everywhere, sliding, curvature, k_s != k_ns" + at, {e11, -w, w, 0, 0.5 * d / p.R, -0.3 * d / p.R}, pr);
+    }
   }
   return out;
 }
