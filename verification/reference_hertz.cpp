@@ -59,11 +59,14 @@ const char* name_of(Mode m) {
 
 // Stopping tolerance of the tanh-sinh refinement (difference of two levels, relative to the L1
 // size): the finer level is then accurate far below it (the error of a level is about the square
-// of the previous one's, relative), 1e-25 in float128 (eps 1.9e-34), 1e-36 in 50 digits.
+// of the previous one's, relative). In float128 (eps 1.9e-34, the sweep's referee) 1e-17: measured
+// against the 50-digit referee on the hard cases of tests/support/hertz_cases.hpp and 150 seeded
+// states, the error stays at 7.6e-35 (rounding), as with 1e-25, for half the nodes (at 1e-13 it
+// is 1.6e-31 for 7% fewer instructions); a referee certifying 1e-13 needs ≲ 1e-16. 1e-36 in 50 digits.
 template <class Real>
 Real tolerance();
 template <>
-Quad tolerance<Quad>() { return Quad(1e-25); }
+Quad tolerance<Quad>() { return Quad(1e-17); }
 template <>
 Mp50 tolerance<Mp50>() { return Mp50("1e-36"); }
 
@@ -102,6 +105,10 @@ struct Trig {
   Trig deriv() const { return {Real(0), b1, -a1, 2 * b2, -2 * a2}; }
 };
 
+// ---- roots on [0, 2π): see roots() below
+constexpr int kDepth = 4;     // derivative levels above the sampled one
+constexpr int kSamples = 512;  // samples of the deepest level
+
 template <class Real>
 struct Law {
   Real R, k_s, k_ns, mu, chi, E, G, sqrtRs, d0;
@@ -110,6 +117,7 @@ struct Law {
   Real pi, two_pi, prefactor;
   Trig<Real> du_n, du_t;  // (3.14), (3.15) as harmonics
   Trig<Real> g[3];        // −δ, 6G*Δu_t − μE*δ, 6G*Δu_t + μE*δ
+  std::vector<Real> sample_c, sample_s;  // cos, sin of the root finder's samples (roots() below)
 };
 
 template <class Real>
@@ -128,6 +136,8 @@ Law<Real> make_law(const Params& p, const std::array<Real, 6>& q) {
   L.e11 = q[0], L.e12 = q[1], L.e21 = q[2], L.e22 = q[3], L.k1 = q[4], L.k2 = q[5];
   L.pi = boost::math::constants::pi<Real>();
   L.two_pi = 2 * L.pi;
+  L.sample_c.resize(kSamples + 1), L.sample_s.resize(kSamples + 1);
+  for (int i = 0; i <= kSamples; ++i) sincos_of(Real(L.two_pi * i / kSamples), L.sample_s[i], L.sample_c[i]);
   // (3.25), (3.23) and the prefactor N/(2π) · 1/(πR(1+ν)) of (2.1)–(2.4).
   const Real nu0 = p.nu0;
   const Real nu = nu0 + (1 + nu0) * (L.e11 + L.e22);
@@ -211,8 +221,6 @@ void integrand(const Law<Real>& L, Mode mode, const Real& c, const Real& s, Real
 }
 
 // ---- roots on [0, 2π) --------------------------------------------------------------------
-constexpr int kDepth = 4;     // derivative levels above the sampled one
-constexpr int kSamples = 512;  // samples of the deepest level
 
 template <class Real>
 Real solve(const Trig<Real>& f, const Real& a, const Real& b, const Real& fa, const Real& fb) {
@@ -237,10 +245,13 @@ std::vector<Real> roots(const Law<Real>& L, const Trig<Real>& f, int level) {
     breaks.push_back(L.two_pi);
   }
   std::vector<Real> out;
-  Real fa = f.at(breaks[0]);
+  // At the deepest level the breaks are the samples, whose cos and sin make_law tabulated (the
+  // same values sincos gives: ~2/3 of the referee's time went to recomputing them per function).
+  auto f_at = [&](size_t i) { return level == kDepth ? f.at(L.sample_c[i], L.sample_s[i]) : f.at(breaks[i]); };
+  Real fa = f_at(0);
   for (size_t i = 0; i + 1 < breaks.size(); ++i) {
     const Real a = breaks[i], b = breaks[i + 1];
-    const Real fb = f.at(b);
+    const Real fb = f_at(i + 1);
     if (fa == 0) out.push_back(a);
     else if (fb != 0 && (fa < 0) != (fb < 0) && b > a) out.push_back(solve(f, a, b, fa, fb));
     fa = fb;
@@ -301,13 +312,7 @@ void tanh_sinh(const Law<Real>& L, Mode mode, const Real& a, const Real& b, Real
   // |u| <= u_max: the weights there are below e^{−π sinh u_max} (1e-101 at 5, 1e-37 at 4).
   const Real u_max = std::numeric_limits<Real>::digits10 > 40 ? Real(5) : Real(4);
   std::array<Real, 6> sum{}, l1{};  // Σ g(u) over the nodes so far (times the step: the integral)
-  auto add = [&](const Real& u) {
-    // x = tanh(π/2 sinh u), 1 − |x| = 2/(1 + e^{π sinh |u|}) without cancellation; dx/du = π/2 cosh u / cosh²(π/2 sinh u)
-    const Real sh = half_pi * sinh(u);
-    const Real ch = cosh(sh);
-    const Real weight = half_pi * cosh(u) / (ch * ch);
-    const Real comp = 2 / (1 + exp(2 * abs(sh)));
-    const Real theta = u > 0 ? b - h * comp : (u < 0 ? a + h * comp : m);
+  auto at = [&](const Real& theta, const Real& weight) {
     Real sn, cs, w[6];
     sincos_of(theta, sn, cs);
     integrand(L, mode, cs, sn, w);
@@ -316,14 +321,24 @@ void tanh_sinh(const Law<Real>& L, Mode mode, const Real& a, const Real& b, Real
       l1[i] += weight * abs(w[i]);
     }
   };
-  add(Real(0));
-  for (int k = 1; k <= static_cast<int>(u_max); ++k) add(Real(k)), add(Real(-k));
+  // The nodes ±u share their transcendental parts (4 of the 5 per node: half the cost of the rule).
+  auto add_pair = [&](const Real& u) {  // u > 0
+    // x = tanh(π/2 sinh u), 1 − |x| = 2/(1 + e^{π sinh |u|}) without cancellation; dx/du = π/2 cosh u / cosh²(π/2 sinh u)
+    const Real sh = half_pi * sinh(u);
+    const Real ch = cosh(sh);
+    const Real weight = half_pi * cosh(u) / (ch * ch);
+    const Real comp = 2 / (1 + exp(2 * abs(sh)));
+    at(b - h * comp, weight);
+    at(a + h * comp, weight);
+  };
+  at(m, half_pi);  // u = 0: weight π/2
+  for (int k = 1; k <= static_cast<int>(u_max); ++k) add_pair(Real(k));
   Real step = 1;
   std::array<Real, 6> prev = sum;
   bool converged = false;
   for (int level = 1; level <= 12 && !converged; ++level) {
     step /= 2;
-    for (int k = 1; Real(k) * step <= u_max; k += 2) add(Real(k) * step), add(-Real(k) * step);
+    for (int k = 1; Real(k) * step <= u_max; k += 2) add_pair(Real(k) * step);
     bool done = level >= 3;  // (two levels may agree by accident on a coarse grid)
     // Relative to the L1 size, with a floor of tol·|f_initial|(1 + R)(b − a): a piece whose
     // integrand is ~0 (a sliver next to a double root) then stops at rounding, not at level 12.
