@@ -10,12 +10,13 @@
 //                                    the paper's closed form on the same states for a ratio
 //   bench_hertz speed-path [N] [reps] the same without the slow alternatives
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <time.h>
 
 #include "runtime/core/quadrature_path.hpp"
 #include "runtime/methods/evaluate_method.hpp"
@@ -25,7 +26,12 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Thread CPU time: the machine is shared (a loaded core's wall time counts the waits too).
+double now_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
 
 int convergence(double panel) {
   gt::core::g_quadrature_panel = panel;
@@ -84,7 +90,7 @@ int speed(int n, int reps, bool only_path) {
   const int nj = std::min(n, 20);
   std::vector<std::array<std::array<double, 6>, 6>> refJ(nj);
   for (int i = 0; i < nj; ++i) refJ[i] = gt::ref::tangent(gt::test::to_ref(S[i].p), S[i].q);
-  std::printf("# %d states (gt::test::draw, law hertz_mindlin), %d repetitions, median; errors: max over the states\n", n, reps);
+  std::printf("# %d states (gt::test::draw, law hertz_mindlin), %d repetitions after an untimed one, median of thread CPU time; errors: max over the states\n", n, reps);
   std::printf("%-34s %-6s %12s %12s %12s %12s\n", "method", "output", "us/state", "sigma max", "mu max", "J max (20)");
   struct R {
     gt::Response s;
@@ -93,11 +99,12 @@ int speed(int n, int reps, bool only_path) {
   auto run = [&](const std::string& label, bool tangent, auto&& eval) {
     std::vector<double> t;
     double es = 0, em = 0, ej = 0;
+    for (int i = 0; i < n; ++i) eval(i, tangent);  // untimed: first-use tables (the rule's nodes), caches
     for (int r = 0; r < reps; ++r) {
-      const auto t0 = Clock::now();
+      const double t0 = now_us();
       double sink = 0;
       for (int i = 0; i < n; ++i) sink += eval(i, tangent).s[0];
-      t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+      t.push_back((now_us() - t0) / n);
       if (sink == 12345.678) std::printf(" ");
     }
     for (int i = 0; i < n; ++i) {
@@ -120,15 +127,15 @@ int speed(int n, int reps, bool only_path) {
   }
   for (const bool tangent : {false, true}) {
     std::vector<double> t;
-    for (int r = 0; r < reps; ++r) {
-      const auto t0 = Clock::now();
+    for (int r = 0; r <= reps; ++r) {  // r = 0 untimed (first use)
+      const double t0 = now_us();
       double sink = 0;
       for (int i = 0; i < n; ++i) {
         R x{};
         paper[i].evaluate_point(S[i].q.data(), x.s.data(), tangent ? &x.J[0][0] : nullptr);
         sink += x.s[0];
       }
-      t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+      if (r > 0) t.push_back((now_us() - t0) / n);
       if (sink == 12345.678) std::printf(" ");
     }
     std::sort(t.begin(), t.end());
