@@ -9,6 +9,8 @@
 //                                    the 113-bit referee (s) and the 50-digit one (J, first 20);
 //                                    the paper's closed form on the same states for a ratio
 //   bench_hertz speed-path [N] [reps] the same without the slow alternatives
+//   bench_hertz profile T reps [law]  only the material-point calls on speed's first 200 states
+//                                    (T = 1: with J), for callgrind: --toggle-collect='*profile_loop*'
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -162,6 +164,35 @@ int speed(int n, int reps, bool only_path) {
   return 0;
 }
 
+// No referee, no timing: reps passes of evaluate_point over speed's first 200 states, the
+// instruction counts per state from two runs' difference (first-use tables cancel).
+__attribute__((noinline)) double profile_loop(const std::vector<gt::Model>& models, const std::vector<gt::test::Sample>& S,
+                                              bool tangent, int reps) {
+  double sink = 0;
+  for (int r = 0; r < reps; ++r)
+    for (size_t i = 0; i < S.size(); ++i) {
+      double s[6], J[36];
+      models[i].evaluate_point(S[i].q.data(), s, tangent ? J : nullptr);
+      sink += s[0];
+    }
+  return sink;
+}
+
+int profile(bool tangent, int reps, const std::string& law) {
+  std::vector<gt::test::Sample> S;
+  std::mt19937_64 rng(2026);
+  for (int i = 0; i < 200; ++i) {
+    auto s = gt::test::draw(rng, i % 6000);  // as speed()
+    s.p.law = law;
+    s.p.f_c = 0.0;
+    S.push_back(s);
+  }
+  std::vector<gt::Model> models;
+  for (const auto& s : S) models.emplace_back(s.p);
+  std::printf("%.17g\n", profile_loop(models, S, tangent, reps));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -169,6 +200,8 @@ int main(int argc, char** argv) {
   if (what == "convergence") return convergence(argc > 2 ? std::atof(argv[2]) : gt::core::kQuadraturePanel);
   if (what == "speed" || what == "speed-path")
     return speed(argc > 2 ? std::atoi(argv[2]) : 400, argc > 3 ? std::atoi(argv[3]) : 5, what == "speed-path");
-  std::fprintf(stderr, "usage: bench_hertz convergence [W] | speed [N > 0] [reps > 0] | speed-path [N] [reps]\n");
+  if (what == "profile" && argc >= 4 && std::atoi(argv[3]) > 0)
+    return profile(std::atoi(argv[2]) != 0, std::atoi(argv[3]), argc > 4 ? argv[4] : "hertz_mindlin");
+  std::fprintf(stderr, "usage: bench_hertz convergence [W] | speed [N > 0] [reps > 0] | speed-path [N] [reps] | profile T reps [law]\n");
   return 2;
 }
