@@ -35,8 +35,11 @@ inline constexpr double kSinhNodesPerUnit = 4.0;
 // resolve them: its error bound for a singularity at distance σ from the real axis is ~ρ^(−2n),
 // ρ = σ/h + √(1 + σ²/h²) (the Bernstein ellipse through it, worst with the singularity over the
 // panel's middle), so the map is used while ρ^(−2n) > kPlainTolerance, i.e. σ below
-// sinh_sigma_max(n, h). (A fixed 0.3 rad let states with σ = 0.30 … 0.41 through at 20 nodes,
-// errors up to 6.3e-13: the sweep of 2026-12-22.)
+// sinh_sigma_max(n, h) (0.81 rad at n = 20). σ here is the quadratic estimate √(ε/α); for this
+// law's δ (harmonics 0 and 2) the true distance is asinh √(ε/α), so at the threshold the bound is
+// 2.8e-15, not 2^-52, times the branch point's strength (~2e-6 of the scale, measured). (A fixed
+// 0.3 rad let states with σ = 0.30 … 0.41 through at 20 nodes, errors up to 6.3e-13: the sweep of
+// 2026-12-22.)
 inline constexpr double kPlainTolerance = 0x1p-52;
 // A near-zero minimum of δ outside a region counts at its end when its branch points, at
 // distance hypot(m − end, σ), are closer than kNearEnd of the region's width.
