@@ -86,11 +86,11 @@ def set_key(text, table, key, value):
     return "\n".join(lines)
 
 
-def reading_scenes(outdir, name, overrides):
+def reading_scenes(outdir, name, overrides, scenes=SCENES):
     d = os.path.join(outdir, name, "scenes")
     os.makedirs(d, exist_ok=True)
     paths = []
-    for s in SCENES:
+    for s in scenes:
         with open(os.path.join(ROOT, "scenes", s + ".toml")) as f:
             text = f.read()
         for (table, key), value in sorted(overrides.items()):
@@ -102,11 +102,11 @@ def reading_scenes(outdir, name, overrides):
     return paths
 
 
-def run_all(outdir, binary, readings):
+def run_all(outdir, binary, readings, scenes=SCENES):
     """Runs every (reading, scene) in parallel; returns {name: {scene: exit status}}, seconds."""
     jobs = []
     for name, _, _, overrides in readings:
-        for scene, path in reading_scenes(outdir, name, overrides):
+        for scene, path in reading_scenes(outdir, name, overrides, scenes):
             jobs.append((name, scene, path))
     status = {name: {} for name, _, _, _ in readings}
     secs = {name: 0.0 for name, _, _, _ in readings}
@@ -184,16 +184,26 @@ def combinations(outdir, singles):
     return [(k[1], k[4]) for k in kept], combos
 
 
-def main(argv):
+def outdir_and_binary(argv, prog, usage):
+    """(OUTDIR, SHEARBAND) of a runner's `OUTDIR [SHEARBAND]`, absolute, OUTDIR created; or the
+    exit status after the message: 2 bad usage, 1 the binary is not built."""
     if len(argv) not in (2, 3):
-        sys.stderr.write(__doc__)
+        sys.stderr.write(usage)
         return 2
     outdir = os.path.abspath(argv[1])
     binary = os.path.abspath(argv[2] if len(argv) == 3 else os.path.join(ROOT, "build", "release", "shearband"))
     if not os.access(binary, os.X_OK):
-        sys.stderr.write("readings: the binary %s is not built (cmake --build --preset release)\n" % binary)
+        sys.stderr.write("%s: the binary %s is not built (cmake --build --preset release)\n" % (prog, binary))
         return 1
     os.makedirs(outdir, exist_ok=True)
+    return outdir, binary
+
+
+def main(argv):
+    args = outdir_and_binary(argv, "readings", __doc__)
+    if isinstance(args, int):
+        return args
+    outdir, binary = args
     t0 = time.monotonic()
     sys.stderr.write("readings: %d single readings x %d scenes, %d at a time\n" % (len(SINGLE), len(SCENES), JOBS))
     status, secs = run_all(outdir, binary, SINGLE)
