@@ -68,6 +68,8 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
             bool loss_from, bool loss_to, const MappedRule& R, double* raw, double* rawJ) {
   const int n = R.n;
   double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
+  double sa[kMaxQuadratureNodes / 2 + 1], ca[kMaxQuadratureNodes / 2 + 1];
+  bool plain_ready = false;  // sa, ca, wt hold the plain rule's values for this h
   const double width = to - from;
   const int np = std::max(1, static_cast<int>(std::ceil(width / g_quadrature_panel)));
   const double h = 0.5 * width / np;
@@ -82,21 +84,29 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
         ct[k] = std::cos(theta), st[k] = std::sin(theta);
         wt[k] = 0.5 * R.gw[k] * 4 * h * t;
       }
+      plain_ready = false;  // wt overwritten
       law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
       continue;
     }
     const double sm = std::sin(m), cm = std::cos(m);
-    const auto& x = la ? R.x : R.gx;  // cos-mapped (both ends) or plain (neither)
-    const auto& w = la ? R.w : R.gw;
     // Pairs x, −x share sin(h x), cos(h x): cos(m ± h x) = cm c ∓ sm s, sin(m ± h x) = sm c ± cm s.
+    // The plain panels of a piece share h, so their sin(h x), cos(h x) and weights are computed
+    // once (a quarter of s's instructions went to these sincos calls, callgrind).
+    if (la || !plain_ready) {
+      const auto& x = la ? R.x : R.gx;  // cos-mapped (both ends) or plain (neither)
+      const auto& w = la ? R.w : R.gw;
+      for (int k = 0; k < (n + 1) / 2; ++k) {
+        const double a = h * x[n - 1 - k];  // x[n − 1 − k] >= 0
+        sa[k] = std::sin(a), ca[k] = std::cos(a);
+      }
+      for (int k = 0; k < n; ++k) wt[k] = h * w[k];
+      plain_ready = !la;
+    }
     for (int k = 0; k < (n + 1) / 2; ++k) {
       const int kk = n - 1 - k;
-      const double a = h * x[kk];  // x[kk] >= 0
-      const double sa = std::sin(a), ca = std::cos(a);
-      ct[kk] = cm * ca - sm * sa, st[kk] = sm * ca + cm * sa;
-      ct[k] = cm * ca + sm * sa, st[k] = sm * ca - cm * sa;
+      ct[kk] = cm * ca[k] - sm * sa[k], st[kk] = sm * ca[k] + cm * sa[k];
+      ct[k] = cm * ca[k] + sm * sa[k], st[k] = sm * ca[k] - cm * sa[k];
     }
-    for (int k = 0; k < n; ++k) wt[k] = h * w[k];
     law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
   }
 }
