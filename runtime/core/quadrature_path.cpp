@@ -70,8 +70,16 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
   double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
   double sa[kMaxQuadratureNodes / 2 + 1], ca[kMaxQuadratureNodes / 2 + 1];
   bool plain_ready = false;  // sa, ca, wt hold the plain rule's values for this h
-  const double width = to - from;
-  const int np = std::max(1, static_cast<int>(std::ceil(width / g_quadrature_panel)));
+  const double width = to - from, wmax = g_quadrature_panel;
+  // Mapped panels space their nodes wider than plain ones of the same width: with z in [−1, 1],
+  // dθ/dz is at most L/2 plain, (π/4)L for the cos map (mid-panel), L for the square map (far
+  // end). So a panel with a contact-loss end is at most wmax/2 wide, and one region with both
+  // ends at contact loss is one cos-mapped panel only up to (2/π) wmax: the same largest node
+  // spacing as the widest plain panel. (Sweep of 2026-12-22, seed 1006: a 1.46 rad region with
+  // both ends at contact loss as one cos-mapped panel, 6.3e-13 at 20 nodes; 9e-16 as two.)
+  int np = std::max(1, static_cast<int>(std::ceil(width / wmax)));
+  if ((loss_from || loss_to) && !(loss_from && loss_to && width <= (2 / std::numbers::pi) * wmax))
+    np = std::max(np, static_cast<int>(std::ceil(width / (0.5 * wmax))));
   const double h = 0.5 * width / np;
   for (int p = 0; p < np; ++p) {
     const bool la = loss_from && p == 0, lb = loss_to && p == np - 1;

@@ -89,6 +89,20 @@ inline std::vector<HertzCase> hertz_cases() {
       pr.chi = 0.2;
       add("contact everywhere, sliding, curvature, k_s != k_ns" + at, {e11, -w, w, 0, 0.5 * d / p.R, -0.3 * d / p.R}, pr);
     }
+    // Two contact arcs of width L about θ = ±π/2, each with both ends at contact loss (the sweep's
+    // failure of 2026-12-22, seed 1006: L = 1.46 rad as one cos-mapped panel, 6.3e-13). With
+    // ε22 = 0 and ε12 = −ε21 = −w: δ = δ₀ − Rε11(1 + cos 2θ) > 0 where cos 2θ < δ₀/(Rε11) − 1 =: r,
+    // an arc of width π − acos r, so r = −cos L and ε11 = 2d/(1 + r); Δu_t = 2R(w − ε11 cs) ≥
+    // 2R(w − ε11/2), so h_+ = 6G*Δu_t − μE*δ ≥ 0 on the whole arc (δ ≤ δ₀) when
+    // w ≥ ε11/2 + μE*δ₀/(12G*R): w = ε11/2 + μE*δ₀/(6G*R), one slide+ region per arc.
+    for (const double L : {1.2, 1.46}) {
+      const double e11 = 2 * d / (1 - std::cos(L)), w = e11 / 2 + p.mu * E * hertz_delta0(p) / (6 * G * p.R);
+      const std::string arcs = " (two contact arcs of " + std::to_string(L).substr(0, 4) + " rad, both ends at contact loss)";
+      add("sliding" + arcs, {e11, -w, w, 0, 0, 0}, p);
+      ModelParams pf = p;
+      pf.chi = 0.25;
+      add("sliding, chi = 0.25" + arcs, {e11, -w, w, 0, 0, 0}, pf);
+    }
   }
   return out;
 }
