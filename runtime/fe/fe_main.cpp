@@ -29,7 +29,9 @@ const char* kAbout =
     "(nu0 raised in a few cells) from which a shear band forms. Writes to the output directory:\n"
     "scene.toml (every key resolved), summary.json (band inclination and thickness measured from\n"
     "the field, the step it formed, Newton/solver statistics, time per phase), load_displacement.csv,\n"
-    "fields_<step>.csv (cell fields), solution_<step>.pvtu/.vtu (ParaView) and PNGs (plot_fe.py).\n"
+    "fields_<step>.csv (cell fields), solution_<step>.pvtu/.vtu (ParaView) and PNGs (plot_fe.py);\n"
+    "with [output] eigenvalues = N also eigenvalues.csv and eigenmode.csv (the tangent's eigenvalues\n"
+    "nearest 0 per step, the mode where the lowest real part first crosses 0).\n"
     "Progress: one line per load step on stderr. summary.json is written last: a directory without it\n"
     "holds an unfinished run (an earlier run's outputs there are removed when a run starts).\n"
     "Exit 0: run done (see summary status); 2: bad input or an output directory that cannot be\n"
@@ -48,7 +50,7 @@ namespace fs = std::filesystem;
 // describe other data if this run stops early (as `shearband run` removes its summary first).
 std::vector<std::string> earlier_outputs(const fs::path& dir) {
   static const std::regex mine(
-      R"((summary\.json|load_displacement\.(csv|png)|fields_\d{4}\.(csv|png)|solution_\d{4}(\.\d+\.vtu|\.pvtu)))");
+      R"((summary\.json|load_displacement\.(csv|png)|eigenvalues\.(csv|png)|eigenmode\.(csv|png)|fields_\d{4}\.(csv|png)|solution_\d{4}(\.\d+\.vtu|\.pvtu)))");
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return out;
@@ -168,6 +170,15 @@ int main(int argc, char** argv) {
   gt::fe::FeScene sc;
   std::optional<gt::fe::RunCheckpoint> checkpoint;
   if (!resolve_scene(scene_path, restart, out, root, sc, checkpoint)) return 2;
+  // The eigenvalues' crossing is found between consecutive steps, which a checkpoint does not keep
+  // (a restart's scene is the checkpoint's, so refusing the checkpoints refuses the restart too).
+  if (sc.output.eigenvalues > 0 && checkpoint_every > 0) {
+    if (root)
+      std::cerr << "shearband-fe: [output] eigenvalues = " << sc.output.eigenvalues << " with --checkpoint-every "
+                << checkpoint_every << ": allowed together only with --checkpoint-every 0 (a restart would lose the "
+                << "eigenvalues of the steps before it)\n";
+    return 2;
+  }
   const bool want_plots = sc.output.plots && !no_plots;
   if (no_plots) sc.output.plots = false;
   const fs::path path = checkpoint ? fs::path(restart) : out.empty() ? fs::path("out") / sc.output.name : fs::path(out);
