@@ -9,13 +9,16 @@
 //                                    the 113-bit referee (s) and the 50-digit one (J, first 20);
 //                                    the paper's closed form on the same states for a ratio
 //   bench_hertz speed-path [N] [reps] the same without the slow alternatives
+//   bench_hertz profile T reps [law]  only the material-point calls on speed's first 200 states
+//                                    (T = 1: with J), for callgrind: --toggle-collect='*profile_loop*'
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <time.h>
 
 #include "runtime/core/quadrature_path.hpp"
 #include "runtime/methods/evaluate_method.hpp"
@@ -25,7 +28,12 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Thread CPU time: the machine is shared (a loaded core's wall time counts the waits too).
+double now_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
 
 int convergence(double panel) {
   gt::core::g_quadrature_panel = panel;
@@ -84,7 +92,7 @@ int speed(int n, int reps, bool only_path) {
   const int nj = std::min(n, 20);
   std::vector<std::array<std::array<double, 6>, 6>> refJ(nj);
   for (int i = 0; i < nj; ++i) refJ[i] = gt::ref::tangent(gt::test::to_ref(S[i].p), S[i].q);
-  std::printf("# %d states (gt::test::draw, law hertz_mindlin), %d repetitions, median; errors: max over the states\n", n, reps);
+  std::printf("# %d states (gt::test::draw, law hertz_mindlin), %d repetitions after an untimed one, median of thread CPU time; errors: max over the states\n", n, reps);
   std::printf("%-34s %-6s %12s %12s %12s %12s\n", "method", "output", "us/state", "sigma max", "mu max", "J max (20)");
   struct R {
     gt::Response s;
@@ -93,11 +101,12 @@ int speed(int n, int reps, bool only_path) {
   auto run = [&](const std::string& label, bool tangent, auto&& eval) {
     std::vector<double> t;
     double es = 0, em = 0, ej = 0;
+    for (int i = 0; i < n; ++i) eval(i, tangent);  // untimed: first-use tables (the rule's nodes), caches
     for (int r = 0; r < reps; ++r) {
-      const auto t0 = Clock::now();
+      const double t0 = now_us();
       double sink = 0;
       for (int i = 0; i < n; ++i) sink += eval(i, tangent).s[0];
-      t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+      t.push_back((now_us() - t0) / n);
       if (sink == 12345.678) std::printf(" ");
     }
     for (int i = 0; i < n; ++i) {
@@ -120,15 +129,15 @@ int speed(int n, int reps, bool only_path) {
   }
   for (const bool tangent : {false, true}) {
     std::vector<double> t;
-    for (int r = 0; r < reps; ++r) {
-      const auto t0 = Clock::now();
+    for (int r = 0; r <= reps; ++r) {  // r = 0 untimed (first use)
+      const double t0 = now_us();
       double sink = 0;
       for (int i = 0; i < n; ++i) {
         R x{};
         paper[i].evaluate_point(S[i].q.data(), x.s.data(), tangent ? &x.J[0][0] : nullptr);
         sink += x.s[0];
       }
-      t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n);
+      if (r > 0) t.push_back((now_us() - t0) / n);
       if (sink == 12345.678) std::printf(" ");
     }
     std::sort(t.begin(), t.end());
@@ -155,6 +164,35 @@ int speed(int n, int reps, bool only_path) {
   return 0;
 }
 
+// No referee, no timing: reps passes of evaluate_point over speed's first 200 states, the
+// instruction counts per state from two runs' difference (first-use tables cancel).
+__attribute__((noinline)) double profile_loop(const std::vector<gt::Model>& models, const std::vector<gt::test::Sample>& S,
+                                              bool tangent, int reps) {
+  double sink = 0;
+  for (int r = 0; r < reps; ++r)
+    for (size_t i = 0; i < S.size(); ++i) {
+      double s[6], J[36];
+      models[i].evaluate_point(S[i].q.data(), s, tangent ? J : nullptr);
+      sink += s[0];
+    }
+  return sink;
+}
+
+int profile(bool tangent, int reps, const std::string& law) {
+  std::vector<gt::test::Sample> S;
+  std::mt19937_64 rng(2026);
+  for (int i = 0; i < 200; ++i) {
+    auto s = gt::test::draw(rng, i % 6000);  // as speed()
+    s.p.law = law;
+    s.p.f_c = 0.0;
+    S.push_back(s);
+  }
+  std::vector<gt::Model> models;
+  for (const auto& s : S) models.emplace_back(s.p);
+  std::printf("%.17g\n", profile_loop(models, S, tangent, reps));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,6 +200,8 @@ int main(int argc, char** argv) {
   if (what == "convergence") return convergence(argc > 2 ? std::atof(argv[2]) : gt::core::kQuadraturePanel);
   if (what == "speed" || what == "speed-path")
     return speed(argc > 2 ? std::atoi(argv[2]) : 400, argc > 3 ? std::atoi(argv[3]) : 5, what == "speed-path");
-  std::fprintf(stderr, "usage: bench_hertz convergence [W] | speed [N > 0] [reps > 0] | speed-path [N] [reps]\n");
+  if (what == "profile" && argc >= 4 && std::atoi(argv[3]) > 0)
+    return profile(std::atoi(argv[2]) != 0, std::atoi(argv[3]), argc > 4 ? argv[4] : "hertz_mindlin");
+  std::fprintf(stderr, "usage: bench_hertz convergence [W] | speed [N > 0] [reps > 0] | speed-path [N] [reps] | profile T reps [law]\n");
   return 2;
 }

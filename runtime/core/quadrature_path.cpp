@@ -68,8 +68,18 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
             bool loss_from, bool loss_to, const MappedRule& R, double* raw, double* rawJ) {
   const int n = R.n;
   double ct[kMaxQuadratureNodes], st[kMaxQuadratureNodes], wt[kMaxQuadratureNodes];
-  const double width = to - from;
-  const int np = std::max(1, static_cast<int>(std::ceil(width / g_quadrature_panel)));
+  double sa[kMaxQuadratureNodes / 2 + 1], ca[kMaxQuadratureNodes / 2 + 1];
+  bool plain_ready = false;  // sa, ca, wt hold the plain rule's values for this h
+  const double width = to - from, wmax = g_quadrature_panel;
+  // Mapped panels space their nodes wider than plain ones of the same width: with z in [−1, 1],
+  // dθ/dz is at most L/2 plain, (π/4)L for the cos map (mid-panel), L for the square map (far
+  // end). So a panel with a contact-loss end is at most wmax/2 wide, and one region with both
+  // ends at contact loss is one cos-mapped panel only up to (2/π) wmax: the same largest node
+  // spacing as the widest plain panel. (Sweep of 2026-12-22, seed 1006: a 1.46 rad region with
+  // both ends at contact loss as one cos-mapped panel, 6.3e-13 at 20 nodes; 9e-16 as two.)
+  int np = std::max(1, static_cast<int>(std::ceil(width / wmax)));
+  if ((loss_from || loss_to) && !(loss_from && loss_to && width <= (2 / std::numbers::pi) * wmax))
+    np = std::max(np, static_cast<int>(std::ceil(width / (0.5 * wmax))));
   const double h = 0.5 * width / np;
   for (int p = 0; p < np; ++p) {
     const bool la = loss_from && p == 0, lb = loss_to && p == np - 1;
@@ -82,21 +92,29 @@ void panels(const LawKernels& law, const ContactParams& cp, const double* q, Mod
         ct[k] = std::cos(theta), st[k] = std::sin(theta);
         wt[k] = 0.5 * R.gw[k] * 4 * h * t;
       }
+      plain_ready = false;  // wt overwritten
       law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
       continue;
     }
     const double sm = std::sin(m), cm = std::cos(m);
-    const auto& x = la ? R.x : R.gx;  // cos-mapped (both ends) or plain (neither)
-    const auto& w = la ? R.w : R.gw;
     // Pairs x, −x share sin(h x), cos(h x): cos(m ± h x) = cm c ∓ sm s, sin(m ± h x) = sm c ± cm s.
+    // The plain panels of a piece share h, so their sin(h x), cos(h x) and weights are computed
+    // once (a quarter of s's instructions went to these sincos calls, callgrind).
+    if (la || !plain_ready) {
+      const auto& x = la ? R.x : R.gx;  // cos-mapped (both ends) or plain (neither)
+      const auto& w = la ? R.w : R.gw;
+      for (int k = 0; k < (n + 1) / 2; ++k) {
+        const double a = h * x[n - 1 - k];  // x[n − 1 − k] >= 0
+        sa[k] = std::sin(a), ca[k] = std::cos(a);
+      }
+      for (int k = 0; k < n; ++k) wt[k] = h * w[k];
+      plain_ready = !la;
+    }
     for (int k = 0; k < (n + 1) / 2; ++k) {
       const int kk = n - 1 - k;
-      const double a = h * x[kk];  // x[kk] >= 0
-      const double sa = std::sin(a), ca = std::cos(a);
-      ct[kk] = cm * ca - sm * sa, st[kk] = sm * ca + cm * sa;
-      ct[k] = cm * ca + sm * sa, st[k] = sm * ca - cm * sa;
+      ct[kk] = cm * ca[k] - sm * sa[k], st[kk] = sm * ca[k] + cm * sa[k];
+      ct[k] = cm * ca[k] + sm * sa[k], st[k] = sm * ca[k] - cm * sa[k];
     }
-    for (int k = 0; k < n; ++k) wt[k] = h * w[k];
     law.quadrature[static_cast<int>(mode)](cp, q, n, ct, st, wt, raw, rawJ);
   }
 }
@@ -199,6 +217,14 @@ void piece(const LawKernels& law, const ContactParams& cp, const double* q, Mode
 
 TrigPoly2 derivative(const TrigPoly2& c) { return {0.0, c[2], -c[1], 2 * c[4], -2 * c[3]}; }
 
+// The largest σ (distance of a branch point from the real axis) at which n-point Gauss–Legendre
+// on a panel of half width h misses kPlainTolerance: ρ^(−2n) = tol, ρ = y + √(1 + y²) with
+// y = σ/h, so y = (ρ² − 1)/(2ρ) (quadrature_path.hpp).
+double sinh_sigma_max(int n, double h) {
+  const double rho = std::pow(kPlainTolerance, -0.5 / n);
+  return h * (rho * rho - 1) / (2 * rho);
+}
+
 }  // namespace
 
 void quadrature_response(const LawKernels& law, const ContactParams& cp, const double* q, const TrigPoly2& hc,
@@ -212,6 +238,7 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
   const double scale = std::abs(hc[0]) + std::abs(hc[1]) + std::abs(hc[2]) + std::abs(hc[3]) + std::abs(hc[4]);
   double crit[kMaxTrigRoots];
   int n_min = 0, n_gap = 0;
+  const double sigma_max = sinh_sigma_max(n, 0.5 * g_quadrature_panel);
   double minima[4], sigma[4], gaps[4], half[4];
   for (int k = 0, nc = trig_roots(d1, crit); k < nc && n_min < 4 && n_gap < 4; ++k) {
     const double eps = -trig_eval(hc, crit[k]), alpha = -0.5 * trig_eval(d2, crit[k]);
@@ -221,7 +248,7 @@ void quadrature_response(const LawKernels& law, const ContactParams& cp, const d
     }
     // Above the rounding of δ = δ₀ − Δu_n (else the cusp is narrower than rounding resolves,
     // and its contribution, ~ε/√α, is below it too).
-    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0 && eps < kSigmaMax * kSigmaMax * alpha) {
+    if (eps > kResolvable * scale && eps < kNearTangency * scale && alpha > 0 && eps < sigma_max * sigma_max * alpha) {
       minima[n_min] = crit[k];
       sigma[n_min++] = std::sqrt(eps / alpha);
     }
