@@ -27,14 +27,18 @@ def _integer(lo, hi):
     return int, lambda v, _t: (lo <= v <= hi, f"[{lo}, {hi}]")
 
 
+def _unsupported(shown, supported):
+    """A value shearband-fe accepts and this example does not run."""
+    raise SceneError(f"= {shown} is not supported by this example (supported: {supported}; shearband-fe runs it)")
+
+
 def _choice(*allowed, supported=None):
     """allowed: shearband-fe's values; supported: those this example runs (default: all)."""
     sup = supported or allowed
 
     def check(v, _t):
         if v in allowed and v not in sup:
-            raise SceneError(f"= \"{v}\" is not supported by this example (supported: "
-                             + ", ".join(f'"{s}"' for s in sup) + "; shearband-fe runs it)")
+            _unsupported(f'"{v}"', ", ".join(f'"{s}"' for s in sup))
         return v in allowed, ", ".join(f'"{a}"' for a in allowed)
     return str, check
 
@@ -43,7 +47,7 @@ def _off_only(lo, hi):
     """An integer key of shearband-fe whose feature this example does not have: only 0 (off) runs."""
     def check(v, _t):
         if lo <= v <= hi and v != 0:
-            raise SceneError(f"= {v} is not supported by this example (supported: 0; shearband-fe runs it)")
+            _unsupported(v, "0")
         return lo <= v <= hi, f"[{lo}, {hi}]"
     return int, check
 
